@@ -1,0 +1,8 @@
+# MORPHOMAP_SANITIZE=address,undefined instruments every target of the build, packs included,
+# so a pack and the host share one sanitizer runtime.
+if(MORPHOMAP_SANITIZE)
+  set(_flags -fsanitize=${MORPHOMAP_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${_flags})
+  add_link_options(${_flags})
+  message(STATUS "MorphoMap: sanitizers ${MORPHOMAP_SANITIZE}")
+endif()

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages MorphoMap needs to build, test and run its examples.
+# Idempotent and quick: when every package is already installed it touches nothing
+# (no apt-get update). Works as root, or through sudo for a normal user.
+set -euo pipefail
+
+packages=(
+  g++ cmake make ccache pkg-config
+  libboost-dev libboost-filesystem-dev libboost-graph-dev   # Boost.DLL, Boost.Graph
+  nlohmann-json3-dev libglm-dev libopenmesh-dev libpugixml-dev libcli11-dev libtbb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev                 # tests and benchmarks
+  libcgal-dev                                                # tests and benchmarks only (the oracle)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+echo "MorphoMap set-up: installing ${missing[*]}" >&2
+if [[ $(id -u) -eq 0 ]]; then
+  as_root=()
+elif command -v sudo >/dev/null; then
+  as_root=(sudo)
+else
+  echo "MorphoMap set-up: need root (or sudo) to install: ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,32 @@
+# libmorphomap_sdk: what a component author links against.
+set(MORPHOMAP_ABI_VERSION 1)
+configure_file(include/morphomap/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/morphomap/version.hpp" @ONLY)
+
+add_library(morphomap_sdk SHARED
+  src/topology/gmap.cpp
+  src/topology/marker.cpp
+  src/topology/grid_builders.cpp
+)
+add_library(MorphoMap::sdk ALIAS morphomap_sdk)
+set_target_properties(morphomap_sdk PROPERTIES
+  OUTPUT_NAME morphomap_sdk
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  EXPORT_NAME sdk)
+target_include_directories(morphomap_sdk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(morphomap_sdk
+  PUBLIC glm::glm
+  PRIVATE TBB::tbb Threads::Threads)
+morphomap_target_warnings(morphomap_sdk)
+
+add_subdirectory(codegen)
+
+install(TARGETS morphomap_sdk EXPORT MorphoMapTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/morphomap/version.hpp"
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/morphomap)

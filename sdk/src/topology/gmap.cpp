@@ -1,0 +1,645 @@
+#include "morphomap/topology/gmap.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+#include "morphomap/topology/traversal.hpp"
+
+namespace morphomap {
+
+namespace {
+constexpr std::uint32_t kNoId = std::numeric_limits<std::uint32_t>::max();
+
+std::string dart_name(Dart d) { return "dart " + std::to_string(d); }
+}  // namespace
+
+const char* to_string(MergePolicy policy) {
+  switch (policy) {
+    case MergePolicy::keep_first: return "keep_first";
+    case MergePolicy::keep_second: return "keep_second";
+    case MergePolicy::average: return "average";
+    case MergePolicy::custom: return "custom";
+  }
+  return "?";
+}
+
+void AttributeColumnBase::set_merge_policy(MergePolicy policy) {
+  if (policy == MergePolicy::average && !supports_average())
+    throw std::invalid_argument("attribute '" + name_ + "' of type " + type_name_ +
+                                " cannot be averaged; choose keep_first, keep_second or custom");
+  if (policy == MergePolicy::custom && !has_custom_merge())
+    throw std::invalid_argument("attribute '" + name_ +
+                                "': set a merge function (set_merge_function) to use the custom policy");
+  policy_ = policy;
+}
+
+detail::CellLevel::CellLevel(const CellLevel& other)
+    : numbered(other.numbered),
+      cell_of(other.cell_of),
+      free_ids(other.free_ids),
+      id_capacity(other.id_capacity) {
+  columns.reserve(other.columns.size());
+  for (const auto& c : other.columns) columns.push_back(c->clone());
+}
+
+// --- construction -------------------------------------------------------------------
+
+GMap::GMap(unsigned dimension)
+    : dimension_(dimension), marker_pool_(std::make_unique<detail::MarkerPool>()) {
+  if (dimension < 1 || dimension > kMaxDimension)
+    throw std::invalid_argument("a G-map has a dimension between 1 and " +
+                                std::to_string(kMaxDimension) + ", not " + std::to_string(dimension));
+  alpha_.resize(dimension + 1);
+  levels_.resize(dimension + 2);
+  for (auto& l : levels_) l = std::make_unique<Level>();
+}
+
+GMap::GMap(const GMap& other)
+    : dimension_(other.dimension_),
+      alpha_(other.alpha_),
+      free_darts_(other.free_darts_),
+      marker_pool_(std::make_unique<detail::MarkerPool>()) {
+  levels_.reserve(other.levels_.size());
+  for (const auto& l : other.levels_) levels_.push_back(std::make_unique<Level>(*l));
+}
+
+GMap& GMap::operator=(const GMap& other) {
+  if (this != &other) {
+    GMap copy(other);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+GMap::GMap(GMap&&) noexcept = default;
+GMap& GMap::operator=(GMap&&) noexcept = default;
+GMap::~GMap() = default;
+
+// --- levels and cell ids ----------------------------------------------------------------
+
+GMap::Level& GMap::level(unsigned dim) {
+  if (dim == kDartLevel) return *levels_[dimension_ + 1];
+  if (dim > dimension_)
+    throw std::out_of_range("no cells of dimension " + std::to_string(dim) + " in a " +
+                            std::to_string(dimension_) + "-map");
+  return *levels_[dim];
+}
+
+const GMap::Level* GMap::level_if(unsigned dim) const {
+  if (dim == kDartLevel) return levels_[dimension_ + 1].get();
+  return dim <= dimension_ ? levels_[dim].get() : nullptr;
+}
+
+bool GMap::has_cell_ids(unsigned dim) const {
+  const Level* l = level_if(dim);
+  return l && dim != kDartLevel && l->numbered;
+}
+
+std::size_t GMap::cell_id_count(unsigned dim) const {
+  const Level* l = level_if(dim);
+  return l && l->numbered ? l->id_capacity - l->free_ids.size() : 0;
+}
+
+std::size_t GMap::cell_id_capacity(unsigned dim) const {
+  const Level* l = level_if(dim);
+  return l && l->numbered ? l->id_capacity : 0;
+}
+
+std::uint32_t GMap::new_cell_id(unsigned dim) {
+  Level& l = level(dim);
+  std::uint32_t id;
+  if (!l.free_ids.empty()) {
+    id = l.free_ids.back();
+    l.free_ids.pop_back();
+    for (auto& c : l.columns) c->reset(id);
+  } else {
+    id = l.id_capacity++;
+    for (auto& c : l.columns) c->resize(l.id_capacity);
+  }
+  return id;
+}
+
+void GMap::free_cell_id(unsigned dim, std::uint32_t id) { level(dim).free_ids.push_back(id); }
+
+void GMap::number_cells(unsigned dim) {
+  Level& l = level(dim);
+  l.cell_of.assign(capacity(), kNoId);
+  l.free_ids.clear();
+  std::uint32_t next = 0;
+  const OrbitMask mask = cell_mask(dimension_, dim);
+  foreach_orbit(*this, mask, [&](Dart d) {
+    foreach_dart_of_orbit(*this, d, mask, [&](Dart x) { l.cell_of[x] = next; });
+    ++next;
+  });
+  l.id_capacity = next;
+  l.numbered = true;
+  for (auto& c : l.columns) {
+    c->resize(0);
+    c->resize(next);
+  }
+}
+
+void GMap::enable_cell_ids(unsigned dim) {
+  if (dim > dimension_) throw std::out_of_range("no cells of dimension " + std::to_string(dim));
+  if (!levels_[dim]->numbered) number_cells(dim);
+}
+
+void GMap::rebuild_cell_ids() {
+  for (unsigned dim = 0; dim <= dimension_; ++dim)
+    if (levels_[dim]->numbered) number_cells(dim);
+}
+
+std::vector<std::uint32_t>& GMap::cell_ids_for_building(unsigned dim) {
+  Level& l = level(dim);
+  l.cell_of.resize(capacity(), kNoId);
+  return l.cell_of;
+}
+
+void GMap::adopt_cell_ids(unsigned dim, std::size_t count) {
+  Level& l = level(dim);
+  l.numbered = true;
+  l.free_ids.clear();
+  l.id_capacity = static_cast<std::uint32_t>(count);
+  for (auto& c : l.columns) c->resize(count);
+}
+
+// --- attributes -------------------------------------------------------------------------
+
+void GMap::install_column(unsigned dim, std::unique_ptr<AttributeColumnBase> column) {
+  Level& l = level(dim);
+  if (find_column(dim, column->name()))
+    throw std::invalid_argument("attribute '" + column->name() + "' already exists on " +
+                                (dim == kDartLevel ? std::string("darts")
+                                                   : std::to_string(dim) + "-cells"));
+  if (dim == kDartLevel) {
+    column->resize(capacity());
+  } else {
+    enable_cell_ids(dim);
+    column->resize(l.id_capacity);
+  }
+  l.columns.push_back(std::move(column));
+}
+
+AttributeColumnBase* GMap::find_column(unsigned dim, const std::string& name) const {
+  const Level* l = level_if(dim);
+  if (!l) return nullptr;
+  for (const auto& c : l->columns)
+    if (c->name() == name) return c.get();
+  return nullptr;
+}
+
+void GMap::check_column_type(unsigned dim, const std::string& name, const AttributeColumnBase* column,
+                             const std::string& wanted) const {
+  const std::string where = dim == kDartLevel ? "darts" : std::to_string(dim) + "-cells";
+  if (!column) throw std::out_of_range("no attribute '" + name + "' on " + where);
+  if (column->type_name() != wanted)
+    throw std::invalid_argument("attribute '" + name + "' on " + where + " holds " +
+                                column->type_name() + ", not " + wanted);
+}
+
+bool GMap::has_attribute(unsigned dim, const std::string& name) const {
+  return find_column(dim, name) != nullptr;
+}
+
+void GMap::remove_attribute(unsigned dim, const std::string& name) {
+  auto& cols = level(dim).columns;
+  std::erase_if(cols, [&](const auto& c) { return c->name() == name; });
+}
+
+std::vector<const AttributeColumnBase*> GMap::columns(unsigned dim) const {
+  std::vector<const AttributeColumnBase*> out;
+  if (const Level* l = level_if(dim))
+    for (const auto& c : l->columns) out.push_back(c.get());
+  return out;
+}
+
+void GMap::grow_dart_columns() {
+  for (auto& c : levels_[dimension_ + 1]->columns)
+    if (c->size() < capacity()) c->resize(capacity());
+}
+
+// --- darts ------------------------------------------------------------------------------
+
+void GMap::reserve(std::size_t darts) {
+  for (auto& a : alpha_) a.reserve(darts);
+}
+
+Dart GMap::append_darts(std::size_t count) {
+  const std::size_t first = capacity();
+  if (first + count >= kNoDart) throw std::length_error("a G-map holds fewer than 2^32 - 1 darts");
+  for (auto& a : alpha_) {
+    a.resize(first + count);
+    std::iota(a.begin() + static_cast<std::ptrdiff_t>(first), a.end(), static_cast<Dart>(first));
+  }
+  for (unsigned dim = 0; dim <= dimension_; ++dim)
+    if (levels_[dim]->numbered) levels_[dim]->cell_of.resize(capacity(), kNoId);
+  grow_dart_columns();
+  return static_cast<Dart>(first);
+}
+
+Dart GMap::add_dart() {
+  Dart d;
+  if (!free_darts_.empty()) {
+    d = free_darts_.back();
+    free_darts_.pop_back();
+    for (auto& a : alpha_) a[d] = d;
+    for (auto& c : levels_[dimension_ + 1]->columns) c->reset(d);
+  } else {
+    d = append_darts(1);
+  }
+  for (unsigned dim = 0; dim <= dimension_; ++dim)
+    if (levels_[dim]->numbered) levels_[dim]->cell_of[d] = new_cell_id(dim);
+  return d;
+}
+
+void GMap::remove_isolated_dart(Dart d) {
+  if (!is_alive(d)) throw TopologyError("remove_isolated_dart: " + dart_name(d) + " is not a live dart");
+  for (unsigned i = 0; i <= dimension_; ++i)
+    if (!is_free(i, d))
+      throw TopologyError("remove_isolated_dart: " + dart_name(d) + " is still linked by alpha_" +
+                          std::to_string(i) + " (to dart " + std::to_string(alpha_[i][d]) + ")");
+  release_component_cells({d});
+}
+
+void GMap::release_component_cells(const std::vector<Dart>& darts) {
+  for (unsigned dim = 0; dim <= dimension_; ++dim) {
+    Level& l = *levels_[dim];
+    if (!l.numbered) continue;
+    std::vector<std::uint32_t> ids;
+    ids.reserve(darts.size());
+    for (const Dart d : darts) ids.push_back(l.cell_of[d]);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    for (const auto id : ids)
+      if (id != kNoId) l.free_ids.push_back(id);
+    for (const Dart d : darts) l.cell_of[d] = kNoId;
+  }
+  for (const Dart d : darts) {
+    alpha_[0][d] = kNoDart;
+    for (unsigned i = 1; i <= dimension_; ++i) alpha_[i][d] = d;
+    free_darts_.push_back(d);
+  }
+}
+
+void GMap::remove_connected_component(Dart d) {
+  if (!is_alive(d)) throw TopologyError("remove_connected_component: " + dart_name(d) + " is not a live dart");
+  std::vector<Dart> darts;
+  foreach_dart_of_orbit(*this, d, all_alphas(dimension_), [&](Dart x) { darts.push_back(x); });
+  release_component_cells(darts);
+}
+
+void GMap::remove_top_cell(Dart d) {
+  if (!is_alive(d)) throw TopologyError("remove_top_cell: " + dart_name(d) + " is not a live dart");
+  const unsigned n = dimension_;
+  std::vector<Dart> darts;
+  foreach_dart_of_orbit(*this, d, cell_mask(n, n), [&](Dart x) { darts.push_back(x); });
+  for (const Dart x : darts)
+    if (!is_free(n, x)) unsew(n, x);
+  remove_connected_component(d);
+}
+
+std::vector<Dart> GMap::compact() {
+  const std::size_t cap = capacity();
+  std::vector<Dart> remap(cap, kNoDart);
+  std::vector<std::uint32_t> order;  // new index -> old index
+  order.reserve(dart_count());
+  for (Dart d = 0; d < cap; ++d)
+    if (is_alive(d)) {
+      remap[d] = static_cast<Dart>(order.size());
+      order.push_back(d);
+    }
+  for (auto& a : alpha_) {
+    std::vector<Dart> moved(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) moved[k] = remap[a[order[k]]];
+    a = std::move(moved);
+  }
+  for (unsigned dim = 0; dim <= dimension_; ++dim) {
+    Level& l = *levels_[dim];
+    if (!l.numbered) continue;
+    std::vector<std::uint32_t> id_remap(l.id_capacity, kNoId);
+    for (const Dart old : order) id_remap[l.cell_of[old]] = 0;
+    std::vector<std::uint32_t> id_order;
+    for (std::uint32_t id = 0; id < l.id_capacity; ++id)
+      if (id_remap[id] != kNoId) {
+        id_remap[id] = static_cast<std::uint32_t>(id_order.size());
+        id_order.push_back(id);
+      }
+    std::vector<std::uint32_t> cells(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) cells[k] = id_remap[l.cell_of[order[k]]];
+    l.cell_of = std::move(cells);
+    for (auto& c : l.columns) c->permute(id_order);
+    l.id_capacity = static_cast<std::uint32_t>(id_order.size());
+    l.free_ids.clear();
+  }
+  for (auto& c : levels_[dimension_ + 1]->columns) c->permute(order);
+  free_darts_.clear();
+  return remap;
+}
+
+// --- involutions ---------------------------------------------------------------------------
+
+void GMap::link(unsigned i, Dart d, Dart e) {
+  alpha_[i][d] = e;
+  alpha_[i][e] = d;
+}
+
+void GMap::unlink(unsigned i, Dart d) {
+  const Dart e = alpha_[i][d];
+  alpha_[i][e] = e;
+  alpha_[i][d] = d;
+}
+
+OrbitMask GMap::sew_mask(unsigned i) const {
+  OrbitMask excluded = alpha_bit(i);
+  if (i > 0) excluded |= alpha_bit(i - 1);
+  excluded |= alpha_bit(i + 1);
+  return all_alphas(dimension_) & ~excluded;
+}
+
+std::vector<std::pair<Dart, Dart>> GMap::sew_pairs(unsigned i, Dart d, Dart e, std::string* why) const {
+  auto fail = [&](std::string reason) {
+    if (why) *why = "sew(" + std::to_string(i) + ", " + std::to_string(d) + ", " + std::to_string(e) +
+                    "): " + std::move(reason);
+    return std::vector<std::pair<Dart, Dart>>{};
+  };
+  if (i > dimension_)
+    return fail("alpha_" + std::to_string(i) + " does not exist in a " + std::to_string(dimension_) + "-map");
+  if (!is_alive(d)) return fail(dart_name(d) + " is not a live dart");
+  if (!is_alive(e)) return fail(dart_name(e) + " is not a live dart");
+  if (d == e) return fail("a dart cannot be sewn to itself (a free dart is already its own alpha_" +
+                          std::to_string(i) + ")");
+
+  const OrbitMask mask = sew_mask(i);
+  std::vector<std::pair<Dart, Dart>> pairs{{d, e}};
+  std::unordered_map<Dart, Dart> image;  // only used once the orbit is large
+  constexpr std::size_t kLinear = 16;
+  auto image_of = [&](Dart x) -> Dart {
+    if (pairs.size() <= kLinear) {
+      for (const auto& [a, b] : pairs)
+        if (a == x) return b;
+      return kNoDart;
+    }
+    const auto it = image.find(x);
+    return it == image.end() ? kNoDart : it->second;
+  };
+  auto record = [&](Dart a, Dart b) {
+    pairs.emplace_back(a, b);
+    if (pairs.size() == kLinear + 1) {
+      for (const auto& [p, q] : pairs) image.emplace(p, q);
+    } else if (pairs.size() > kLinear + 1) {
+      image.emplace(a, b);
+    }
+  };
+  DartMarker from_d(*this), from_e(*this);
+  from_d.mark(d);
+  from_e.mark(e);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto [x, y] = pairs[k];
+    if (!is_free(i, x))
+      return fail(dart_name(x) + " is already sewn by alpha_" + std::to_string(i) + " (to dart " +
+                  std::to_string(alpha_[i][x]) + ")");
+    if (!is_free(i, y))
+      return fail(dart_name(y) + " is already sewn by alpha_" + std::to_string(i) + " (to dart " +
+                  std::to_string(alpha_[i][y]) + ")");
+    for (unsigned j = 0; j <= dimension_; ++j) {
+      if (!(mask & alpha_bit(j))) continue;
+      const Dart x2 = alpha_[j][x], y2 = alpha_[j][y];
+      const std::string rule = "the orbits are not isomorphic: alpha_" + std::to_string(j) + " of dart " +
+                               std::to_string(x) + " is " + (x2 == x ? "free" : std::to_string(x2)) +
+                               " but alpha_" + std::to_string(j) + " of dart " + std::to_string(y) +
+                               " is " + (y2 == y ? "free" : std::to_string(y2)) +
+                               " (alpha_" + std::to_string(i) + " alpha_" + std::to_string(j) +
+                               " must stay an involution)";
+      if ((x2 == x) != (y2 == y)) return fail(rule);
+      if (x2 == x) continue;
+      if (from_d.is_marked(x2)) {
+        if (image_of(x2) != y2) return fail(rule);
+        continue;
+      }
+      if (from_e.is_marked(y2)) return fail(rule);
+      from_d.mark(x2);
+      from_e.mark(y2);
+      record(x2, y2);
+    }
+  }
+  // When the two orbits overlap (a cell sewn onto itself) the matching must be an involution.
+  for (const auto& [x, y] : pairs) {
+    if (x == y) return fail(dart_name(x) + " would be sewn to itself through the orbit of dart " +
+                            std::to_string(d));
+    if (from_d.is_marked(y) && image_of(y) != x)
+      return fail("the orbits of the two darts overlap and " + dart_name(x) + " -> " + std::to_string(y) +
+                  " is not matched back; alpha_" + std::to_string(i) + " would not be an involution");
+  }
+  if (why) why->clear();
+  return pairs;
+}
+
+std::optional<std::string> GMap::why_not_sewable(unsigned i, Dart d, Dart e) const {
+  std::string why;
+  if (sew_pairs(i, d, e, &why).empty()) return why;
+  return std::nullopt;
+}
+
+bool GMap::try_sew(unsigned i, Dart d, Dart e, std::string* why) {
+  std::string reason;
+  const auto pairs = sew_pairs(i, d, e, &reason);
+  if (pairs.empty()) {
+    if (why) *why = std::move(reason);
+    return false;
+  }
+  for (const auto& [x, y] : pairs) link(i, x, y);
+  merge_cells_after_sew(i, pairs);
+  return true;
+}
+
+void GMap::sew(unsigned i, Dart d, Dart e) {
+  std::string why;
+  if (!try_sew(i, d, e, &why)) throw TopologyError(why);
+}
+
+void GMap::unsew(unsigned i, Dart d) {
+  if (i > dimension_)
+    throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): alpha_" +
+                        std::to_string(i) + " does not exist in a " + std::to_string(dimension_) + "-map");
+  if (!is_alive(d)) throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): " +
+                                        dart_name(d) + " is not a live dart");
+  if (is_free(i, d))
+    throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): " + dart_name(d) +
+                        " is free for alpha_" + std::to_string(i) + ", there is nothing to unsew");
+  std::vector<Dart> orbit;
+  foreach_dart_of_orbit(*this, d, sew_mask(i), [&](Dart x) { orbit.push_back(x); });
+  std::vector<std::pair<Dart, Dart>> pairs;
+  pairs.reserve(orbit.size());
+  for (const Dart x : orbit) {
+    const Dart y = alpha_[i][x];
+    if (y == x) continue;  // already unlinked as the partner of an earlier dart
+    pairs.emplace_back(x, y);
+    unlink(i, x);
+  }
+  split_cells_after_unsew(i, pairs);
+}
+
+void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs) {
+  for (unsigned j = 0; j <= dimension_; ++j) {
+    if (j == i || !levels_[j]->numbered) continue;
+    Level& l = *levels_[j];
+    const OrbitMask mask = cell_mask(dimension_, j);
+    DartMarker seen(*this);
+    std::vector<std::uint32_t> kept;  // old ids already claimed by one piece
+    auto visit = [&](Dart z) {
+      if (seen.is_marked(z)) return;
+      const std::uint32_t old = l.cell_of[z];
+      std::uint32_t id = old;
+      if (std::find(kept.begin(), kept.end(), old) == kept.end()) {
+        kept.push_back(old);
+      } else {
+        id = new_cell_id(j);
+        for (auto& c : l.columns) c->copy(old, id);
+      }
+      detail::walk_marked(*this, z, mask, seen, [&](Dart x) { l.cell_of[x] = id; });
+    };
+    for (const auto& [x, y] : pairs) {
+      visit(x);
+      visit(y);
+    }
+  }
+}
+
+void GMap::merge_cells_after_sew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs) {
+  for (unsigned j = 0; j <= dimension_; ++j) {
+    if (j == i || !levels_[j]->numbered) continue;
+    Level& l = *levels_[j];
+    const OrbitMask mask = cell_mask(dimension_, j);
+    for (const auto& [x, y] : pairs) {
+      const std::uint32_t first = l.cell_of[x], second = l.cell_of[y];
+      if (first == second) continue;
+      for (auto& c : l.columns) c->merge(first, second);
+      foreach_dart_of_orbit(*this, x, mask, [&](Dart z) { l.cell_of[z] = first; });
+      free_cell_id(j, second);
+    }
+  }
+}
+
+// --- validity ---------------------------------------------------------------------------------
+
+Validity GMap::validate() const {
+  auto broken = [](std::string rule, Dart d, std::string message) {
+    return Validity{false, std::move(rule), d, std::move(message)};
+  };
+  const std::size_t cap = capacity();
+  const unsigned n = dimension_;
+  for (unsigned i = 0; i <= n; ++i)
+    if (alpha_[i].size() != cap)
+      return broken("storage", kNoDart, "alpha_" + std::to_string(i) + " has " +
+                                            std::to_string(alpha_[i].size()) + " entries, alpha_0 has " +
+                                            std::to_string(cap));
+  for (Dart d = 0; d < cap; ++d) {
+    if (!is_alive(d)) continue;
+    for (unsigned i = 0; i <= n; ++i) {
+      const Dart e = alpha_[i][d];
+      if (e >= cap || !is_alive(e))
+        return broken("range", d, "alpha_" + std::to_string(i) + "(" + std::to_string(d) + ") = " +
+                                      std::to_string(e) + " is not a live dart");
+      if (alpha_[i][e] != d)
+        return broken("involution", d, "alpha_" + std::to_string(i) + " is not an involution: alpha_" +
+                                           std::to_string(i) + "(" + std::to_string(d) + ") = " +
+                                           std::to_string(e) + " but alpha_" + std::to_string(i) + "(" +
+                                           std::to_string(e) + ") = " + std::to_string(alpha_[i][e]));
+    }
+  }
+  for (Dart d = 0; d < cap; ++d) {
+    if (!is_alive(d)) continue;
+    for (unsigned i = 0; i + 2 <= n; ++i)
+      for (unsigned j = i + 2; j <= n; ++j)
+        if (alpha_[i][alpha_[j][d]] != alpha_[j][alpha_[i][d]])
+          return broken("commutation", d,
+                        "alpha_" + std::to_string(i) + " alpha_" + std::to_string(j) +
+                            " is not an involution at dart " + std::to_string(d) + ": alpha_" +
+                            std::to_string(i) + "(alpha_" + std::to_string(j) + "(d)) = " +
+                            std::to_string(alpha_[i][alpha_[j][d]]) + " but alpha_" + std::to_string(j) +
+                            "(alpha_" + std::to_string(i) + "(d)) = " + std::to_string(alpha_[j][alpha_[i][d]]));
+  }
+  for (unsigned dim = 0; dim <= n; ++dim) {
+    const Level& l = *levels_[dim];
+    if (!l.numbered) continue;
+    const std::string cells = std::to_string(dim) + "-cell";
+    if (l.cell_of.size() < cap)
+      return broken("cell-id", kNoDart, cells + " ids cover " + std::to_string(l.cell_of.size()) +
+                                            " darts of " + std::to_string(cap));
+    std::vector<std::uint8_t> used(l.id_capacity, 0);
+    for (const auto id : l.free_ids)
+      if (id < used.size()) used[id] = 2;  // free
+    Validity result;
+    const OrbitMask mask = cell_mask(n, dim);
+    foreach_orbit(*this, mask, [&](Dart d) {
+      const std::uint32_t id = l.cell_of[d];
+      if (id >= l.id_capacity) {
+        result = broken("cell-id", d, "dart " + std::to_string(d) + " has no valid " + cells + " id");
+        return false;
+      }
+      if (used[id] != 0) {
+        result = broken("cell-id", d, cells + " id " + std::to_string(id) + " of dart " + std::to_string(d) +
+                                          (used[id] == 2 ? " is in the free list"
+                                                         : " is shared with another " + cells));
+        return false;
+      }
+      used[id] = 1;
+      foreach_dart_of_orbit(*this, d, mask, [&](Dart x) {
+        if (l.cell_of[x] == id) return true;
+        result = broken("cell-id", x, "dart " + std::to_string(x) + " has " + cells + " id " +
+                                          std::to_string(l.cell_of[x]) + " but its " + cells +
+                                          " (dart " + std::to_string(d) + ") has id " + std::to_string(id));
+        return false;
+      });
+      return result.ok;
+    });
+    if (!result.ok) return result;
+    for (const auto& c : l.columns)
+      if (c->size() < l.id_capacity)
+        return broken("attribute", kNoDart, "attribute '" + c->name() + "' has " + std::to_string(c->size()) +
+                                                " values for " + std::to_string(l.id_capacity) + " " + cells +
+                                                " ids");
+  }
+  return {};
+}
+
+std::size_t GMap::memory_bytes() const {
+  std::size_t bytes = free_darts_.capacity() * sizeof(Dart);
+  for (const auto& a : alpha_) bytes += a.capacity() * sizeof(Dart);
+  for (const auto& l : levels_) {
+    bytes += l->cell_of.capacity() * sizeof(std::uint32_t) + l->free_ids.capacity() * sizeof(std::uint32_t);
+    for (const auto& c : l->columns) bytes += c->memory_bytes();
+  }
+  return bytes;
+}
+
+// --- counting ------------------------------------------------------------------------------------
+
+std::vector<std::size_t> cell_counts(const GMap& m) {
+  std::vector<std::size_t> counts;
+  for (unsigned dim = 0; dim <= m.dimension() + 1; ++dim) counts.push_back(count_cells(m, dim));
+  return counts;
+}
+
+std::vector<ComponentEuler> euler_characteristics(const GMap& m) {
+  const unsigned n = m.dimension();
+  std::vector<std::uint32_t> component_of(m.capacity(), kNoId);
+  std::vector<ComponentEuler> out;
+  foreach_cell(m, n + 1, [&](Dart d) {
+    const auto c = static_cast<std::uint32_t>(out.size());
+    foreach_dart_of_cell(m, n + 1, d, [&](Dart x) { component_of[x] = c; });
+    out.push_back({d, std::vector<std::size_t>(n + 1, 0), 0});
+  });
+  for (unsigned k = 0; k <= n; ++k)
+    foreach_cell(m, k, [&](Dart d) { ++out[component_of[d]].cells[k]; });
+  for (auto& c : out) {
+    long long chi = 0;
+    for (unsigned k = 0; k <= n; ++k) chi += (k % 2 ? -1 : 1) * static_cast<long long>(c.cells[k]);
+    c.characteristic = chi;
+  }
+  return out;
+}
+
+}  // namespace morphomap
