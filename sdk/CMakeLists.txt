@@ -2,11 +2,9 @@
 set(MORPHOMAP_ABI_VERSION 1)
 configure_file(include/morphomap/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/morphomap/version.hpp" @ONLY)
 
-add_library(morphomap_sdk SHARED
-  src/topology/gmap.cpp
-  src/topology/marker.cpp
-  src/topology/grid_builders.cpp
-)
+# One concept per file under src/<area>/; every .cpp there is part of the SDK.
+file(GLOB_RECURSE sdk_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(morphomap_sdk SHARED ${sdk_sources})
 add_library(MorphoMap::sdk ALIAS morphomap_sdk)
 set_target_properties(morphomap_sdk PROPERTIES
   OUTPUT_NAME morphomap_sdk
@@ -18,7 +16,7 @@ target_include_directories(morphomap_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(morphomap_sdk
-  PUBLIC glm::glm
+  PUBLIC glm::glm OpenMeshCore
   PRIVATE TBB::tbb Threads::Threads)
 morphomap_target_warnings(morphomap_sdk)
 

@@ -1,3 +1,14 @@
 morphomap_add_test(topology_tests
-  SOURCES gmap_test.cpp grid_builders_test.cpp
+  SOURCES gmap_test.cpp grid_builders_test.cpp topology_properties_test.cpp
   LINK TBB::tbb)
+
+morphomap_add_test(geometry_tests
+  SOURCES mesh_io_test.cpp primitives_test.cpp serialize_test.cpp)
+
+# CGAL's Generalized_map as an independent oracle (tests and benchmarks only).
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  morphomap_add_test(cgal_oracle_tests SOURCES cgal_oracle_test.cpp LINK CGAL::CGAL LABELS oracle)
+else()
+  message(WARNING "CGAL not found: the G-map oracle tests are not built (cmake/setup-debian.sh installs libcgal-dev)")
+endif()
