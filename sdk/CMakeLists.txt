@@ -16,8 +16,10 @@ target_include_directories(morphomap_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(morphomap_sdk
-  PUBLIC glm::glm OpenMeshCore
+  PUBLIC glm::glm OpenMeshCore Boost::headers
   PRIVATE TBB::tbb Threads::Threads)
+# Boost.DLL on std::filesystem: packs need no Boost.Filesystem library.
+target_compile_definitions(morphomap_sdk PUBLIC BOOST_DLL_USE_STD_FS)
 morphomap_target_warnings(morphomap_sdk)
 
 add_subdirectory(codegen)

@@ -1,14 +1,130 @@
-// The morphomap command line (grows with the host issues).
+// The morphomap command line.
+//
+// Exit codes: 0 success, 1 usage error, 2 bad model file, 3 bad input data, 4 a component failed.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
+#include "morphomap/host/engine.hpp"
+#include "morphomap/host/model.hpp"
+#include "morphomap/host/pack_registry.hpp"
 #include "morphomap/version.hpp"
 
+namespace {
+
+namespace fs = std::filesystem;
+using namespace morphomap;
+using namespace morphomap::host;
+
+enum ExitCode { kOk = 0, kUsage = 1, kBadModel = 2, kBadInput = 3, kComponentFailed = 4 };
+
+PackRegistry load_packs(const std::vector<fs::path>& plugin_dirs, bool quiet) {
+  PackRegistry registry;
+  for (const auto& dir : PackRegistry::search_path(plugin_dirs))
+    if (fs::is_directory(dir)) registry.add_directory(dir);
+  if (!quiet)
+    for (const auto& d : registry.diagnostics()) std::cerr << "morphomap: " << d << "\n";
+  return registry;
+}
+
+nlohmann::ordered_json spec_json(const std::string& pack, const ComponentSpec& spec) {
+  nlohmann::ordered_json j;
+  j["name"] = pack + "." + spec.name;
+  j["family"] = to_string(spec.family);
+  j["doc"] = spec.doc;
+  j["params"] = nlohmann::ordered_json::array();
+  for (const auto& p : spec.params) {
+    nlohmann::ordered_json pj;
+    pj["name"] = p.name;
+    pj["type"] = to_string(p.type);
+    pj["default"] = nlohmann::ordered_json::parse(to_string(p.default_value));
+    pj["min"] = p.min ? nlohmann::ordered_json(*p.min) : nlohmann::ordered_json();
+    pj["max"] = p.max ? nlohmann::ordered_json(*p.max) : nlohmann::ordered_json();
+    pj["doc"] = p.doc;
+    j["params"].push_back(pj);
+  }
+  for (const auto* ports : {&spec.inlets, &spec.outlets}) {
+    auto& arr = j[ports == &spec.inlets ? "inlets" : "outlets"];
+    arr = nlohmann::ordered_json::array();
+    for (const auto& port : *ports) arr.push_back({{"name", port.name}, {"type", port.type}, {"doc", port.doc}});
+  }
+  j["state"] = {{"reads", state_names(spec.reads)}, {"writes", state_names(spec.writes)}};
+  return j;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"morphomap: animate topological transformations"};
-  app.set_version_flag("--version", std::string("morphomap ") + morphomap::kVersionString);
+  CLI::App app{"morphomap: animate topological transformations (motion, G-maps and their free association)"};
+  app.set_version_flag("--version", std::string("morphomap ") + kVersionString);
   app.require_subcommand(1);
+  std::vector<fs::path> plugin_dirs;
+  app.add_option("--plugins", plugin_dirs, "a directory of component packs (repeatable; searched first)");
+
+  auto* run = app.add_subcommand("run", "run a model frame by frame");
+  fs::path model_file;
+  fs::path out_dir;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  run->add_option("model", model_file, "the model file (JSON)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", out_dir, "output directory (default: morphomap-out/<model name>)");
+  run->add_option("--set", sets, "override a parameter: instance.param=VALUE (repeatable)");
+  run->add_flag("--quiet,-q", quiet, "print nothing but errors");
+
+  auto* validate = app.add_subcommand("validate", "check a model without running it");
+  validate->add_option("model", model_file, "the model file (JSON)")->required()->check(CLI::ExistingFile);
+
+  auto* components = app.add_subcommand("components", "list the components of every loaded pack");
+  bool as_json = false;
+  components->add_flag("--json", as_json, "machine-readable output (stable)");
+
   CLI11_PARSE(app, argc, argv);
-  return 0;
+
+  ParamOverrides overrides;
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos) {
+      std::cerr << "morphomap: --set " << s << ": expected instance.param=VALUE\n";
+      return kUsage;
+    }
+    overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+
+  const PackRegistry packs = load_packs(plugin_dirs, quiet);
+  try {
+    if (*components) {
+      nlohmann::ordered_json all = nlohmann::ordered_json::array();
+      for (const auto& [name, pack] : packs.packs())
+        for (const auto& entry : pack->body->components) {
+          if (as_json) all.push_back(spec_json(name, entry.spec));
+          else std::cout << name << "." << entry.spec.name << "  (" << to_string(entry.spec.family) << ")  " << entry.spec.doc << "\n";
+        }
+      if (as_json) std::cout << all.dump(2) << "\n";
+      return kOk;
+    }
+    const Model model = load_model(model_file, packs, overrides);
+    if (*validate) {
+      std::cout << model_file.string() << ": valid (" << model.instances.size() << " component instances, frames "
+                << model.first_frame << ".." << model.last_frame << ")\n";
+      return kOk;
+    }
+    if (out_dir.empty()) out_dir = fs::path("morphomap-out") / model_file.parent_path().filename();
+    RunOptions options;
+    options.output_dir = out_dir;
+    if (!quiet) options.log = &std::cout;
+    Engine engine(model, options);
+    engine.run();
+    if (!quiet) std::cout << "morphomap: output written to " << fs::absolute(out_dir).string() << "\n";
+    return kOk;
+  } catch (const ModelError& e) {
+    std::cerr << "morphomap: " << e.what() << "\n";
+    return kBadModel;
+  } catch (const RunError& e) {
+    std::cerr << "morphomap: " << e.what() << "\n";
+    return kComponentFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "morphomap: " << e.what() << "\n";
+    return kBadInput;
+  }
 }

@@ -1,0 +1,74 @@
+#pragma once
+// The process-line engine: runs a loaded model, the initial lines once, then every frame line
+// per frame, in order. It can be driven one frame at a time, with its state inspectable between
+// frames. A failure names the frame and the component instance.
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "morphomap/component/component.hpp"
+#include "morphomap/host/model.hpp"
+
+namespace morphomap::host {
+
+class RunError : public std::runtime_error {
+ public:
+  RunError(long long frame, std::string instance, const std::string& message)
+      : std::runtime_error(message), frame_(frame), instance_(std::move(instance)) {}
+  long long frame() const { return frame_; }
+  const std::string& instance() const { return instance_; }
+
+ private:
+  long long frame_;
+  std::string instance_;
+};
+
+struct RunOptions {
+  std::filesystem::path output_dir;
+  std::ostream* log = nullptr;  // one line per frame when set
+};
+
+/// What one frame did, for run.json.
+struct FrameRecord {
+  long long frame = 0;
+  std::size_t darts = 0;
+  std::vector<std::size_t> cells;  // per dimension 0..n, then connected components
+  std::vector<std::pair<std::string, double>> line_ms;
+};
+
+class Engine {
+ public:
+  Engine(const Model& model, RunOptions options);
+  ~Engine();
+
+  /// Runs the initial lines (once).
+  void initialise();
+  /// Runs every frame line for the next frame; false once the last frame has run.
+  bool step();
+  /// initialise() then step() until done, then writes run.json.
+  void run();
+
+  State& state() { return state_; }
+  const std::vector<FrameRecord>& records() const { return records_; }
+  /// Writes <output>/run.json (atomically): model, packs and versions, one record per frame.
+  void write_run_report(const std::string& status) const;
+
+ private:
+  struct Step;
+  double run_line(const std::string& line);
+
+  const Model& model_;
+  RunOptions options_;
+  State state_;
+  std::vector<std::unique_ptr<Step>> steps_;
+  std::vector<FrameRecord> records_;
+  bool initialised_ = false;
+  long long next_frame_;
+};
+
+}  // namespace morphomap::host

@@ -1,0 +1,61 @@
+#pragma once
+// A model file: which packs, which component instances with which parameters, and the process
+// lines they run in. Loading checks everything it can before any frame runs and reports every
+// problem at once, each with the JSON pointer where it is.
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "morphomap/component/spec.hpp"
+#include "morphomap/host/pack_registry.hpp"
+
+namespace morphomap::host {
+
+inline constexpr int kModelSchemaVersion = 1;
+
+/// The paper's seven lines: the first two run once, the others once per frame, in this order.
+inline const std::vector<std::string> kInitialLines = {"initial_geometry", "initial_clustering"};
+inline const std::vector<std::string> kFrameLines = {"frame_updaters", "modification", "modification_update",
+                                                     "animation", "export"};
+
+struct Diagnostic {
+  std::string pointer;  // JSON pointer into the model ("/components/grid/params/width")
+  std::string message;  // what is wrong and what was expected
+};
+
+class ModelError : public std::runtime_error {
+ public:
+  ModelError(std::string file, std::vector<Diagnostic> diagnostics);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+struct Instance {
+  std::string name;
+  std::string type;  // pack.Component
+  ResolvedComponent component;
+  std::map<std::string, ParamValue> params;  // every parameter of the spec, defaults filled in
+};
+
+struct Model {
+  std::filesystem::path file;
+  std::vector<std::string> packs;
+  std::map<std::string, Instance> instances;
+  std::map<std::string, std::vector<std::string>> lines;
+  long long first_frame = 0;
+  long long last_frame = 0;
+  double frame_rate = 24.0;
+};
+
+/// Parameter overrides from the command line: "instance.param" -> text of a JSON value.
+using ParamOverrides = std::vector<std::pair<std::string, std::string>>;
+
+/// Reads and checks a model; throws ModelError listing every problem.
+Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides = {});
+
+}  // namespace morphomap::host

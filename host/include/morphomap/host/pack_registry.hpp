@@ -1,0 +1,57 @@
+#pragma once
+// Finds and loads component packs from directories, refusing the ones that cannot work here.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <boost/dll/shared_library.hpp>
+
+#include "morphomap/pack/pack.hpp"
+
+namespace morphomap::host {
+
+/// A loaded pack. Everything created from it holds a shared_ptr to it, so the library stays
+/// mapped while any of its components lives.
+struct LoadedPack {
+  std::filesystem::path file;
+  boost::dll::shared_library library;
+  const PackHeader* header = nullptr;
+  const PackBody* body = nullptr;
+
+  std::string name() const { return header->pack_name; }
+  std::string version() const { return header->pack_version; }
+};
+
+struct ResolvedComponent {
+  std::shared_ptr<const LoadedPack> pack;
+  const ComponentEntry* entry = nullptr;
+};
+
+class PackRegistry {
+ public:
+  /// Loads every pack in `dir` (files named morphomap_pack_*.so, or any .so). Problems are
+  /// recorded in diagnostics() and the file is skipped.
+  void add_directory(const std::filesystem::path& dir);
+  /// Loads one file; returns false (and records why) if it is not a usable pack.
+  bool add_file(const std::filesystem::path& file);
+
+  /// Search order: each --plugins DIR, then MORPHOMAP_PLUGIN_PATH (':'-separated), then the
+  /// installed default beside the executable (<prefix>/lib/morphomap/packs).
+  static std::vector<std::filesystem::path> search_path(const std::vector<std::filesystem::path>& plugin_dirs);
+
+  const LoadedPack* find_pack(const std::string& name) const;
+  /// "pack.Component" -> the component, or nullptr with `why` filled in.
+  ResolvedComponent resolve(const std::string& type, std::string* why) const;
+
+  const std::map<std::string, std::shared_ptr<LoadedPack>>& packs() const { return packs_; }
+  const std::vector<std::string>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::map<std::string, std::shared_ptr<LoadedPack>> packs_;
+  std::vector<std::string> diagnostics_;
+};
+
+}  // namespace morphomap::host

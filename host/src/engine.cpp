@@ -1,0 +1,130 @@
+#include "morphomap/host/engine.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "morphomap/topology/traversal.hpp"
+
+namespace morphomap::host {
+
+/// A created component instance; it holds its pack so the library outlives the component.
+struct Engine::Step {
+  const Instance* instance;
+  std::shared_ptr<const LoadedPack> pack;
+  std::unique_ptr<Component> component;
+};
+
+Engine::Engine(const Model& model, RunOptions options)
+    : model_(model), options_(std::move(options)), next_frame_(model.first_frame) {
+  state_.frame = {model.first_frame, model.last_frame, model.first_frame, model.frame_rate};
+  state_.output_dir = options_.output_dir;
+  std::filesystem::create_directories(options_.output_dir);
+  for (const auto& [name, inst] : model_.instances) {
+    auto step = std::make_unique<Step>();
+    step->instance = &inst;
+    step->pack = inst.component.pack;
+    try {
+      step->component = inst.component.entry->create();
+    } catch (const std::exception& e) {
+      throw RunError(model.first_frame, name, "component '" + name + "' (" + inst.type + ") could not be created: " + e.what());
+    }
+    steps_.push_back(std::move(step));
+  }
+}
+
+Engine::~Engine() {
+  // components before their packs: the vector of steps is destroyed member by member
+  for (auto& s : steps_) s->component.reset();
+}
+
+double Engine::run_line(const std::string& line) {
+  const auto it = model_.lines.find(line);
+  if (it == model_.lines.end()) return 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto& name : it->second) {
+    const auto step = std::find_if(steps_.begin(), steps_.end(), [&](const auto& s) { return s->instance->name == name; });
+    Step& s = **step;
+    Context context(name, s.instance->component.entry->spec, s.instance->params, state_);
+    try {
+      s.component->process(context);
+    } catch (const std::exception& e) {
+      throw RunError(state_.frame.current, name,
+                     "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
+                         "' (" + s.instance->type + "): " + e.what());
+    }
+  }
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Engine::initialise() {
+  if (initialised_) return;
+  for (const auto& line : kInitialLines) run_line(line);
+  initialised_ = true;
+}
+
+bool Engine::step() {
+  initialise();
+  if (next_frame_ > model_.last_frame) return false;
+  state_.frame.current = next_frame_;
+  FrameRecord record;
+  record.frame = next_frame_;
+  for (const auto& line : kFrameLines) record.line_ms.emplace_back(line, run_line(line));
+  if (state_.gmap) {
+    record.darts = state_.gmap->dart_count();
+    record.cells = cell_counts(*state_.gmap);
+  }
+  if (options_.log) {
+    *options_.log << "frame " << record.frame << ": " << record.darts << " darts";
+    if (!record.cells.empty()) *options_.log << ", " << record.cells.back() << " connected components";
+    *options_.log << "\n";
+  }
+  records_.push_back(std::move(record));
+  ++next_frame_;
+  return true;
+}
+
+void Engine::run() {
+  try {
+    while (step()) {
+    }
+  } catch (...) {
+    write_run_report("failed");
+    throw;
+  }
+  write_run_report("ok");
+}
+
+void Engine::write_run_report(const std::string& status) const {
+  nlohmann::ordered_json report;
+  report["morphomap"] = kVersionString;
+  report["model"] = model_.file.string();
+  report["status"] = status;
+  for (const auto& name : model_.packs)
+    for (const auto& s : steps_)
+      if (s->pack->name() == name) {
+        report["packs"][name] = s->pack->version();
+        break;
+      }
+  auto& frames = report["frames"];
+  frames = nlohmann::ordered_json::array();
+  for (const auto& r : records_) {
+    nlohmann::ordered_json f;
+    f["frame"] = r.frame;
+    f["darts"] = r.darts;
+    f["cells"] = r.cells;
+    for (const auto& [line, ms] : r.line_ms) f["ms"][line] = ms;
+    frames.push_back(std::move(f));
+  }
+  const auto path = options_.output_dir / "run.json";
+  const auto tmp = options_.output_dir / "run.json.tmp";
+  {
+    std::ofstream out(tmp);
+    out << report.dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace morphomap::host

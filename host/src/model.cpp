@@ -1,0 +1,263 @@
+#include "morphomap/host/model.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace morphomap::host {
+
+namespace {
+
+using nlohmann::json;
+
+std::string join_diagnostics(const std::string& file, const std::vector<Diagnostic>& diagnostics) {
+  std::ostringstream out;
+  out << file << ": " << diagnostics.size() << (diagnostics.size() == 1 ? " problem" : " problems");
+  for (const auto& d : diagnostics) out << "\n  " << (d.pointer.empty() ? "/" : d.pointer) << ": " << d.message;
+  return out.str();
+}
+
+std::string escape_pointer(const std::string& token) {
+  std::string out;
+  for (char c : token) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+const char* json_kind(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: return "an integer";
+    case json::value_t::number_float: return "a number";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    default: return "a value";
+  }
+}
+
+class Checker {
+ public:
+  explicit Checker(std::vector<Diagnostic>& out) : out_(out) {}
+  void fail(const std::string& pointer, std::string message) { out_.push_back({pointer, std::move(message)}); }
+
+  /// Converts a JSON value to a parameter of the spec's type, or records why not.
+  std::optional<ParamValue> param(const std::string& pointer, const ParamSpec& spec, const json& v) {
+    std::optional<ParamValue> value;
+    switch (spec.type) {
+      case ParamType::boolean:
+        if (v.is_boolean()) value = v.get<bool>();
+        break;
+      case ParamType::integer:
+        if (v.is_number_integer()) value = v.get<std::int64_t>();
+        break;
+      case ParamType::real:
+        if (v.is_number()) value = v.get<double>();
+        break;
+      case ParamType::string:
+        if (v.is_string()) value = v.get<std::string>();
+        break;
+      case ParamType::vec3:
+        if (v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
+          value = glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+        break;
+    }
+    if (!value) {
+      fail(pointer, "parameter '" + spec.name + "' expects " + to_string(spec.type) + ", got " + json_kind(v) + " " +
+                        v.dump());
+      return std::nullopt;
+    }
+    if (spec.type == ParamType::integer || spec.type == ParamType::real) {
+      const double x = spec.type == ParamType::integer ? static_cast<double>(std::get<std::int64_t>(*value))
+                                                        : std::get<double>(*value);
+      if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
+        std::ostringstream range;
+        range << "[" << (spec.min ? std::to_string(*spec.min) : "-inf") << ", "
+              << (spec.max ? std::to_string(*spec.max) : "+inf") << "]";
+        fail(pointer, "parameter '" + spec.name + "' = " + v.dump() + " is outside its range " + range.str());
+        return std::nullopt;
+      }
+    }
+    return value;
+  }
+
+ private:
+  std::vector<Diagnostic>& out_;
+};
+
+}  // namespace
+
+ModelError::ModelError(std::string file, std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(join_diagnostics(file, diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides) {
+  std::vector<Diagnostic> problems;
+  Checker check(problems);
+  Model model;
+  model.file = file;
+
+  std::ifstream in(file);
+  if (!in) throw ModelError(file.string(), {{"", "cannot open the model file"}});
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw ModelError(file.string(), {{"", std::string("not valid JSON: ") + e.what()}});
+  }
+  if (!doc.is_object()) throw ModelError(file.string(), {{"", "a model is a JSON object"}});
+
+  // schema version
+  if (!doc.contains("morphomap")) {
+    check.fail("/morphomap", "missing: the schema version, \"morphomap\": " + std::to_string(kModelSchemaVersion));
+  } else if (!doc["morphomap"].is_number_integer()) {
+    check.fail("/morphomap", "expected the schema version as an integer, got " + doc["morphomap"].dump());
+  } else if (doc["morphomap"].get<int>() != kModelSchemaVersion) {
+    throw ModelError(file.string(), {{"/morphomap", "schema version " + doc["morphomap"].dump() +
+                                                        " is not supported; this host reads version " +
+                                                        std::to_string(kModelSchemaVersion)}});
+  }
+  static const std::vector<std::string> kKeys = {"morphomap", "packs", "inputs", "frames", "components", "lines", "doc"};
+  for (const auto& [key, value] : doc.items())
+    if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
+      check.fail("/" + escape_pointer(key), "unknown key (expected one of morphomap, packs, inputs, frames, components, lines, doc)");
+
+  // packs
+  if (const auto it = doc.find("packs"); it == doc.end() || !it->is_array()) {
+    check.fail("/packs", "expected an array of pack names, e.g. [\"core\"]");
+  } else {
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const auto& p = (*it)[i];
+      const std::string ptr = "/packs/" + std::to_string(i);
+      if (!p.is_string()) {
+        check.fail(ptr, "expected a pack name, got " + p.dump());
+      } else if (!packs.find_pack(p.get<std::string>())) {
+        check.fail(ptr, "pack '" + p.get<std::string>() + "' is not on the plugin path (--plugins DIR or MORPHOMAP_PLUGIN_PATH)");
+      } else {
+        model.packs.push_back(p.get<std::string>());
+      }
+    }
+  }
+
+  // frames
+  if (const auto it = doc.find("frames"); it != doc.end()) {
+    if (!it->is_object()) {
+      check.fail("/frames", "expected {\"first\": 0, \"last\": N, \"rate\": 24}");
+    } else {
+      for (const auto& [key, value] : it->items()) {
+        const std::string ptr = "/frames/" + escape_pointer(key);
+        if (key == "first" || key == "last") {
+          if (!value.is_number_integer()) check.fail(ptr, "expected an integer frame number, got " + value.dump());
+          else (key == "first" ? model.first_frame : model.last_frame) = value.get<long long>();
+        } else if (key == "rate") {
+          if (!value.is_number() || value.get<double>() <= 0) check.fail(ptr, "expected a positive frame rate, got " + value.dump());
+          else model.frame_rate = value.get<double>();
+        } else {
+          check.fail(ptr, "unknown key (expected first, last, rate)");
+        }
+      }
+      if (model.last_frame < model.first_frame)
+        check.fail("/frames", "last frame " + std::to_string(model.last_frame) + " is before first frame " +
+                                  std::to_string(model.first_frame));
+    }
+  }
+
+  // components
+  if (const auto it = doc.find("components"); it == doc.end() || !it->is_object()) {
+    check.fail("/components", "expected an object of component instances, {\"name\": {\"type\": \"pack.Component\"}}");
+  } else {
+    for (const auto& [name, decl] : it->items()) {
+      const std::string ptr = "/components/" + escape_pointer(name);
+      if (!decl.is_object() || !decl.contains("type") || !decl["type"].is_string()) {
+        check.fail(ptr, "expected {\"type\": \"pack.Component\", \"params\": {...}}");
+        continue;
+      }
+      Instance inst;
+      inst.name = name;
+      inst.type = decl["type"].get<std::string>();
+      std::string why;
+      inst.component = packs.resolve(inst.type, &why);
+      if (!inst.component.entry) {
+        check.fail(ptr + "/type", why);
+        continue;
+      }
+      const ComponentSpec& spec = inst.component.entry->spec;
+      for (const auto& p : spec.params) inst.params[p.name] = p.default_value;
+      for (const auto& [key, value] : decl.items())
+        if (key != "type" && key != "params" && key != "inputs" && key != "doc")
+          check.fail(ptr + "/" + escape_pointer(key), "unknown key (expected type, params, inputs, doc)");
+      if (const auto params = decl.find("params"); params != decl.end()) {
+        if (!params->is_object()) {
+          check.fail(ptr + "/params", "expected an object of parameters");
+        } else {
+          for (const auto& [pname, pvalue] : params->items()) {
+            const std::string pptr = ptr + "/params/" + escape_pointer(pname);
+            const ParamSpec* ps = spec.param(pname);
+            if (!ps) {
+              std::string known;
+              for (const auto& p : spec.params) {
+                if (!known.empty()) known += ", ";
+                known += p.name;
+              }
+              check.fail(pptr, inst.type + " has no parameter '" + pname + "' (it has: " + (known.empty() ? "none" : known) + ")");
+            } else if (auto v = check.param(pptr, *ps, pvalue)) {
+              inst.params[pname] = *v;
+            }
+          }
+        }
+      }
+      model.instances.emplace(name, std::move(inst));
+    }
+  }
+
+  // --set instance.param=value
+  for (const auto& [key, text] : overrides) {
+    const std::string ptr = "--set " + key;
+    const auto dot = key.find('.');
+    const auto inst = dot == std::string::npos ? model.instances.end() : model.instances.find(key.substr(0, dot));
+    if (inst == model.instances.end()) {
+      check.fail(ptr, "expected instance.param naming a component instance of the model");
+      continue;
+    }
+    const ParamSpec* ps = inst->second.component.entry->spec.param(key.substr(dot + 1));
+    if (!ps) {
+      check.fail(ptr, inst->second.type + " has no parameter '" + key.substr(dot + 1) + "'");
+      continue;
+    }
+    json v = json::parse(text, nullptr, false);
+    if (v.is_discarded()) v = text;  // a bare word is a string
+    if (auto value = check.param(ptr, *ps, v)) inst->second.params[ps->name] = *value;
+  }
+
+  // lines
+  if (const auto it = doc.find("lines"); it == doc.end() || !it->is_object()) {
+    check.fail("/lines", "expected an object of process lines, {\"initial_geometry\": [\"grid\"], ...}");
+  } else {
+    for (const auto& [line, steps] : it->items()) {
+      const std::string ptr = "/lines/" + escape_pointer(line);
+      if (!steps.is_array()) {
+        check.fail(ptr, "expected an array of component instance names");
+        continue;
+      }
+      auto& out = model.lines[line];
+      for (std::size_t i = 0; i < steps.size(); ++i) {
+        const auto& s = steps[i];
+        const std::string sptr = ptr + "/" + std::to_string(i);
+        if (!s.is_string()) check.fail(sptr, "expected a component instance name, got " + s.dump());
+        else if (!model.instances.count(s.get<std::string>()))
+          check.fail(sptr, "no component instance '" + s.get<std::string>() + "' in /components");
+        else out.push_back(s.get<std::string>());
+      }
+    }
+  }
+  if (!problems.empty()) throw ModelError(file.string(), std::move(problems));
+  return model;
+}
+
+}  // namespace morphomap::host

@@ -1,0 +1,117 @@
+#include "morphomap/host/pack_registry.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+#include <boost/dll/import.hpp>
+#include <boost/dll/runtime_symbol_info.hpp>
+
+namespace morphomap::host {
+
+namespace fs = std::filesystem;
+
+void PackRegistry::add_directory(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    diagnostics_.push_back("pack directory " + dir.string() + " does not exist; skipped");
+    return;
+  }
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_regular_file() && entry.path().extension() == ".so") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());  // deterministic: the same pack wins every time
+  for (const auto& f : files) add_file(f);
+}
+
+bool PackRegistry::add_file(const fs::path& file) {
+  auto pack = std::make_shared<LoadedPack>();
+  pack->file = file;
+  try {
+    pack->library.load(file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception& e) {
+    diagnostics_.push_back(file.string() + ": cannot be loaded (" + e.what() + "); skipped");
+    return false;
+  }
+  if (!pack->library.has("morphomap_pack")) {
+    diagnostics_.push_back(file.string() + ": not a MorphoMap pack (no morphomap_pack entry point); skipped");
+    return false;
+  }
+  using Entry = const PackHeader*();
+  Entry* entry = pack->library.get_alias<Entry>("morphomap_pack");
+  const PackHeader* header = entry();
+  if (!header || header->magic != kPackMagic) {
+    diagnostics_.push_back(file.string() + ": its morphomap_pack entry point does not return a pack header; skipped");
+    return false;
+  }
+  const std::string name = header->pack_name ? header->pack_name : "?";
+  if (header->abi_version != static_cast<std::uint32_t>(kAbiVersion)) {
+    std::ostringstream msg;
+    msg << "pack '" << name << "' (" << file.string() << ") was built for MorphoMap ABI " << header->abi_version
+        << " (SDK " << (header->sdk_version ? header->sdk_version : "?") << "), this host has ABI " << kAbiVersion
+        << " (SDK " << kVersionString << "): rebuild the pack against this SDK; skipped";
+    diagnostics_.push_back(msg.str());
+    return false;
+  }
+  if (!header->compiler_tag || std::strcmp(header->compiler_tag, kCompilerTag) != 0) {
+    diagnostics_.push_back("pack '" + name + "' (" + file.string() + ") was built with " +
+                           (header->compiler_tag ? header->compiler_tag : "?") + ", this host with " +
+                           kCompilerTag + ": rebuild the pack with the host's compiler; skipped");
+    return false;
+  }
+  if (const auto it = packs_.find(name); it != packs_.end()) {
+    diagnostics_.push_back("pack '" + name + "' in " + file.string() + " duplicates the one already loaded from " +
+                           it->second->file.string() + "; skipped");
+    return false;
+  }
+  pack->header = header;
+  pack->body = header->body();
+  packs_.emplace(name, std::move(pack));
+  return true;
+}
+
+std::vector<fs::path> PackRegistry::search_path(const std::vector<fs::path>& plugin_dirs) {
+  std::vector<fs::path> path = plugin_dirs;
+  if (const char* env = std::getenv("MORPHOMAP_PLUGIN_PATH")) {
+    std::stringstream in(env);
+    std::string item;
+    while (std::getline(in, item, ':'))
+      if (!item.empty()) path.emplace_back(item);
+  }
+  const fs::path exe = boost::dll::program_location().parent_path();
+  path.push_back(exe.parent_path() / "lib" / "morphomap" / "packs");
+  return path;
+}
+
+const LoadedPack* PackRegistry::find_pack(const std::string& name) const {
+  const auto it = packs_.find(name);
+  return it == packs_.end() ? nullptr : it->second.get();
+}
+
+ResolvedComponent PackRegistry::resolve(const std::string& type, std::string* why) const {
+  const auto dot = type.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == type.size()) {
+    if (why) *why = "a component type is written pack.Component, not '" + type + "'";
+    return {};
+  }
+  const std::string pack_name = type.substr(0, dot), component = type.substr(dot + 1);
+  const auto it = packs_.find(pack_name);
+  if (it == packs_.end()) {
+    if (why) *why = "no pack '" + pack_name + "' is loaded (is it listed in \"packs\" and on the plugin path?)";
+    return {};
+  }
+  for (const auto& entry : it->second->body->components)
+    if (entry.spec.name == component) return {it->second, &entry};
+  if (why) {
+    std::string known;
+    for (const auto& entry : it->second->body->components) {
+      if (!known.empty()) known += ", ";
+      known += entry.spec.name;
+    }
+    *why = "pack '" + pack_name + "' has no component '" + component + "' (it has: " + known + ")";
+  }
+  return {};
+}
+
+}  // namespace morphomap::host

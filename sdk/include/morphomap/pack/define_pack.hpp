@@ -1,0 +1,44 @@
+#pragma once
+// Included once per pack, in the file that lists its components:
+//
+//   MORPHOMAP_DEFINE_PACK("0.1.0", {
+//     morphomap::component_entry<QuadGrid>(),
+//     ...
+//   })
+//
+// The pack's name comes from morphomap_add_component_pack() (MORPHOMAP_PACK_NAME).
+
+#include <boost/dll/alias.hpp>
+
+#include "morphomap/pack/pack.hpp"
+
+#ifndef MORPHOMAP_PACK_NAME
+#error "MORPHOMAP_PACK_NAME is set by morphomap_add_component_pack(); build packs with it"
+#endif
+
+namespace morphomap {
+
+/// An entry for a component class with a static `spec()` and a default constructor.
+template <class C>
+ComponentEntry component_entry() {
+  return ComponentEntry{C::spec(), [] { return std::unique_ptr<Component>(new C()); }};
+}
+
+}  // namespace morphomap
+
+#define MORPHOMAP_DEFINE_PACK(pack_version, ...)                                               \
+  namespace morphomap_pack_definition {                                                        \
+  inline const ::morphomap::PackBody* body() {                                                 \
+    static const ::morphomap::PackBody pack_body{                                              \
+        std::vector<::morphomap::ComponentEntry> __VA_ARGS__};                                 \
+    return &pack_body;                                                                         \
+  }                                                                                            \
+  inline const ::morphomap::PackHeader* header() {                                             \
+    static const ::morphomap::PackHeader pack_header{                                          \
+        ::morphomap::kPackMagic, static_cast<std::uint32_t>(::morphomap::kAbiVersion),         \
+        MORPHOMAP_VERSION_STRING, MORPHOMAP_COMPILER_TAG, MORPHOMAP_PACK_NAME, pack_version,   \
+        &body};                                                                                \
+    return &pack_header;                                                                       \
+  }                                                                                            \
+  }                                                                                            \
+  BOOST_DLL_ALIAS(morphomap_pack_definition::header, morphomap_pack)

@@ -1,0 +1,134 @@
+#include "morphomap/component/spec.hpp"
+
+#include <sstream>
+
+#include "morphomap/component/component.hpp"
+
+namespace morphomap {
+
+namespace {
+constexpr std::pair<Family, const char*> kFamilies[] = {
+    {Family::sensor, "sensor"},
+    {Family::global_clusterer, "global_clusterer"},
+    {Family::local_clusterer, "local_clusterer"},
+    {Family::cell_selector, "cell_selector"},
+    {Family::topological_modifier, "topological_modifier"},
+    {Family::animator, "animator"},
+    {Family::control_flow, "control_flow"},
+    {Family::io, "io"},
+};
+constexpr std::pair<ParamType, const char*> kParamTypes[] = {
+    {ParamType::boolean, "bool"}, {ParamType::integer, "int"}, {ParamType::real, "real"},
+    {ParamType::string, "string"}, {ParamType::vec3, "vec3"},
+};
+}  // namespace
+
+const char* to_string(Family family) {
+  for (const auto& [f, name] : kFamilies)
+    if (f == family) return name;
+  return "?";
+}
+
+std::optional<Family> family_from_string(const std::string& name) {
+  for (const auto& [f, n] : kFamilies)
+    if (name == n) return f;
+  return std::nullopt;
+}
+
+const char* to_string(ParamType type) {
+  for (const auto& [t, name] : kParamTypes)
+    if (t == type) return name;
+  return "?";
+}
+
+std::optional<ParamType> param_type_from_string(const std::string& name) {
+  for (const auto& [t, n] : kParamTypes)
+    if (name == n) return t;
+  return std::nullopt;
+}
+
+ParamType type_of(const ParamValue& value) { return static_cast<ParamType>(value.index()); }
+
+std::string to_string(const ParamValue& value) {
+  std::ostringstream out;
+  std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>) out << (v ? "true" : "false");
+        else if constexpr (std::is_same_v<T, glm::vec3>) out << "[" << v.x << ", " << v.y << ", " << v.z << "]";
+        else if constexpr (std::is_same_v<T, std::string>) out << '"' << v << '"';
+        else out << v;
+      },
+      value);
+  return out.str();
+}
+
+std::string state_names(std::uint8_t mask) {
+  static constexpr std::pair<std::uint8_t, const char*> kNames[] = {
+      {kStateMotion, "motion"}, {kStateGMap, "gmap"}, {kStateClusters, "clusters"},
+      {kStateGeometry, "geometry"}, {kStateFrame, "frame"}};
+  std::string out;
+  for (const auto& [bit, name] : kNames)
+    if (mask & bit) {
+      if (!out.empty()) out += ' ';
+      out += name;
+    }
+  return out;
+}
+
+const ParamSpec* ComponentSpec::param(const std::string& param_name) const {
+  for (const auto& p : params)
+    if (p.name == param_name) return &p;
+  return nullptr;
+}
+
+ComponentSpecBuilder::ComponentSpecBuilder(std::string name, Family family) {
+  spec_.name = std::move(name);
+  spec_.family = family;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::doc(std::string text) {
+  spec_.doc = std::move(text);
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::param_bool(std::string name, bool def, std::string doc) {
+  spec_.params.push_back({std::move(name), ParamType::boolean, def, {}, {}, std::move(doc)});
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::param_int(std::string name, std::int64_t def, std::optional<double> min,
+                                                      std::optional<double> max, std::string doc) {
+  spec_.params.push_back({std::move(name), ParamType::integer, def, min, max, std::move(doc)});
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::param_real(std::string name, double def, std::optional<double> min,
+                                                       std::optional<double> max, std::string doc) {
+  spec_.params.push_back({std::move(name), ParamType::real, def, min, max, std::move(doc)});
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::param_string(std::string name, std::string def, std::string doc) {
+  spec_.params.push_back({std::move(name), ParamType::string, std::move(def), {}, {}, std::move(doc)});
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::inlet(std::string name, std::string type, std::string doc) {
+  spec_.inlets.push_back({std::move(name), std::move(type), std::move(doc)});
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::outlet(std::string name, std::string type, std::string doc) {
+  spec_.outlets.push_back({std::move(name), std::move(type), std::move(doc)});
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::reads(std::uint8_t state) {
+  spec_.reads |= state;
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::writes(std::uint8_t state) {
+  spec_.writes |= state;
+  return *this;
+}
+
+GMap& Context::gmap() {
+  if (!state_.gmap)
+    throw ComponentError("no G-map yet: put a builder (core.QuadGrid, ...) in the initial_geometry line");
+  return *state_.gmap;
+}
+
+}  // namespace morphomap

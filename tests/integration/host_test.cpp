@@ -1,0 +1,177 @@
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "morphomap/host/engine.hpp"
+#include "morphomap/host/model.hpp"
+#include "morphomap/host/pack_registry.hpp"
+#include "morphomap/topology/traversal.hpp"
+
+namespace morphomap::host {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+fs::path temp_dir(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / ("morphomap_host_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+PackRegistry core_packs() {
+  PackRegistry r;
+  r.add_directory(MORPHOMAP_TEST_PACK_DIR);
+  return r;
+}
+
+fs::path write_model(const fs::path& dir, const std::string& text) {
+  const auto file = dir / "model.json";
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(PackRegistry, LoadsTheCorePack) {
+  const auto packs = core_packs();
+  ASSERT_NE(packs.find_pack("core"), nullptr) << ::testing::PrintToString(packs.diagnostics());
+  std::string why;
+  EXPECT_NE(packs.resolve("core.QuadGrid", &why).entry, nullptr) << why;
+  EXPECT_EQ(packs.resolve("core.NoSuchThing", &why).entry, nullptr);
+  EXPECT_THAT(why, HasSubstr("has no component 'NoSuchThing'"));
+  EXPECT_EQ(packs.resolve("nopack.X", &why).entry, nullptr);
+  EXPECT_THAT(why, HasSubstr("no pack 'nopack'"));
+}
+
+TEST(PackRegistry, RefusesAnotherAbiAndSkipsFilesThatAreNotPacks) {
+  const auto dir = temp_dir("bad_packs");
+  fs::copy(MORPHOMAP_TEST_BAD_PACK_DIR, dir, fs::copy_options::recursive);
+  std::ofstream(dir / "corrupt.so") << "this is not an ELF file";
+  PackRegistry r;
+  r.add_directory(dir);
+  EXPECT_TRUE(r.packs().empty());
+  const auto& d = r.diagnostics();
+  ASSERT_EQ(d.size(), 3u) << ::testing::PrintToString(d);
+  const std::string all = d[0] + "\n" + d[1] + "\n" + d[2];
+  // one line naming the pack, the file, both versions and what to do
+  EXPECT_THAT(all, HasSubstr("pack 'wrongabi'"));
+  EXPECT_THAT(all, HasSubstr("ABI " + std::to_string(kAbiVersion + 1) + " (SDK 9.9.9)"));
+  EXPECT_THAT(all, HasSubstr("this host has ABI " + std::to_string(kAbiVersion)));
+  EXPECT_THAT(all, HasSubstr("rebuild the pack"));
+  EXPECT_THAT(all, HasSubstr("not a MorphoMap pack"));
+  EXPECT_THAT(all, HasSubstr("corrupt.so: cannot be loaded"));
+  for (const auto& line : d) EXPECT_EQ(line.find('\n'), std::string::npos);
+}
+
+TEST(PackRegistry, ADuplicatePackNameIsSkipped) {
+  PackRegistry r;
+  r.add_directory(MORPHOMAP_TEST_PACK_DIR);
+  const auto dir = temp_dir("dup");
+  fs::copy_file(fs::path(MORPHOMAP_TEST_PACK_DIR) / "morphomap_pack_core.so", dir / "morphomap_pack_core_copy.so");
+  r.add_directory(dir);
+  EXPECT_EQ(r.packs().size(), 1u);
+  ASSERT_FALSE(r.diagnostics().empty());
+  EXPECT_THAT(r.diagnostics().back(), HasSubstr("duplicates the one already loaded"));
+}
+
+TEST(Model, ReportsEveryProblemWithItsPointer) {
+  const auto dir = temp_dir("bad_model");
+  const auto file = write_model(dir, R"({
+    "morphomap": 1, "packs": ["core", "ghost"],
+    "components": {
+      "grid": { "type": "core.QuadGrid", "params": { "width": "wide", "height": -3, "colour": 1 } },
+      "what": { "type": "core.Nothing" }
+    },
+    "lines": { "initial_geometry": ["grid", "missing"] }
+  })");
+  try {
+    load_model(file, core_packs());
+    FAIL() << "the model should have been refused";
+  } catch (const ModelError& e) {
+    std::map<std::string, std::string> by_pointer;
+    for (const auto& d : e.diagnostics()) by_pointer[d.pointer] = d.message;
+    EXPECT_THAT(by_pointer["/packs/1"], HasSubstr("pack 'ghost'"));
+    EXPECT_THAT(by_pointer["/components/grid/params/width"], HasSubstr("expects int, got a string"));
+    EXPECT_THAT(by_pointer["/components/grid/params/height"], HasSubstr("outside its range"));
+    EXPECT_THAT(by_pointer["/components/grid/params/colour"], HasSubstr("no parameter 'colour'"));
+    EXPECT_THAT(by_pointer["/components/what/type"], HasSubstr("no component 'Nothing'"));
+    EXPECT_THAT(by_pointer["/lines/initial_geometry/1"], HasSubstr("no component instance 'missing'"));
+    EXPECT_EQ(e.diagnostics().size(), 6u);
+  }
+}
+
+TEST(Model, RefusesAnotherSchemaVersionByName) {
+  const auto dir = temp_dir("version");
+  const auto file = write_model(dir, R"({"morphomap": 7, "packs": [], "components": {}, "lines": {}})");
+  try {
+    load_model(file, core_packs());
+    FAIL();
+  } catch (const ModelError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].pointer, "/morphomap");
+    EXPECT_THAT(e.diagnostics()[0].message, HasSubstr("schema version 7"));
+  }
+}
+
+// The smoke model tears 2 edges a frame from frame 2 along a 24-quad row, starting at the border.
+// A tear of k edges splits k vertices of the line in two (the border vertex and the k - 1 between
+// torn edges; the tip, still held by its untorn edge, stays whole) until the tear reaches the
+// other border, whose vertex splits too; then the cloth is in two pieces.
+TEST(Engine, SmokeModelTearsAsItSays) {
+  const auto packs = core_packs();
+  const Model model = load_model(MORPHOMAP_TEST_SMOKE_MODEL, packs);
+  const auto out = temp_dir("smoke");
+  Engine engine(model, {out, nullptr});
+  const std::size_t grid_vertices = 25 * 13;
+  while (engine.step()) {
+    const auto& r = engine.records().back();
+    const long long torn = std::clamp<long long>(2 * (r.frame - 2 + 1), 0, 24);
+    ASSERT_TRUE(engine.state().gmap->is_valid());
+    EXPECT_EQ(r.darts, 8u * 24 * 12);
+    EXPECT_EQ(r.cells[0], grid_vertices + static_cast<std::size_t>(torn) + (torn == 24 ? 1 : 0)) << "frame " << r.frame;
+    EXPECT_EQ(r.cells[3], torn == 24 ? 2u : 1u) << "frame " << r.frame;
+  }
+  engine.write_run_report("ok");
+  EXPECT_EQ(engine.records().size(), 16u);
+  EXPECT_TRUE(fs::exists(out / "run.json"));
+  for (int f = 0; f <= 15; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.obj", f);
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(out / "frame_0015.obj.tmp"));
+}
+
+TEST(Engine, AFailingComponentNamesTheFrameAndTheInstance) {
+  const auto dir = temp_dir("failing");
+  // the tear row is outside the grid: TearRow throws at its first frame
+  const auto file = write_model(dir, R"({
+    "morphomap": 1, "packs": ["core"], "frames": {"first": 0, "last": 5},
+    "components": {
+      "grid": { "type": "core.QuadGrid", "params": { "width": 4, "height": 4 } },
+      "tear": { "type": "core.TearRow", "params": { "row": 9, "grid_width": 4, "start_frame": 3 } }
+    },
+    "lines": { "initial_geometry": ["grid"], "modification": ["tear"] }
+  })");
+  const auto packs = core_packs();
+  const Model model = load_model(file, packs);
+  Engine engine(model, {dir / "out", nullptr});
+  try {
+    engine.run();
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_EQ(e.frame(), 3);
+    EXPECT_EQ(e.instance(), "tear");
+    EXPECT_THAT(e.what(), HasSubstr("frame 3"));
+    EXPECT_THAT(e.what(), HasSubstr("component 'tear' (core.TearRow)"));
+  }
+  EXPECT_EQ(engine.records().size(), 3u);  // frames 0..2 ran whole
+  std::ifstream report(dir / "out" / "run.json");
+  std::stringstream text;
+  text << report.rdbuf();
+  EXPECT_THAT(text.str(), HasSubstr("\"status\": \"failed\""));
+}
+
+}  // namespace
+}  // namespace morphomap::host
