@@ -17,3 +17,11 @@ if(MORPHOMAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 add_subdirectory(integration)
+
+# A pack built out of tree against the installed SDK, loaded beside the built-in packs.
+add_test(NAME third_party_pack
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/third_party_pack
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/third_party_pack
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/third_party_pack/run_test.cmake)
+set_tests_properties(third_party_pack PROPERTIES LABELS "install" RUN_SERIAL ON)

@@ -1,0 +1,23 @@
+# ctest driver: install MorphoMap into a scratch prefix, build this pack against it with
+# find_package(MorphoMap) only, and run a model that uses it beside the built-in core pack.
+# -DBUILD_DIR=<main build> -DSOURCE_DIR=<this folder> -DWORK_DIR=<scratch>
+file(REMOVE_RECURSE "${WORK_DIR}")
+function(run)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGV}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
+run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -DCMAKE_BUILD_TYPE=Release
+    "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" -DCMAKE_CXX_COMPILER_LAUNCHER=)
+run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+run("${WORK_DIR}/prefix/bin/morphomap" --plugins "${WORK_DIR}/build" run "${SOURCE_DIR}/model.json"
+    --out "${WORK_DIR}/out" --quiet)
+file(READ "${WORK_DIR}/out/vertex_counts.txt" counts)
+# a 4 x 4 grid has 25 vertices; each torn edge from the border splits one more (the last also its end)
+if(NOT counts STREQUAL "0 26\n1 27\n2 28\n3 30\n")
+  message(FATAL_ERROR "unexpected vertex counts from the third-party pack:\n${counts}")
+endif()
+message(STATUS "third-party pack built out of tree and ran beside core")
