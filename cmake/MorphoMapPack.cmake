@@ -1,20 +1,61 @@
-# morphomap_add_component_pack(NAME [SPECS spec...] [SOURCES src...] [LINK target...])
+# morphomap_add_component_pack(NAME [VERSION v] [SPECS spec...] [SOURCES src...] [LINK target...])
 #
-# Builds the component pack NAME as a loadable module named morphomap_pack_NAME.so, with hidden
-# visibility (only the pack descriptor is exported), linked to the SDK only. In-tree packs land in
-# the build tree's pack directory beside the host; out-of-tree packs land in their own build tree.
-# SPECS are component specs turned into C++ by morphomap-codegen (the SDK issue wires them in).
+# Builds the component pack NAME as the loadable module morphomap_pack_NAME.so: hidden visibility
+# (only the pack's entry point is exported), linked to the SDK only.
+#
+# SPECS are component specs (Foo.xml or Foo.json) each beside its snippet (Foo.cpp).
+# morphomap-codegen turns each into Foo.generated.hpp/.cpp in the build tree — regenerated whenever
+# the spec, the snippet or the generator changes, never edited — and writes the pack's registration.
+# SOURCES are extra hand-written sources (helpers shared by several snippets, or a hand-written
+# pack that defines MORPHOMAP_DEFINE_PACK itself when there are no SPECS).
+#
+# In-tree packs land in the build tree's pack directory beside the host; out-of-tree packs land in
+# their own build tree (point the host at it with --plugins DIR or MORPHOMAP_PLUGIN_PATH).
 if(NOT TARGET morphomap_packs)
   add_custom_target(morphomap_packs)
 endif()
 
 function(morphomap_add_component_pack name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SPECS;SOURCES;LINK")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "VERSION" "SPECS;SOURCES;LINK")
   if(NOT name MATCHES "^[a-z][a-z0-9_]*$")
     message(FATAL_ERROR "morphomap_add_component_pack: pack name '${name}' must be lower case letters, digits and _")
   endif()
+  if(NOT ARG_VERSION)
+    set(ARG_VERSION 0.0.0)
+  endif()
   set(target morphomap_pack_${name})
-  add_library(${target} MODULE ${ARG_SOURCES})
+  set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}_generated")
+  set(codegen "$<TARGET_FILE:MorphoMap::codegen>")
+  set(generated "")
+  set(abs_specs "")
+  foreach(spec IN LISTS ARG_SPECS)
+    get_filename_component(spec "${spec}" ABSOLUTE)
+    get_filename_component(stem "${spec}" NAME_WE)
+    get_filename_component(dir "${spec}" DIRECTORY)
+    set(snippet "${dir}/${stem}.cpp")
+    if(NOT EXISTS "${snippet}")
+      message(FATAL_ERROR "morphomap_add_component_pack(${name}): the spec ${spec} has no snippet ${snippet} beside it")
+    endif()
+    add_custom_command(
+      OUTPUT "${gen_dir}/${stem}.generated.hpp" "${gen_dir}/${stem}.generated.cpp"
+      COMMAND "${codegen}" component "${spec}" --snippet "${snippet}" --pack ${name} --out-dir "${gen_dir}"
+      DEPENDS "${spec}" "${snippet}" "${codegen}"
+      COMMENT "morphomap-codegen: ${name}.${stem}"
+      VERBATIM)
+    list(APPEND generated "${gen_dir}/${stem}.generated.cpp")
+    list(APPEND abs_specs "${spec}")
+  endforeach()
+  if(abs_specs)
+    add_custom_command(
+      OUTPUT "${gen_dir}/pack.generated.cpp"
+      COMMAND "${codegen}" pack --name ${name} --version ${ARG_VERSION} --out "${gen_dir}/pack.generated.cpp" ${abs_specs}
+      DEPENDS ${abs_specs} "${codegen}"
+      COMMENT "morphomap-codegen: pack ${name}"
+      VERBATIM)
+    list(APPEND generated "${gen_dir}/pack.generated.cpp")
+  endif()
+
+  add_library(${target} MODULE ${ARG_SOURCES} ${generated})
   set_target_properties(${target} PROPERTIES
     PREFIX ""
     OUTPUT_NAME morphomap_pack_${name}
@@ -23,6 +64,7 @@ function(morphomap_add_component_pack name)
   if(DEFINED MORPHOMAP_PACK_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${MORPHOMAP_PACK_OUTPUT_DIR}")
   endif()
+  target_include_directories(${target} PRIVATE "${gen_dir}")
   target_compile_definitions(${target} PRIVATE MORPHOMAP_PACK_NAME="${name}")
   target_link_libraries(${target} PRIVATE MorphoMap::sdk ${ARG_LINK})
   if(COMMAND morphomap_target_warnings)

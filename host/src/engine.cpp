@@ -14,6 +14,9 @@ struct Engine::Step {
   const Instance* instance;
   std::shared_ptr<const LoadedPack> pack;
   std::unique_ptr<Component> component;
+  std::vector<PortSlot> outlets;         // created once; inlets point into them, so never resized
+  std::vector<PortSlot> inlet_defaults;  // what an unwired optional inlet reads
+  std::vector<const PortSlot*> inlets;
 };
 
 Engine::Engine(const Model& model, RunOptions options)
@@ -30,7 +33,25 @@ Engine::Engine(const Model& model, RunOptions options)
     } catch (const std::exception& e) {
       throw RunError(model.first_frame, name, "component '" + name + "' (" + inst.type + ") could not be created: " + e.what());
     }
+    const ComponentEntry& entry = *inst.component.entry;
+    step->outlets = entry.make_outlets();
+    step->inlet_defaults = entry.make_inlet_defaults();
+    if (step->outlets.size() != entry.spec.outlets.size() || step->inlet_defaults.size() != entry.spec.inlets.size())
+      throw RunError(model.first_frame, name, "component '" + name + "' (" + inst.type +
+                                                  "): its pack gives port values that do not match its spec; rebuild the pack");
     steps_.push_back(std::move(step));
+  }
+  for (auto& step : steps_) {
+    const Instance& inst = *step->instance;
+    step->inlets.assign(inst.inputs.size(), nullptr);
+    for (std::size_t i = 0; i < inst.inputs.size(); ++i) {
+      if (!inst.inputs[i]) {
+        step->inlets[i] = &step->inlet_defaults[i];
+        continue;
+      }
+      for (const auto& from : steps_)
+        if (from->instance->name == inst.inputs[i]->instance) step->inlets[i] = &from->outlets[inst.inputs[i]->outlet];
+    }
   }
 }
 
@@ -46,7 +67,7 @@ double Engine::run_line(const std::string& line) {
   for (const auto& name : it->second) {
     const auto step = std::find_if(steps_.begin(), steps_.end(), [&](const auto& s) { return s->instance->name == name; });
     Step& s = **step;
-    Context context(name, s.instance->component.entry->spec, s.instance->params, state_);
+    Context context(name, s.instance->component.entry->spec, s.instance->params, state_, s.inlets, s.outlets);
     try {
       s.component->process(context);
     } catch (const std::exception& e) {

@@ -216,6 +216,64 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     }
   }
 
+  // connections: "inputs": {"inlet": "instance.outlet"}, checked once every instance is known
+  if (const auto it = doc.find("components"); it != doc.end() && it->is_object()) {
+    for (auto& [name, inst] : model.instances) {
+      const ComponentSpec& spec = inst.component.entry->spec;
+      const std::string ptr = "/components/" + escape_pointer(name) + "/inputs";
+      inst.inputs.assign(spec.inlets.size(), std::nullopt);
+      const json& decl = (*it)[name];
+      if (const auto inputs = decl.find("inputs"); inputs != decl.end()) {
+        if (!inputs->is_object()) {
+          check.fail(ptr, "expected an object {\"inlet\": \"instance.outlet\"}");
+        } else {
+          for (const auto& [inlet, source] : inputs->items()) {
+            const std::string iptr = ptr + "/" + escape_pointer(inlet);
+            const auto inlet_spec = std::find_if(spec.inlets.begin(), spec.inlets.end(), [&](const PortSpec& p) { return p.name == inlet; });
+            if (inlet_spec == spec.inlets.end()) {
+              std::string known;
+              for (const auto& p : spec.inlets) {
+                if (!known.empty()) known += ", ";
+                known += p.name;
+              }
+              check.fail(iptr, inst.type + " has no inlet '" + inlet + "' (it has: " + (known.empty() ? "none" : known) + ")");
+              continue;
+            }
+            const std::string text = source.is_string() ? source.get<std::string>() : "";
+            const auto dot = text.find('.');
+            if (dot == std::string::npos) {
+              check.fail(iptr, "expected \"instance.outlet\", got " + source.dump());
+              continue;
+            }
+            const auto from = model.instances.find(text.substr(0, dot));
+            if (from == model.instances.end()) {
+              check.fail(iptr, "no component instance '" + text.substr(0, dot) + "' in /components");
+              continue;
+            }
+            const auto& outlets = from->second.component.entry->spec.outlets;
+            const auto outlet_spec = std::find_if(outlets.begin(), outlets.end(), [&](const PortSpec& p) { return p.name == text.substr(dot + 1); });
+            if (outlet_spec == outlets.end()) {
+              check.fail(iptr, from->second.type + " has no outlet '" + text.substr(dot + 1) + "'");
+              continue;
+            }
+            if (outlet_spec->type != inlet_spec->type) {
+              check.fail(iptr, "type mismatch: inlet '" + inlet + "' of " + inst.type + " takes " + inlet_spec->type + ", outlet '" +
+                                   outlet_spec->name + "' of " + from->second.type + " gives " + outlet_spec->type);
+              continue;
+            }
+            inst.inputs[static_cast<std::size_t>(inlet_spec - spec.inlets.begin())] =
+                Instance::Source{from->first, static_cast<std::size_t>(outlet_spec - outlets.begin())};
+          }
+        }
+      }
+      for (std::size_t i = 0; i < spec.inlets.size(); ++i)
+        if (!inst.inputs[i] && !spec.inlets[i].optional)
+          check.fail(ptr + "/" + escape_pointer(spec.inlets[i].name),
+                     "inlet '" + spec.inlets[i].name + "' (" + spec.inlets[i].type + ") of " + inst.type +
+                         " is not wired and has no default: wire it to an outlet, \"instance.outlet\"");
+    }
+  }
+
   // --set instance.param=value
   for (const auto& [key, text] : overrides) {
     const std::string ptr = "--set " + key;

@@ -1,3 +1,5 @@
-# The core pack. Its components move to spec + snippet form (component_specs/core/) with the SDK's codegen.
-morphomap_add_component_pack(core
-  SOURCES src/pack.cpp src/quad_grid.cpp src/tear_row.cpp src/wave.cpp src/obj_sequence.cpp)
+# The core pack: every component is a spec + snippet in component_specs/core/.
+file(GLOB core_specs CONFIGURE_DEPENDS
+  "${PROJECT_SOURCE_DIR}/component_specs/core/*.xml"
+  "${PROJECT_SOURCE_DIR}/component_specs/core/*.json")
+morphomap_add_component_pack(core VERSION 0.1.0 SPECS ${core_specs})

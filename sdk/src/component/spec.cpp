@@ -108,8 +108,13 @@ ComponentSpecBuilder& ComponentSpecBuilder::param_string(std::string name, std::
   spec_.params.push_back({std::move(name), ParamType::string, std::move(def), {}, {}, std::move(doc)});
   return *this;
 }
-ComponentSpecBuilder& ComponentSpecBuilder::inlet(std::string name, std::string type, std::string doc) {
-  spec_.inlets.push_back({std::move(name), std::move(type), std::move(doc)});
+ComponentSpecBuilder& ComponentSpecBuilder::param_vec3(std::string name, glm::vec3 def, std::string doc) {
+  spec_.params.push_back({std::move(name), ParamType::vec3, def, {}, {}, std::move(doc)});
+  return *this;
+}
+ComponentSpecBuilder& ComponentSpecBuilder::inlet(std::string name, std::string type, std::string doc,
+                                                  bool optional) {
+  spec_.inlets.push_back({std::move(name), std::move(type), std::move(doc), optional});
   return *this;
 }
 ComponentSpecBuilder& ComponentSpecBuilder::outlet(std::string name, std::string type, std::string doc) {
@@ -123,6 +128,22 @@ ComponentSpecBuilder& ComponentSpecBuilder::reads(std::uint8_t state) {
 ComponentSpecBuilder& ComponentSpecBuilder::writes(std::uint8_t state) {
   spec_.writes |= state;
   return *this;
+}
+
+std::size_t Context::port_index(const std::vector<PortSpec>& ports, const std::string& name, const char* kind) {
+  for (std::size_t i = 0; i < ports.size(); ++i)
+    if (ports[i].name == name) return i;
+  throw ComponentError(std::string("no ") + kind + " '" + name + "'");
+}
+
+ComponentError Context::port_type_error(const std::string& port, const char* wanted, const std::string& held) {
+  return ComponentError("port '" + port + "' holds " + held + ", read as " + wanted);
+}
+
+const std::vector<std::string>& builtin_port_types() {
+  static const std::vector<std::string> names = {"bool", "int", "real", "string", "vec3",
+                                                 "ints", "reals", "point_pairs", "darts", "cells"};
+  return names;
 }
 
 GMap& Context::gmap() {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,6 +41,12 @@ struct Instance {
   std::string type;  // pack.Component
   ResolvedComponent component;
   std::map<std::string, ParamValue> params;  // every parameter of the spec, defaults filled in
+  /// Per inlet, in spec order: the instance and outlet index it reads, or nothing (optional inlet).
+  struct Source {
+    std::string instance;
+    std::size_t outlet = 0;
+  };
+  std::vector<std::optional<Source>> inputs;
 };
 
 struct Model {

@@ -9,6 +9,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <span>
+
+#include "morphomap/component/ports.hpp"
 #include "morphomap/component/spec.hpp"
 #include "morphomap/topology/gmap.hpp"
 
@@ -38,8 +41,13 @@ class ComponentError : public std::runtime_error {
 class Context {
  public:
   Context(std::string instance, const ComponentSpec& spec, const std::map<std::string, ParamValue>& params,
-          State& state)
-      : instance_(std::move(instance)), spec_(spec), params_(params), state_(state) {}
+          State& state, std::span<const PortSlot* const> inlets = {}, std::span<PortSlot> outlets = {})
+      : instance_(std::move(instance)),
+        spec_(spec),
+        params_(params),
+        state_(state),
+        inlets_(inlets),
+        outlets_(outlets) {}
 
   const std::string& instance() const { return instance_; }
   const ComponentSpec& spec() const { return spec_; }
@@ -48,6 +56,28 @@ class Context {
   std::int64_t param_int(const std::string& name) const { return get<std::int64_t>(name); }
   double param_real(const std::string& name) const { return get<double>(name); }
   const std::string& param_string(const std::string& name) const { return get<std::string>(name); }
+  glm::vec3 param_vec3(const std::string& name) const { return get<glm::vec3>(name); }
+
+  /// The value on inlet `index` (in spec order), read from the outlet it is wired to.
+  template <class T>
+  const T& inlet(std::size_t index) const {
+    if (index >= inlets_.size() || !inlets_[index]) throw ComponentError("inlet #" + std::to_string(index) + " is not wired");
+    const T* v = std::any_cast<T>(&inlets_[index]->value);
+    if (!v) throw port_type_error(spec_.inlets.at(index).name, PortType<T>::name, inlets_[index]->type);
+    return *v;
+  }
+  /// The value of outlet `index`; it keeps what was written until the component writes it again.
+  template <class T>
+  T& outlet(std::size_t index) {
+    if (index >= outlets_.size()) throw ComponentError("outlet #" + std::to_string(index) + " does not exist");
+    T* v = std::any_cast<T>(&outlets_[index].value);
+    if (!v) throw port_type_error(spec_.outlets.at(index).name, PortType<T>::name, outlets_[index].type);
+    return *v;
+  }
+  template <class T>
+  const T& inlet(const std::string& name) const { return inlet<T>(port_index(spec_.inlets, name, "inlet")); }
+  template <class T>
+  T& outlet(const std::string& name) { return outlet<T>(port_index(spec_.outlets, name, "outlet")); }
 
   State& state() { return state_; }
   const FrameClock& frame() const { return state_.frame; }
@@ -65,10 +95,15 @@ class Context {
     throw ComponentError("parameter '" + name + "' is a " + to_string(type_of(it->second)));
   }
 
+  static std::size_t port_index(const std::vector<PortSpec>& ports, const std::string& name, const char* kind);
+  static ComponentError port_type_error(const std::string& port, const char* wanted, const std::string& held);
+
   std::string instance_;
   const ComponentSpec& spec_;
   const std::map<std::string, ParamValue>& params_;
   State& state_;
+  std::span<const PortSlot* const> inlets_;
+  std::span<PortSlot> outlets_;
 };
 
 class Component {

@@ -46,6 +46,7 @@ struct PortSpec {
   std::string name;
   std::string type;  // a port type name ("point_pairs", "cells", ...)
   std::string doc;
+  bool optional = false;  // inlets only: may stay unwired, then reads an empty value
 };
 
 /// The state variables a component may touch. Declared so the engine (and the reader of a
@@ -84,7 +85,8 @@ class ComponentSpecBuilder {
   ComponentSpecBuilder& param_real(std::string name, double def, std::optional<double> min = {},
                                    std::optional<double> max = {}, std::string doc = {});
   ComponentSpecBuilder& param_string(std::string name, std::string def, std::string doc = {});
-  ComponentSpecBuilder& inlet(std::string name, std::string type, std::string doc = {});
+  ComponentSpecBuilder& param_vec3(std::string name, glm::vec3 def, std::string doc = {});
+  ComponentSpecBuilder& inlet(std::string name, std::string type, std::string doc = {}, bool optional = false);
   ComponentSpecBuilder& outlet(std::string name, std::string type, std::string doc = {});
   ComponentSpecBuilder& reads(std::uint8_t state);
   ComponentSpecBuilder& writes(std::uint8_t state);

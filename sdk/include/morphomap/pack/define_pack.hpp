@@ -18,10 +18,16 @@
 
 namespace morphomap {
 
-/// An entry for a component class with a static `spec()` and a default constructor.
+/// An entry for a component class with a static `spec()` and a default constructor. A class with
+/// ports also has static `make_outlets()` and `make_inlet_defaults()` (generated from its spec).
 template <class C>
 ComponentEntry component_entry() {
-  return ComponentEntry{C::spec(), [] { return std::unique_ptr<Component>(new C()); }};
+  ComponentEntry e{C::spec(), [] { return std::unique_ptr<Component>(new C()); }, {}, {}};
+  if constexpr (requires { C::make_outlets(); }) e.make_outlets = &C::make_outlets;
+  else e.make_outlets = [] { return std::vector<PortSlot>{}; };
+  if constexpr (requires { C::make_inlet_defaults(); }) e.make_inlet_defaults = &C::make_inlet_defaults;
+  else e.make_inlet_defaults = [] { return std::vector<PortSlot>{}; };
+  return e;
 }
 
 }  // namespace morphomap

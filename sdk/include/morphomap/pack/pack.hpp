@@ -19,6 +19,10 @@ inline constexpr std::uint32_t kPackMagic = 0x4D4D504B;  // "MMPK"
 struct ComponentEntry {
   ComponentSpec spec;
   std::function<std::unique_ptr<Component>()> create;
+  /// Fresh values for every outlet, and for every inlet (the value an unwired optional inlet
+  /// reads), in spec order: only the pack knows the C++ types behind its port type names.
+  std::function<std::vector<PortSlot>()> make_outlets;
+  std::function<std::vector<PortSlot>()> make_inlet_defaults;
 };
 
 /// The ABI-versioned part: valid only when header.abi_version == kAbiVersion.
