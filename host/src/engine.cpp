@@ -79,6 +79,17 @@ double Engine::run_line(const std::string& line) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+const PortSlot& Engine::outlet(const std::string& instance, const std::string& outlet) const {
+  for (const auto& s : steps_) {
+    if (s->instance->name != instance) continue;
+    const auto& outlets = s->instance->component.entry->spec.outlets;
+    for (std::size_t i = 0; i < outlets.size(); ++i)
+      if (outlets[i].name == outlet) return s->outlets[i];
+    throw std::out_of_range(s->instance->type + " has no outlet '" + outlet + "'");
+  }
+  throw std::out_of_range("no component instance '" + instance + "'");
+}
+
 void Engine::initialise() {
   if (initialised_) return;
   for (const auto& line : kInitialLines) run_line(line);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -168,11 +169,13 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     }
   }
 
-  // components
+  // components (a declared instance whose type is wrong is reported once, not again by each use)
+  std::set<std::string> declared;
   if (const auto it = doc.find("components"); it == doc.end() || !it->is_object()) {
     check.fail("/components", "expected an object of component instances, {\"name\": {\"type\": \"pack.Component\"}}");
   } else {
     for (const auto& [name, decl] : it->items()) {
+      declared.insert(name);
       const std::string ptr = "/components/" + escape_pointer(name);
       if (!decl.is_object() || !decl.contains("type") || !decl["type"].is_string()) {
         check.fail(ptr, "expected {\"type\": \"pack.Component\", \"params\": {...}}");
@@ -222,6 +225,7 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
       const ComponentSpec& spec = inst.component.entry->spec;
       const std::string ptr = "/components/" + escape_pointer(name) + "/inputs";
       inst.inputs.assign(spec.inlets.size(), std::nullopt);
+      std::vector<bool> mentioned(spec.inlets.size(), false);  // wired, rightly or not: reported once
       const json& decl = (*it)[name];
       if (const auto inputs = decl.find("inputs"); inputs != decl.end()) {
         if (!inputs->is_object()) {
@@ -239,6 +243,7 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
               check.fail(iptr, inst.type + " has no inlet '" + inlet + "' (it has: " + (known.empty() ? "none" : known) + ")");
               continue;
             }
+            mentioned[static_cast<std::size_t>(inlet_spec - spec.inlets.begin())] = true;
             const std::string text = source.is_string() ? source.get<std::string>() : "";
             const auto dot = text.find('.');
             if (dot == std::string::npos) {
@@ -246,6 +251,7 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
               continue;
             }
             const auto from = model.instances.find(text.substr(0, dot));
+            if (from == model.instances.end() && declared.count(text.substr(0, dot))) continue;
             if (from == model.instances.end()) {
               check.fail(iptr, "no component instance '" + text.substr(0, dot) + "' in /components");
               continue;
@@ -267,7 +273,7 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
         }
       }
       for (std::size_t i = 0; i < spec.inlets.size(); ++i)
-        if (!inst.inputs[i] && !spec.inlets[i].optional)
+        if (!mentioned[i] && !spec.inlets[i].optional)
           check.fail(ptr + "/" + escape_pointer(spec.inlets[i].name),
                      "inlet '" + spec.inlets[i].name + "' (" + spec.inlets[i].type + ") of " + inst.type +
                          " is not wired and has no default: wire it to an outlet, \"instance.outlet\"");
@@ -308,7 +314,7 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
         const auto& s = steps[i];
         const std::string sptr = ptr + "/" + std::to_string(i);
         if (!s.is_string()) check.fail(sptr, "expected a component instance name, got " + s.dump());
-        else if (!model.instances.count(s.get<std::string>()))
+        else if (!declared.count(s.get<std::string>()))
           check.fail(sptr, "no component instance '" + s.get<std::string>() + "' in /components");
         else out.push_back(s.get<std::string>());
       }

@@ -54,6 +54,8 @@ class Engine {
   void run();
 
   State& state() { return state_; }
+  /// The current value of an outlet, for inspection between steps (a debugger, a test).
+  const PortSlot& outlet(const std::string& instance, const std::string& outlet) const;
   const std::vector<FrameRecord>& records() const { return records_; }
   /// Writes <output>/run.json (atomically): model, packs and versions, one record per frame.
   void write_run_report(const std::string& status) const;

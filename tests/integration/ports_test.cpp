@@ -1,0 +1,126 @@
+// Ports through the engine: wiring by name, values kept until the component runs again,
+// optional inlets, type checks at load time, and errors raised inside a generated component.
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "morphomap/host/engine.hpp"
+#include "morphomap/host/model.hpp"
+
+namespace morphomap::host {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct PortsTest : ::testing::Test {
+  PackRegistry packs;
+  fs::path dir;
+  void SetUp() override {
+    packs.add_directory(MORPHOMAP_TEST_TEST_PACK_DIR);
+    ASSERT_NE(packs.find_pack("testpack"), nullptr) << ::testing::PrintToString(packs.diagnostics());
+    dir = fs::temp_directory_path() /
+          ("morphomap_ports_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+           std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path model(const std::string& text) {
+    std::ofstream(dir / "model.json") << text;
+    return dir / "model.json";
+  }
+  template <class T>
+  static const T& value(const PortSlot& slot) {
+    return std::any_cast<const T&>(slot.value);
+  }
+};
+
+TEST_F(PortsTest, AnInletReadsTheCurrentValueOfItsOutlet) {
+  // count runs every frame; double reads it in a later line of the same frame
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 1, "last": 4},
+    "components": {
+      "count": { "type": "testpack.Counter", "params": { "scale": 3 } },
+      "double": { "type": "testpack.Doubler", "inputs": { "value": "count.value" } }
+    },
+    "lines": { "modification": ["count"], "animation": ["double"] }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  while (engine.step()) {
+    const long long f = engine.state().frame.current;
+    EXPECT_EQ(value<std::int64_t>(engine.outlet("count", "value")), 3 * f);
+    EXPECT_EQ(value<std::int64_t>(engine.outlet("double", "twice")), 6 * f);
+    EXPECT_EQ(value<std::int64_t>(engine.outlet("double", "extra_size")), 0);  // unwired optional inlet: empty
+  }
+  EXPECT_EQ(value<Ints>(engine.outlet("count", "seen")), (Ints{1, 2, 3, 4}));
+}
+
+TEST_F(PortsTest, AnOutletKeepsItsValueUntilItsComponentRunsAgain) {
+  // count runs once (initial line); double reads the same value every frame
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 5, "last": 7},
+    "components": {
+      "count": { "type": "testpack.Counter" },
+      "double": { "type": "testpack.Doubler", "inputs": { "value": "count.value", "extra": "count.seen" } }
+    },
+    "lines": { "initial_geometry": ["count"], "animation": ["double"] }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  while (engine.step()) {
+    EXPECT_EQ(value<std::int64_t>(engine.outlet("double", "twice")), 10);  // frame 5, as initialised
+    EXPECT_EQ(value<std::int64_t>(engine.outlet("double", "extra_size")), 1);
+  }
+}
+
+TEST_F(PortsTest, WiringProblemsAreReportedWithPointersBeforeAnyFrame) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"],
+    "components": {
+      "count": { "type": "testpack.Counter" },
+      "a": { "type": "testpack.Doubler", "inputs": { "value": "count.seen" } },
+      "b": { "type": "testpack.Doubler", "inputs": { "value": "nobody.value", "wrong": "count.value" } },
+      "c": { "type": "testpack.Doubler", "inputs": { "value": "count.nothing" } },
+      "d": { "type": "testpack.Doubler" }
+    },
+    "lines": { "animation": ["count", "a", "b", "c", "d"] }
+  })");
+  try {
+    load_model(file, packs);
+    FAIL();
+  } catch (const ModelError& e) {
+    std::map<std::string, std::string> by;
+    for (const auto& d : e.diagnostics()) by[d.pointer] = d.message;
+    EXPECT_THAT(by["/components/a/inputs/value"], HasSubstr("type mismatch"));
+    EXPECT_THAT(by["/components/a/inputs/value"], HasSubstr("takes int"));
+    EXPECT_THAT(by["/components/a/inputs/value"], HasSubstr("gives ints"));
+    EXPECT_THAT(by["/components/b/inputs/value"], HasSubstr("no component instance 'nobody'"));
+    EXPECT_THAT(by["/components/b/inputs/wrong"], HasSubstr("has no inlet 'wrong'"));
+    EXPECT_THAT(by["/components/c/inputs/value"], HasSubstr("has no outlet 'nothing'"));
+    EXPECT_THAT(by["/components/d/inputs/value"], HasSubstr("is not wired and has no default"));
+  }
+}
+
+TEST_F(PortsTest, AnExceptionInAGeneratedComponentNamesTheInstanceAndTheFrame) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 0, "last": 9},
+    "components": { "boom": { "type": "testpack.Thrower", "params": { "at": 4 } } },
+    "lines": { "export": ["boom"] }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  try {
+    engine.run();
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_EQ(e.frame(), 4);
+    EXPECT_EQ(e.instance(), "boom");
+    EXPECT_THAT(e.what(), HasSubstr("component 'boom' (testpack.Thrower): deliberate failure"));
+  }
+}
+
+}  // namespace
+}  // namespace morphomap::host
