@@ -8,7 +8,7 @@ target_link_libraries(morphomap_engine
   PRIVATE nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_engine)
 
-add_executable(morphomap src/main.cpp)
+add_executable(morphomap src/main.cpp src/scaffold.cpp)
 target_link_libraries(morphomap PRIVATE morphomap_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap)
 install(TARGETS morphomap EXPORT MorphoMapTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

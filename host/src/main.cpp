@@ -10,6 +10,7 @@
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/pack_registry.hpp"
 #include "morphomap/version.hpp"
+#include "scaffold.hpp"
 
 namespace {
 
@@ -47,7 +48,11 @@ nlohmann::ordered_json spec_json(const std::string& pack, const ComponentSpec& s
   for (const auto* ports : {&spec.inlets, &spec.outlets}) {
     auto& arr = j[ports == &spec.inlets ? "inlets" : "outlets"];
     arr = nlohmann::ordered_json::array();
-    for (const auto& port : *ports) arr.push_back({{"name", port.name}, {"type", port.type}, {"doc", port.doc}});
+    for (const auto& port : *ports) {
+      nlohmann::ordered_json pj{{"name", port.name}, {"type", port.type}, {"doc", port.doc}};
+      if (ports == &spec.inlets) pj["optional"] = port.optional;
+      arr.push_back(pj);
+    }
   }
   j["state"] = {{"reads", state_names(spec.reads)}, {"writes", state_names(spec.writes)}};
   return j;
@@ -79,7 +84,31 @@ int main(int argc, char** argv) {
   bool as_json = false;
   components->add_flag("--json", as_json, "machine-readable output (stable)");
 
+  auto* describe = app.add_subcommand("describe", "print the spec of one component");
+  std::string component_type;
+  describe->add_option("component", component_type, "pack.Component")->required();
+  describe->add_flag("--json", as_json, "machine-readable output (stable)");
+
+  auto* scaffold = app.add_subcommand("new-component", "write a spec and a snippet that build and load at once");
+  ScaffoldRequest request;
+  scaffold->add_option("--pack", request.pack, "the pack (lower case)")->required();
+  scaffold->add_option("--family", request.family, "sensor, global_clusterer, ..., io")->required();
+  scaffold->add_option("--name", request.name, "the component (UpperCamelCase)")->required();
+  scaffold->add_option("--format", request.format, "xml or json")->capture_default_str();
+  scaffold->add_option("--root", request.root, "the project root (default: here)");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*scaffold) {
+    try {
+      for (const auto& f : scaffold_component(request)) std::cout << "wrote " << f.string() << "\n";
+      std::cout << "build the pack, then: morphomap describe " << request.pack << "." << request.name << "\n";
+      return kOk;
+    } catch (const std::exception& e) {
+      std::cerr << "morphomap new-component: " << e.what() << "\n";
+      return kUsage;
+    }
+  }
 
   ParamOverrides overrides;
   for (const auto& s : sets) {
@@ -101,6 +130,30 @@ int main(int argc, char** argv) {
           else std::cout << name << "." << entry.spec.name << "  (" << to_string(entry.spec.family) << ")  " << entry.spec.doc << "\n";
         }
       if (as_json) std::cout << all.dump(2) << "\n";
+      return kOk;
+    }
+    if (*describe) {
+      std::string why;
+      const auto resolved = packs.resolve(component_type, &why);
+      if (!resolved.entry) {
+        std::cerr << "morphomap describe: " << why << "\n";
+        return kUsage;
+      }
+      const auto j = spec_json(resolved.pack->name(), resolved.entry->spec);
+      if (as_json) {
+        std::cout << j.dump(2) << "\n";
+        return kOk;
+      }
+      std::cout << j["name"].get<std::string>() << "  (" << j["family"].get<std::string>() << ", pack "
+                << resolved.pack->name() << " " << resolved.pack->version() << ")\n  " << j["doc"].get<std::string>() << "\n";
+      for (const auto& p : resolved.entry->spec.params)
+        std::cout << "  param  " << p.name << ": " << to_string(p.type) << " = " << to_string(p.default_value)
+                  << (p.min ? "  min " + format_number(*p.min) : "") << (p.max ? "  max " + format_number(*p.max) : "")
+                  << "  " << p.doc << "\n";
+      for (const auto& p : resolved.entry->spec.inlets)
+        std::cout << "  inlet  " << p.name << ": " << p.type << (p.optional ? " (optional)" : "") << "  " << p.doc << "\n";
+      for (const auto& p : resolved.entry->spec.outlets) std::cout << "  outlet " << p.name << ": " << p.type << "  " << p.doc << "\n";
+      std::cout << "  reads: " << state_names(resolved.entry->spec.reads) << "; writes: " << state_names(resolved.entry->spec.writes) << "\n";
       return kOk;
     }
     const Model model = load_model(model_file, packs, overrides);

@@ -80,8 +80,8 @@ class Checker {
                                                         : std::get<double>(*value);
       if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
         std::ostringstream range;
-        range << "[" << (spec.min ? std::to_string(*spec.min) : "-inf") << ", "
-              << (spec.max ? std::to_string(*spec.max) : "+inf") << "]";
+        range << "[" << (spec.min ? format_number(*spec.min) : "-inf") << ", "
+              << (spec.max ? format_number(*spec.max) : "+inf") << "]";
         fail(pointer, "parameter '" + spec.name + "' = " + v.dump() + " is outside its range " + range.str());
         return std::nullopt;
       }

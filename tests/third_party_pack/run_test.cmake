@@ -20,4 +20,14 @@ file(READ "${WORK_DIR}/out/vertex_counts.txt" counts)
 if(NOT counts STREQUAL "0 26\n1 27\n2 28\n3 30\n")
   message(FATAL_ERROR "unexpected vertex counts from the third-party pack:\n${counts}")
 endif()
-message(STATUS "third-party pack built out of tree and ran beside core")
+
+# `morphomap new-component` writes a spec, a snippet and a CMakeLists that build and load as they are
+run("${WORK_DIR}/prefix/bin/morphomap" new-component --pack scratch --family sensor --name Probe --root "${WORK_DIR}/scratch")
+run(${CMAKE_COMMAND} -S "${WORK_DIR}/scratch" -B "${WORK_DIR}/scratch/build" -DCMAKE_BUILD_TYPE=Release
+    "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" -DCMAKE_CXX_COMPILER_LAUNCHER=)
+run(${CMAKE_COMMAND} --build "${WORK_DIR}/scratch/build")
+run("${WORK_DIR}/prefix/bin/morphomap" --plugins "${WORK_DIR}/scratch/build" describe scratch.Probe --json)
+if(NOT last_output MATCHES "\"family\": \"sensor\"")
+  message(FATAL_ERROR "the scaffolded component does not describe itself as a sensor:\n${last_output}")
+endif()
+message(STATUS "third-party pack built out of tree and ran beside core; a scaffolded pack built and loaded")

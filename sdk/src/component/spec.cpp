@@ -63,6 +63,12 @@ std::string to_string(const ParamValue& value) {
   return out.str();
 }
 
+std::string format_number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 std::string state_names(std::uint8_t mask) {
   static constexpr std::pair<std::uint8_t, const char*> kNames[] = {
       {kStateMotion, "motion"}, {kStateGMap, "gmap"}, {kStateClusters, "clusters"},

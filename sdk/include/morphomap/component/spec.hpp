@@ -33,6 +33,8 @@ const char* to_string(ParamType type);
 std::optional<ParamType> param_type_from_string(const std::string& name);
 ParamType type_of(const ParamValue& value);
 std::string to_string(const ParamValue& value);
+/// A number as a person writes it: 0, 1e-06, 2.5 (for messages and listings).
+std::string format_number(double value);
 
 struct ParamSpec {
   std::string name;

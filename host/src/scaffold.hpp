@@ -1,0 +1,23 @@
+#pragma once
+// `morphomap new-component`: a spec and a snippet that build and load as they are.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace morphomap::host {
+
+struct ScaffoldRequest {
+  std::string pack;
+  std::string family;
+  std::string name;
+  std::string format = "xml";  // or "json"
+  std::filesystem::path root = ".";
+};
+
+/// Writes root/component_specs/<pack>/<name>.{xml|json,cpp}, and the pack's CMakeLists.txt when
+/// it has none (plugins/<pack>/ in a MorphoMap checkout, root/ for a pack of one's own).
+/// Never overwrites a file. Returns the files written; throws std::runtime_error with the reason.
+std::vector<std::filesystem::path> scaffold_component(const ScaffoldRequest& request);
+
+}  // namespace morphomap::host
