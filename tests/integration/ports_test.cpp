@@ -122,5 +122,53 @@ TEST_F(PortsTest, AnExceptionInAGeneratedComponentNamesTheInstanceAndTheFrame) {
   }
 }
 
+TEST_F(PortsTest, APacksOwnPortTypeTravelsByItsName) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 3, "last": 3},
+    "components": {
+      "make": { "type": "testpack.BlobMaker", "params": { "text": "four" } },
+      "read": { "type": "testpack.BlobReader", "inputs": { "blob": "make.blob" } },
+      "bad":  { "type": "testpack.Doubler", "inputs": { "value": "make.blob" } }
+    },
+    "lines": { "modification": ["make", "read"] }
+  })");
+  try {
+    load_model(file, packs);
+    FAIL();
+  } catch (const ModelError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].pointer, "/components/bad/inputs/value");
+    EXPECT_THAT(e.diagnostics()[0].message, HasSubstr("gives testpack.blob"));
+  }
+  std::ofstream(dir / "model.json") << R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 3, "last": 3},
+    "components": {
+      "make": { "type": "testpack.BlobMaker", "params": { "text": "four" } },
+      "read": { "type": "testpack.BlobReader", "inputs": { "blob": "make.blob" } }
+    },
+    "lines": { "modification": ["make", "read"] }
+  })";
+  const Model m = load_model(dir / "model.json", packs);
+  Engine engine(m, {dir / "out", nullptr});
+  engine.run();
+  EXPECT_EQ(value<std::int64_t>(engine.outlet("read", "length")), 4 + 3);
+}
+
+TEST_F(PortsTest, UndeclaredStateAccessIsRefused) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"],
+    "components": { "sneak": { "type": "testpack.Sneaky" } },
+    "lines": { "export": ["sneak"] }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  try {
+    engine.run();
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("declares no access to it"));
+  }
+}
+
 }  // namespace
 }  // namespace morphomap::host

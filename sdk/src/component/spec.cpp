@@ -152,7 +152,15 @@ const std::vector<std::string>& builtin_port_types() {
   return names;
 }
 
+void Context::set_gmap(GMap map) {
+  if (!(spec_.writes & kStateGMap))
+    throw ComponentError("sets the G-map but its spec does not declare it: add gmap to <state writes=...>");
+  state_.gmap = std::move(map);
+}
+
 GMap& Context::gmap() {
+  if (!((spec_.reads | spec_.writes) & kStateGMap))
+    throw ComponentError("uses the G-map but its spec declares no access to it: add gmap to <state reads=...>");
   if (!state_.gmap)
     throw ComponentError("no G-map yet: put a builder (core.QuadGrid, ...) in the initial_geometry line");
   return *state_.gmap;

@@ -24,7 +24,8 @@ inline constexpr std::uint32_t kUnassigned = std::numeric_limits<std::uint32_t>:
 /// "(x, y, z)" with enough digits to find the point in a file.
 std::string describe_point(const glm::vec3& p);
 
-/// Index of the face that holds corner c (face_offsets is sorted, face f = [offsets[f], offsets[f+1])).
+/// Index of the face that holds corner c (face_offsets is sorted, face f = [offsets[f],
+/// offsets[f+1])).
 std::uint32_t face_of_corner(std::span<const std::uint32_t> face_offsets, std::uint32_t corner);
 
 /// Writes alpha_0 and alpha_1 of every face (darts [2 offsets[f], 2 offsets[f+1]) already exist).

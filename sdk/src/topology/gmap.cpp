@@ -15,6 +15,17 @@ constexpr std::uint32_t kNoId = std::numeric_limits<std::uint32_t>::max();
 std::string dart_name(Dart d) { return "dart " + std::to_string(d); }
 }  // namespace
 
+template class AttributeColumn<float>;
+template class AttributeColumn<double>;
+template class AttributeColumn<std::int32_t>;
+template class AttributeColumn<std::uint32_t>;
+template class AttributeColumn<std::int64_t>;
+template class AttributeColumn<std::uint8_t>;
+template class AttributeColumn<glm::vec2>;
+template class AttributeColumn<glm::vec3>;
+template class AttributeColumn<glm::vec4>;
+template class AttributeColumn<glm::dvec3>;
+
 const char* to_string(MergePolicy policy) {
   switch (policy) {
     case MergePolicy::keep_first: return "keep_first";

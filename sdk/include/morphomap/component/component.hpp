@@ -83,7 +83,8 @@ class Context {
   const FrameClock& frame() const { return state_.frame; }
   /// The map; a ComponentError if no earlier step built one.
   GMap& gmap();
-  void set_gmap(GMap map) { state_.gmap = std::move(map); }
+  /// Replaces the map (builders); the spec must declare that it writes gmap.
+  void set_gmap(GMap map);
   const std::filesystem::path& output_dir() const { return state_.output_dir; }
 
  private:

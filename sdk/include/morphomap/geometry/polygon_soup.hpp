@@ -38,8 +38,8 @@ struct PolygonSoup {
 
   std::size_t face_count() const { return face_offsets.size() - 1; }
   std::span<const std::uint32_t> face(std::size_t f) const {
-    return std::span<const std::uint32_t>(face_vertices).subspan(face_offsets[f],
-                                                                 face_offsets[f + 1] - face_offsets[f]);
+    return std::span<const std::uint32_t>(face_vertices)
+        .subspan(face_offsets[f], face_offsets[f + 1] - face_offsets[f]);
   }
   std::uint32_t add_vertex(const glm::vec3& p) {
     positions.push_back(p);
@@ -65,7 +65,8 @@ struct SurfaceBuildOptions {
 
 /// What the builder noticed without refusing the surface.
 struct SurfaceBuildReport {
-  std::size_t unused_vertices = 0;     // soup vertices no face refers to (left out of the map)
+  std::size_t unused_vertices = 0;     // soup vertices no face refers to (left out of the map),
+                                       // welded ones included
   std::size_t boundary_edges = 0;      // edges with one face (their darts stay alpha_2-free)
   std::size_t inconsistent_edges = 0;  // edges whose two faces run the same way (orientation
                                        // flips; fine for a G-map, but the surface is not oriented)

@@ -160,4 +160,17 @@ class AttributeColumn final : public AttributeColumnBase {
   MergeFunction merge_function_;
 };
 
+// The common columns are instantiated once, in the SDK: their code (and vtables) live in the SDK's
+// library, not in whichever pack happened to create the column first.
+extern template class AttributeColumn<float>;
+extern template class AttributeColumn<double>;
+extern template class AttributeColumn<std::int32_t>;
+extern template class AttributeColumn<std::uint32_t>;
+extern template class AttributeColumn<std::int64_t>;
+extern template class AttributeColumn<std::uint8_t>;
+extern template class AttributeColumn<glm::vec2>;
+extern template class AttributeColumn<glm::vec3>;
+extern template class AttributeColumn<glm::vec4>;
+extern template class AttributeColumn<glm::dvec3>;
+
 }  // namespace morphomap

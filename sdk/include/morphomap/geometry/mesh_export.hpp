@@ -1,0 +1,90 @@
+#pragma once
+// The current map as a flat polygon mesh (an OpenMesh SurfaceMesh), for viewers and mesh files.
+//
+// One mesh vertex per vertex cell that lies on an exported face, so a seam that an unsew opened
+// shows as separate vertices; one mesh face per exported 2-cell. Faces are oriented
+// consistently across edges where the surface allows it (a breadth-first walk over the faces).
+//
+// The extraction is an object kept from frame to frame: rebuild() after the topology changed,
+// refresh_positions() otherwise, which only copies the position of each vertex cell into the
+// mesh's point array (no allocation, no topology work). Every mapping is a flat array.
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include "morphomap/geometry/surface_mesh.hpp"
+#include "morphomap/topology/gmap.hpp"
+
+namespace morphomap {
+
+struct MeshExportOptions {
+  /// 3-maps: export every face (each 2-cell once, interior ones included) rather than only the
+  /// boundary faces (those free for alpha_3). A mesh of interior faces is non-manifold, so
+  /// OpenMesh refuses some of them: those get vertices of their own (see duplicated_vertices()).
+  bool all_faces = false;
+  /// Carry the face colour attribute ("color", vec3 or vec4) when the map has one.
+  bool colors = true;
+};
+
+class MeshExtraction {
+ public:
+  explicit MeshExtraction(MeshExportOptions options = {});
+
+  /// Connectivity, positions and colours from the map (a 2-map or a 3-map with the vertex
+  /// "position" attribute). Scratch arrays are kept, so repeated rebuilds do not reallocate.
+  void rebuild(const GMap& map);
+  /// Positions only, for a map whose topology is the one of the last rebuild.
+  void refresh_positions(const GMap& map);
+
+  const SurfaceMesh& mesh() const { return mesh_; }
+  /// Mesh face f -> the dart it came from: a dart of the exported side of the 2-cell, positive in
+  /// the chosen orientation; the face's corners are the darts (alpha_1 alpha_0)^k of it.
+  std::span<const Dart> face_darts() const { return face_darts_; }
+  /// Mesh vertex i -> its vertex cell id.
+  std::span<const std::uint32_t> vertex_cells() const { return vertex_cells_; }
+  /// Extra mesh vertices made for faces OpenMesh refused to join to their neighbours (a face that
+  /// meets one vertex cell twice, a non-orientable strip, a non-manifold edge).
+  std::size_t duplicated_vertices() const { return duplicated_; }
+  /// Faces left out because their darts do not close a polygon (alpha_0 or alpha_1 free).
+  std::size_t open_faces() const { return open_faces_; }
+  bool has_colors() const { return colors_ != ColorKind::none; }
+  bool colors_have_alpha() const { return colors_ == ColorKind::rgba; }
+
+ private:
+  enum class ColorKind : std::uint8_t { none, rgb, rgba };
+  void select_faces(const GMap& map);
+  void orient_faces(const GMap& map);
+  Dart surface_neighbour(const GMap& map, Dart d) const;
+  void build_mesh(const GMap& map);
+
+  MeshExportOptions options_;
+  SurfaceMesh mesh_;
+  std::vector<Dart> face_darts_;
+  std::vector<std::uint32_t> vertex_cells_;
+  std::vector<std::uint32_t> mesh_vertex_of_cell_;
+  std::vector<std::int8_t> sign_;       // per dart: 0 not exported, 1 / -1 its orientation class
+  std::vector<std::uint8_t> exported_;  // per dart: on an exported face
+  std::vector<Dart> queue_;
+  std::vector<OpenMesh::VertexHandle> corners_;
+  std::size_t duplicated_ = 0;
+  std::size_t open_faces_ = 0;
+  ColorKind colors_ = ColorKind::none;
+};
+
+/// Raised when a map cannot be exported or a file cannot be written; names the file or attribute.
+class MeshExportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes the extraction's mesh through OpenMesh's writer for the extension (.obj, .off, .ply,
+/// .stl), with face colours when it has them (OBJ puts them in a .mtl beside the file).
+void write_mesh_file(const MeshExtraction& extraction, const std::filesystem::path& file);
+/// Extraction + write in one call.
+void export_surface_mesh(const GMap& map, const std::filesystem::path& file,
+                         const MeshExportOptions& options = {});
+
+}  // namespace morphomap

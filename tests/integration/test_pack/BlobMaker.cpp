@@ -1,0 +1,1 @@
+out.blob = testpack::Blob{param.text, frame.current};

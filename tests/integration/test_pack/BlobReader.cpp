@@ -1,0 +1,1 @@
+out.length = static_cast<std::int64_t>(in.blob.text.size()) + in.blob.frame;
