@@ -523,12 +523,23 @@ void GMap::merge_cells_after_sew(unsigned i, const std::vector<std::pair<Dart, D
     if (j == i || !levels_[j]->numbered) continue;
     Level& l = *levels_[j];
     const OrbitMask mask = cell_mask(dimension_, j);
+    DartMarker done(*this);
+    std::vector<std::uint32_t> others;
     for (const auto& [x, y] : pairs) {
+      if (done.is_marked(x)) continue;
+      // All pairs are linked already: x's orbit is the whole merged cell, whatever it joined.
       const std::uint32_t first = l.cell_of[x], second = l.cell_of[y];
-      if (first == second) continue;
-      for (auto& c : l.columns) c->merge(first, second);
-      foreach_dart_of_orbit(*this, x, mask, [&](Dart z) { l.cell_of[z] = first; });
-      free_cell_id(j, second);
+      others.clear();
+      detail::walk_marked(*this, x, mask, done, [&](Dart z) {
+        const std::uint32_t id = l.cell_of[z];
+        if (id != first && id != second && std::find(others.begin(), others.end(), id) == others.end())
+          others.push_back(id);
+        l.cell_of[z] = first;
+      });
+      if (second == first && others.empty()) continue;
+      for (auto& c : l.columns) c->merge_all(first, second, others);
+      if (second != first) free_cell_id(j, second);
+      for (const auto id : others) free_cell_id(j, id);
     }
   }
 }
@@ -607,6 +618,11 @@ Validity GMap::validate() const {
       return result.ok;
     });
     if (!result.ok) return result;
+    const std::size_t in_use = static_cast<std::size_t>(std::count(used.begin(), used.end(), std::uint8_t{0}));
+    if (in_use != 0)
+      return broken("cell-count", kNoDart, std::to_string(in_use) + " " + cells +
+                                               " ids are neither free nor used by a " + cells +
+                                               " (ids leaked by an operation)");
     for (const auto& c : l.columns)
       if (c->size() < l.id_capacity)
         return broken("attribute", kNoDart, "attribute '" + c->name() + "' has " + std::to_string(c->size()) +

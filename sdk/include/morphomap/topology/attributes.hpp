@@ -74,6 +74,10 @@ class AttributeColumnBase {
   virtual void copy(std::uint32_t from, std::uint32_t to) = 0;
   /// Merges the value of `second` into `first` following the policy (a sew).
   virtual void merge(std::uint32_t first, std::uint32_t second) = 0;
+  /// A sew that joins more than two cells into one: `first` is d's cell, `second` e's cell (may equal
+  /// first), `others` the rest. keep_first keeps first, keep_second takes second, average takes the
+  /// mean of all of them, custom folds merge(first, second) then merge(first, other) in order.
+  virtual void merge_all(std::uint32_t first, std::uint32_t second, const std::vector<std::uint32_t>& others) = 0;
   /// Resets a slot to the default value (a fresh cell).
   virtual void reset(std::uint32_t slot) = 0;
   virtual std::unique_ptr<AttributeColumnBase> clone() const = 0;
@@ -127,6 +131,31 @@ class AttributeColumn final : public AttributeColumnBase {
         break;
       case MergePolicy::custom:
         if (merge_function_) merge_function_(values_[first], values_[second]);
+        break;
+    }
+  }
+  void merge_all(std::uint32_t first, std::uint32_t second, const std::vector<std::uint32_t>& others) override {
+    switch (merge_policy()) {
+      case MergePolicy::keep_first: break;
+      case MergePolicy::keep_second: values_[first] = values_[second]; break;
+      case MergePolicy::average:
+        if constexpr (Averageable<T>) {
+          T sum = values_[first];
+          std::size_t n = 1;
+          if (second != first) {
+            sum = T(sum + values_[second]);
+            ++n;
+          }
+          for (const auto o : others) sum = T(sum + values_[o]);
+          n += others.size();
+          values_[first] = T(sum * (1.0f / static_cast<float>(n)));
+        }
+        break;
+      case MergePolicy::custom:
+        if (merge_function_) {
+          if (second != first) merge_function_(values_[first], values_[second]);
+          for (const auto o : others) merge_function_(values_[first], values_[o]);
+        }
         break;
     }
   }

@@ -128,8 +128,10 @@ class GMap {
   std::optional<std::string> why_not_sewable(unsigned i, Dart d, Dart e) const;
   /// Links alpha_i over the orbits of d and e for every alpha but alpha_{i-1}, alpha_i,
   /// alpha_{i+1}, matched by the isomorphism that sends d to e; merges the cells this joins
-  /// (attribute values by each column's MergePolicy). Throws TopologyError, touching nothing,
-  /// when the sew is impossible.
+  /// (attribute values by each column's MergePolicy: the merged cell that holds d keeps the id of
+  /// d's cell, "second" is e's cell; any other merged cell is the first pair of darts reaching it,
+  /// and a sew that folds more than two cells into one merges them all, see merge_all). Throws
+  /// TopologyError, touching nothing, when the sew is impossible.
   void sew(unsigned i, Dart d, Dart e);
   /// Same as sew, but returns false with the reason instead of throwing.
   bool try_sew(unsigned i, Dart d, Dart e, std::string* why = nullptr);
@@ -163,7 +165,8 @@ class GMap {
   template <class T>
   Attribute<T> add_attribute(unsigned dim, const std::string& name,
                              MergePolicy policy = MergePolicy::keep_first) {
-    auto column = std::make_unique<AttributeColumn<T>>(name, policy);
+    auto column = std::make_unique<AttributeColumn<T>>(name, MergePolicy::keep_first);
+    column->set_merge_policy(policy);  // refuses a policy the type cannot apply
     auto* raw = column.get();
     install_column(dim, std::move(column));
     return handle<T>(dim, raw);
