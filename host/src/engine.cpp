@@ -56,7 +56,8 @@ Engine::Engine(const Model& model, RunOptions options)
 }
 
 Engine::~Engine() {
-  // components before their packs: the vector of steps is destroyed member by member
+  // the state and the components go first, their packs (held by the steps) last
+  state_ = State{};
   for (auto& s : steps_) s->component.reset();
 }
 

@@ -1,5 +1,5 @@
 morphomap_add_test(topology_tests
-  SOURCES gmap_test.cpp grid_builders_test.cpp topology_properties_test.cpp
+  SOURCES gmap_test.cpp grid_builders_test.cpp topology_properties_test.cpp topology_traversal_test.cpp
   LINK TBB::tbb)
 
 morphomap_add_test(geometry_tests
@@ -12,3 +12,5 @@ if(CGAL_FOUND)
 else()
   message(WARNING "CGAL not found: the G-map oracle tests are not built (cmake/setup-debian.sh installs libcgal-dev)")
 endif()
+
+morphomap_add_test(codegen_tests SOURCES codegen_test.cpp LINK morphomap_codegen_lib)

@@ -107,7 +107,13 @@ class Twin {
   /// Everything the two maps must agree on after any sequence of the same operations.
   ::testing::AssertionResult agree() {
     if (!pairing_) return pairing_;
-    return compare();
+    return compare(true);
+  }
+  /// The same without the vertex attributes: after sews that chain three vertices or more into
+  /// one, CGAL's attributes become invalid (and MorphoMap leaks an id, see ChainsThreeVertices).
+  ::testing::AssertionResult agree_on_topology() {
+    if (!pairing_) return pairing_;
+    return compare(false);
   }
 
   /// Pairs the darts by their geometric keys; fails unless the keys are unique and the same.
@@ -117,8 +123,8 @@ class Twin {
       if (!cgal_keys.emplace(cgal_key(it), it).second)
         return ::testing::AssertionFailure() << "two CGAL darts share a geometric key";
     if (cgal_keys.size() != m_.dart_count())
-      return ::testing::AssertionFailure() << "CGAL has " << cgal_keys.size()
-                                           << " darts, MorphoMap " << m_.dart_count();
+      return ::testing::AssertionFailure()
+             << "CGAL has " << cgal_keys.size() << " darts, MorphoMap " << m_.dart_count();
     phi_.assign(m_.capacity(), Handle{});
     keys_.clear();
     bool ok = true;
@@ -142,7 +148,8 @@ class Twin {
   }
 
   /// The MorphoMap dart with this key (found by the pairing); fails the test when there is none.
-  Dart dart(const IVec& vertex, const IVec& other, const IVec& face, const IVec& volume = {}) const {
+  Dart dart(const IVec& vertex, const IVec& other, const IVec& face,
+            const IVec& volume = {}) const {
     const auto it = keys_.find(make_key(vertex, other, face, volume));
     if (it == keys_.end()) {
       ADD_FAILURE() << "no dart at vertex (" << vertex[0] << ", " << vertex[1] << ", " << vertex[2]
@@ -161,22 +168,32 @@ class Twin {
   /// Whether sew(i, d, e) is possible, asked to both libraries; they must agree. Both sew when
   /// they can. Returns whether the sew happened.
   bool sew(unsigned i, Dart d, Dart e) {
-    const bool ours = !m_.why_not_sewable(i, d, e).has_value();
-    const bool theirs = cgal_is_sewable<0>(i, phi_[d], phi_[e]);
-    EXPECT_EQ(ours, theirs) << "sew(" << i << ", " << d << ", " << e << "): MorphoMap says "
-                            << (ours ? "possible" : *m_.why_not_sewable(i, d, e)) << ", CGAL says "
-                            << (theirs ? "possible" : "impossible");
-    if (!ours || !theirs) return false;
+    bool sewable = false;
+    const auto agreed = same_sewability(i, d, e, &sewable);
+    EXPECT_TRUE(agreed);
+    if (!agreed || !sewable) return false;
     m_.sew(i, d, e);
     cgal_sew<0>(i, phi_[d], phi_[e]);
     return true;
   }
 
+  /// Asks both libraries whether sew(i, d, e) is possible, without sewing.
+  ::testing::AssertionResult same_sewability(unsigned i, Dart d, Dart e, bool* sewable = nullptr) {
+    const auto why = m_.why_not_sewable(i, d, e);
+    const bool theirs = cgal_is_sewable<0>(i, phi_[d], phi_[e]);
+    if (sewable) *sewable = !why;
+    if (!why == theirs) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure()
+           << "sew(" << i << ", " << d << ", " << e << "): MorphoMap says "
+           << (why ? *why : "possible") << ", CGAL says " << (theirs ? "possible" : "impossible");
+  }
+
   /// Everything the two maps must agree on after any sequence of the same operations.
-  ::testing::AssertionResult compare() {
+  ::testing::AssertionResult compare(bool attributes) {
     const Validity v = m_.validate();
-    if (!v) return ::testing::AssertionFailure() << "MorphoMap invalid (" << v.rule << "): " << v.message;
-    if (!lcc_.is_valid()) return ::testing::AssertionFailure() << "CGAL map invalid";
+    if (!v)
+      return ::testing::AssertionFailure() << "MorphoMap invalid (" << v.rule << "): " << v.message;
+    if (attributes && !lcc_.is_valid()) return ::testing::AssertionFailure() << "CGAL map invalid";
     if (m_.dart_count() != lcc_.number_of_darts())
       return ::testing::AssertionFailure() << "dart counts differ: MorphoMap " << m_.dart_count()
                                            << ", CGAL " << lcc_.number_of_darts();
@@ -189,7 +206,7 @@ class Twin {
                  << "alpha_" << i << " differs at dart " << d << ": MorphoMap gives dart "
                  << m_.alpha(i, d) << (m_.is_free(i, d) ? " (free)" : "") << ", CGAL "
                  << (lcc_.alpha(phi_[d], static_cast<int>(i)) == phi_[d] ? "leaves it free"
-                                                                          : "links it elsewhere");
+                                                                         : "links it elsewhere");
     }
     // cell counts, each library with its own code
     const auto ours = cell_counts(m_);
@@ -198,6 +215,23 @@ class Twin {
     if (ours != theirs)
       return ::testing::AssertionFailure() << "cell counts (0.." << N + 1 << ") differ: MorphoMap "
                                            << to_string(ours) << ", CGAL " << to_string(theirs);
+    // per connected component: cells and Euler characteristic
+    const auto components = euler_characteristics(m_);
+    if (components.size() != ours[N + 1])
+      return ::testing::AssertionFailure()
+             << components.size() << " Euler records for " << ours[N + 1] << " components";
+    for (const auto& c : components) {
+      const auto cgal_cells = cgal_component_cells(phi_[c.dart]);
+      long long chi = 0;
+      for (unsigned k = 0; k <= N; ++k)
+        chi += (k % 2 ? -1 : 1) * static_cast<long long>(cgal_cells[k]);
+      if (cgal_cells != c.cells || chi != c.characteristic)
+        return ::testing::AssertionFailure()
+               << "component of dart " << c.dart << ": MorphoMap cells " << to_string(c.cells)
+               << " chi " << c.characteristic << ", CGAL cells " << to_string(cgal_cells) << " chi "
+               << chi;
+    }
+    if (!attributes) return ::testing::AssertionSuccess();
     // one vertex attribute per vertex on both sides, and the same position on every dart
     if (m_.cell_id_count(kVertex) != ours[0])
       return ::testing::AssertionFailure() << "MorphoMap holds " << m_.cell_id_count(kVertex)
@@ -209,20 +243,6 @@ class Twin {
     for (Dart d = 0; d < m_.capacity(); ++d)
       if (m_.is_alive(d) && to_ivec(position[d]) != to_ivec(lcc_.point(phi_[d])))
         return ::testing::AssertionFailure() << "dart " << d << " has different positions";
-    // per connected component: cells and Euler characteristic
-    const auto components = euler_characteristics(m_);
-    if (components.size() != ours[N + 1])
-      return ::testing::AssertionFailure() << components.size() << " Euler records for "
-                                           << ours[N + 1] << " components";
-    for (const auto& c : components) {
-      const auto cgal_cells = cgal_component_cells(phi_[c.dart]);
-      long long chi = 0;
-      for (unsigned k = 0; k <= N; ++k) chi += (k % 2 ? -1 : 1) * static_cast<long long>(cgal_cells[k]);
-      if (cgal_cells != c.cells || chi != c.characteristic)
-        return ::testing::AssertionFailure()
-               << "component of dart " << c.dart << ": MorphoMap cells " << to_string(c.cells)
-               << " chi " << c.characteristic << ", CGAL cells " << to_string(cgal_cells) << " chi " << chi;
-    }
     return ::testing::AssertionSuccess();
   }
 
@@ -355,7 +375,8 @@ void cgal_hex_grid(Twin3::Lcc& lcc, unsigned w, unsigned h, unsigned d,
   std::map<std::array<IVec, 3>, std::vector<Twin3::Handle>> by_flag;
   for (auto it = lcc.darts().begin(); it != lcc.darts().end(); ++it) {
     IVec face{};
-    for (auto x = lcc.darts_of_orbit<0, 1>(it).begin(); x.cont(); ++x) face = face + point_ivec(lcc, x);
+    for (auto x = lcc.darts_of_orbit<0, 1>(it).begin(); x.cont(); ++x)
+      face = face + point_ivec(lcc, x);
     by_flag[{point_ivec(lcc, it), point_ivec(lcc, lcc.alpha<0>(it)), face}].push_back(it);
   }
   for (auto& [flag, darts] : by_flag) {
@@ -380,7 +401,9 @@ Twin3 hex_twin(unsigned w, unsigned h, unsigned d, std::vector<std::uint8_t> occ
 
 // --- looking darts up by geometry -----------------------------------------------------------
 
-IVec iv(long long x, long long y, long long z = 0) { return {x, y, z}; }
+IVec iv(long long x, long long y, long long z = 0) {
+  return {x, y, z};
+}
 
 /// The dart of quad (x, y) at corner p on the edge towards q (p, q corners of that quad).
 Dart quad_dart(const Twin2& t, long long x, long long y, IVec p, IVec q) {
@@ -460,7 +483,8 @@ TEST(CgalOracle2, AnInteriorSlitMakesAHole) {
     ASSERT_TRUE(t.agree()) << "after slitting up to y = " << y + 1;
     // an interior slit of L edges duplicates its L - 1 inner vertices and opens a hole
     const std::size_t l = y - 1;
-    EXPECT_EQ(cell_counts(t.map()), (std::vector<std::size_t>{base[0] + l - 1, base[1] + l, base[2], 1}));
+    EXPECT_EQ(cell_counts(t.map()),
+              (std::vector<std::size_t>{base[0] + l - 1, base[1] + l, base[2], 1}));
     EXPECT_EQ(t.characteristics(), std::vector<long long>{0});
   }
 }
@@ -508,7 +532,8 @@ TEST(CgalOracle2, GluingBordersMakesCylinderTorusMoebiusKleinAndProjectivePlane)
     Twin2 t = quad_twin(kW, kH);
     glue_left_to_right(t, false);
     ASSERT_TRUE(t.agree()) << "cylinder";
-    EXPECT_EQ(cell_counts(t.map()), (std::vector<std::size_t>{w * (h + 1), w * (h + 1) + w * h, w * h, 1}));
+    EXPECT_EQ(cell_counts(t.map()),
+              (std::vector<std::size_t>{w * (h + 1), w * (h + 1) + w * h, w * h, 1}));
     EXPECT_EQ(t.characteristics(), std::vector<long long>{0});
     glue_bottom_to_top(t, false);
     ASSERT_TRUE(t.agree()) << "torus";
@@ -519,7 +544,8 @@ TEST(CgalOracle2, GluingBordersMakesCylinderTorusMoebiusKleinAndProjectivePlane)
     Twin2 t = quad_twin(kW, kH);
     glue_left_to_right(t, true);
     ASSERT_TRUE(t.agree()) << "Moebius band";
-    EXPECT_EQ(cell_counts(t.map()), (std::vector<std::size_t>{w * (h + 1), w * (h + 1) + w * h, w * h, 1}));
+    EXPECT_EQ(cell_counts(t.map()),
+              (std::vector<std::size_t>{w * (h + 1), w * (h + 1) + w * h, w * h, 1}));
     EXPECT_EQ(t.characteristics(), std::vector<long long>{0});
     glue_bottom_to_top(t, false);
     ASSERT_TRUE(t.agree()) << "Klein bottle";
@@ -536,9 +562,30 @@ TEST(CgalOracle2, GluingBordersMakesCylinderTorusMoebiusKleinAndProjectivePlane)
   }
 }
 
+// A sew whose two pairs chain three vertices into one: the bottom edge of a single quad, taken
+// at (1, 0), onto its left edge taken at (0, 0). Pair one merges (1, 0) with (0, 0), pair two
+// (0, 0) with (0, 1): V 4 -> 2, E 4 -> 3, chi 1 -> 0. CGAL keeps one vertex attribute per vertex;
+// the kernel, as of this test, keeps the id of (0, 1) in use after the merge (a leaked cell id
+// that validate() does not see): GMap::merge_cells_after_sew reads each pair's ids after the
+// previous pair has already relabelled the merged orbit.
+TEST(CgalOracle2, ASewThatChainsThreeVerticesMergesThemIntoOne) {
+  Twin2 t = quad_twin(1, 1);
+  const Dart d = quad_dart(t, 0, 0, iv(1, 0), iv(0, 0));
+  const Dart e = quad_dart(t, 0, 0, iv(0, 0), iv(0, 1));
+  ASSERT_TRUE(t.sew(2, d, e));
+  EXPECT_TRUE(t.agree());
+  EXPECT_EQ(cell_counts(t.map()), (std::vector<std::size_t>{2, 3, 1, 1}));
+  EXPECT_EQ(t.map().cell_id_count(kVertex), 2u);
+}
+
+struct RandomRun {
+  unsigned probes_sewable = 0, probes_refused = 0;
+};
+
 /// Random unsews of alpha_i (i in `alphas`) and sews back of what was unsewn, fixed seed.
 template <unsigned N>
-void random_unsews_and_sews(Twin<N>& t, std::vector<unsigned> alphas, unsigned steps, unsigned seed) {
+RandomRun random_unsews_and_sews(Twin<N>& t, std::vector<unsigned> alphas, unsigned steps,
+                                 unsigned seed) {
   std::mt19937 rng(seed);
   auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
   struct Torn {
@@ -547,6 +594,7 @@ void random_unsews_and_sews(Twin<N>& t, std::vector<unsigned> alphas, unsigned s
   };
   std::vector<Torn> torn;
   unsigned unsews = 0, sews = 0;
+  RandomRun run;
   for (unsigned step = 0; step < steps; ++step) {
     GMap& m = t.map();
     if (torn.empty() || pick(100) < 60) {
@@ -570,10 +618,70 @@ void random_unsews_and_sews(Twin<N>& t, std::vector<unsigned> alphas, unsigned s
       if (same_orbit(m, s.d, s.e, m.sew_mask(s.i))) continue;
       if (t.sew(s.i, s.d, s.e)) ++sews;
     }
-    ASSERT_TRUE(t.agree()) << "step " << step << " (seed " << seed << ")";
+    EXPECT_TRUE(t.agree()) << "step " << step << " (seed " << seed << ")";
+    if (::testing::Test::HasFailure()) return run;
+    // Probe: would both libraries accept sewing two random darts free for alpha_i? (Not done:
+    // only what was unsewn is sewn back.) Darts of one orbit are skipped, as above.
+    const unsigned i = alphas[pick(alphas.size())];
+    std::vector<Dart> free_darts;
+    foreach_dart(m, [&](Dart d) {
+      if (m.is_free(i, d)) free_darts.push_back(d);
+    });
+    for (int probe = 0; probe < 4 && free_darts.size() > 1; ++probe) {
+      const Dart d = free_darts[pick(free_darts.size())], e = free_darts[pick(free_darts.size())];
+      if (d == e || same_orbit(m, d, e, m.sew_mask(i))) continue;
+      bool sewable = false;
+      EXPECT_TRUE(t.same_sewability(i, d, e, &sewable)) << "step " << step;
+      if (::testing::Test::HasFailure()) return run;
+      ++(sewable ? run.probes_sewable : run.probes_refused);
+    }
   }
+  EXPECT_GT(run.probes_sewable, 0u);
   EXPECT_GT(unsews, steps / 4);
   EXPECT_GT(sews, steps / 10);
+  return run;
+}
+
+/// Random unsews, and random sews of any two darts free for alpha_i that both libraries accept
+/// (fixed seed). Such sews may chain several vertices into one, so only the topology is compared.
+template <unsigned N>
+void random_arbitrary_sews(Twin<N>& t, std::vector<unsigned> alphas, unsigned steps,
+                           unsigned seed) {
+  std::mt19937 rng(seed);
+  auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
+  unsigned sews = 0, unsews = 0;
+  for (unsigned step = 0; step < steps; ++step) {
+    GMap& m = t.map();
+    const unsigned i = alphas[pick(alphas.size())];
+    const bool sewing = pick(100) < 50;
+    std::vector<Dart> candidates;
+    foreach_dart(m, [&](Dart d) {
+      if (m.is_free(i, d) == sewing) candidates.push_back(d);
+    });
+    if (candidates.size() < 2) continue;
+    const Dart d = candidates[pick(candidates.size())];
+    if (sewing) {
+      const Dart e = candidates[pick(candidates.size())];
+      if (d == e || same_orbit(m, d, e, m.sew_mask(i))) continue;  // see random_unsews_and_sews
+      if (t.sew(i, d, e)) ++sews;
+    } else {
+      t.unsew(i, d);
+      ++unsews;
+    }
+    EXPECT_TRUE(t.agree_on_topology()) << "step " << step << " (seed " << seed << ")";
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(sews, steps / 10);
+  EXPECT_GT(unsews, steps / 10);
+}
+
+TEST(CgalOracle2, RandomArbitrarySewsKeepTheSameTopology) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    Twin2 t = quad_twin(4, 3);
+    random_arbitrary_sews(t, {2}, 150, seed);
+    Twin2 u = quad_twin(4, 3);
+    random_arbitrary_sews(u, {0, 1, 2}, 150, 100 + seed);
+  }
 }
 
 TEST(CgalOracle2, RandomAlpha2UnsewsAndSewsWithAFixedSeed) {
@@ -583,7 +691,8 @@ TEST(CgalOracle2, RandomAlpha2UnsewsAndSewsWithAFixedSeed) {
 
 TEST(CgalOracle2, RandomUnsewsAndSewsOfEveryAlphaWithAFixedSeed) {
   Twin2 t = quad_twin(kW, kH);
-  random_unsews_and_sews(t, {0, 1, 2}, 300, 7u);
+  // unsewing alpha_0 and alpha_1 makes orbits that no longer match: some probes must be refused
+  EXPECT_GT(random_unsews_and_sews(t, {0, 1, 2}, 300, 7u).probes_refused, 0u);
 }
 
 // --- 3-maps ----------------------------------------------------------------------------------
@@ -610,7 +719,8 @@ TEST(CgalOracle3, UnsewingAPlaneOfFacesSplitsTheBlockAndSewingRestoresIt) {
       t.unsew(3, d);
       ASSERT_TRUE(t.agree()) << "after unsewing face (" << x << ", " << y << ")";
     }
-  EXPECT_EQ(cell_counts(t.map()), sum_counts({hex_box_counts(kX, kY, z), hex_box_counts(kX, kY, kZ - z)}));
+  EXPECT_EQ(cell_counts(t.map()),
+            sum_counts({hex_box_counts(kX, kY, z), hex_box_counts(kX, kY, kZ - z)}));
   EXPECT_EQ(t.characteristics(), (std::vector<long long>{1, 1}));
   for (const auto& [d, e] : torn) {
     ASSERT_TRUE(t.sew(3, d, e));
@@ -653,7 +763,16 @@ TEST(CgalOracle3, RandomFaceUnsewsAndSewsWithAFixedSeed) {
 
 TEST(CgalOracle3, RandomUnsewsAndSewsOfEveryAlphaWithAFixedSeed) {
   Twin3 t = hex_twin(4, 3, 2);
-  random_unsews_and_sews(t, {0, 1, 2, 3}, 200, 99u);
+  EXPECT_GT(random_unsews_and_sews(t, {0, 1, 2, 3}, 200, 99u).probes_refused, 0u);
+}
+
+TEST(CgalOracle3, RandomArbitrarySewsKeepTheSameTopology) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    Twin3 t = hex_twin(3, 2, 2);
+    random_arbitrary_sews(t, {3}, 120, seed);
+    Twin3 u = hex_twin(3, 2, 2);
+    random_arbitrary_sews(u, {0, 1, 2, 3}, 120, 100 + seed);
+  }
 }
 
 TEST(CgalOracle3, ARingOfHexahedraIsASolidTorusUntilItIsCut) {

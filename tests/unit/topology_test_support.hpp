@@ -24,7 +24,9 @@ namespace morphomap::test {
 /// Union-find whose root is always the smallest dart of its set.
 class MinDsu {
  public:
-  explicit MinDsu(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), Dart{0}); }
+  explicit MinDsu(std::size_t n) : parent_(n) {
+    std::iota(parent_.begin(), parent_.end(), Dart{0});
+  }
   Dart find(Dart x) {
     while (parent_[x] != x) {
       parent_[x] = parent_[parent_[x]];
@@ -116,7 +118,8 @@ inline std::string ref_gmap_violation(const AlphaModel& a) {
       const Dart e = a.alpha[i][d];
       if (e >= a.size() || !a.alive[e])
         return "alpha_" + std::to_string(i) + "(" + std::to_string(d) + ") is not live";
-      if (a.alpha[i][e] != d) return "alpha_" + std::to_string(i) + " not an involution at " + std::to_string(d);
+      if (a.alpha[i][e] != d)
+        return "alpha_" + std::to_string(i) + " not an involution at " + std::to_string(d);
     }
     for (unsigned i = 0; i <= a.n; ++i)
       for (unsigned j = i + 2; j <= a.n; ++j) {
@@ -140,8 +143,7 @@ inline OrbitMask ref_sew_mask(unsigned n, unsigned i) {
 
 /// The pairs sew(i, d, e) must link, or nothing when the sew is impossible (reference BFS).
 inline std::optional<std::vector<std::pair<Dart, Dart>>> ref_sew_pairs(const AlphaModel& a,
-                                                                        unsigned i, Dart d,
-                                                                        Dart e) {
+                                                                       unsigned i, Dart d, Dart e) {
   if (i > a.n) return std::nullopt;
   if (d >= a.size() || e >= a.size() || !a.alive[d] || !a.alive[e] || d == e) return std::nullopt;
   const OrbitMask mask = ref_sew_mask(a.n, i);
@@ -178,6 +180,15 @@ inline std::optional<std::vector<std::pair<Dart, Dart>>> ref_sew_pairs(const Alp
   return pairs;
 }
 
+/// Equal live darts with equal involutions (deleted darts' slots are not compared).
+inline bool operator==(const AlphaModel& a, const AlphaModel& b) {
+  if (a.n != b.n || a.alive != b.alive) return false;
+  for (unsigned i = 0; i <= a.n; ++i)
+    for (Dart d = 0; d < a.size(); ++d)
+      if (a.alive[d] && a.alpha[i][d] != b.alpha[i][d]) return false;
+  return true;
+}
+
 /// Everything observable about a map: involutions of live darts, cell ids of numbered
 /// dimensions, id counts, and a caller-provided dump of attribute values.
 struct Snapshot {
@@ -189,14 +200,6 @@ struct Snapshot {
 
   bool operator==(const Snapshot&) const = default;
 };
-
-inline bool operator==(const AlphaModel& a, const AlphaModel& b) {
-  if (a.n != b.n || a.alive != b.alive) return false;
-  for (unsigned i = 0; i <= a.n; ++i)
-    for (Dart d = 0; d < a.size(); ++d)
-      if (a.alive[d] && a.alpha[i][d] != b.alpha[i][d]) return false;
-  return true;
-}
 
 inline Snapshot snapshot(const GMap& m, std::string values = {}) {
   Snapshot s;

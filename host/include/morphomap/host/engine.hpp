@@ -66,8 +66,10 @@ class Engine {
 
   const Model& model_;
   RunOptions options_;
-  State state_;
+  // Declared before the state: members die in reverse order, so the map (whose attribute columns
+  // a pack may have created) is destroyed while every pack is still loaded.
   std::vector<std::unique_ptr<Step>> steps_;
+  State state_;
   std::vector<FrameRecord> records_;
   bool initialised_ = false;
   long long next_frame_;
