@@ -11,6 +11,7 @@
 #include "morphomap/host/pack_registry.hpp"
 #include "morphomap/version.hpp"
 #include "scaffold.hpp"
+#include "subcommand.hpp"
 
 namespace {
 
@@ -97,7 +98,12 @@ int main(int argc, char** argv) {
   scaffold->add_option("--format", request.format, "xml or json")->capture_default_str();
   scaffold->add_option("--root", request.root, "the project root (default: here)");
 
+  // Subcommands defined in their own files (one line each here).
+  std::vector<Subcommand> subcommands;
+
   CLI11_PARSE(app, argc, argv);
+  for (const auto& s : subcommands)
+    if (*s.app) return s.run();
 
   if (*scaffold) {
     try {
