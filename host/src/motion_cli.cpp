@@ -1,0 +1,182 @@
+// `morphomap motion info|convert` and `morphomap simulate`.
+#include "motion_cli.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "morphomap/motion/mass_interaction.hpp"
+#include "morphomap/motion/point_cache.hpp"
+#include "morphomap/motion/scene_json.hpp"
+
+namespace morphomap::host {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kOk = 0;
+constexpr int kBadInput = 3;
+
+struct MotionSummary {
+  glm::vec3 low{std::numeric_limits<float>::infinity()};
+  glm::vec3 high{-std::numeric_limits<float>::infinity()};
+  // Per frame f >= 1: the smallest and largest distance a point moved since frame f - 1.
+  std::vector<std::pair<float, float>> steps;
+};
+
+// One pass over the frames, two frames alive at a time: a mapped cache is never loaded whole.
+MotionSummary summarize(const MotionSource& motion) {
+  MotionSummary s;
+  FrameView previous;
+  for (std::uint32_t f = 0; f < motion.frames(); ++f) {
+    const auto frame = motion.frame(f);
+    float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
+    for (std::uint32_t p = 0; p < frame.size(); ++p) {
+      const glm::vec3 x = frame[p];
+      s.low = glm::min(s.low, x);
+      s.high = glm::max(s.high, x);
+      if (f > 0) {
+        const float d = glm::distance(x, previous[p]);
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+      }
+    }
+    if (f > 0) s.steps.emplace_back(frame.empty() ? 0.0f : lo, hi);
+    previous = frame;
+  }
+  return s;
+}
+
+int info(const fs::path& file, bool as_json) {
+  const auto motion = open_motion(file);
+  const auto& i = motion->info();
+  const auto s = summarize(*motion);
+  float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
+  std::uint32_t hi_frame = 0;
+  for (std::size_t f = 0; f < s.steps.size(); ++f) {
+    lo = std::min(lo, s.steps[f].first);
+    if (s.steps[f].second > hi) {
+      hi = s.steps[f].second;
+      hi_frame = static_cast<std::uint32_t>(f + 1);
+    }
+  }
+  if (s.steps.empty()) lo = 0.0f;
+  const bool has_points = i.points != 0 && i.frames != 0;
+  if (as_json) {
+    nlohmann::ordered_json j;
+    j["file"] = file.string();
+    j["points"] = i.points;
+    j["frames"] = i.frames;
+    j["dimension"] = i.dimension;
+    j["frame_rate"] = i.frame_rate;
+    j["start_time"] = i.start_time;
+    if (has_points)
+      j["bounding_box"] = {{"min", {s.low.x, s.low.y, s.low.z}},
+                           {"max", {s.high.x, s.high.y, s.high.z}}};
+    else
+      j["bounding_box"] = nullptr;
+    j["displacement"] = {{"min", lo}, {"max", hi}, {"max_frame", hi_frame}};
+    auto& per_frame = j["displacement_per_frame"] = nlohmann::ordered_json::array();
+    for (const auto& [a, b] : s.steps) per_frame.push_back({a, b});
+    std::cout << j.dump(2) << "\n";
+    return kOk;
+  }
+  std::cout << file.string() << "\n  points     " << i.points << "\n  frames     " << i.frames
+            << "\n  dimension  " << i.dimension << "\n  frame rate " << i.frame_rate
+            << " /s\n  start      " << i.start_time << " s\n";
+  if (has_points)
+    std::cout << "  bounds     (" << s.low.x << ", " << s.low.y << ", " << s.low.z << ") .. ("
+              << s.high.x << ", " << s.high.y << ", " << s.high.z << ")\n";
+  std::cout << "  displacement per frame " << lo << " .. " << hi;
+  if (hi_frame) std::cout << " (largest at frame " << hi_frame << ")";
+  std::cout << "\n";
+  return kOk;
+}
+
+int convert(const fs::path& in, const fs::path& out) {
+  const auto motion = open_motion(in);
+  write_motion(*motion, out);
+  std::cout << "wrote " << out.string() << " (" << motion->points() << " points, "
+            << motion->frames() << " frames)\n";
+  return kOk;
+}
+
+template <class F>
+int guarded(const char* command, F&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::cerr << "morphomap " << command << ": " << e.what() << "\n";
+    return kBadInput;
+  }
+}
+
+}  // namespace
+
+Subcommand add_motion_command(CLI::App& app) {
+  auto* motion = app.add_subcommand("motion", "inspect and convert point caches (PC2, MDD, CSV)");
+  motion->require_subcommand(1);
+  struct Options {
+    fs::path file, in, out;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  auto* info_cmd = motion->add_subcommand(
+      "info", "points, frames, dimension, rate, start, bounds and displacement range");
+  info_cmd->add_option("file", options->file, "a .pc2, .mdd or .csv file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  info_cmd->add_flag("--json", options->json, "machine-readable output (stable)");
+  auto* convert_cmd =
+      motion->add_subcommand("convert", "convert between formats (chosen by the extensions)");
+  convert_cmd->add_option("in", options->in, "input .pc2, .mdd or .csv")
+      ->required()
+      ->check(CLI::ExistingFile);
+  convert_cmd->add_option("out", options->out, "output .pc2, .mdd or .csv")->required();
+  return {motion, [options, info_cmd] {
+            if (*info_cmd)
+              return guarded("motion info", [&] { return info(options->file, options->json); });
+            return guarded("motion convert", [&] { return convert(options->in, options->out); });
+          }};
+}
+
+Subcommand add_simulate_command(CLI::App& app) {
+  auto* simulate_cmd =
+      app.add_subcommand("simulate", "run a mass-interaction scene into a point cache");
+  struct Options {
+    fs::path scene, out;
+    std::optional<std::uint32_t> frames;
+  };
+  auto options = std::make_shared<Options>();
+  simulate_cmd->add_option("scene", options->scene, "the scene (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  simulate_cmd->add_option("-o,--out", options->out, "the cache to write (.pc2, .mdd or .csv)")
+      ->required();
+  simulate_cmd->add_option("--frames", options->frames, "override the scene's frame count");
+  return {simulate_cmd, [options] {
+            return guarded("simulate", [&] {
+              const auto scene = load_scene(options->scene);
+              format_from_extension(options->out);  // refuse a bad name before the run
+              const auto start = std::chrono::steady_clock::now();
+              const auto afs = simulate(scene, options->frames);
+              const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+              write_motion(afs, options->out);
+              const double steps = afs.frames() > 0 ? double(afs.frames() - 1) * scene.substeps : 0;
+              std::cout << "wrote " << options->out.string() << " (" << scene.mass_count()
+                        << " masses, " << scene.links.size() << " links, " << afs.frames()
+                        << " frames; " << steps / std::max(took.count(), 1e-9) << " steps/s)\n";
+              return kOk;
+            });
+          }};
+}
+
+}  // namespace morphomap::host

@@ -1,0 +1,330 @@
+// Scene JSON -> MassInteractionScene; every refusal names the JSON pointer of the value at fault.
+#include "morphomap/motion/scene_json.hpp"
+
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "morphomap/motion/scene_builders.hpp"
+
+namespace morphomap {
+
+namespace {
+
+using nlohmann::json;
+
+std::string escape(const std::string& key) {
+  std::string out;
+  for (const char c : key) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
+// The scene's own numbering ("/links/12/damping") back to the document's: the builders' masses
+// and links come first in the scene but are not listed in the document.
+std::string json_pointer(const std::string& scene_pointer, std::size_t built_masses,
+                         std::size_t built_links) {
+  for (const auto& [list, built] :
+       {std::pair<std::string, std::size_t>{"/masses/", built_masses}, {"/links/", built_links}}) {
+    if (scene_pointer.rfind(list, 0) != 0) continue;
+    const auto end = scene_pointer.find('/', list.size());
+    const auto index = std::stoul(scene_pointer.substr(list.size(), end - list.size()));
+    if (index < built) return "/builders";
+    return list + std::to_string(index - built) +
+           (end == std::string::npos ? "" : scene_pointer.substr(end));
+  }
+  return scene_pointer;
+}
+
+class SceneReader {
+ public:
+  explicit SceneReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    throw SceneError(source_ + ": " + (pointer.empty() ? "/" : pointer) + ": " + what, pointer);
+  }
+
+  void object(const json& j, const std::string& at, std::initializer_list<const char*> keys) const {
+    if (!j.is_object()) fail(at, "expected an object");
+    for (const auto& [key, value] : j.items()) {
+      bool known = false;
+      for (const char* k : keys) known = known || key == k;
+      if (known) continue;
+      std::string list;
+      for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+      fail(at + "/" + escape(key), "unknown key; expected one of " + list);
+    }
+  }
+
+  double number(const json& j, const std::string& at, const char* key, double fallback,
+                double min = -std::numeric_limits<double>::infinity()) const {
+    if (!j.contains(key)) return fallback;
+    const auto& v = j[key];
+    const std::string p = at + "/" + key;
+    if (!v.is_number()) fail(p, "expected a number");
+    const double d = v.get<double>();
+    if (!(d >= min)) fail(p, "expected a number >= " + std::to_string(min));
+    return d;
+  }
+
+  std::uint32_t count(const json& j, const std::string& at, const char* key, std::uint32_t fallback,
+                      std::uint32_t min = 0) const {
+    if (!j.contains(key)) return fallback;
+    return count_value(j[key], at + "/" + key, min);
+  }
+
+  std::uint32_t count_value(const json& v, const std::string& p, std::uint32_t min = 0) const {
+    if (!v.is_number_integer() || v.get<std::int64_t>() < min ||
+        v.get<std::int64_t>() > std::numeric_limits<std::int32_t>::max())
+      fail(p, "expected an integer >= " + std::to_string(min));
+    return static_cast<std::uint32_t>(v.get<std::int64_t>());
+  }
+
+  bool boolean(const json& j, const std::string& at, const char* key, bool fallback) const {
+    if (!j.contains(key)) return fallback;
+    if (!j[key].is_boolean()) fail(at + "/" + key, "expected true or false");
+    return j[key].get<bool>();
+  }
+
+  std::string text(const json& j, const std::string& at, const char* key,
+                   const std::string& fallback) const {
+    if (!j.contains(key)) return fallback;
+    if (!j[key].is_string()) fail(at + "/" + key, "expected a string");
+    return j[key].get<std::string>();
+  }
+
+  glm::dvec3 vec3(const json& j, const std::string& at, const char* key,
+                  const glm::dvec3& fallback) const {
+    if (!j.contains(key)) return fallback;
+    const auto& v = j[key];
+    const std::string p = at + "/" + key;
+    if (!v.is_array() || v.size() != 3) fail(p, "expected [x, y, z]");
+    glm::dvec3 out;
+    for (int c = 0; c < 3; ++c) {
+      if (!v[static_cast<std::size_t>(c)].is_number())
+        fail(p + "/" + std::to_string(c), "expected a number");
+      out[c] = v[static_cast<std::size_t>(c)].get<double>();
+    }
+    return out;
+  }
+
+  void builder(MassInteractionScene& scene, const json& j, const std::string& at) const {
+    if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
+      fail(at + "/type", "expected the builder type: \"cloth\", \"lattice\" or \"two_tetrahedra\"");
+    const auto type = j["type"].get<std::string>();
+    try {
+      if (type == "cloth") {
+        object(j, at,
+               {"type", "columns", "rows", "spacing", "origin", "mass", "stiffness",
+                "shear_stiffness", "damping", "break_elongation", "pin", "name"});
+        ClothGridOptions o;
+        o.columns = count(j, at, "columns", o.columns, 2);
+        o.rows = count(j, at, "rows", o.rows, 2);
+        o.spacing = number(j, at, "spacing", o.spacing, 0.0);
+        o.origin = vec3(j, at, "origin", o.origin);
+        o.mass = number(j, at, "mass", o.mass, 0.0);
+        o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
+        o.shear_stiffness = number(j, at, "shear_stiffness", o.shear_stiffness, 0.0);
+        o.damping = number(j, at, "damping", o.damping, 0.0);
+        o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
+        const auto pin = text(j, at, "pin", "top_row");
+        if (pin == "none")
+          o.pin = ClothPin::none;
+        else if (pin == "top_row")
+          o.pin = ClothPin::top_row;
+        else if (pin == "top_corners")
+          o.pin = ClothPin::top_corners;
+        else
+          fail(at + "/pin", "expected \"top_row\", \"top_corners\" or \"none\"");
+        o.name = text(j, at, "name", o.name);
+        add_cloth_grid(scene, o);
+      } else if (type == "lattice") {
+        object(j, at,
+               {"type", "size", "spacing", "origin", "mass", "stiffness", "damping", "diagonals",
+                "break_elongation", "name"});
+        LatticeOptions o;
+        if (j.contains("size")) {
+          const auto& s = j["size"];
+          if (!s.is_array() || s.size() != 3) fail(at + "/size", "expected [nx, ny, nz]");
+          o.nx = count_value(s[0], at + "/size/0", 1);
+          o.ny = count_value(s[1], at + "/size/1", 1);
+          o.nz = count_value(s[2], at + "/size/2", 1);
+        }
+        o.spacing = number(j, at, "spacing", o.spacing, 0.0);
+        o.origin = vec3(j, at, "origin", o.origin);
+        o.mass = number(j, at, "mass", o.mass, 0.0);
+        o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
+        o.damping = number(j, at, "damping", o.damping, 0.0);
+        o.diagonals = boolean(j, at, "diagonals", o.diagonals);
+        o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
+        o.name = text(j, at, "name", o.name);
+        add_lattice(scene, o);
+      } else if (type == "two_tetrahedra") {
+        object(j, at,
+               {"type", "center", "edge", "gap", "mass", "stiffness", "damping",
+                "cohesive_stiffness", "cohesive_damping", "break_elongation", "speed", "name"});
+        TwoTetrahedraOptions o;
+        o.center = vec3(j, at, "center", o.center);
+        o.edge = number(j, at, "edge", o.edge, 0.0);
+        o.gap = number(j, at, "gap", o.gap, 0.0);
+        o.mass = number(j, at, "mass", o.mass, 0.0);
+        o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
+        o.damping = number(j, at, "damping", o.damping, 0.0);
+        o.cohesive_stiffness = number(j, at, "cohesive_stiffness", o.cohesive_stiffness, 0.0);
+        o.cohesive_damping = number(j, at, "cohesive_damping", o.cohesive_damping, 0.0);
+        o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
+        o.speed = number(j, at, "speed", o.speed);
+        o.name = text(j, at, "name", o.name);
+        add_two_tetrahedra(scene, o);
+      } else {
+        fail(at + "/type", "unknown builder \"" + type +
+                               "\"; expected \"cloth\", \"lattice\" or \"two_tetrahedra\"");
+      }
+    } catch (const std::invalid_argument& e) {
+      fail(at, e.what());
+    }
+  }
+
+  void mass(MassInteractionScene& scene, const json& j, const std::string& at) const {
+    object(j, at, {"position", "mass", "velocity", "fixed"});
+    if (!j.contains("position")) fail(at + "/position", "a mass needs a position [x, y, z]");
+    scene.add_mass(vec3(j, at, "position", {}), number(j, at, "mass", 1.0),
+                   boolean(j, at, "fixed", false), vec3(j, at, "velocity", glm::dvec3(0.0)));
+  }
+
+  void link(MassInteractionScene& scene, const json& j, const std::string& at) const {
+    object(j, at,
+           {"type", "masses", "stiffness", "damping", "rest_length", "break_elongation", "curve"});
+    LinkSpec spec;
+    const auto type = text(j, at, "type", "");
+    if (type == "spring")
+      spec.type = LinkType::spring;
+    else if (type == "damper")
+      spec.type = LinkType::damper;
+    else if (type == "spring_damper")
+      spec.type = LinkType::spring_damper;
+    else if (type == "nonlinear")
+      spec.type = LinkType::nonlinear;
+    else if (type == "cohesive")
+      spec.type = LinkType::cohesive;
+    else
+      fail(at + "/type",
+           "expected \"spring\", \"damper\", \"spring_damper\", \"nonlinear\" or "
+           "\"cohesive\"");
+    if (!j.contains("masses") || !j["masses"].is_array() || j["masses"].size() != 2)
+      fail(at + "/masses", "expected the two masses [a, b] the link joins");
+    spec.a = count_value(j["masses"][0], at + "/masses/0");
+    spec.b = count_value(j["masses"][1], at + "/masses/1");
+    spec.stiffness = number(j, at, "stiffness", spec.stiffness);
+    spec.damping = number(j, at, "damping", spec.damping);
+    spec.rest_length = number(j, at, "rest_length", spec.rest_length);
+    spec.break_elongation = number(j, at, "break_elongation", spec.break_elongation);
+    if (j.contains("curve")) {
+      const auto& c = j["curve"];
+      if (!c.is_array()) fail(at + "/curve", "expected [[elongation, force], ...]");
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        const std::string p = at + "/curve/" + std::to_string(i);
+        if (!c[i].is_array() || c[i].size() != 2 || !c[i][0].is_number() || !c[i][1].is_number())
+          fail(p, "expected [elongation, force]");
+        spec.curve.push_back({c[i][0].get<double>(), c[i][1].get<double>()});
+      }
+    }
+    scene.add_link(std::move(spec));
+  }
+
+  MassInteractionScene read(const json& doc) const {
+    object(doc, "",
+           {"morphomap_scene", "frames", "frame_rate", "substeps", "gravity", "builders", "masses",
+            "links", "groups"});
+    if (doc.contains("morphomap_scene") && count(doc, "", "morphomap_scene", 1) != 1)
+      fail("/morphomap_scene", "this version reads scene format 1");
+    MassInteractionScene scene;
+    scene.frames = count(doc, "", "frames", scene.frames, 1);
+    scene.frame_rate = number(doc, "", "frame_rate", scene.frame_rate, 0.0);
+    scene.substeps = count(doc, "", "substeps", scene.substeps, 1);
+    scene.gravity = vec3(doc, "", "gravity", scene.gravity);
+    std::size_t built_masses = 0, built_links = 0;  // what the builders made, numbered first
+    for (const char* list : {"builders", "masses", "links"}) {
+      if (list[0] == 'm') {
+        built_masses = scene.mass_count();
+        built_links = scene.links.size();
+      }
+      if (!doc.contains(list)) continue;
+      const auto& items = doc[list];
+      const std::string at = std::string("/") + list;
+      if (!items.is_array()) fail(at, "expected an array");
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string p = at + "/" + std::to_string(i);
+        if (list[0] == 'b')
+          builder(scene, items[i], p);
+        else if (list[0] == 'm')
+          mass(scene, items[i], p);
+        else
+          link(scene, items[i], p);
+      }
+    }
+    if (doc.contains("groups")) {
+      const auto& groups = doc["groups"];
+      if (!groups.is_object()) fail("/groups", "expected {\"name\": [mass, ...], ...}");
+      for (const auto& [name, members] : groups.items()) {
+        const std::string p = "/groups/" + escape(name);
+        if (!members.is_array()) fail(p, "expected an array of masses");
+        PointGroup g{name, {}};
+        for (std::size_t i = 0; i < members.size(); ++i)
+          g.points.push_back(count_value(members[i], p + "/" + std::to_string(i)));
+        scene.groups.push_back(std::move(g));
+      }
+    }
+    if (scene.mass_count() == 0)
+      fail("", "the scene has no masses (add \"builders\" or \"masses\")");
+    try {
+      scene.validate();
+    } catch (const std::invalid_argument& e) {
+      // "scene: <pointer>: what" -> the same pointer, with the file in front.
+      std::string message = e.what();
+      const std::string prefix = "scene: ";
+      if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
+      const auto colon = message.find(": ");
+      const std::string pointer = message.substr(0, colon);
+      const std::string what = colon == std::string::npos ? message : message.substr(colon + 2);
+      fail(json_pointer(pointer, built_masses, built_links), what);
+    }
+    return scene;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+MassInteractionScene parse_scene(std::string_view text, const std::string& source) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SceneError(source + ": not valid JSON: byte " + std::to_string(e.byte) + ": " + e.what(),
+                     "");
+  }
+  return SceneReader(source).read(doc);
+}
+
+MassInteractionScene load_scene(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError(file.string() + ": cannot open the scene file", "");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), file.string());
+}
+
+}  // namespace morphomap
