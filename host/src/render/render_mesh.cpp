@@ -1,0 +1,167 @@
+#include "render/render_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+#include <glm/common.hpp>
+
+#include "morphomap/geometry/mesh_import.hpp"
+
+namespace morphomap::render {
+namespace {
+
+// Union-find over vertex indices, with path halving.
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t v) {
+  while (parent[v] != v) {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+
+}  // namespace
+
+RenderMesh make_render_mesh(PolygonSoup soup) {
+  RenderMesh mesh;
+  const auto n_vertices = static_cast<std::uint32_t>(soup.positions.size());
+  std::vector<Edge> corners;  // one entry per face side, sorted to count the faces of each edge
+  corners.reserve(soup.face_vertices.size());
+  std::vector<std::uint32_t> parent(n_vertices);
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (std::size_t f = 0; f < soup.face_count(); ++f) {
+    const auto face = soup.face(f);
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const std::uint32_t a = face[k], b = face[(k + 1) % face.size()];
+      if (a >= n_vertices || b >= n_vertices)
+        throw MeshImportError(soup.source + ": face " + std::to_string(f) + " uses vertex " +
+                              std::to_string(std::max(a, b)) + " of " + std::to_string(n_vertices));
+      if (a != b) corners.emplace_back(std::min(a, b), std::max(a, b));
+      parent[find_root(parent, a)] = find_root(parent, b);
+    }
+  }
+  std::sort(corners.begin(), corners.end());
+  for (std::size_t i = 0; i < corners.size();) {
+    std::size_t j = i;
+    while (j < corners.size() && corners[j] == corners[i]) ++j;
+    mesh.edges.push_back(corners[i]);
+    if (j - i == 1) mesh.boundary_edges.push_back(corners[i]);
+    i = j;
+  }
+  // Components numbered in the order of their first face, so colours follow the file order.
+  std::vector<std::uint32_t> number(n_vertices, UINT32_MAX);
+  mesh.face_component.reserve(soup.face_count());
+  for (std::size_t f = 0; f < soup.face_count(); ++f) {
+    const auto face = soup.face(f);
+    std::uint32_t c = 0;
+    if (!face.empty()) {
+      auto& slot = number[find_root(parent, face[0])];
+      if (slot == UINT32_MAX) slot = mesh.component_count++;
+      c = slot;
+    }
+    mesh.face_component.push_back(c);
+  }
+  mesh.soup = std::move(soup);
+  return mesh;
+}
+
+RenderMesh load_render_mesh(const std::filesystem::path& file) {
+  return make_render_mesh(read_polygon_soup(file));
+}
+
+void Bounds::add(const glm::vec3& p) {
+  if (empty) {
+    min = max = p;
+    empty = false;
+  } else {
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+  }
+}
+
+void Bounds::add(const Bounds& b) {
+  if (b.empty) return;
+  add(b.min);
+  add(b.max);
+}
+
+Bounds mesh_bounds(const PolygonSoup& soup) {
+  Bounds b;
+  for (const auto v : soup.face_vertices)
+    if (v < soup.positions.size()) b.add(soup.positions[v]);
+  return b;
+}
+
+ColorBy parse_color_by(const std::string& text) {
+  if (text == "cluster") return ColorBy::cluster;
+  if (text == "component") return ColorBy::component;
+  if (text == "face") return ColorBy::face;
+  throw std::invalid_argument("--color-by " + text + ": expected cluster, component or face");
+}
+
+glm::vec3 palette_color(std::uint32_t i) {
+  // Hues a golden-ratio turn apart never repeat and stay distinct for neighbouring indices.
+  const double hue = std::fmod(0.08 + 0.618033988749895 * static_cast<double>(i), 1.0) * 6.0;
+  const double s = 0.55, v = 0.9;
+  const double c = v * s, x = c * (1.0 - std::abs(std::fmod(hue, 2.0) - 1.0)), m = v - c;
+  double r = 0, g = 0, b = 0;
+  switch (static_cast<int>(hue)) {
+    case 0:
+      r = c, g = x;
+      break;
+    case 1:
+      r = x, g = c;
+      break;
+    case 2:
+      g = c, b = x;
+      break;
+    case 3:
+      g = x, b = c;
+      break;
+    case 4:
+      r = x, b = c;
+      break;
+    default:
+      r = c, b = x;
+      break;
+  }
+  return {static_cast<float>(r + m), static_cast<float>(g + m), static_cast<float>(b + m)};
+}
+
+std::vector<glm::vec3> face_colors(const RenderMesh& mesh, ColorBy by, std::string* note) {
+  const auto& soup = mesh.soup;
+  std::vector<glm::vec3> out(soup.face_count());
+  const bool has_colors = soup.face_colors.size() == soup.face_count() && soup.face_count() > 0;
+  if (by != ColorBy::component && !has_colors) {
+    if (note)
+      *note = soup.source + ": no face colours in the file; colouring by connected component";
+    by = ColorBy::component;
+  }
+  switch (by) {
+    case ColorBy::component:
+      for (std::size_t f = 0; f < out.size(); ++f) out[f] = palette_color(mesh.face_component[f]);
+      break;
+    case ColorBy::face:
+      for (std::size_t f = 0; f < out.size(); ++f) out[f] = glm::vec3(soup.face_colors[f]);
+      break;
+    case ColorBy::cluster: {
+      // Clusters in the order their colour first appears; 8-bit keys, as the files store them.
+      std::map<std::uint32_t, std::uint32_t> cluster_of;
+      for (std::size_t f = 0; f < out.size(); ++f) {
+        const glm::vec4 c = glm::clamp(soup.face_colors[f], 0.0f, 1.0f) * 255.0f + 0.5f;
+        const std::uint32_t key = (static_cast<std::uint32_t>(c.r) << 16) |
+                                  (static_cast<std::uint32_t>(c.g) << 8) |
+                                  static_cast<std::uint32_t>(c.b);
+        const auto it =
+            cluster_of.emplace(key, static_cast<std::uint32_t>(cluster_of.size())).first;
+        out[f] = palette_color(it->second);
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace morphomap::render
