@@ -20,8 +20,16 @@ struct Engine::Step {
 };
 
 Engine::Engine(const Model& model, RunOptions options)
-    : model_(model), options_(std::move(options)), next_frame_(model.first_frame) {
-  state_.frame = {model.first_frame, model.last_frame, model.first_frame, model.frame_rate};
+    : model_(model),
+      options_(std::move(options)),
+      first_frame_(options_.first.value_or(model.first_frame)),
+      last_frame_(options_.last.value_or(model.last_frame)),
+      next_frame_(first_frame_) {
+  if (options_.frame_step < 1) throw std::invalid_argument("the frame step must be at least 1");
+  if (last_frame_ < first_frame_)
+    throw std::invalid_argument("frames " + std::to_string(first_frame_) + ":" + std::to_string(last_frame_) +
+                                ": the last frame is before the first");
+  state_.frame = {first_frame_, last_frame_, first_frame_, model.frame_rate};
   state_.output_dir = options_.output_dir;
   std::filesystem::create_directories(options_.output_dir);
   for (const auto& [name, inst] : model_.instances) {
@@ -41,6 +49,10 @@ Engine::Engine(const Model& model, RunOptions options)
                                                   "): its pack gives port values that do not match its spec; rebuild the pack");
     steps_.push_back(std::move(step));
   }
+  for (const auto& [line, names] : model_.lines)
+    for (const auto& name : names)
+      for (const auto& step : steps_)
+        if (step->instance->name == name) line_steps_[line].push_back(step.get());
   for (auto& step : steps_) {
     const Instance& inst = *step->instance;
     step->inlets.assign(inst.inputs.size(), nullptr);
@@ -62,12 +74,22 @@ Engine::~Engine() {
 }
 
 double Engine::run_line(const std::string& line) {
-  const auto it = model_.lines.find(line);
-  if (it == model_.lines.end()) return 0.0;
+  const auto it = line_steps_.find(line);
+  if (it == line_steps_.end()) return 0.0;
   const auto start = std::chrono::steady_clock::now();
-  for (const auto& name : it->second) {
-    const auto step = std::find_if(steps_.begin(), steps_.end(), [&](const auto& s) { return s->instance->name == name; });
-    Step& s = **step;
+  const std::vector<Step*>& steps = it->second;
+  std::uint64_t executed = 0;
+  const Step* last_jump = nullptr;
+  for (std::size_t pc = 0; pc < steps.size();) {
+    Step& s = *steps[pc];
+    const std::string& name = s.instance->name;
+    if (++executed > options_.max_steps_per_line)
+      throw RunError(state_.frame.current, last_jump ? last_jump->instance->name : name,
+                     "frame " + std::to_string(state_.frame.current) + ", line " + line + ": ran " +
+                         std::to_string(options_.max_steps_per_line) +
+                         " steps without reaching its end, a loop that never ends? The last jump was made by '" +
+                         (last_jump ? last_jump->instance->name : std::string("none")) +
+                         "'. Check its condition, or raise the bound with --max-steps");
     Context context(name, s.instance->component.entry->spec, s.instance->params, state_, s.inlets, s.outlets);
     try {
       s.component->process(context);
@@ -75,6 +97,25 @@ double Engine::run_line(const std::string& line) {
       throw RunError(state_.frame.current, name,
                      "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
                          "' (" + s.instance->type + "): " + e.what());
+    }
+    if (options_.check && state_.gmap && s.instance->component.entry->spec.family == Family::topological_modifier) {
+      const Validity v = state_.gmap->validate();
+      if (!v.ok)
+        throw RunError(state_.frame.current, name,
+                       "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
+                           "' (" + s.instance->type + ") left a broken G-map: rule " + v.rule + ": " + v.message);
+    }
+    if (const auto& jump = context.jump_request()) {
+      const long long target = static_cast<long long>(pc) + *jump;
+      if (target < 0 || target > static_cast<long long>(steps.size()))
+        throw RunError(state_.frame.current, name,
+                       "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
+                           "': a jump of " + std::to_string(*jump) + " from step " + std::to_string(pc) +
+                           " leaves the line (it has " + std::to_string(steps.size()) + " steps)");
+      pc = static_cast<std::size_t>(target);
+      last_jump = &s;
+    } else {
+      ++pc;
     }
   }
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -99,14 +140,17 @@ void Engine::initialise() {
 
 bool Engine::step() {
   initialise();
-  if (next_frame_ > model_.last_frame) return false;
+  if (next_frame_ > last_frame_) return false;
   state_.frame.current = next_frame_;
   FrameRecord record;
   record.frame = next_frame_;
+  const TopologyEvents before = state_.gmap ? state_.gmap->events() : TopologyEvents{};
   for (const auto& line : kFrameLines) record.line_ms.emplace_back(line, run_line(line));
   if (state_.gmap) {
     record.darts = state_.gmap->dart_count();
     record.cells = cell_counts(*state_.gmap);
+    const TopologyEvents& after = state_.gmap->events();
+    record.events = {after.sews - before.sews, after.unsews - before.unsews, after.removed_darts - before.removed_darts};
   }
   if (options_.log) {
     *options_.log << "frame " << record.frame << ": " << record.darts << " darts";
@@ -114,14 +158,14 @@ bool Engine::step() {
     *options_.log << "\n";
   }
   records_.push_back(std::move(record));
-  ++next_frame_;
+  next_frame_ += options_.frame_step;
   return true;
 }
 
-void Engine::run() {
+void Engine::run(const std::function<void(const FrameRecord&)>& on_frame) {
   try {
-    while (step()) {
-    }
+    while (step())
+      if (on_frame) on_frame(records_.back());
   } catch (...) {
     write_run_report("failed");
     throw;
@@ -133,7 +177,11 @@ void Engine::write_run_report(const std::string& status) const {
   nlohmann::ordered_json report;
   report["morphomap"] = kVersionString;
   report["model"] = model_.file.string();
+  report["model_hash"] = model_.hash;
   report["status"] = status;
+  report["first_frame"] = first_frame_;
+  report["last_frame"] = last_frame_;
+  report["frame_step"] = options_.frame_step;
   for (const auto& name : model_.packs)
     for (const auto& s : steps_)
       if (s->pack->name() == name) {
@@ -146,7 +194,8 @@ void Engine::write_run_report(const std::string& status) const {
     nlohmann::ordered_json f;
     f["frame"] = r.frame;
     f["darts"] = r.darts;
-    f["cells"] = r.cells;
+    f["cells"] = r.cells;  // per dimension 0..n, then connected components
+    f["events"] = {{"sews", r.events.sews}, {"unsews", r.events.unsews}, {"removed_darts", r.events.removed_darts}};
     for (const auto& [line, ms] : r.line_ms) f["ms"][line] = ms;
     frames.push_back(std::move(f));
   }

@@ -8,8 +8,12 @@
 
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
+#include "morphomap/host/model_graph.hpp"
+#include "progress.hpp"
 #include "morphomap/host/pack_registry.hpp"
 #include "morphomap/version.hpp"
+#include "render/render_command.hpp"
+#include "motion_cli.hpp"
 #include "scaffold.hpp"
 #include "subcommand.hpp"
 
@@ -28,6 +32,18 @@ PackRegistry load_packs(const std::vector<fs::path>& plugin_dirs, bool quiet) {
   if (!quiet)
     for (const auto& d : registry.diagnostics()) std::cerr << "morphomap: " << d << "\n";
   return registry;
+}
+
+bool parse_frames(const std::string& text, RunOptions& options) {
+  long long a = 0, b = 0, step = 1;
+  char tail = 0;
+  const int n = std::sscanf(text.c_str(), "%lld:%lld:%lld%c", &a, &b, &step, &tail);
+  if (n != 2 && n != 3) return false;
+  if (step < 1 || b < a) return false;
+  options.first = a;
+  options.last = b;
+  options.frame_step = step;
+  return true;
 }
 
 nlohmann::ordered_json spec_json(const std::string& pack, const ComponentSpec& spec) {
@@ -77,6 +93,15 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output directory (default: morphomap-out/<model name>)");
   run->add_option("--set", sets, "override a parameter: instance.param=VALUE (repeatable)");
   run->add_flag("--quiet,-q", quiet, "print nothing but errors");
+  std::string frames;
+  bool check = false;
+  run->add_option("--frames", frames, "frame range A:B or A:B:S (every S-th frame), overriding the model's");
+  run->add_flag("--check", check, "validate the G-map after every topological modifier; stop at the first broken rule");
+  std::uint64_t max_steps = RunOptions{}.max_steps_per_line;
+  run->add_option("--max-steps", max_steps, "stop a line that runs more steps than this in one frame")->capture_default_str();
+
+  auto* graph = app.add_subcommand("graph", "print the model's lines and connections as Graphviz dot");
+  graph->add_option("model", model_file, "the model file (JSON)")->required()->check(CLI::ExistingFile);
 
   auto* validate = app.add_subcommand("validate", "check a model without running it");
   validate->add_option("model", model_file, "the model file (JSON)")->required()->check(CLI::ExistingFile);
@@ -100,6 +125,9 @@ int main(int argc, char** argv) {
 
   // Subcommands defined in their own files (one line each here).
   std::vector<Subcommand> subcommands;
+  subcommands.push_back(add_render_command(app));
+  subcommands.push_back(add_motion_command(app));
+  subcommands.push_back(add_simulate_command(app));
 
   CLI11_PARSE(app, argc, argv);
   for (const auto& s : subcommands)
@@ -168,12 +196,23 @@ int main(int argc, char** argv) {
                 << model.first_frame << ".." << model.last_frame << ")\n";
       return kOk;
     }
+    if (*graph) {
+      write_dot(model, build_model_graph(model), std::cout);
+      return kOk;
+    }
     if (out_dir.empty()) out_dir = fs::path("morphomap-out") / model_file.parent_path().filename();
     RunOptions options;
     options.output_dir = out_dir;
-    if (!quiet) options.log = &std::cout;
+    options.check = check;
+    options.max_steps_per_line = max_steps;
+    if (!frames.empty() && !parse_frames(frames, options)) {
+      std::cerr << "morphomap run: --frames " << frames << ": expected A:B or A:B:S with integers, S >= 1\n";
+      return kUsage;
+    }
     Engine engine(model, options);
-    engine.run();
+    Progress progress(quiet ? nullptr : &std::cout, engine.frame_count());
+    engine.run([&](const FrameRecord& r) { progress.frame(r); });
+    progress.done();
     if (!quiet) std::cout << "morphomap: output written to " << fs::absolute(out_dir).string() << "\n";
     return kOk;
   } catch (const ModelError& e) {

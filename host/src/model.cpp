@@ -1,4 +1,6 @@
 #include "morphomap/host/model.hpp"
+#include "morphomap/host/model_graph.hpp"
+#include "line_compiler.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -92,6 +94,27 @@ class Checker {
  private:
   std::vector<Diagnostic>& out_;
 };
+
+/// FNV-1a over the canonical model text and the overrides: equal models, equal hashes.
+std::string fingerprint(const std::string& text, const ParamOverrides& overrides) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto feed = [&](const std::string& s) {
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    h ^= 0xff;
+    h *= 1099511628211ull;
+  };
+  feed(text);
+  for (const auto& [k, v] : overrides) {
+    feed(k);
+    feed(v);
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
 
 }  // namespace
 
@@ -219,15 +242,44 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     }
   }
 
+  // lines (structured blocks compile to flow.* steps, which join the instances)
+  std::vector<SyntheticInstance> synthetic;
+  if (const auto it = doc.find("lines"); it == doc.end() || !it->is_object()) {
+    check.fail("/lines", "expected an object of process lines, {\"initial_geometry\": [\"grid\"], ...}");
+  } else {
+    for (const auto& [line, steps] : it->items())
+      compile_line(steps, "/lines/" + escape_pointer(line), line, declared, model.lines[line], synthetic, problems);
+  }
+  std::vector<std::pair<std::string, std::pair<json, std::string>>> wiring;  // instance -> (inputs, pointer)
+  for (auto& syn : synthetic) {
+    Instance inst;
+    inst.name = syn.name;
+    inst.type = syn.type;
+    std::string why;
+    inst.component = packs.resolve(syn.type, &why);
+    if (!inst.component.entry) {
+      check.fail(syn.pointer, why);
+      continue;
+    }
+    for (const auto& p : inst.component.entry->spec.params) inst.params[p.name] = p.default_value;
+    for (const auto& [k, v] : syn.params) inst.params[k] = v;
+    wiring.push_back({syn.name, {syn.inputs, syn.pointer}});
+    model.instances.emplace(syn.name, std::move(inst));
+  }
+  if (const auto it = doc.find("components"); it != doc.end() && it->is_object())
+    for (const auto& [name, decl] : it->items())
+      if (model.instances.count(name) && decl.is_object())
+        wiring.push_back({name, {decl.value("inputs", json()), "/components/" + escape_pointer(name) + "/inputs"}});
+
   // connections: "inputs": {"inlet": "instance.outlet"}, checked once every instance is known
-  if (const auto it = doc.find("components"); it != doc.end() && it->is_object()) {
-    for (auto& [name, inst] : model.instances) {
+  {
+    for (const auto& [name, where] : wiring) {
+      Instance& inst = model.instances.at(name);
       const ComponentSpec& spec = inst.component.entry->spec;
-      const std::string ptr = "/components/" + escape_pointer(name) + "/inputs";
+      const std::string& ptr = where.second;
       inst.inputs.assign(spec.inlets.size(), std::nullopt);
       std::vector<bool> mentioned(spec.inlets.size(), false);  // wired, rightly or not: reported once
-      const json& decl = (*it)[name];
-      if (const auto inputs = decl.find("inputs"); inputs != decl.end()) {
+      if (const json* inputs = &where.first; !inputs->is_null()) {
         if (!inputs->is_object()) {
           check.fail(ptr, "expected an object {\"inlet\": \"instance.outlet\"}");
         } else {
@@ -299,28 +351,13 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     if (auto value = check.param(ptr, *ps, v)) inst->second.params[ps->name] = *value;
   }
 
-  // lines
-  if (const auto it = doc.find("lines"); it == doc.end() || !it->is_object()) {
-    check.fail("/lines", "expected an object of process lines, {\"initial_geometry\": [\"grid\"], ...}");
-  } else {
-    for (const auto& [line, steps] : it->items()) {
-      const std::string ptr = "/lines/" + escape_pointer(line);
-      if (!steps.is_array()) {
-        check.fail(ptr, "expected an array of component instance names");
-        continue;
-      }
-      auto& out = model.lines[line];
-      for (std::size_t i = 0; i < steps.size(); ++i) {
-        const auto& s = steps[i];
-        const std::string sptr = ptr + "/" + std::to_string(i);
-        if (!s.is_string()) check.fail(sptr, "expected a component instance name, got " + s.dump());
-        else if (!declared.count(s.get<std::string>()))
-          check.fail(sptr, "no component instance '" + s.get<std::string>() + "' in /components");
-        else out.push_back(s.get<std::string>());
-      }
-    }
+  if (problems.empty()) {
+    // wiring against the order of execution needs a model whose parts all resolved
+    auto order = check_execution_order(model, build_model_graph(model));
+    problems.insert(problems.end(), order.begin(), order.end());
   }
   if (!problems.empty()) throw ModelError(file.string(), std::move(problems));
+  model.hash = fingerprint(doc.dump(), overrides);
   return model;
 }
 

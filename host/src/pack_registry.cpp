@@ -6,11 +6,21 @@
 #include <sstream>
 
 #include <boost/dll/import.hpp>
+
+#include "flow_pack.hpp"
 #include <boost/dll/runtime_symbol_info.hpp>
 
 namespace morphomap::host {
 
 namespace fs = std::filesystem;
+
+PackRegistry::PackRegistry() {
+  auto flow = std::make_shared<LoadedPack>();
+  flow->file = "<built into the host>";
+  flow->header = &flow_pack_header();
+  flow->body = flow->header->body();
+  packs_.emplace("flow", std::move(flow));
+}
 
 void PackRegistry::add_directory(const fs::path& dir) {
   std::error_code ec;

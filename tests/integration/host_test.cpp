@@ -50,7 +50,8 @@ TEST(PackRegistry, RefusesAnotherAbiAndSkipsFilesThatAreNotPacks) {
   std::ofstream(dir / "corrupt.so") << "this is not an ELF file";
   PackRegistry r;
   r.add_directory(dir);
-  EXPECT_TRUE(r.packs().empty());
+  EXPECT_EQ(r.packs().size(), 1u);  // only the built-in flow pack
+  EXPECT_TRUE(r.packs().count("flow"));
   const auto& d = r.diagnostics();
   ASSERT_EQ(d.size(), 3u) << ::testing::PrintToString(d);
   const std::string all = d[0] + "\n" + d[1] + "\n" + d[2];
@@ -70,7 +71,7 @@ TEST(PackRegistry, ADuplicatePackNameIsSkipped) {
   const auto dir = temp_dir("dup");
   fs::copy_file(fs::path(MORPHOMAP_TEST_PACK_DIR) / "morphomap_pack_core.so", dir / "morphomap_pack_core_copy.so");
   r.add_directory(dir);
-  EXPECT_EQ(r.packs().size(), 1u);
+  EXPECT_EQ(r.packs().size(), 2u);  // flow and one core
   ASSERT_FALSE(r.diagnostics().empty());
   EXPECT_THAT(r.diagnostics().back(), HasSubstr("duplicates the one already loaded"));
 }
@@ -171,6 +172,21 @@ TEST(Engine, AFailingComponentNamesTheFrameAndTheInstance) {
   std::stringstream text;
   text << report.rdbuf();
   EXPECT_THAT(text.str(), HasSubstr("\"status\": \"failed\""));
+}
+
+TEST(Engine, CheckModeRunsValidationAfterEveryModifierAndCountsEvents) {
+  const auto packs = core_packs();
+  const Model model = load_model(MORPHOMAP_TEST_SMOKE_MODEL, packs);
+  const auto out = temp_dir("check");
+  RunOptions o{out, nullptr};
+  o.check = true;
+  Engine engine(model, o);
+  engine.run();
+  std::uint64_t unsews = 0;
+  for (const auto& r : engine.records()) unsews += r.events.unsews;
+  EXPECT_EQ(unsews, 24u);  // the whole row, two edges a frame
+  EXPECT_EQ(engine.records()[2].events.unsews, 2u);
+  EXPECT_EQ(engine.records()[0].events.unsews, 0u);
 }
 
 }  // namespace

@@ -170,5 +170,59 @@ TEST_F(PortsTest, UndeclaredStateAccessIsRefused) {
   }
 }
 
+TEST_F(PortsTest, AnInletThatReadsBeforeItsOutletIsWrittenIsRefused) {
+  // double runs in modification, count only later in animation: frame 0 would read nothing
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"],
+    "components": {
+      "count": { "type": "testpack.Counter" },
+      "double": { "type": "testpack.Doubler", "inputs": { "value": "count.value", "extra": "count.seen" } },
+      "idle": { "type": "testpack.Counter" },
+      "late": { "type": "testpack.Doubler", "inputs": { "value": "idle.value" } }
+    },
+    "lines": { "modification": ["double", "late"], "animation": ["count"] }
+  })");
+  try {
+    load_model(file, packs);
+    FAIL();
+  } catch (const ModelError& e) {
+    std::map<std::string, std::string> by;
+    for (const auto& d : e.diagnostics()) by[d.pointer] = d.message;
+    EXPECT_THAT(by["/components/double/inputs/value"], HasSubstr("before 'count' first writes it (line animation)"));
+    EXPECT_EQ(by.count("/components/double/inputs/extra"), 0u) << "an optional inlet may read an empty value";
+    EXPECT_THAT(by["/components/late/inputs/value"], HasSubstr("'idle' runs in no line"));
+    EXPECT_EQ(e.diagnostics().size(), 2u);
+  }
+}
+
+TEST_F(PortsTest, AFrameRangeWithAStepRunsEverySthFrame) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 0, "last": 100},
+    "components": { "count": { "type": "testpack.Counter" } },
+    "lines": { "modification": ["count"] }
+  })");
+  const Model m = load_model(file, packs);
+  RunOptions o{dir / "out", nullptr};
+  o.first = 10;
+  o.last = 20;
+  o.frame_step = 4;
+  Engine engine(m, o);
+  EXPECT_EQ(engine.frame_count(), 3);
+  engine.run();
+  EXPECT_EQ(value<Ints>(engine.outlet("count", "seen")), (Ints{10, 14, 18}));
+}
+
+TEST_F(PortsTest, TheModelHashFollowsContentNotLayout) {
+  const char* a = R"({"morphomap": 1, "packs": ["testpack"], "components": {"c": {"type": "testpack.Counter"}}, "lines": {}})";
+  const char* b = R"({
+      "lines": {}, "components": {"c": {"type": "testpack.Counter"}},
+      "packs": ["testpack"], "morphomap": 1 })";
+  const std::string ha = load_model(model(a), packs).hash;
+  const std::string hb = load_model(model(b), packs).hash;
+  EXPECT_EQ(ha, hb);
+  EXPECT_NE(ha, load_model(model(a), packs, {{"c.scale", "2"}}).hash);
+  EXPECT_EQ(ha.size(), 16u);
+}
+
 }  // namespace
 }  // namespace morphomap::host

@@ -152,6 +152,13 @@ const std::vector<std::string>& builtin_port_types() {
   return names;
 }
 
+void Context::request_jump(long long offset) {
+  if (spec_.family != Family::control_flow)
+    throw ComponentError("only a control_flow component may change the order of a line");
+  if (offset == 0) throw ComponentError("a jump of 0 steps would run this component again forever");
+  jump_ = offset;
+}
+
 void Context::set_gmap(GMap map) {
   if (!(spec_.writes & kStateGMap))
     throw ComponentError("sets the G-map but its spec does not declare it: add gmap to <state writes=...>");

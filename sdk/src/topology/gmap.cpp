@@ -71,7 +71,8 @@ GMap::GMap(const GMap& other)
     : dimension_(other.dimension_),
       alpha_(other.alpha_),
       free_darts_(other.free_darts_),
-      marker_pool_(std::make_unique<detail::MarkerPool>()) {
+      marker_pool_(std::make_unique<detail::MarkerPool>()),
+      events_(other.events_) {
   levels_.reserve(other.levels_.size());
   for (const auto& l : other.levels_) levels_.push_back(std::make_unique<Level>(*l));
 }
@@ -287,6 +288,7 @@ void GMap::release_component_cells(const std::vector<Dart>& darts) {
       if (id != kNoId) l.free_ids.push_back(id);
     for (const Dart d : darts) l.cell_of[d] = kNoId;
   }
+  events_.removed_darts += darts.size();
   for (const Dart d : darts) {
     alpha_[0][d] = kNoDart;
     for (unsigned i = 1; i <= dimension_; ++i) alpha_[i][d] = d;
@@ -462,6 +464,7 @@ bool GMap::try_sew(unsigned i, Dart d, Dart e, std::string* why) {
   }
   for (const auto& [x, y] : pairs) link(i, x, y);
   merge_cells_after_sew(i, pairs);
+  ++events_.sews;
   return true;
 }
 
@@ -490,6 +493,7 @@ void GMap::unsew(unsigned i, Dart d) {
     unlink(i, x);
   }
   split_cells_after_unsew(i, pairs);
+  ++events_.unsews;
 }
 
 void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs) {

@@ -57,6 +57,7 @@ struct Model {
   long long first_frame = 0;
   long long last_frame = 0;
   double frame_rate = 24.0;
+  std::string hash;  // of the model's content and the --set overrides
 };
 
 /// Parameter overrides from the command line: "instance.param" -> text of a JSON value.

@@ -32,6 +32,9 @@ struct ResolvedComponent {
 
 class PackRegistry {
  public:
+  /// Starts with the built-in `flow` pack (Jumper, Popper, If, DoWhile, WhileDo, ForEach, Goto).
+  PackRegistry();
+
   /// Loads every pack in `dir` (files named morphomap_pack_*.so, or any .so). Problems are
   /// recorded in diagnostics() and the file is skipped.
   void add_directory(const std::filesystem::path& dir);

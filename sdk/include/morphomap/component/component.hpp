@@ -87,6 +87,11 @@ class Context {
   void set_gmap(GMap map);
   const std::filesystem::path& output_dir() const { return state_.output_dir; }
 
+  /// Control flow only: continue the line at the step `offset` places from this one (+1 is the
+  /// next step, as if no jump; +k skips k - 1 steps; -k goes back k steps).
+  void request_jump(long long offset);
+  const std::optional<long long>& jump_request() const { return jump_; }
+
  private:
   template <class T>
   const T& get(const std::string& name) const {
@@ -105,6 +110,7 @@ class Context {
   State& state_;
   std::span<const PortSlot* const> inlets_;
   std::span<PortSlot> outlets_;
+  std::optional<long long> jump_;
 };
 
 class Component {

@@ -74,6 +74,13 @@ struct Validity {
   explicit operator bool() const { return ok; }
 };
 
+/// Running totals of the topological operations applied to a map, for run reports.
+struct TopologyEvents {
+  std::uint64_t sews = 0;
+  std::uint64_t unsews = 0;
+  std::uint64_t removed_darts = 0;
+};
+
 class GMap {
  public:
   explicit GMap(unsigned dimension);
@@ -188,6 +195,9 @@ class GMap {
   Validity validate() const;
   bool is_valid() const { return validate().ok; }
 
+  /// How many sews, unsews and dart removals the map has seen (copied with the map).
+  const TopologyEvents& events() const { return events_; }
+
   /// Approximate heap bytes held by the map (involutions, cell ids, attributes).
   std::size_t memory_bytes() const;
 
@@ -221,6 +231,7 @@ class GMap {
   // levels_[dim] for dim in [0, n], levels_[n + 1] for the darts (kDartLevel maps to it).
   std::vector<std::unique_ptr<Level>> levels_;
   std::unique_ptr<detail::MarkerPool> marker_pool_;
+  TopologyEvents events_;
 };
 
 }  // namespace morphomap
