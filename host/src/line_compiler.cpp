@@ -72,7 +72,7 @@ struct Compiler {
       const auto then_steps = body(b, "then", pointer, true);
       const auto else_steps = body(b, "else", pointer, false);
       const bool has_else = b.contains("else");
-      out.push_back(add("if", "flow.If", size(then_steps) + (has_else ? 2 : 1), {{"condition", cond}}, pointer));
+      out.push_back(add("if", "flow.If", size(then_steps) + (has_else ? 2 : 1), {{"condition", cond}}, pointer + "/if"));
       append(out, then_steps);
       if (has_else) {
         out.push_back(add("else", "flow.Goto", size(else_steps) + 1, json::object(), pointer));
@@ -84,14 +84,14 @@ struct Compiler {
       const auto steps_in = body(b, "do", pointer, true);
       if (steps_in.empty()) return fail(pointer + "/do", "a do_while loop needs at least one step");
       append(out, steps_in);
-      out.push_back(add("do_while", "flow.DoWhile", -size(steps_in), {{"condition", cond}}, pointer));
+      out.push_back(add("do_while", "flow.DoWhile", -size(steps_in), {{"condition", cond}}, pointer + "/do_while"));
     } else if (b.contains("while")) {
       check_keys(b, pointer, {"while", "test", "do"});
       if (!reference(b, "while", pointer, cond)) return;
       const auto test = body(b, "test", pointer, false);
       const auto steps_in = body(b, "do", pointer, true);
       append(out, test);
-      out.push_back(add("while", "flow.WhileDo", size(steps_in) + 2, {{"condition", cond}}, pointer));
+      out.push_back(add("while", "flow.WhileDo", size(steps_in) + 2, {{"condition", cond}}, pointer + "/while"));
       append(out, steps_in);
       out.push_back(add("loop", "flow.Goto", -(size(steps_in) + 1 + size(test)), json::object(), pointer));
     } else if (b.contains("foreach")) {
@@ -102,7 +102,7 @@ struct Compiler {
         return fail(pointer + "/as", "expected the name of the loop's element, \"as\": \"pair\" (read it as pair.element)");
       const std::string name = as->get<std::string>();
       if (declared.count(name)) return fail(pointer + "/as", "'" + name + "' is already the name of a component instance");
-      const std::string popper = add("pop", "flow.Popper", 0, {{"list", cond}}, pointer, name);
+      const std::string popper = add("pop", "flow.Popper", 0, {{"list", cond}}, pointer + "/foreach", name);
       const auto steps_in = body(b, "do", pointer, true);
       out.push_back(popper);
       out.push_back(add("foreach", "flow.ForEach", size(steps_in) + 2, {{"condition", name + ".has_element"}}, pointer));

@@ -250,7 +250,13 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     for (const auto& [line, steps] : it->items())
       compile_line(steps, "/lines/" + escape_pointer(line), line, declared, model.lines[line], synthetic, problems);
   }
-  std::vector<std::pair<std::string, std::pair<json, std::string>>> wiring;  // instance -> (inputs, pointer)
+  struct Wiring {
+    std::string instance;
+    json inputs;
+    std::string pointer;
+    bool exact;  // a block's step: every problem points at the block's condition, not at an inlet
+  };
+  std::vector<Wiring> wiring;
   for (auto& syn : synthetic) {
     Instance inst;
     inst.name = syn.name;
@@ -263,28 +269,28 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     }
     for (const auto& p : inst.component.entry->spec.params) inst.params[p.name] = p.default_value;
     for (const auto& [k, v] : syn.params) inst.params[k] = v;
-    wiring.push_back({syn.name, {syn.inputs, syn.pointer}});
+    wiring.push_back({syn.name, syn.inputs, syn.pointer, true});
     model.instances.emplace(syn.name, std::move(inst));
   }
   if (const auto it = doc.find("components"); it != doc.end() && it->is_object())
     for (const auto& [name, decl] : it->items())
       if (model.instances.count(name) && decl.is_object())
-        wiring.push_back({name, {decl.value("inputs", json()), "/components/" + escape_pointer(name) + "/inputs"}});
+        wiring.push_back({name, decl.value("inputs", json()), "/components/" + escape_pointer(name) + "/inputs", false});
 
   // connections: "inputs": {"inlet": "instance.outlet"}, checked once every instance is known
   {
-    for (const auto& [name, where] : wiring) {
-      Instance& inst = model.instances.at(name);
+    for (const auto& w : wiring) {
+      Instance& inst = model.instances.at(w.instance);
       const ComponentSpec& spec = inst.component.entry->spec;
-      const std::string& ptr = where.second;
+      const std::string& ptr = w.pointer;
       inst.inputs.assign(spec.inlets.size(), std::nullopt);
       std::vector<bool> mentioned(spec.inlets.size(), false);  // wired, rightly or not: reported once
-      if (const json* inputs = &where.first; !inputs->is_null()) {
+      if (const json* inputs = &w.inputs; !inputs->is_null()) {
         if (!inputs->is_object()) {
           check.fail(ptr, "expected an object {\"inlet\": \"instance.outlet\"}");
         } else {
           for (const auto& [inlet, source] : inputs->items()) {
-            const std::string iptr = ptr + "/" + escape_pointer(inlet);
+            const std::string iptr = w.exact ? ptr : ptr + "/" + escape_pointer(inlet);
             const auto inlet_spec = std::find_if(spec.inlets.begin(), spec.inlets.end(), [&](const PortSpec& p) { return p.name == inlet; });
             if (inlet_spec == spec.inlets.end()) {
               std::string known;

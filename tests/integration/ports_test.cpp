@@ -224,5 +224,136 @@ TEST_F(PortsTest, TheModelHashFollowsContentNotLayout) {
   EXPECT_EQ(ha.size(), 16u);
 }
 
+// --- control flow: structured blocks compiled to flow.* steps ---------------------------------
+
+TEST_F(PortsTest, IfThenElseTakesOneBranchPerFrame) {
+  // frames 0..4: below(limit 2) on the frame number: then-branch for frames 0, 1; else for 2, 3, 4
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 0, "last": 4},
+    "components": {
+      "frame": { "type": "testpack.Counter" },
+      "below": { "type": "testpack.Below", "params": { "limit": 2 }, "inputs": { "value": "frame.value" } },
+      "yes": { "type": "testpack.Collect", "inputs": { "value": "frame.value" } },
+      "no": { "type": "testpack.Collect", "inputs": { "value": "frame.value" } },
+      "after": { "type": "testpack.Collect", "inputs": { "value": "frame.value" } }
+    },
+    "lines": { "modification": ["frame", "below", { "if": "below.yes", "then": ["yes"], "else": ["no"] }, "after"] }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  engine.run();
+  EXPECT_EQ(value<Ints>(engine.outlet("yes", "all")), (Ints{0, 1}));
+  EXPECT_EQ(value<Ints>(engine.outlet("no", "all")), (Ints{2, 3, 4}));
+  EXPECT_EQ(value<Ints>(engine.outlet("after", "all")), (Ints{0, 1, 2, 3, 4}));
+}
+
+TEST_F(PortsTest, WhileAndDoWhileLoopWithinAFrame) {
+  // while: tick 1, 2, 3 pass (below 4), tick 4 ends the loop: the body runs 3 times a frame.
+  // do_while: the body runs, then tick; it goes on while tick < 3: 3 runs a frame.
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 0, "last": 1},
+    "components": {
+      "tick": { "type": "testpack.Tick" },
+      "below": { "type": "testpack.Below", "params": { "limit": 4 }, "inputs": { "value": "tick.count" } },
+      "body": { "type": "testpack.Collect", "inputs": { "value": "tick.count" } },
+      "tick2": { "type": "testpack.Tick" },
+      "below2": { "type": "testpack.Below", "params": { "limit": 3 }, "inputs": { "value": "tick2.count" } },
+      "body2": { "type": "testpack.Collect" }
+    },
+    "lines": {
+      "modification": [ { "while": "below.yes", "test": ["tick", "below"], "do": ["body"] } ],
+      "animation": [ "tick2", "below2", { "do_while": "below2.yes", "do": ["body2", "tick2", "below2"] } ]
+    }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  engine.run();
+  EXPECT_EQ(value<Ints>(engine.outlet("body", "all")), (Ints{1, 2, 3, 1, 2, 3}));
+  EXPECT_EQ(value<Ints>(engine.outlet("body2", "all")).size(), 2u * 2);  // ticks 2, 3 after the first: 2 runs a frame
+}
+
+TEST_F(PortsTest, ForEachVisitsEveryElementOfAList) {
+  // the counter's list of frames seen grows by one a frame; foreach visits all of it every frame
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 5, "last": 7},
+    "components": {
+      "count": { "type": "testpack.Counter" },
+      "visit": { "type": "testpack.Collect", "inputs": { "value": "item.element" } }
+    },
+    "lines": { "modification": ["count", { "foreach": "count.seen", "as": "item", "do": ["visit"] }] }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  engine.run();
+  EXPECT_EQ(value<Ints>(engine.outlet("visit", "all")), (Ints{5, 5, 6, 5, 6, 7}));
+}
+
+TEST_F(PortsTest, ALoopThatNeverEndsIsStoppedWithAClearError) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"], "frames": {"first": 0, "last": 3},
+    "components": {
+      "tick": { "type": "testpack.Tick" },
+      "below": { "type": "testpack.Below", "params": { "limit": 1000000000 }, "inputs": { "value": "tick.count" } }
+    },
+    "lines": { "modification": ["tick", "below", { "do_while": "below.yes", "do": ["tick", "below"] }] }
+  })");
+  const Model m = load_model(file, packs);
+  RunOptions o{dir / "out", nullptr};
+  o.max_steps_per_line = 1000;
+  Engine engine(m, o);
+  try {
+    engine.run();
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_EQ(e.frame(), 0);
+    EXPECT_THAT(e.what(), HasSubstr("ran 1000 steps without reaching its end"));
+    EXPECT_THAT(e.what(), HasSubstr("modification#1:do_while"));
+    EXPECT_THAT(e.what(), HasSubstr("--max-steps"));
+  }
+}
+
+TEST_F(PortsTest, MalformedBlocksAreReportedWithTheirPointer) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"],
+    "components": { "c": { "type": "testpack.Counter" } },
+    "lines": { "modification": [
+      { "if": "c" },
+      { "while": "c.value", "do": ["ghost"] },
+      { "foreach": "c.seen", "do": [] },
+      { "repeat": 3 },
+      { "if": "c.value", "then": ["c"], "otherwise": ["c"] }
+    ] }
+  })");
+  try {
+    load_model(file, packs);
+    FAIL();
+  } catch (const ModelError& e) {
+    std::map<std::string, std::string> by;
+    for (const auto& d : e.diagnostics()) by[d.pointer] = d.message;
+    EXPECT_THAT(by["/lines/modification/0/if"], HasSubstr("expected \"instance.outlet\""));
+    EXPECT_THAT(by["/lines/modification/1/do/0"], HasSubstr("no component instance 'ghost'"));
+    EXPECT_THAT(by["/lines/modification/2/as"], HasSubstr("expected the name of the loop's element"));
+    EXPECT_THAT(by["/lines/modification/3"], HasSubstr("expected a component instance name or a block"));
+    EXPECT_THAT(by["/lines/modification/4/otherwise"], HasSubstr("unknown key in this block"));
+  }
+}
+
+TEST_F(PortsTest, AConditionOfTheWrongTypeIsATypeMismatchAtTheBlock) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"],
+    "components": { "c": { "type": "testpack.Counter" }, "x": { "type": "testpack.Collect" } },
+    "lines": { "modification": ["c", { "if": "c.value", "then": ["x"] }] }
+  })");
+  try {
+    load_model(file, packs);
+    FAIL();
+  } catch (const ModelError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].pointer, "/lines/modification/1/if");
+    EXPECT_THAT(e.diagnostics()[0].message, HasSubstr("takes bool"));
+    EXPECT_THAT(e.diagnostics()[0].message, HasSubstr("gives int"));
+  }
+}
+
 }  // namespace
 }  // namespace morphomap::host

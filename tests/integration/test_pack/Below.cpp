@@ -1,0 +1,1 @@
+out.yes = in.value < param.limit;

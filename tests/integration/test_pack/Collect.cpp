@@ -1,0 +1,1 @@
+out.all.push_back(in.value);
