@@ -564,10 +564,8 @@ TEST(CgalOracle2, GluingBordersMakesCylinderTorusMoebiusKleinAndProjectivePlane)
 
 // A sew whose two pairs chain three vertices into one: the bottom edge of a single quad, taken
 // at (1, 0), onto its left edge taken at (0, 0). Pair one merges (1, 0) with (0, 0), pair two
-// (0, 0) with (0, 1): V 4 -> 2, E 4 -> 3, chi 1 -> 0. CGAL keeps one vertex attribute per vertex;
-// the kernel, as of this test, keeps the id of (0, 1) in use after the merge (a leaked cell id
-// that validate() does not see): GMap::merge_cells_after_sew reads each pair's ids after the
-// previous pair has already relabelled the merged orbit.
+// (0, 0) with (0, 1): V 4 -> 2, E 4 -> 3, chi 1 -> 0, and one vertex attribute per vertex, as
+// in CGAL. (The first kernel leaked the id of the third vertex here; this oracle found it.)
 TEST(CgalOracle2, ASewThatChainsThreeVerticesMergesThemIntoOne) {
   Twin2 t = quad_twin(1, 1);
   const Dart d = quad_dart(t, 0, 0, iv(1, 0), iv(0, 0));
