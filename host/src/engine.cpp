@@ -31,6 +31,8 @@ Engine::Engine(const Model& model, RunOptions options)
                                 ": the last frame is before the first");
   state_.frame = {first_frame_, last_frame_, first_frame_, model.frame_rate};
   state_.output_dir = options_.output_dir;
+  state_.motion = model.motion;
+  state_.input_files = model.inputs;
   std::filesystem::create_directories(options_.output_dir);
   for (const auto& [name, inst] : model_.instances) {
     auto step = std::make_unique<Step>();

@@ -92,6 +92,8 @@ int main(int argc, char** argv) {
   run->add_option("model", model_file, "the model file (JSON)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "output directory (default: morphomap-out/<model name>)");
   run->add_option("--set", sets, "override a parameter: instance.param=VALUE (repeatable)");
+  std::vector<std::string> input_args;
+  run->add_option("--input", input_args, "replace an input file: NAME=FILE, e.g. motion=cloth.pc2 (repeatable)");
   run->add_flag("--quiet,-q", quiet, "print nothing but errors");
   std::string frames;
   bool check = false;
@@ -154,6 +156,16 @@ int main(int argc, char** argv) {
     overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
   }
 
+  InputOverrides inputs;
+  for (const auto& s : input_args) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "morphomap: --input " << s << ": expected NAME=FILE\n";
+      return kUsage;
+    }
+    inputs[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+
   const PackRegistry packs = load_packs(plugin_dirs, quiet);
   try {
     if (*components) {
@@ -190,7 +202,7 @@ int main(int argc, char** argv) {
       std::cout << "  reads: " << state_names(resolved.entry->spec.reads) << "; writes: " << state_names(resolved.entry->spec.writes) << "\n";
       return kOk;
     }
-    const Model model = load_model(model_file, packs, overrides);
+    const Model model = load_model(model_file, packs, overrides, inputs);
     if (*validate) {
       std::cout << model_file.string() << ": valid (" << model.instances.size() << " component instances, frames "
                 << model.first_frame << ".." << model.last_frame << ")\n";

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "morphomap/motion/point_cache.hpp"
+
 namespace morphomap::host {
 
 namespace {
@@ -121,7 +123,8 @@ std::string fingerprint(const std::string& text, const ParamOverrides& overrides
 ModelError::ModelError(std::string file, std::vector<Diagnostic> diagnostics)
     : std::runtime_error(join_diagnostics(file, diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
-Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides) {
+Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides,
+                 const InputOverrides& input_overrides) {
   std::vector<Diagnostic> problems;
   Checker check(problems);
   Model model;
@@ -169,6 +172,41 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     }
   }
 
+  // inputs: the motion (a point cache) and files for builders, relative to the model's folder
+  bool frames_given = doc.contains("frames");
+  json inputs_doc = doc.value("inputs", json::object());
+  for (const auto& [key, path] : input_overrides) inputs_doc[key] = "--input " + key;  // placeholder, replaced below
+  if (!inputs_doc.is_object()) {
+    check.fail("/inputs", "expected an object of input files, {\"motion\": \"cloth.pc2\"}");
+  } else {
+    {
+      for (const auto& [key, value] : inputs_doc.items()) {
+        const auto given = input_overrides.find(key);
+        const std::string ptr = given != input_overrides.end() ? "--input " + key : "/inputs/" + escape_pointer(key);
+        if (!value.is_string()) {
+          check.fail(ptr, "expected a file name, got " + value.dump());
+          continue;
+        }
+        // a file named in the model is relative to the model's folder; one given with --input, to here
+        std::filesystem::path path =
+            given != input_overrides.end() ? given->second : std::filesystem::path(value.get<std::string>());
+        if (path.is_relative() && given == input_overrides.end()) path = file.parent_path() / path;
+        if (!std::filesystem::exists(path)) {
+          check.fail(ptr, "no such file: " + path.string());
+          continue;
+        }
+        model.inputs[key] = path;
+        if (key == "motion") {
+          try {
+            model.motion = open_motion(path);
+          } catch (const std::exception& e) {
+            check.fail(ptr, std::string("cannot read the motion: ") + e.what());
+          }
+        }
+      }
+    }
+  }
+
   // frames
   if (const auto it = doc.find("frames"); it != doc.end()) {
     if (!it->is_object()) {
@@ -186,10 +224,20 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
           check.fail(ptr, "unknown key (expected first, last, rate)");
         }
       }
+      if (model.motion && model.last_frame >= static_cast<long long>(model.motion->frames()))
+        check.fail("/frames/last", "frame " + std::to_string(model.last_frame) + " is past the motion's last frame, " +
+                                       std::to_string(static_cast<long long>(model.motion->frames()) - 1));
       if (model.last_frame < model.first_frame)
         check.fail("/frames", "last frame " + std::to_string(model.last_frame) + " is before first frame " +
                                   std::to_string(model.first_frame));
     }
+  }
+
+  if (!frames_given && model.motion) {
+    // without "frames", a model runs over its whole motion, at the motion's rate
+    model.first_frame = 0;
+    model.last_frame = static_cast<long long>(model.motion->frames()) - 1;
+    model.frame_rate = model.motion->info().frame_rate;
   }
 
   // components (a declared instance whose type is wrong is reported once, not again by each use)

@@ -234,6 +234,9 @@ GeneratedComponent generate_component(const SpecFile& s, const Snippet& snippet,
   c << "void " << name << "::execute([[maybe_unused]] morphomap::Context& context, [[maybe_unused]] const Params& param,\n"
     << "    [[maybe_unused]] const Inlets& in, [[maybe_unused]] Outlets& out) {\n";
   if (spec.reads & kStateGMap) c << "  [[maybe_unused]] morphomap::GMap& gmap = context.gmap();\n";
+  if (spec.reads & kStateMotion) c << "  [[maybe_unused]] const morphomap::MotionSource& motion = context.motion();\n";
+  if ((spec.reads | spec.writes) & kStateClusters)
+    c << "  [[maybe_unused]] morphomap::Clusters& clusters = context.clusters();\n";
   c << "  [[maybe_unused]] const morphomap::FrameClock& frame = context.frame();\n";
   c << "  // the snippet\n" << line_directive(snippet.body_line, snippet.file) << snippet.body << "}\n\n}  // namespace " << ns << "\n";
   g.source = c.str();

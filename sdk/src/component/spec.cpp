@@ -159,6 +159,20 @@ void Context::request_jump(long long offset) {
   jump_ = offset;
 }
 
+const MotionSource& Context::motion() const {
+  if (!(spec_.reads & kStateMotion))
+    throw ComponentError("reads the motion but its spec does not declare it: add motion to <state reads=...>");
+  if (!state_.motion)
+    throw ComponentError("the model has no motion: give one in \"inputs\": {\"motion\": \"cloth.pc2\"}");
+  return *state_.motion;
+}
+
+Clusters& Context::clusters() {
+  if (!((spec_.reads | spec_.writes) & kStateClusters))
+    throw ComponentError("uses the clusters but its spec declares no access to them: add clusters to <state ...>");
+  return state_.clusters;
+}
+
 void Context::set_gmap(GMap map) {
   if (!(spec_.writes & kStateGMap))
     throw ComponentError("sets the G-map but its spec does not declare it: add gmap to <state writes=...>");

@@ -5,12 +5,14 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "morphomap/component/spec.hpp"
+#include "morphomap/motion/afs.hpp"
 #include "morphomap/host/pack_registry.hpp"
 
 namespace morphomap::host {
@@ -58,12 +60,18 @@ struct Model {
   long long last_frame = 0;
   double frame_rate = 24.0;
   std::string hash;  // of the model's content and the --set overrides
+  std::map<std::string, std::filesystem::path> inputs;  // "inputs", resolved against the model's folder
+  std::shared_ptr<const MotionSource> motion;            // inputs["motion"], opened (mapped) at load
 };
 
 /// Parameter overrides from the command line: "instance.param" -> text of a JSON value.
 using ParamOverrides = std::vector<std::pair<std::string, std::string>>;
 
+/// Input files from the command line: "motion" -> a file, replacing the model's "inputs" entry.
+using InputOverrides = std::map<std::string, std::filesystem::path>;
+
 /// Reads and checks a model; throws ModelError listing every problem.
-Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides = {});
+Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides = {},
+                 const InputOverrides& inputs = {});
 
 }  // namespace morphomap::host

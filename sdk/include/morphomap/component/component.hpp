@@ -11,8 +11,10 @@
 
 #include <span>
 
+#include "morphomap/clusters/clusters.hpp"
 #include "morphomap/component/ports.hpp"
 #include "morphomap/component/spec.hpp"
+#include "morphomap/motion/afs.hpp"
 #include "morphomap/topology/gmap.hpp"
 
 namespace morphomap {
@@ -27,9 +29,13 @@ struct FrameClock {
 
 /// The state variables shared by the components of a model.
 struct State {
+  std::shared_ptr<const MotionSource> motion;  // the model's "inputs": {"motion": FILE}, if any
   std::optional<GMap> gmap;
+  Clusters clusters;
   FrameClock frame;
   std::filesystem::path output_dir;
+  /// The model's other inputs by name ("mesh": a file for a builder), resolved against the model's folder.
+  std::map<std::string, std::filesystem::path> input_files;
 };
 
 /// Thrown by a component: the engine adds the instance name and the frame.
@@ -83,6 +89,11 @@ class Context {
   const FrameClock& frame() const { return state_.frame; }
   /// The map; a ComponentError if no earlier step built one.
   GMap& gmap();
+  /// The motion (AFS); a ComponentError if the spec does not read motion or the model has none.
+  const MotionSource& motion() const;
+  /// The clusters; the spec must declare clusters in its reads or writes.
+  Clusters& clusters();
+
   /// Replaces the map (builders); the spec must declare that it writes gmap.
   void set_gmap(GMap map);
   const std::filesystem::path& output_dir() const { return state_.output_dir; }
