@@ -419,19 +419,20 @@ std::vector<std::pair<Dart, Dart>> GMap::sew_pairs(unsigned i, Dart d, Dart e, s
     for (unsigned j = 0; j <= dimension_; ++j) {
       if (!(mask & alpha_bit(j))) continue;
       const Dart x2 = alpha_[j][x], y2 = alpha_[j][y];
-      const std::string rule = "the orbits are not isomorphic: alpha_" + std::to_string(j) + " of dart " +
-                               std::to_string(x) + " is " + (x2 == x ? "free" : std::to_string(x2)) +
-                               " but alpha_" + std::to_string(j) + " of dart " + std::to_string(y) +
-                               " is " + (y2 == y ? "free" : std::to_string(y2)) +
-                               " (alpha_" + std::to_string(i) + " alpha_" + std::to_string(j) +
-                               " must stay an involution)";
-      if ((x2 == x) != (y2 == y)) return fail(rule);
+      // built only when the sew is refused: a successful sew formats nothing
+      auto rule = [&, x = x, y = y] {
+        return "the orbits are not isomorphic: alpha_" + std::to_string(j) + " of dart " + std::to_string(x) +
+               " is " + (x2 == x ? "free" : std::to_string(x2)) + " but alpha_" + std::to_string(j) + " of dart " +
+               std::to_string(y) + " is " + (y2 == y ? "free" : std::to_string(y2)) + " (alpha_" +
+               std::to_string(i) + " alpha_" + std::to_string(j) + " must stay an involution)";
+      };
+      if ((x2 == x) != (y2 == y)) return fail(rule());
       if (x2 == x) continue;
       if (from_d.is_marked(x2)) {
-        if (image_of(x2) != y2) return fail(rule);
+        if (image_of(x2) != y2) return fail(rule());
         continue;
       }
-      if (from_e.is_marked(y2)) return fail(rule);
+      if (from_e.is_marked(y2)) return fail(rule());
       from_d.mark(x2);
       from_e.mark(y2);
       record(x2, y2);

@@ -42,10 +42,20 @@ void MarkerPool::release(std::unique_ptr<MarkBits> bits) {
 
 }  // namespace detail
 
-DartMarker::DartMarker(const GMap& map)
+DartMarker::DartMarker(const GMap& map, Coverage coverage)
     : map_(map),
       bits_(map.marker_pool().acquire(map.capacity())),
-      limit_(map.capacity() / 64 + 64) {}
+      data_(bits_->words.data()),
+      words_(bits_->words.size()),
+      limit_(map.capacity() / 64 + 64) {
+  if (coverage == kWholeMap) bits_->overflowed = true;  // cleared by one memset, no list kept
+}
+
+void DartMarker::grow(std::size_t word) {
+  bits_->words.resize(word + 1, 0);
+  data_ = bits_->words.data();
+  words_ = bits_->words.size();
+}
 
 DartMarker::~DartMarker() { map_.marker_pool().release(std::move(bits_)); }
 

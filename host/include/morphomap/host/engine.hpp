@@ -32,6 +32,9 @@ class RunError : public std::runtime_error {
 };
 
 struct RunOptions {
+  RunOptions(std::filesystem::path out = {}, std::ostream* log_to = nullptr)  // NOLINT: {dir, log} reads well
+      : output_dir(std::move(out)), log(log_to) {}
+
   std::filesystem::path output_dir;
   std::ostream* log = nullptr;  // one line per frame when set
   /// Run GMap::validate() after every topological modifier; stop at the first broken rule.

@@ -46,26 +46,30 @@ class GMap;
 
 class DartMarker {
  public:
-  explicit DartMarker(const GMap& map);
+  /// kFewDarts: clearing costs the number of darts marked (the default, for orbits and
+  /// neighbourhoods). kWholeMap: for traversals that mark every dart; clearing is one memset.
+  enum Coverage : std::uint8_t { kFewDarts, kWholeMap };
+
+  explicit DartMarker(const GMap& map, Coverage coverage = kFewDarts);
   ~DartMarker();
   DartMarker(const DartMarker&) = delete;
   DartMarker& operator=(const DartMarker&) = delete;
 
   bool is_marked(Dart d) const {
     const std::size_t w = d >> 6;
-    return w < bits_->words.size() && ((bits_->words[w] >> (d & 63)) & 1u);
+    return w < words_ && ((data_[w] >> (d & 63)) & 1u);
   }
   void mark(Dart d) {
     const std::size_t w = d >> 6;
-    if (w >= bits_->words.size()) bits_->words.resize(w + 1, 0);
+    if (w >= words_) grow(w);
     const std::uint64_t bit = std::uint64_t{1} << (d & 63);
-    if (bits_->words[w] & bit) return;
-    bits_->words[w] |= bit;
-    note(d);
+    if (data_[w] & bit) return;
+    data_[w] |= bit;
+    if (!bits_->overflowed) note(d);
   }
   void unmark(Dart d) {
     const std::size_t w = d >> 6;
-    if (w < bits_->words.size()) bits_->words[w] &= ~(std::uint64_t{1} << (d & 63));
+    if (w < words_) data_[w] &= ~(std::uint64_t{1} << (d & 63));
   }
   /// Marks every dart of the orbit of d over `mask`.
   void mark_orbit(Dart d, OrbitMask mask);
@@ -75,8 +79,8 @@ class DartMarker {
   std::vector<Dart>& scratch_stack() { return bits_->stack; }
 
  private:
+  void grow(std::size_t word);
   void note(Dart d) {
-    if (bits_->overflowed) return;
     if (bits_->touched.size() < limit_) {
       bits_->touched.push_back(d);
     } else {
@@ -87,6 +91,8 @@ class DartMarker {
 
   const GMap& map_;
   std::unique_ptr<detail::MarkBits> bits_;
+  std::uint64_t* data_;  // bits_->words.data(), cached: marking is the hot path of every traversal
+  std::size_t words_;
   std::size_t limit_;
 };
 

@@ -26,7 +26,12 @@ bool call_continue(F& f, Dart d) {
   }
 }
 
-inline unsigned mask_bits(OrbitMask mask) { return static_cast<unsigned>(__builtin_popcount(mask)); }
+/// Set bits of a mask (a handful at most; no popcount instruction is assumed on this target).
+inline unsigned mask_bits(OrbitMask mask) {
+  unsigned n = 0;
+  for (; mask; mask &= mask - 1) ++n;
+  return n;
+}
 
 /// Orbits of at most two involutions are paths or cycles: walk them without marks.
 /// Returns false if f asked to stop.
@@ -142,15 +147,21 @@ void foreach_dart(const GMap& m, F&& f) {
 template <class F>
 void foreach_orbit(const GMap& m, OrbitMask mask, F&& f) {
   mask &= all_alphas(m.dimension());
-  DartMarker visited(m);
+  DartMarker visited(m, DartMarker::kWholeMap);
   const std::size_t n = m.capacity();
   const unsigned bits = detail::mask_bits(mask);
+  const unsigned a = bits ? detail::lowest_bit(mask) : 0;
+  const unsigned b = bits > 1 ? detail::lowest_bit(mask & ~alpha_bit(a)) : 0;
   auto mark = [&](Dart x) { visited.mark(x); };
   for (Dart d = 0; d < n; ++d) {
     if (!m.is_alive(d) || visited.is_marked(d)) continue;
     if (!detail::call_continue(f, d)) return;
-    if (bits <= 2) {
-      foreach_dart_of_orbit(m, d, mask, mark);
+    if (bits == 2) {
+      detail::walk_two(m, d, a, b, mark);  // vertices, edges and faces of a 2-map
+    } else if (bits == 1) {
+      detail::walk_one(m, d, a, mark);
+    } else if (bits == 0) {
+      visited.mark(d);
     } else {
       detail::walk_marked(m, d, mask, visited, mark);
     }
