@@ -238,12 +238,12 @@ void GMap::reserve(std::size_t darts) {
   for (auto& a : alpha_) a.reserve(darts);
 }
 
-Dart GMap::append_darts(std::size_t count) {
+Dart GMap::append_darts(std::size_t count, bool free_darts) {
   const std::size_t first = capacity();
   if (first + count >= kNoDart) throw std::length_error("a G-map holds fewer than 2^32 - 1 darts");
   for (auto& a : alpha_) {
     a.resize(first + count);
-    std::iota(a.begin() + static_cast<std::ptrdiff_t>(first), a.end(), static_cast<Dart>(first));
+    if (free_darts) std::iota(a.begin() + static_cast<std::ptrdiff_t>(first), a.end(), static_cast<Dart>(first));
   }
   for (unsigned dim = 0; dim <= dimension_; ++dim)
     if (levels_[dim]->numbered) levels_[dim]->cell_of.resize(capacity(), kNoId);
@@ -324,7 +324,7 @@ std::vector<Dart> GMap::compact() {
       order.push_back(d);
     }
   for (auto& a : alpha_) {
-    std::vector<Dart> moved(order.size());
+    detail::DartArray moved(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) moved[k] = remap[a[order[k]]];
     a = std::move(moved);
   }

@@ -14,8 +14,7 @@ constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
 
 // --- quads -------------------------------------------------------------------------------
 // Within a quad, edge e (0 bottom, 1 right, 2 top, 3 left) runs from corner e to corner e+1 and
-// holds darts 2e (at corner e) and 2e+1 (at corner e+1). Corner c sits at offset kQuadCorner[c].
-constexpr std::array<std::array<unsigned, 2>, 4> kQuadCorner{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+// holds darts 2e (at corner e) and 2e+1 (at corner e+1).
 
 void check_grid_size(std::size_t cells, std::size_t darts_per_cell) {
   if (cells == 0) throw std::invalid_argument("a grid needs at least one cell in every direction");
@@ -81,7 +80,7 @@ GMap make_quad_grid(const QuadGridOptions& options) {
   const std::size_t W = options.width, H = options.height;
   check_grid_size(W * H, 8);
   GMap map(2);
-  map.append_darts(8 * W * H);
+  map.append_darts(8 * W * H, /*free_darts=*/false);  // every entry is written below
   auto a0 = map.alpha_array_for_building(0);
   auto a1 = map.alpha_array_for_building(1);
   auto a2 = map.alpha_array_for_building(2);
@@ -90,19 +89,32 @@ GMap make_quad_grid(const QuadGridOptions& options) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, H), [&](const tbb::blocked_range<std::size_t>& ys) {
     for (std::size_t y = ys.begin(); y != ys.end(); ++y)
       for (std::size_t x = 0; x < W; ++x) {
-        const auto base = static_cast<Dart>(8 * (y * W + x));
-        // neighbour across edge e, or none on the border
-        const std::array<bool, 4> has{y > 0, x + 1 < W, y + 1 < H, x > 0};
-        const std::array<std::size_t, 4> next{(y - 1) * W + x, y * W + x + 1, (y + 1) * W + x, y * W + x - 1};
-        for (unsigned e = 0; e < 4; ++e)
-          for (unsigned s = 0; s < 2; ++s) {
-            const Dart d = base + 2 * e + s;
-            a0[d] = base + 2 * e + (1 - s);
-            a1[d] = s == 1 ? base + 2 * ((e + 1) % 4) : base + 2 * ((e + 3) % 4) + 1;
-            a2[d] = has[e] ? static_cast<Dart>(8 * next[e] + 2 * ((e + 2) % 4) + (1 - s)) : d;
-            const auto& c = kQuadCorner[(e + s) % 4];
-            vertex[d] = static_cast<std::uint32_t>((y + c[1]) * row + x + c[0]);
-          }
+        const auto q = static_cast<Dart>(y * W + x);
+        const Dart base = 8 * q;
+        // alpha_0 pairs the two darts of an edge, alpha_1 the two darts at a corner
+        for (unsigned e = 0; e < 4; ++e) {
+          a0[base + 2 * e] = base + 2 * e + 1;
+          a0[base + 2 * e + 1] = base + 2 * e;
+          a1[base + 2 * e + 1] = base + 2 * ((e + 1) & 3);
+          a1[base + 2 * ((e + 1) & 3)] = base + 2 * e + 1;
+        }
+        // alpha_2 across each edge to the neighbour's opposite edge (e + 2), reversed; free on the border
+        const Dart below = y > 0 ? 8 * (q - static_cast<Dart>(W)) : kNoDart;
+        const Dart right = x + 1 < W ? 8 * (q + 1) : kNoDart;
+        const Dart above = y + 1 < H ? 8 * (q + static_cast<Dart>(W)) : kNoDart;
+        const Dart left = x > 0 ? 8 * (q - 1) : kNoDart;
+        a2[base + 0] = below != kNoDart ? below + 5 : base + 0;
+        a2[base + 1] = below != kNoDart ? below + 4 : base + 1;
+        a2[base + 2] = right != kNoDart ? right + 7 : base + 2;
+        a2[base + 3] = right != kNoDart ? right + 6 : base + 3;
+        a2[base + 4] = above != kNoDart ? above + 1 : base + 4;
+        a2[base + 5] = above != kNoDart ? above + 0 : base + 5;
+        a2[base + 6] = left != kNoDart ? left + 3 : base + 6;
+        a2[base + 7] = left != kNoDart ? left + 2 : base + 7;
+        // dart 2e + s sits at corner (e + s) % 4: corners (x, y), (x+1, y), (x+1, y+1), (x, y+1)
+        const auto v0 = static_cast<std::uint32_t>(y * row + x);
+        const std::uint32_t c[4] = {v0, v0 + 1, v0 + 1 + static_cast<std::uint32_t>(row), v0 + static_cast<std::uint32_t>(row)};
+        for (unsigned k = 0; k < 8; ++k) vertex[base + k] = c[((k >> 1) + (k & 1)) & 3];
       }
   });
   map.adopt_cell_ids(kVertex, row * (H + 1));
@@ -151,7 +163,7 @@ GMap make_hex_grid(const HexGridOptions& options) {
 
   static const HexTemplate t = make_hex_template();
   GMap map(3);
-  map.append_darts(48 * static_cast<std::size_t>(hexes));
+  map.append_darts(48 * static_cast<std::size_t>(hexes), /*free_darts=*/false);  // all written below
   std::array<std::span<Dart>, 4> a{map.alpha_array_for_building(0), map.alpha_array_for_building(1),
                                    map.alpha_array_for_building(2), map.alpha_array_for_building(3)};
   auto& vertex = map.cell_ids_for_building(kVertex);

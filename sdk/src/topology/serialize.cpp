@@ -95,7 +95,7 @@ class Writer {
     u32(static_cast<std::uint32_t>(s.size()));
     bytes(s.data(), s.size());
   }
-  void u32s(const std::vector<std::uint32_t>& v) { bytes(v.data(), v.size() * 4); }
+  void u32s(std::span<const std::uint32_t> v) { bytes(v.data(), v.size() * 4); }
 
  private:
   std::ostream& out_;
@@ -260,7 +260,7 @@ GMap GMapSerializer::load(std::span<const std::byte> bytes, const std::string& s
                    ") = " + std::to_string(alpha[d]) + ": expected a dart below the capacity " +
                    std::to_string(capacity),
                at + 4 * d);
-    map.alpha_[i] = std::move(alpha);
+    map.alpha_[i].assign(alpha.begin(), alpha.end());
   }
   const auto dead =
       static_cast<std::uint64_t>(std::count(map.alpha_[0].begin(), map.alpha_[0].end(), kNoDart));

@@ -30,6 +30,28 @@ namespace morphomap {
 inline constexpr unsigned kDartLevel = kMaxDimension + 1;
 
 namespace detail {
+/// Leaves new elements uninitialised on resize(n): builders overwrite every involution entry, so
+/// zeroing 4 bytes per dart per alpha first would be wasted memory traffic.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    if constexpr (sizeof...(Args) == 0) {
+      ::new (static_cast<void*>(p)) U;
+    } else {
+      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+  }
+};
+using DartArray = std::vector<Dart, UninitializedAllocator<Dart>>;
+
 /// The cell ids and attribute columns of one cell dimension (or of the darts themselves).
 struct CellLevel {
   bool numbered = false;               // cell ids exist for this dimension
@@ -102,8 +124,10 @@ class GMap {
   /// (attributes default-initialised). Deleted darts are recycled first.
   Dart add_dart();
   /// Appends `count` new free darts at the end and returns the first: builders fill them directly.
-  /// Cell ids are not assigned; call rebuild_cell_ids() after linking them.
-  Dart append_darts(std::size_t count);
+  /// Cell ids are not assigned; call rebuild_cell_ids() after linking them. With
+  /// `free_darts = false` the new involution entries are left unwritten: the caller must write
+  /// every alpha_i of every new dart before anything reads the map.
+  Dart append_darts(std::size_t count, bool free_darts = true);
   void reserve(std::size_t darts);
 
   /// Removes a dart that is free for every alpha (an isolated dart).
@@ -226,7 +250,7 @@ class GMap {
   void grow_dart_columns();
 
   unsigned dimension_;
-  std::vector<std::vector<Dart>> alpha_;  // alpha_[i][dart]
+  std::vector<detail::DartArray> alpha_;  // alpha_[i][dart]
   std::vector<Dart> free_darts_;
   // levels_[dim] for dim in [0, n], levels_[n + 1] for the darts (kDartLevel maps to it).
   std::vector<std::unique_ptr<Level>> levels_;

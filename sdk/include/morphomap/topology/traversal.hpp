@@ -33,30 +33,37 @@ inline unsigned mask_bits(OrbitMask mask) {
   return n;
 }
 
-/// Orbits of at most two involutions are paths or cycles: walk them without marks.
-/// Returns false if f asked to stop.
+/// Orbits of at most two involutions are paths or cycles: walk them without marks, alternating
+/// alpha_a and alpha_b from d until back at d (a cycle) or at a free dart (a path: then walk the
+/// other way from d). Returns false if f asked to stop.
 template <class F>
 bool walk_two(const GMap& m, Dart d, unsigned a, unsigned b, F& f) {
   if (!call_continue(f, d)) return false;
-  // walk alternating a, b from d until back at d (cycle) or blocked (path end)
+  const Dart* A = m.alpha_array(a).data();
+  const Dart* B = m.alpha_array(b).data();
   Dart cur = d;
-  unsigned next = a;
   for (;;) {
-    const Dart nxt = m.alpha(next, cur);
-    if (nxt == cur) break;  // blocked: path, walk the other way from d
-    if (nxt == d) return true;  // closed cycle
+    Dart nxt = A[cur];
+    if (nxt == cur) break;  // a path: walk the other way from d
+    if (nxt == d) return true;
     if (!call_continue(f, nxt)) return false;
     cur = nxt;
-    next = next == a ? b : a;
+    nxt = B[cur];
+    if (nxt == cur) break;
+    if (nxt == d) return true;  // a cycle, closed
+    if (!call_continue(f, nxt)) return false;
+    cur = nxt;
   }
   cur = d;
-  next = b;
   for (;;) {
-    const Dart nxt = m.alpha(next, cur);
+    Dart nxt = B[cur];
     if (nxt == cur) return true;
     if (!call_continue(f, nxt)) return false;
     cur = nxt;
-    next = next == a ? b : a;
+    nxt = A[cur];
+    if (nxt == cur) return true;
+    if (!call_continue(f, nxt)) return false;
+    cur = nxt;
   }
 }
 
@@ -153,8 +160,9 @@ void foreach_orbit(const GMap& m, OrbitMask mask, F&& f) {
   const unsigned a = bits ? detail::lowest_bit(mask) : 0;
   const unsigned b = bits > 1 ? detail::lowest_bit(mask & ~alpha_bit(a)) : 0;
   auto mark = [&](Dart x) { visited.mark(x); };
+  const Dart* alpha0 = m.alpha_array(0).data();  // a deleted dart has alpha_0 == kNoDart
   for (Dart d = 0; d < n; ++d) {
-    if (!m.is_alive(d) || visited.is_marked(d)) continue;
+    if (alpha0[d] == kNoDart || visited.is_marked(d)) continue;
     if (!detail::call_continue(f, d)) return;
     if (bits == 2) {
       detail::walk_two(m, d, a, b, mark);  // vertices, edges and faces of a 2-map
