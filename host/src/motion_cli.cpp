@@ -4,10 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <ostream>
+
+#include <unistd.h>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -109,6 +113,30 @@ int convert(const fs::path& in, const fs::path& out) {
   return kOk;
 }
 
+// One progress report after frame f of frames: a redrawn bar on a terminal, else a line every
+// `every` frames (0: about ten lines a run) and at the last frame.
+void simulate_progress(std::ostream& out, bool tty, std::uint32_t every, std::uint32_t f,
+                       std::uint32_t frames, std::chrono::duration<double> elapsed) {
+  const std::uint32_t done = f + 1;
+  const double seconds = elapsed.count();
+  const double rate = seconds > 0 ? done / seconds : 0.0;
+  const double eta = rate > 0 ? (frames - done) / rate : 0.0;
+  char line[160];
+  if (tty) {
+    constexpr int kWidth = 30;
+    const int filled = frames ? static_cast<int>(std::uint64_t{kWidth} * done / frames) : kWidth;
+    std::snprintf(line, sizeof line, "\r[%-*.*s] frame %u/%u  %.1f frames/s  ETA %.0fs ", kWidth,
+                  filled, "##############################", done, frames, rate, eta);
+    out << line << (done == frames ? "\n" : "") << std::flush;
+    return;
+  }
+  const std::uint32_t n = every ? every : std::max<std::uint32_t>(1, (frames + 9) / 10);
+  if (done % n != 0 && done != frames) return;
+  std::snprintf(line, sizeof line, "frame %u/%u  %.1f frames/s  %.1fs elapsed\n", done, frames,
+                rate, seconds);
+  out << line << std::flush;
+}
+
 template <class F>
 int guarded(const char* command, F&& body) {
   try {
@@ -154,26 +182,58 @@ Subcommand add_simulate_command(CLI::App& app) {
   struct Options {
     fs::path scene, out;
     std::optional<std::uint32_t> frames;
+    std::uint32_t every = 0;
+    bool quiet = false;
   };
   auto options = std::make_shared<Options>();
   simulate_cmd->add_option("scene", options->scene, "the scene (JSON)")
       ->required()
       ->check(CLI::ExistingFile);
-  simulate_cmd->add_option("-o,--out", options->out, "the cache to write (.pc2, .mdd or .csv)")
+  simulate_cmd
+      ->add_option("-o,--out", options->out,
+                   "the cache to write (.pc2, .mdd or .csv); OUT.json beside it names the point "
+                   "groups, the scene's layout and the breaks")
       ->required();
   simulate_cmd->add_option("--frames", options->frames, "override the scene's frame count");
+  simulate_cmd->add_option("--progress-every", options->every,
+                           "without a terminal, a progress line every N frames (default: 10 "
+                           "lines per run)");
+  simulate_cmd->add_flag("-q,--quiet", options->quiet, "no progress");
   return {simulate_cmd, [options] {
             return guarded("simulate", [&] {
               const auto scene = load_scene(options->scene);
               format_from_extension(options->out);  // refuse a bad name before the run
               const auto start = std::chrono::steady_clock::now();
-              const auto afs = simulate(scene, options->frames);
+              SimulationOptions run;
+              run.frames = options->frames;
+              const bool tty = ::isatty(STDERR_FILENO) != 0;
+              if (!options->quiet)
+                run.on_frame = [&, tty](std::uint32_t f, std::uint32_t frames) {
+                  simulate_progress(std::cerr, tty, options->every, f, frames,
+                                    std::chrono::steady_clock::now() - start);
+                };
+              const auto result = run_simulation(scene, run);
               const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-              write_motion(afs, options->out);
-              const double steps = afs.frames() > 0 ? double(afs.frames() - 1) * scene.substeps : 0;
+              write_motion(result.motion, options->out);
+              fs::path sidecar = options->out;
+              sidecar += ".json";
+              write_simulation_sidecar(sidecar, scene, result, options->out.filename().string());
+              const double steps = static_cast<double>(result.steps);
               std::cout << "wrote " << options->out.string() << " (" << scene.mass_count()
-                        << " masses, " << scene.links.size() << " links, " << afs.frames()
-                        << " frames; " << steps / std::max(took.count(), 1e-9) << " steps/s)\n";
+                        << " masses, " << scene.links.size() << " links, " << result.motion.frames()
+                        << " frames; " << steps / std::max(took.count(), 1e-9) << " steps/s) and "
+                        << sidecar.string() << "\n";
+              constexpr std::size_t kShown = 50;
+              for (std::size_t i = 0; i < result.breaks.size() && i < kShown; ++i) {
+                const auto& b = result.breaks[i];
+                std::cout << "break: link " << b.link << " (masses " << b.a << "-" << b.b
+                          << ") at frame " << b.frame << " (step " << b.step << ", t " << b.time
+                          << " s, elongation " << b.elongation << ")\n";
+              }
+              if (result.breaks.size() > kShown)
+                std::cout << "... and " << result.breaks.size() - kShown << " more breaks (all in "
+                          << sidecar.string() << ")\n";
+              std::cout << result.breaks.size() << " links broke\n";
               return kOk;
             });
           }};

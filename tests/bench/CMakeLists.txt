@@ -3,6 +3,16 @@
 find_package(benchmark REQUIRED)
 find_package(CGAL QUIET)
 
+# simulator_bench: the mass-interaction simulator stepping a cloth of up to ~1,000,000 links
+# (goal: >= 20 steps/s at 1M links). Smoke run: the 16 x 16 cloth only.
+add_executable(simulator_bench simulator_bench.cpp)
+target_link_libraries(simulator_bench PRIVATE morphomap_sdk benchmark::benchmark TBB::tbb)
+morphomap_target_warnings(simulator_bench)
+add_test(NAME simulator_bench_smoke
+  COMMAND simulator_bench "--benchmark_filter=/16/" --benchmark_min_time=0)
+set_tests_properties(simulator_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
 if(NOT CGAL_FOUND)
   message(WARNING "CGAL not found: gmap_bench (MorphoMap vs CGAL) is not built (cmake/setup-debian.sh installs libcgal-dev)")
   return()

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include "morphomap/motion/mass_interaction.hpp"
 #include "morphomap/motion/point_cache.hpp"
@@ -192,6 +193,323 @@ TEST(SceneJson, ReadsBuildersMassesLinksAndNamesTheCulprit) {
                            "links": [{"type": "cohesive", "masses": [0, 1]}]})"),
             "/links/0/break_elongation");
   EXPECT_EQ(pointer_of("{"), "");
+}
+
+// Two free masses joined by a spring: e'' = -k (1/m1 + 1/m2) e, period 2 pi / omega.
+TEST(Simulator, TwoMassSpringHasTheAnalyticPeriod) {
+  MassInteractionScene scene;
+  scene.gravity = glm::dvec3(0.0);
+  scene.frame_rate = 24;
+  scene.substeps = 10;
+  const double m1 = 1.0, m2 = 3.0, k = 30.0;
+  scene.add_mass({0, 0, 0}, m1);
+  scene.add_mass({1.1, 0, 0}, m2);
+  scene.add_link({LinkType::spring, 0, 1, k, 0.0, 1.0, 0.0, {}});
+  const double period = 2 * M_PI / std::sqrt(k * (1 / m1 + 1 / m2));
+  MassInteractionSimulator sim(scene);
+  auto elongation = [&] { return glm::distance(sim.positions()[0], sim.positions()[1]) - 1.0; };
+  std::vector<double> crossings;  // e from + to -, linearly interpolated
+  double e = elongation();
+  while (crossings.size() < 11) {
+    const double t = sim.time();
+    sim.step();
+    const double next = elongation();
+    if (e > 0 && next <= 0) crossings.push_back(t + sim.time_step() * e / (e - next));
+    e = next;
+    ASSERT_LT(sim.time(), 100 * period);
+  }
+  const double measured = (crossings.back() - crossings.front()) / 10;
+  EXPECT_NEAR(measured, period, 0.005 * period);
+  std::printf("two-mass spring: period %.6f s, analytic %.6f s (%.2e relative)\n", measured, period,
+              std::abs(measured - period) / period);
+}
+
+TEST(Simulator, EnergyStaysWithinOnePercentOverTenThousandSteps) {
+  MassInteractionScene scene;
+  scene.gravity = glm::dvec3(0.0);
+  const double m[3] = {1.0, 2.0, 0.5}, k = 20.0;
+  scene.add_mass({0, 0, 0}, m[0], false, {0, 0.3, 0});
+  scene.add_mass({1.2, 0, 0}, m[1]);
+  scene.add_mass({2.0, 0.5, 0}, m[2], false, {0, 0, 0.4});
+  scene.add_link({LinkType::spring, 0, 1, k, 0.0, 1.0, 0.0, {}});
+  scene.add_link({LinkType::spring, 1, 2, 2 * k, 0.0, 1.0, 0.0, {}});
+  MassInteractionSimulator sim(scene);
+  const double dt = sim.time_step();  // omega_max dt ~ 0.05: stable
+  auto energy = [&](std::span<const glm::dvec3> before, std::span<const glm::dvec3> now,
+                    std::span<const glm::dvec3> after) {
+    double total = 0;
+    for (int i = 0; i < 3; ++i) {
+      const glm::dvec3 v = (after[i] - before[i]) / (2 * dt);
+      total += 0.5 * m[i] * glm::dot(v, v);
+    }
+    const double e01 = glm::distance(now[0], now[1]) - 1.0,
+                 e12 = glm::distance(now[1], now[2]) - 1.0;
+    return total + 0.5 * k * e01 * e01 + 0.5 * 2 * k * e12 * e12;
+  };
+  std::vector<glm::dvec3> before(3), now(3);
+  auto copy = [](std::span<const glm::dvec3> from, std::vector<glm::dvec3>& to) {
+    to.assign(from.begin(), from.end());
+  };
+  copy(sim.previous_positions(), before);
+  copy(sim.positions(), now);
+  sim.step();
+  const double e0 = energy(before, now, sim.positions());
+  double worst = 0;
+  for (int n = 0; n < 10000; ++n) {
+    copy(sim.previous_positions(), before);
+    copy(sim.positions(), now);
+    sim.step();
+    worst = std::max(worst, std::abs(energy(before, now, sim.positions()) - e0) / e0);
+  }
+  EXPECT_LT(worst, 0.01);
+  std::printf("3 masses, 10000 steps: worst relative energy drift %.2e\n", worst);
+}
+
+// Two masses pulled apart; the cohesive link breaks at the first frame whose state is past the
+// threshold, is logged once, and stays broken when a plain spring brings the masses back.
+TEST(Simulator, CohesiveBreakIsLoggedAtTheFirstFramePastTheThresholdAndNeverReforms) {
+  for (const std::uint32_t substeps : {1u, 4u}) {
+    MassInteractionScene scene;
+    scene.gravity = glm::dvec3(0.0);
+    scene.frame_rate = 100;
+    scene.substeps = substeps;
+    scene.frames = 400 / substeps;
+    scene.add_mass({0, 0, 0}, 1.0, true);
+    scene.add_mass({1, 0, 0}, 1.0, false, {1.0, 0, 0});
+    const double threshold = 0.05;
+    scene.add_link({LinkType::cohesive, 0, 1, 5.0, 0.0, 1.0, threshold, {}});
+    scene.add_link({LinkType::spring, 0, 1, 100.0, 0.0, 1.0, 0.0, {}});  // amplitude 0.1
+    // The reference: step by step, the first state whose elongation exceeds the threshold.
+    MassInteractionSimulator sim(scene);
+    std::int64_t first_past = -1;
+    bool came_back = false;
+    for (std::uint64_t n = 0; n < 400; ++n) {
+      const double e = glm::distance(sim.positions()[0], sim.positions()[1]) - 1.0;
+      if (first_past < 0 && e > threshold) first_past = static_cast<std::int64_t>(n);
+      if (first_past >= 0 && e < 0) came_back = true;
+      sim.step();
+      ASSERT_EQ(sim.link_broken(0), first_past >= 0) << n;  // breaks then, never re-forms
+    }
+    ASSERT_GE(first_past, 1);
+    EXPECT_TRUE(came_back);
+    const auto run = run_simulation(scene);
+    ASSERT_EQ(run.breaks.size(), 1u) << substeps;
+    const auto& b = run.breaks[0];
+    EXPECT_EQ(b.link, 0u);
+    EXPECT_EQ(b.step, static_cast<std::uint64_t>(first_past));
+    EXPECT_EQ(b.frame, (first_past + substeps - 1) / substeps);
+    EXPECT_GT(b.elongation, threshold);
+    if (substeps == 1) {
+      // The frame of the log is the first frame of the cache past the threshold.
+      std::uint32_t f = 0;
+      while (glm::distance(run.motion.frame(f)[0], run.motion.frame(f)[1]) - 1.0f <= threshold) ++f;
+      EXPECT_EQ(b.frame, f);
+    }
+  }
+}
+
+TEST(Simulator, ContactRepelsOnlyBelowItsDistance) {
+  MassInteractionScene scene;
+  scene.gravity = {0, -9.81, 0};
+  scene.frames = 96;
+  scene.add_mass({0, 0, 0}, 1.0, true);  // the floor
+  scene.add_mass({0, 1, 0}, 0.1);
+  LinkSpec contact;
+  contact.type = LinkType::contact;
+  contact.a = 0;
+  contact.b = 1;
+  contact.stiffness = 2000;
+  contact.damping = 0.5;
+  contact.rest_length = 0.5;
+  scene.add_link(contact);
+  const auto afs = simulate(scene);
+  float lowest = 1;
+  for (std::uint32_t f = 0; f < afs.frames(); ++f) {
+    const float y = afs.frame(f)[1].y;
+    lowest = std::min(lowest, y);
+    const double t = f / scene.frame_rate;
+    if (1 - 9.81 * t * t / 2 > 0.5 + 1e-3) {  // before it touches: an exact free fall
+      EXPECT_NEAR(y, 1 - 9.81 * t * t / 2, 1e-5) << f;
+    }
+  }
+  EXPECT_GT(lowest, 0.4f);  // the contact held it above the floor
+  EXPECT_LT(lowest, 0.5f);
+  EXPECT_GT(afs.frame(afs.frames() - 1)[1].y, 0.4f);
+}
+
+TEST(SceneBuilders, ClothQuadCentresPinnedPulledAndFrailty) {
+  MassInteractionScene scene;
+  scene.gravity = glm::dvec3(0.0);
+  scene.frames = 60;
+  ClothGridOptions o;
+  o.columns = 10;
+  o.rows = 6;
+  o.spacing = 0.1;
+  o.origin = {1, 2, 0};
+  o.pin = ClothPin::none;
+  o.pinned_borders = kBorderLeft;
+  o.pulled_borders = kBorderRight;
+  o.pull_velocity = {0.2, 0, 0};
+  o.frailty.enabled = true;
+  o.frailty.axis = 0;
+  o.frailty.at = 0.5;
+  o.frailty.break_elongation = 0.005;
+  add_cloth_grid(scene, o);
+  ASSERT_EQ(scene.mass_count(), 60u);
+  // Mass (c, r) at the centre of quad (c, r).
+  EXPECT_NEAR(scene.positions[2 * 10 + 3].x, 1 + 0.35, 1e-12);
+  EXPECT_NEAR(scene.positions[2 * 10 + 3].y, 2 + 0.25, 1e-12);
+  // Structural 2 (10 * 6) - 10 - 6, shear 2 * 9 * 5.
+  EXPECT_EQ(scene.links.size(), 2u * 60 - 16 + 90);
+  ASSERT_EQ(scene.layouts.size(), 1u);
+  EXPECT_EQ(scene.layouts[0].placement, "quad_centres");
+  EXPECT_EQ(scene.layouts[0].cells[0], 10u);
+  EXPECT_EQ(scene.layouts[0].cells[1], 6u);
+  // The band at x = 1.5 lies between columns 4 and 5: 6 horizontal + 2 * 5 shear links.
+  std::size_t frail = 0;
+  for (const auto& l : scene.links)
+    if (l.type == LinkType::cohesive) {
+      ++frail;
+      EXPECT_EQ(l.break_elongation, 0.005);
+      EXPECT_LT(std::min(scene.positions[l.a].x, scene.positions[l.b].x), 1.5);
+      EXPECT_GT(std::max(scene.positions[l.a].x, scene.positions[l.b].x), 1.5);
+    }
+  EXPECT_EQ(frail, 16u);
+  const auto run = run_simulation(scene);
+  const auto* pinned = run.motion.group("cloth.pinned");
+  const auto* pulled = run.motion.group("cloth.pulled");
+  ASSERT_TRUE(pinned && pulled && run.motion.group("cloth.frailty"));
+  EXPECT_EQ(pinned->points.size(), 6u);
+  EXPECT_EQ(pulled->points.size(), 6u);
+  const auto last = run.motion.frames() - 1;
+  const float t = static_cast<float>(last / scene.frame_rate);
+  for (const auto p : pulled->points)
+    EXPECT_NEAR(run.motion.frame(last)[p].x, run.motion.frame(0)[p].x + 0.2f * t, 1e-4);
+  for (const auto p : pinned->points) EXPECT_EQ(run.motion.frame(last)[p], run.motion.frame(0)[p]);
+  // Pulled apart, it tears in the band, and only there.
+  ASSERT_FALSE(run.breaks.empty());
+  for (const auto& b : run.breaks) EXPECT_EQ(scene.links[b.link].type, LinkType::cohesive);
+}
+
+TEST(SceneBuilders, ThickPlateHasTwoMaterialsAndTheBoxIsPressed) {
+  MassInteractionScene scene;
+  ThickPlateOptions plate;
+  plate.nx = 6;
+  plate.ny = 4;
+  plate.nz = 2;
+  plate.hard_begin = {0, 0, 0};
+  plate.hard_end = {3, 4, 2};
+  plate.pinned_faces = kFaceXMin | kFaceXMax;
+  add_thick_plate(scene, plate);
+  EXPECT_EQ(scene.mass_count(), 48u);
+  EXPECT_NEAR(scene.positions[0].x, 0.05, 1e-12);  // voxel centres
+  std::size_t hard = 0, soft = 0;
+  for (const auto& l : scene.links) {
+    const bool both = scene.positions[l.a].x < 0.3 && scene.positions[l.b].x < 0.3;
+    EXPECT_EQ(l.stiffness, both ? plate.hard.stiffness : plate.soft.stiffness);
+    (both ? hard : soft)++;
+  }
+  EXPECT_GT(hard, 0u);
+  EXPECT_GT(soft, 0u);
+  const auto groups = [&](const std::string& name) {
+    for (const auto& g : scene.groups)
+      if (g.name == name) return g.points.size();
+    return std::size_t{0};
+  };
+  EXPECT_EQ(groups("plate.hard"), 24u);
+  EXPECT_EQ(groups("plate.soft"), 24u);
+  EXPECT_EQ(groups("plate.pinned"), 16u);
+
+  DeformableBoxOptions box;
+  box.origin = {2, 0, 0};
+  const auto first = add_deformable_box(scene, box);
+  EXPECT_EQ(first, 48u);
+  EXPECT_EQ(groups("box.top"), 16u);
+  EXPECT_EQ(scene.layouts.size(), 2u);
+  scene.frames = 24;
+  const auto afs = simulate(scene);
+  for (const auto& g : afs.groups()) {
+    if (g.name == "box.top") {
+      for (const auto p : g.points)  // driven at press_velocity for 23 frames
+        EXPECT_NEAR(afs.frame(23)[p].y, afs.frame(0)[p].y - 0.05f * 23 / 24, 1e-4);
+    }
+    if (g.name == "box.bottom" || g.name == "plate.pinned") {
+      for (const auto p : g.points) EXPECT_EQ(afs.frame(23)[p], afs.frame(0)[p]);
+    }
+  }
+}
+
+TEST(SceneJson, NewBuildersContactAndTheirCulprits) {
+  const auto scene = parse_scene(R"({
+    "frames": 4,
+    "builders": [
+      {"type": "cloth", "columns": 4, "rows": 3, "pin": ["left", "bottom"], "pull": ["right"],
+       "pull_velocity": [0.1, 0, 0], "frailty": {"axis": "y", "at": 0.5, "break_elongation": 0.01}},
+      {"type": "thick_plate", "size": [3, 2, 2], "hard": {"stiffness": 900},
+       "hard_region": [[0, 0, 0], [1, 2, 2]], "pin": ["z-"]},
+      {"type": "deformable_box", "size": [2, 3, 2], "press_velocity": [0, 0, 0]}
+    ],
+    "masses": [{"position": [9, 0, 0], "driven": true, "velocity": [1, 0, 0]}],
+    "links": [{"type": "contact", "masses": [0, 36], "stiffness": 10, "rest_length": 0.5}]
+  })");
+  EXPECT_EQ(scene.mass_count(), 12u + 12u + 12u + 1u);
+  EXPECT_EQ(scene.fixed[36], kMassDriven);
+  EXPECT_EQ(scene.links.back().type, LinkType::contact);
+  EXPECT_EQ(scene.layouts.size(), 3u);
+  EXPECT_EQ(scene.fixed[3], kMassDriven);  // the bottom-right corner: pulled wins
+  EXPECT_EQ(scene.fixed[1], kMassFixed);   // bottom border
+  EXPECT_EQ(simulate(scene).frames(), 4u);
+
+  auto pointer_of = [](const char* text) {
+    try {
+      parse_scene(text, "bad.json");
+    } catch (const SceneError& e) {
+      return e.pointer();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "cloth", "pull": ["up"]}]})"),
+            "/builders/0/pull/0");
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "cloth", "frailty": {"axis": "z"}}]})"),
+            "/builders/0/frailty/axis");
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "cloth", "frailty": {"at": 2}}]})"),
+            "/builders/0/frailty/at");
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "thick_plate", "hard_region": [1, 2]}]})"),
+            "/builders/0/hard_region");
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "thick_plate", "soft": {"stifness": 1}}]})"),
+            "/builders/0/soft/stifness");
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "thick_plate", "pin": ["w"]}]})"),
+            "/builders/0/pin/0");
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "deformable_box", "size": [1, 2, 2]}]})"),
+            "/builders/0/size/0");
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "sphere"}]})"), "/builders/0/type");
+  EXPECT_EQ(pointer_of(R"({"masses": [{"position": [0,0,0], "fixed": true, "driven": true}]})"),
+            "/masses/0/driven");
+}
+
+TEST(SceneJson, SidecarNamesGroupsLayoutAndBreaks) {
+  MassInteractionScene scene;
+  scene.gravity = glm::dvec3(0.0);
+  TwoTetrahedraOptions o;
+  add_two_tetrahedra(scene, o);
+  ClothGridOptions cloth;
+  cloth.columns = 3;
+  cloth.rows = 2;
+  add_cloth_grid(scene, cloth);
+  const auto run = run_simulation(scene);
+  ASSERT_EQ(run.breaks.size(), 1u);
+  const auto j = nlohmann::json::parse(simulation_sidecar(scene, run, "out.pc2"));
+  EXPECT_EQ(j["cache"], "out.pc2");
+  EXPECT_EQ(j["masses"], scene.mass_count());
+  EXPECT_EQ(j["groups"]["tetrahedra.b"], (std::vector<int>{4, 5, 6, 7}));
+  EXPECT_EQ(j["groups"]["cloth.pinned"], (std::vector<int>{11, 12, 13}));
+  ASSERT_EQ(j["layout"].size(), 2u);
+  EXPECT_EQ(j["layout"][1]["placement"], "quad_centres");
+  EXPECT_EQ(j["layout"][1]["first_mass"], 8);
+  EXPECT_EQ(j["layout"][1]["cells"], (std::vector<int>{3, 2, 0}));
+  EXPECT_EQ(j["breaks"][0]["link"], run.breaks[0].link);
+  EXPECT_EQ(j["breaks"][0]["frame"], run.breaks[0].frame);
+  EXPECT_EQ(j["breaks"][0]["masses"], (std::vector<int>{0, 4}));
 }
 
 TEST(Simulator, ClothStepsPerSecond) {

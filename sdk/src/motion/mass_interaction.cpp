@@ -56,6 +56,8 @@ const char* to_string(LinkType type) {
       return "nonlinear";
     case LinkType::cohesive:
       return "cohesive";
+    case LinkType::contact:
+      return "contact";
   }
   return "?";
 }
@@ -67,6 +69,13 @@ std::uint32_t MassInteractionScene::add_mass(const glm::dvec3& position, double 
   masses.push_back(mass);
   fixed.push_back(is_fixed ? 1 : 0);
   return static_cast<std::uint32_t>(positions.size() - 1);
+}
+
+std::uint32_t MassInteractionScene::add_driven_mass(const glm::dvec3& position, double mass,
+                                                    const glm::dvec3& velocity) {
+  const auto m = add_mass(position, mass, false, velocity);
+  fixed[m] = kMassDriven;
+  return m;
 }
 
 void MassInteractionScene::validate() const {
@@ -84,6 +93,7 @@ void MassInteractionScene::validate() const {
     if (!finite(velocities[m])) bad(at + "/velocity", "expected three finite numbers");
     if (!(std::isfinite(masses[m]) && masses[m] > 0.0))
       bad(at + "/mass", "expected a positive finite mass, not " + std::to_string(masses[m]));
+    if (fixed[m] > kMassDriven) bad(at + "/fixed", "expected free, fixed or driven");
   }
   for (std::size_t l = 0; l < links.size(); ++l) {
     const auto& k = links[l];
@@ -115,7 +125,9 @@ void MassInteractionScene::validate() const {
 }
 
 MassInteractionSimulator::MassInteractionSimulator(const MassInteractionScene& scene)
-    : dt_(1.0 / (scene.frame_rate * scene.substeps)), gravity_(scene.gravity) {
+    : dt_(1.0 / (scene.frame_rate * scene.substeps)),
+      substeps_(scene.substeps),
+      gravity_(scene.gravity) {
   scene.validate();
   const std::size_t n = scene.positions.size();
   const std::size_t links = scene.links.size();
@@ -166,13 +178,15 @@ MassInteractionSimulator::MassInteractionSimulator(const MassInteractionScene& s
 
   // x(-1) = x0 - v0 dt + a0 dt^2 / 2, with a0 the acceleration at t = 0 (dampers see v0): the
   // scheme is then second-order from the first step, and exact for a free fall.
+  // A driven mass has no acceleration: x(-1) = x0 - v0 dt, and the scheme moves it at v0.
   for (std::size_t m = 0; m < n; ++m)
-    x_prev_[m] = fixed_[m] ? x_[m] : x_[m] - scene.velocities[m] * dt_;
+    x_prev_[m] = fixed_[m] == kMassFixed ? x_[m] : x_[m] - scene.velocities[m] * dt_;
   link_forces(/*may_break=*/false);
   integrate();  // x_next = 2 x0 - x(-1) + a0 dt^2 = x0 + v0 dt + a0 dt^2
   for (std::size_t m = 0; m < n; ++m) {
+    if (fixed_[m] != kMassFree) continue;
     const glm::dvec3 half_a_dt2 = 0.5 * (x_next_[m] - x_[m] - (x_[m] - x_prev_[m]));
-    x_prev_[m] = fixed_[m] ? x_[m] : x_[m] - scene.velocities[m] * dt_ + half_a_dt2;
+    x_prev_[m] = x_[m] - scene.velocities[m] * dt_ + half_a_dt2;
   }
 }
 
@@ -193,8 +207,13 @@ void MassInteractionSimulator::link_forces(bool may_break) {
         broken_[l] = 1;
         broken_at_[l] = step;
         force_[l] = glm::dvec3(0.0);
+        any_break_.store(true, std::memory_order_relaxed);
         return;
       }
+    }
+    if (type_[l] == LinkType::contact && !(e < 0.0)) {
+      force_[l] = glm::dvec3(0.0);
+      return;
     }
     glm::dvec3 f(0.0);
     if (length > 0.0) {
@@ -214,8 +233,12 @@ void MassInteractionSimulator::link_forces(bool may_break) {
 void MassInteractionSimulator::integrate() {
   const double dt2 = dt_ * dt_;
   parallel(x_.size(), [&](std::size_t m) {
-    if (fixed_[m]) {
+    if (fixed_[m] == kMassFixed) {
       x_next_[m] = x_[m];
+      return;
+    }
+    if (fixed_[m] == kMassDriven) {
+      x_next_[m] = 2.0 * x_[m] - x_prev_[m];
       return;
     }
     glm::dvec3 f = gravity_ / inverse_mass_[m];
@@ -231,8 +254,27 @@ void MassInteractionSimulator::integrate() {
   });
 }
 
+void MassInteractionSimulator::log_breaks() {
+  // Rare: only on a step where some link broke, in ascending link order (deterministic).
+  any_break_.store(false, std::memory_order_relaxed);
+  const auto step = static_cast<std::int64_t>(steps_);
+  for (std::size_t l = 0; l < broken_at_.size(); ++l) {
+    if (broken_at_[l] != step) continue;
+    LinkBreak b;
+    b.link = static_cast<std::uint32_t>(l);
+    b.a = a_[l];
+    b.b = b_[l];
+    b.step = steps_;
+    b.frame = static_cast<std::uint32_t>((steps_ + substeps_ - 1) / substeps_);
+    b.time = static_cast<double>(steps_) * dt_;
+    b.elongation = glm::distance(x_[b.a], x_[b.b]) - rest_[l];
+    breaks_.push_back(b);
+  }
+}
+
 void MassInteractionSimulator::step() {
   link_forces(/*may_break=*/true);
+  if (any_break_.load(std::memory_order_relaxed)) log_breaks();
   integrate();
   // Rotate the three position buffers: no copy, no allocation.
   std::swap(x_prev_, x_);
@@ -246,10 +288,17 @@ std::uint32_t MassInteractionSimulator::broken_links() const {
 
 AnimationFunctionsSet simulate(const MassInteractionScene& scene,
                                std::optional<std::uint32_t> frames) {
+  SimulationOptions options;
+  options.frames = frames;
+  return run_simulation(scene, options).motion;
+}
+
+SimulationResult run_simulation(const MassInteractionScene& scene,
+                                const SimulationOptions& options) {
   MassInteractionSimulator simulator(scene);
   MotionInfo info;
   info.points = scene.mass_count();
-  info.frames = frames.value_or(scene.frames);
+  info.frames = options.frames.value_or(scene.frames);
   info.dimension = 3;
   info.frame_rate = scene.frame_rate;
   info.start_time = 0.0;
@@ -263,8 +312,10 @@ AnimationFunctionsSet simulate(const MassInteractionScene& scene,
     for (std::size_t m = 0; m < x.size(); ++m)
       for (int c = 0; c < 3; ++c)
         out[m * 3 + static_cast<std::size_t>(c)] = static_cast<float>(x[m][c]);
+    if (options.on_frame) options.on_frame(f, info.frames);
   }
-  return afs;
+  SimulationResult result{std::move(afs), simulator.breaks(), simulator.steps()};
+  return result;
 }
 
 }  // namespace morphomap

@@ -17,6 +17,9 @@ namespace {
 
 using nlohmann::json;
 
+constexpr const char* kBuilders =
+    "\"cloth\", \"lattice\", \"thick_plate\", \"deformable_box\" or \"two_tetrahedra\"";
+
 std::string escape(const std::string& key) {
   std::string out;
   for (const char c : key) {
@@ -118,15 +121,57 @@ class SceneReader {
     return out;
   }
 
+  void size3(const json& j, const std::string& at, std::uint32_t& nx, std::uint32_t& ny,
+             std::uint32_t& nz, std::uint32_t min) const {
+    if (!j.contains("size")) return;
+    const auto& s = j["size"];
+    if (!s.is_array() || s.size() != 3) fail(at + "/size", "expected [nx, ny, nz]");
+    nx = count_value(s[0], at + "/size/0", min);
+    ny = count_value(s[1], at + "/size/1", min);
+    nz = count_value(s[2], at + "/size/2", min);
+  }
+
+  std::uint8_t borders(const json& j, const std::string& at) const {
+    if (!j.is_array()) fail(at, "expected an array of borders (\"left\", ...)");
+    std::uint8_t bits = 0;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::string name = j[i].is_string() ? j[i].get<std::string>() : "";
+      if (name == "left")
+        bits |= kBorderLeft;
+      else if (name == "right")
+        bits |= kBorderRight;
+      else if (name == "bottom")
+        bits |= kBorderBottom;
+      else if (name == "top")
+        bits |= kBorderTop;
+      else
+        fail(at + "/" + std::to_string(i), "expected \"left\", \"right\", \"bottom\" or \"top\"");
+    }
+    return bits;
+  }
+
+  LinkMaterial material(const json& j, const std::string& at, const char* key,
+                        LinkMaterial fallback) const {
+    if (!j.contains(key)) return fallback;
+    const auto& m = j[key];
+    const std::string p = at + "/" + key;
+    object(m, p, {"stiffness", "damping", "break_elongation"});
+    fallback.stiffness = number(m, p, "stiffness", fallback.stiffness, 0.0);
+    fallback.damping = number(m, p, "damping", fallback.damping, 0.0);
+    fallback.break_elongation = number(m, p, "break_elongation", fallback.break_elongation, 0.0);
+    return fallback;
+  }
+
   void builder(MassInteractionScene& scene, const json& j, const std::string& at) const {
     if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-      fail(at + "/type", "expected the builder type: \"cloth\", \"lattice\" or \"two_tetrahedra\"");
+      fail(at + "/type", std::string("expected the builder type: ") + kBuilders);
     const auto type = j["type"].get<std::string>();
     try {
       if (type == "cloth") {
         object(j, at,
                {"type", "columns", "rows", "spacing", "origin", "mass", "stiffness",
-                "shear_stiffness", "damping", "break_elongation", "pin", "name"});
+                "shear_stiffness", "damping", "break_elongation", "placement", "pin", "pull",
+                "pull_velocity", "frailty", "name"});
         ClothGridOptions o;
         o.columns = count(j, at, "columns", o.columns, 2);
         o.rows = count(j, at, "rows", o.rows, 2);
@@ -137,15 +182,49 @@ class SceneReader {
         o.shear_stiffness = number(j, at, "shear_stiffness", o.shear_stiffness, 0.0);
         o.damping = number(j, at, "damping", o.damping, 0.0);
         o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
-        const auto pin = text(j, at, "pin", "top_row");
-        if (pin == "none")
-          o.pin = ClothPin::none;
-        else if (pin == "top_row")
-          o.pin = ClothPin::top_row;
-        else if (pin == "top_corners")
-          o.pin = ClothPin::top_corners;
+        const auto placement = text(j, at, "placement", "quad_centres");
+        if (placement == "quad_centres")
+          o.placement = ClothPlacement::quad_centres;
+        else if (placement == "vertices")
+          o.placement = ClothPlacement::vertices;
         else
-          fail(at + "/pin", "expected \"top_row\", \"top_corners\" or \"none\"");
+          fail(at + "/placement", "expected \"quad_centres\" or \"vertices\"");
+        if (j.contains("pin") && j["pin"].is_array()) {
+          o.pin = ClothPin::none;
+          o.pinned_borders = borders(j["pin"], at + "/pin");
+        } else {
+          const auto pin = text(j, at, "pin", "top_row");
+          if (pin == "none")
+            o.pin = ClothPin::none;
+          else if (pin == "top_row")
+            o.pin = ClothPin::top_row;
+          else if (pin == "top_corners")
+            o.pin = ClothPin::top_corners;
+          else
+            fail(at + "/pin",
+                 "expected \"top_row\", \"top_corners\", \"none\" or an array of borders");
+        }
+        if (j.contains("pull")) o.pulled_borders = borders(j["pull"], at + "/pull");
+        o.pull_velocity = vec3(j, at, "pull_velocity", o.pull_velocity);
+        if (j.contains("frailty")) {
+          const auto& f = j["frailty"];
+          const std::string fa = at + "/frailty";
+          object(f, fa, {"axis", "at", "width", "break_elongation", "stiffness_scale"});
+          o.frailty.enabled = true;
+          const auto axis = text(f, fa, "axis", "x");
+          if (axis != "x" && axis != "y") fail(fa + "/axis", "expected \"x\" or \"y\"");
+          o.frailty.axis = axis == "x" ? 0 : 1;
+          o.frailty.at = number(f, fa, "at", o.frailty.at);
+          if (o.frailty.at < 0.0 || o.frailty.at > 1.0)
+            fail(fa + "/at", "expected a fraction of the cloth in [0, 1]");
+          o.frailty.width = number(f, fa, "width", o.frailty.width, 0.0);
+          o.frailty.break_elongation =
+              number(f, fa, "break_elongation", o.frailty.break_elongation, 0.0);
+          if (!(o.frailty.break_elongation > 0.0))
+            fail(fa + "/break_elongation", "expected a positive break elongation");
+          o.frailty.stiffness_scale =
+              number(f, fa, "stiffness_scale", o.frailty.stiffness_scale, 0.0);
+        }
         o.name = text(j, at, "name", o.name);
         add_cloth_grid(scene, o);
       } else if (type == "lattice") {
@@ -153,13 +232,7 @@ class SceneReader {
                {"type", "size", "spacing", "origin", "mass", "stiffness", "damping", "diagonals",
                 "break_elongation", "name"});
         LatticeOptions o;
-        if (j.contains("size")) {
-          const auto& s = j["size"];
-          if (!s.is_array() || s.size() != 3) fail(at + "/size", "expected [nx, ny, nz]");
-          o.nx = count_value(s[0], at + "/size/0", 1);
-          o.ny = count_value(s[1], at + "/size/1", 1);
-          o.nz = count_value(s[2], at + "/size/2", 1);
-        }
+        size3(j, at, o.nx, o.ny, o.nz, 1);
         o.spacing = number(j, at, "spacing", o.spacing, 0.0);
         o.origin = vec3(j, at, "origin", o.origin);
         o.mass = number(j, at, "mass", o.mass, 0.0);
@@ -169,6 +242,66 @@ class SceneReader {
         o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
         o.name = text(j, at, "name", o.name);
         add_lattice(scene, o);
+      } else if (type == "thick_plate") {
+        object(j, at,
+               {"type", "size", "spacing", "origin", "mass", "soft", "hard", "hard_region",
+                "diagonals", "pin", "velocity", "name"});
+        ThickPlateOptions o;
+        size3(j, at, o.nx, o.ny, o.nz, 1);
+        o.spacing = number(j, at, "spacing", o.spacing, 0.0);
+        o.origin = vec3(j, at, "origin", o.origin);
+        o.mass = number(j, at, "mass", o.mass, 0.0);
+        o.soft = material(j, at, "soft", o.soft);
+        o.hard = material(j, at, "hard", o.hard);
+        if (j.contains("hard_region")) {
+          const auto& r = j["hard_region"];
+          const std::string ra = at + "/hard_region";
+          if (!r.is_array() || r.size() != 2 || !r[0].is_array() || r[0].size() != 3 ||
+              !r[1].is_array() || r[1].size() != 3)
+            fail(ra, "expected [[i0, j0, k0], [i1, j1, k1]], a half-open box of mass indices");
+          for (std::size_t a = 0; a < 3; ++a) {
+            o.hard_begin[a] = count_value(r[0][a], ra + "/0/" + std::to_string(a));
+            o.hard_end[a] = count_value(r[1][a], ra + "/1/" + std::to_string(a));
+          }
+        }
+        o.diagonals = boolean(j, at, "diagonals", o.diagonals);
+        if (j.contains("pin")) {
+          const auto& f = j["pin"];
+          if (!f.is_array()) fail(at + "/pin", "expected an array of faces (\"x-\", ..., \"z+\")");
+          for (std::size_t i = 0; i < f.size(); ++i) {
+            static const char* faces[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+            int bit = -1;
+            for (int b = 0; b < 6; ++b)
+              if (f[i].is_string() && f[i].get<std::string>() == faces[b]) bit = b;
+            if (bit < 0)
+              fail(at + "/pin/" + std::to_string(i),
+                   "expected \"x-\", \"x+\", \"y-\", \"y+\", \"z-\" or \"z+\"");
+            o.pinned_faces |= static_cast<std::uint8_t>(1u << bit);
+          }
+        }
+        o.velocity = vec3(j, at, "velocity", o.velocity);
+        o.name = text(j, at, "name", o.name);
+        add_thick_plate(scene, o);
+      } else if (type == "deformable_box") {
+        object(
+            j, at,
+            {"type", "size", "spacing", "origin", "mass", "stiffness", "damping",
+             "break_elongation", "diagonals", "fix_bottom", "press_velocity", "velocity", "name"});
+        DeformableBoxOptions o;
+        size3(j, at, o.nx, o.ny, o.nz, 2);
+        o.spacing = number(j, at, "spacing", o.spacing, 0.0);
+        o.origin = vec3(j, at, "origin", o.origin);
+        o.mass = number(j, at, "mass", o.mass, 0.0);
+        o.material.stiffness = number(j, at, "stiffness", o.material.stiffness, 0.0);
+        o.material.damping = number(j, at, "damping", o.material.damping, 0.0);
+        o.material.break_elongation =
+            number(j, at, "break_elongation", o.material.break_elongation, 0.0);
+        o.diagonals = boolean(j, at, "diagonals", o.diagonals);
+        o.fix_bottom = boolean(j, at, "fix_bottom", o.fix_bottom);
+        o.press_velocity = vec3(j, at, "press_velocity", o.press_velocity);
+        o.velocity = vec3(j, at, "velocity", o.velocity);
+        o.name = text(j, at, "name", o.name);
+        add_deformable_box(scene, o);
       } else if (type == "two_tetrahedra") {
         object(j, at,
                {"type", "center", "edge", "gap", "mass", "stiffness", "damping",
@@ -187,8 +320,7 @@ class SceneReader {
         o.name = text(j, at, "name", o.name);
         add_two_tetrahedra(scene, o);
       } else {
-        fail(at + "/type", "unknown builder \"" + type +
-                               "\"; expected \"cloth\", \"lattice\" or \"two_tetrahedra\"");
+        fail(at + "/type", "unknown builder \"" + type + "\"; expected " + kBuilders);
       }
     } catch (const std::invalid_argument& e) {
       fail(at, e.what());
@@ -196,10 +328,13 @@ class SceneReader {
   }
 
   void mass(MassInteractionScene& scene, const json& j, const std::string& at) const {
-    object(j, at, {"position", "mass", "velocity", "fixed"});
+    object(j, at, {"position", "mass", "velocity", "fixed", "driven"});
     if (!j.contains("position")) fail(at + "/position", "a mass needs a position [x, y, z]");
-    scene.add_mass(vec3(j, at, "position", {}), number(j, at, "mass", 1.0),
-                   boolean(j, at, "fixed", false), vec3(j, at, "velocity", glm::dvec3(0.0)));
+    const bool fixed = boolean(j, at, "fixed", false), driven = boolean(j, at, "driven", false);
+    if (fixed && driven) fail(at + "/driven", "a mass is fixed or driven, not both");
+    const auto m = scene.add_mass(vec3(j, at, "position", {}), number(j, at, "mass", 1.0), fixed,
+                                  vec3(j, at, "velocity", glm::dvec3(0.0)));
+    if (driven) scene.fixed[m] = kMassDriven;
   }
 
   void link(MassInteractionScene& scene, const json& j, const std::string& at) const {
@@ -217,10 +352,12 @@ class SceneReader {
       spec.type = LinkType::nonlinear;
     else if (type == "cohesive")
       spec.type = LinkType::cohesive;
+    else if (type == "contact")
+      spec.type = LinkType::contact;
     else
       fail(at + "/type",
-           "expected \"spring\", \"damper\", \"spring_damper\", \"nonlinear\" or "
-           "\"cohesive\"");
+           "expected \"spring\", \"damper\", \"spring_damper\", \"nonlinear\", "
+           "\"cohesive\" or \"contact\"");
     if (!j.contains("masses") || !j["masses"].is_array() || j["masses"].size() != 2)
       fail(at + "/masses", "expected the two masses [a, b] the link joins");
     spec.a = count_value(j["masses"][0], at + "/masses/0");
@@ -325,6 +462,54 @@ MassInteractionScene load_scene(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   return parse_scene(text.str(), file.string());
+}
+
+std::string simulation_sidecar(const MassInteractionScene& scene, const SimulationResult& result,
+                               const std::string& cache_name) {
+  nlohmann::ordered_json j;
+  j["morphomap_simulation"] = 1;
+  j["cache"] = cache_name;
+  j["masses"] = scene.mass_count();
+  j["links"] = scene.links.size();
+  j["frames"] = result.motion.frames();
+  j["frame_rate"] = scene.frame_rate;
+  j["substeps"] = scene.substeps;
+  j["time_step"] = 1.0 / (scene.frame_rate * scene.substeps);
+  j["steps"] = result.steps;
+  auto& groups = j["groups"] = nlohmann::ordered_json::object();
+  for (const auto& g : scene.groups) groups[g.name] = g.points;
+  auto& layout = j["layout"] = nlohmann::ordered_json::array();
+  for (const auto& l : scene.layouts) {
+    nlohmann::ordered_json e;
+    e["builder"] = l.builder;
+    e["name"] = l.name;
+    e["placement"] = l.placement;
+    e["first_mass"] = l.first_mass;
+    e["masses"] = l.mass_count;
+    e["first_link"] = l.first_link;
+    e["links"] = l.link_count;
+    e["cells"] = {l.cells[0], l.cells[1], l.cells[2]};
+    e["spacing"] = l.spacing;
+    e["origin"] = {l.origin.x, l.origin.y, l.origin.z};
+    layout.push_back(std::move(e));
+  }
+  auto& breaks = j["breaks"] = nlohmann::ordered_json::array();
+  for (const auto& b : result.breaks)
+    breaks.push_back({{"link", b.link},
+                      {"masses", {b.a, b.b}},
+                      {"step", b.step},
+                      {"frame", b.frame},
+                      {"time", b.time},
+                      {"elongation", b.elongation}});
+  return j.dump(1) + "\n";
+}
+
+void write_simulation_sidecar(const std::filesystem::path& file, const MassInteractionScene& scene,
+                              const SimulationResult& result, const std::string& cache_name) {
+  std::ofstream out(file, std::ios::binary);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write the sidecar");
+  out << simulation_sidecar(scene, result, cache_name);
+  if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
 
 }  // namespace morphomap
