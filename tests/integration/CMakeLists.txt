@@ -18,9 +18,16 @@ set(MORPHOMAP_PACK_INSTALL_DIR "${MORPHOMAP_PACK_INSTALL_DIR_SAVED}")
 set(MORPHOMAP_PACK_OUTPUT_DIR "${core_pack_dir}")
 
 morphomap_add_test(host_tests SOURCES host_test.cpp ports_test.cpp LINK morphomap_engine)
-add_dependencies(host_tests morphomap_pack_core morphomap_pack_testpack morphomap_test_pack_wrong_abi morphomap_test_not_a_pack)
+add_dependencies(host_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack morphomap_test_pack_wrong_abi morphomap_test_not_a_pack)
 target_compile_definitions(host_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
   MORPHOMAP_TEST_BAD_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_packs"
   MORPHOMAP_TEST_SMOKE_MODEL="${PROJECT_SOURCE_DIR}/examples/smoke/model.json")
+
+# The tearing cloth end to end (issue 7): the example's scene and model through the core pack.
+morphomap_add_test(fabric_tests SOURCES fabric_test.cpp LINK morphomap_engine)
+add_dependencies(fabric_tests morphomap_pack_core)
+target_compile_definitions(fabric_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing")

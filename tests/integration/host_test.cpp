@@ -68,10 +68,11 @@ TEST(PackRegistry, RefusesAnotherAbiAndSkipsFilesThatAreNotPacks) {
 TEST(PackRegistry, ADuplicatePackNameIsSkipped) {
   PackRegistry r;
   r.add_directory(MORPHOMAP_TEST_PACK_DIR);
+  const auto before = r.packs().size();
   const auto dir = temp_dir("dup");
   fs::copy_file(fs::path(MORPHOMAP_TEST_PACK_DIR) / "morphomap_pack_core.so", dir / "morphomap_pack_core_copy.so");
   r.add_directory(dir);
-  EXPECT_EQ(r.packs().size(), 2u);  // flow and one core
+  EXPECT_EQ(r.packs().size(), before);  // the copy of core is not loaded
   ASSERT_FALSE(r.diagnostics().empty());
   EXPECT_THAT(r.diagnostics().back(), HasSubstr("duplicates the one already loaded"));
 }

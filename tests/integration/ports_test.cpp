@@ -355,5 +355,47 @@ TEST_F(PortsTest, AConditionOfTheWrongTypeIsATypeMismatchAtTheBlock) {
   }
 }
 
+TEST_F(PortsTest, ThePhysicsPackMakesTheMotionInsideTheRun) {
+  packs.add_directory(MORPHOMAP_TEST_PACK_DIR);
+  ASSERT_NE(packs.find_pack("physics"), nullptr) << ::testing::PrintToString(packs.diagnostics());
+  std::ofstream(dir / "scene.json") << R"({
+    "morphomap_scene": 1, "frames": 6, "frame_rate": 24, "substeps": 4, "gravity": [0, 0, 0],
+    "masses": [{"position": [0, 0, 0], "velocity": [24, 0, 0]}, {"position": [5, 0, 0], "fixed": true}]
+  })";
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["physics", "testpack"], "frames": {"first": 0, "last": 5},
+    "inputs": { "scene": "scene.json" },
+    "components": {
+      "sim": { "type": "physics.Simulate", "params": { "save": true } },
+      "probe": { "type": "testpack.MotionProbe" }
+    },
+    "lines": { "initial_geometry": ["sim"], "modification": ["probe"] }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  while (engine.step()) {
+    // a free mass at 24 units/s, 24 frames/s, no force: one unit a frame
+    EXPECT_EQ(value<std::int64_t>(engine.outlet("probe", "points")), 2);
+    EXPECT_NEAR(value<double>(engine.outlet("probe", "x0")), static_cast<double>(engine.state().frame.current), 1e-4);
+  }
+  EXPECT_TRUE(fs::exists(dir / "out" / "motion.pc2"));
+}
+
+TEST_F(PortsTest, ReadingMotionThatIsNotThereSaysWhatToWrite) {
+  const auto file = model(R"({
+    "morphomap": 1, "packs": ["testpack"],
+    "components": { "probe": { "type": "testpack.MotionProbe" } },
+    "lines": { "modification": ["probe"] }
+  })");
+  const Model m = load_model(file, packs);
+  Engine engine(m, {dir / "out", nullptr});
+  try {
+    engine.run();
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the model has no motion"));
+  }
+}
+
 }  // namespace
 }  // namespace morphomap::host

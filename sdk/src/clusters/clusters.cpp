@@ -1,35 +1,61 @@
 #include "morphomap/clusters/clusters.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+
+#include "morphomap/topology/gmap.hpp"
+#include "morphomap/topology/traversal.hpp"
 
 namespace morphomap {
 
 namespace {
 void check_offsets(const std::vector<std::uint32_t>& offsets, std::size_t items, const char* what) {
   if (offsets.empty() || offsets.front() != 0 || offsets.back() != items)
-    throw std::invalid_argument(std::string("clusters: ") + what + " offsets must start at 0 and end at " +
-                                std::to_string(items));
+    throw std::invalid_argument(std::string("clusters: ") + what +
+                                " offsets must start at 0 and end at " + std::to_string(items));
   for (std::size_t k = 1; k < offsets.size(); ++k)
     if (offsets[k] < offsets[k - 1])
-      throw std::invalid_argument(std::string("clusters: ") + what + " offsets decrease at cluster " +
-                                  std::to_string(k - 1));
+      throw std::invalid_argument(std::string("clusters: ") + what +
+                                  " offsets decrease at cluster " + std::to_string(k - 1));
+}
+
+/// Inverse CSR: for every item of `values` (grouped by cluster through `offsets`), item ->
+/// clusters. Clusters come out ascending for each item because clusters are visited in order.
+void invert(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>& values,
+            std::vector<std::uint32_t>& index_offsets, std::vector<std::uint32_t>& index) {
+  std::uint32_t top = 0;
+  for (const std::uint32_t v : values) top = std::max(top, v + 1);
+  index_offsets.assign(std::size_t{top} + 1, 0);
+  for (const std::uint32_t v : values) ++index_offsets[std::size_t{v} + 1];
+  for (std::size_t i = 1; i < index_offsets.size(); ++i) index_offsets[i] += index_offsets[i - 1];
+  index.resize(values.size());
+  // fill with a moving cursor per item: reuse the offsets shifted by one, then shift back
+  for (std::size_t k = 0; k + 1 < offsets.size(); ++k)
+    for (std::uint32_t j = offsets[k]; j < offsets[k + 1]; ++j)
+      index[index_offsets[values[j]]++] = static_cast<std::uint32_t>(k);
+  for (std::size_t i = index_offsets.size() - 1; i > 0; --i)
+    index_offsets[i] = index_offsets[i - 1];
+  index_offsets[0] = 0;
 }
 }  // namespace
 
 void Clusters::assign(unsigned cell_dimension, std::vector<std::uint32_t> point_offsets,
                       std::vector<std::uint32_t> points, std::vector<std::uint32_t> cell_offsets,
-                      std::vector<Dart> cells) {
+                      std::vector<std::uint32_t> cells) {
   check_offsets(point_offsets, points.size(), "point");
   check_offsets(cell_offsets, cells.size(), "cell");
   if (point_offsets.size() != cell_offsets.size())
-    throw std::invalid_argument("clusters: " + std::to_string(point_offsets.size() - 1) + " clusters of points but " +
+    throw std::invalid_argument("clusters: " + std::to_string(point_offsets.size() - 1) +
+                                " clusters of points but " +
                                 std::to_string(cell_offsets.size() - 1) + " of cells");
   cell_dimension_ = cell_dimension;
   point_offsets_ = std::move(point_offsets);
   points_ = std::move(points);
   cell_offsets_ = std::move(cell_offsets);
   cells_ = std::move(cells);
+  neighbours_.clear();
+  rebuild_indices();
 }
 
 void Clusters::clear() {
@@ -37,6 +63,147 @@ void Clusters::clear() {
   points_.clear();
   cell_offsets_.clear();
   cells_.clear();
+  cell_index_offsets_.clear();
+  cell_index_.clear();
+  point_index_offsets_.clear();
+  point_index_.clear();
+  neighbours_.clear();
+  ++revision_;
+}
+
+void Clusters::rebuild_indices() {
+  invert(cell_offsets_, cells_, cell_index_offsets_, cell_index_);
+  invert(point_offsets_, points_, point_index_offsets_, point_index_);
+  ++revision_;
+}
+
+bool Clusters::cluster_has_cell(std::size_t cluster, std::uint32_t cell) const {
+  const auto of = clusters_of_cell(cell);
+  return std::binary_search(of.begin(), of.end(), static_cast<std::uint32_t>(cluster));
+}
+
+std::size_t Clusters::inherit(std::span<const std::pair<std::uint32_t, std::uint32_t>> cell_from) {
+  // (cluster, cell) memberships to add, then one merge into the CSR arrays
+  scratch_pairs_.clear();
+  for (const auto& [cell, from] : cell_from)
+    for (const std::uint32_t k : clusters_of_cell(from))
+      if (!cluster_has_cell(k, cell)) scratch_pairs_.emplace_back(k, cell);
+  if (scratch_pairs_.empty()) return 0;
+  std::sort(scratch_pairs_.begin(), scratch_pairs_.end());
+  scratch_pairs_.erase(std::unique(scratch_pairs_.begin(), scratch_pairs_.end()),
+                       scratch_pairs_.end());
+  const std::size_t clusters = size();
+  scratch_offsets_.assign(clusters + 1, 0);
+  scratch_cells_.clear();
+  scratch_cells_.reserve(cells_.size() + scratch_pairs_.size());
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < clusters; ++k) {
+    scratch_cells_.insert(scratch_cells_.end(), cells_.begin() + cell_offsets_[k],
+                          cells_.begin() + cell_offsets_[k + 1]);
+    for (; next < scratch_pairs_.size() && scratch_pairs_[next].first == k; ++next)
+      scratch_cells_.push_back(scratch_pairs_[next].second);
+    scratch_offsets_[k + 1] = static_cast<std::uint32_t>(scratch_cells_.size());
+  }
+  cells_.swap(scratch_cells_);
+  cell_offsets_.swap(scratch_offsets_);
+  rebuild_indices();
+  return scratch_pairs_.size();
+}
+
+void Clusters::bind(GMap& map) const {
+  const unsigned d = cell_dimension_;
+  map.enable_cell_ids(d);
+  auto origin = map.has_attribute(d, kOriginAttribute)
+                    ? map.attribute<std::uint32_t>(d, kOriginAttribute)
+                    : map.add_attribute<std::uint32_t>(d, kOriginAttribute);
+  auto& values = origin.column().values();
+  for (std::size_t c = 0; c < values.size(); ++c) values[c] = static_cast<std::uint32_t>(c);
+}
+
+std::size_t Clusters::adopt_split_cells(GMap& map) {
+  const unsigned d = cell_dimension_;
+  if (!map.has_attribute(d, kOriginAttribute))
+    throw std::logic_error("clusters: the map has no '" + kOriginAttribute +
+                           "' attribute; call bind() first");
+  auto origin = map.attribute<std::uint32_t>(d, kOriginAttribute);
+  auto& values = origin.column().values();
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> joins;
+  foreach_cell(map, d, [&](Dart x) {
+    const std::uint32_t c = map.cell_id(d, x);
+    const std::uint32_t from = values[c];
+    if (from != c && clusters_of_cell(c).empty() && !clusters_of_cell(from).empty())
+      joins.emplace_back(c, from);
+  });
+  const std::size_t added = inherit(joins);
+  for (std::size_t c = 0; c < values.size(); ++c) values[c] = static_cast<std::uint32_t>(c);
+  return added ? joins.size() : 0;
+}
+
+void Clusters::rebuild_neighbours(const GMap& map) {
+  const unsigned d = cell_dimension_;
+  neighbours_.clear();
+  if (d > map.dimension() || !map.has_cell_ids(d)) {
+    ++revision_;
+    return;
+  }
+  const std::size_t n = map.capacity();
+  for (Dart x = 0; x < n; ++x) {
+    if (!map.is_alive(x)) continue;
+    const Dart y = map.alpha(d, x);
+    if (y <= x) continue;  // free (y == x), or seen from the other side
+    const auto ka = clusters_of_cell(map.cell_id(d, x));
+    const auto kb = clusters_of_cell(map.cell_id(d, y));
+    for (const std::uint32_t a : ka)
+      for (const std::uint32_t b : kb)
+        if (a != b) neighbours_.push_back(a < b ? ClusterPair{a, b} : ClusterPair{b, a});
+  }
+  std::sort(neighbours_.begin(), neighbours_.end());
+  neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
+  ++revision_;
+}
+
+bool Clusters::are_neighbours(std::uint32_t a, std::uint32_t b) const {
+  const ClusterPair p = a < b ? ClusterPair{a, b} : ClusterPair{b, a};
+  return std::binary_search(neighbours_.begin(), neighbours_.end(), p);
+}
+
+void cell_centres(GMap& map, unsigned dim, std::vector<glm::vec3>& centres) {
+  map.enable_cell_ids(dim);
+  auto position = map.attribute<glm::vec3>(kVertex, "position");
+  const std::size_t cells = map.cell_id_capacity(dim);
+  centres.assign(cells, glm::vec3(0.0f));
+  std::vector<std::uint32_t> count(cells, 0);
+  const std::size_t n = map.capacity();
+  for (Dart x = 0; x < n; ++x) {
+    if (!map.is_alive(x)) continue;
+    const std::uint32_t c = map.cell_id(dim, x);
+    centres[c] += position[x];
+    ++count[c];
+  }
+  for (std::size_t c = 0; c < cells; ++c)
+    if (count[c]) centres[c] /= static_cast<float>(count[c]);
+}
+
+void cell_adjacency(GMap& map, unsigned dim, std::vector<std::uint32_t>& offsets,
+                    std::vector<std::uint32_t>& adjacent) {
+  map.enable_cell_ids(dim);
+  const std::size_t cells = map.cell_id_capacity(dim);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> links;
+  const std::size_t n = map.capacity();
+  for (Dart x = 0; x < n; ++x) {
+    if (!map.is_alive(x) || dim > map.dimension()) continue;
+    const Dart y = map.alpha(dim, x);
+    if (y == x) continue;
+    const std::uint32_t a = map.cell_id(dim, x), b = map.cell_id(dim, y);
+    if (a != b) links.emplace_back(a, b);
+  }
+  std::sort(links.begin(), links.end());
+  links.erase(std::unique(links.begin(), links.end()), links.end());
+  offsets.assign(cells + 1, 0);
+  for (const auto& l : links) ++offsets[std::size_t{l.first} + 1];
+  for (std::size_t c = 1; c <= cells; ++c) offsets[c] += offsets[c - 1];
+  adjacent.resize(links.size());
+  for (std::size_t k = 0; k < links.size(); ++k) adjacent[k] = links[k].second;
 }
 
 }  // namespace morphomap

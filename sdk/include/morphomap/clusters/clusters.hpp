@@ -1,44 +1,136 @@
 #pragma once
 // The clusters state variable: the free association between motion and topology. A cluster is a
-// set of AFS points and a set of topological cells (one dart each, all of one dimension); clusters
-// may overlap. The inverse index (cell -> clusters) is what animators read every frame.
+// set of AFS points and a set of topological cells, all of one dimension (faces of a 2-map,
+// volumes of a 3-map, ...), each cell named by its cell id (GMap::cell_id); clusters may overlap.
 //
-// Storage is flat (offsets into shared arrays), so a whole-map pass touches no per-cluster
-// allocation. Updaters rebuild the index after they change memberships.
+// Storage is flat: per cluster, offsets into one shared array of points and one of cells (CSR).
+// Two inverse indices are kept beside them, also CSR: cell id -> clusters (what animators read
+// every frame) and point -> clusters (what cell selectors read to go from a sensed point pair to
+// clusters). Every updater goes through assign() or inherit(), which rebuild both indices, so they
+// are never stale. Queries allocate nothing.
+//
+// Neighbours are the pairs of distinct clusters A < B such that a cell of A and a cell of B are
+// sewn along alpha_d (d the cell dimension): in a 2-map, faces that share an edge. They are the
+// candidate pairs of sensors; rebuild_neighbours() recomputes them from the map after a change.
 
 #include <cstdint>
 #include <span>
+#include <string>
+#include <utility>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "morphomap/topology/dart.hpp"
 
 namespace morphomap {
 
+class GMap;
+
+/// Two cluster indices, a < b.
+struct ClusterPair {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  friend bool operator==(const ClusterPair&, const ClusterPair&) = default;
+  friend auto operator<=>(const ClusterPair&, const ClusterPair&) = default;
+};
+
 class Clusters {
  public:
-  /// The dimension of the cells clusters hold (faces of a 2-map, volumes of a 3-map, ...).
+  /// The name of the cell attribute (std::uint32_t, on cells of the cluster dimension) that
+  /// bind() creates: the id of the cell each cell descends from. An unsew that splits a cell
+  /// copies it into the new cell, which is how updaters find where a new cell came from.
+  static inline const std::string kOriginAttribute = "cluster_origin";
+
+  /// The dimension of the cells clusters hold.
   unsigned cell_dimension() const { return cell_dimension_; }
   std::size_t size() const { return point_offsets_.empty() ? 0 : point_offsets_.size() - 1; }
   bool empty() const { return size() == 0; }
+  /// Increases on every change (assign, inherit, clear, neighbours); lets components cache.
+  std::uint64_t revision() const { return revision_; }
 
   /// Replaces everything: cluster k has points[point_offsets[k], point_offsets[k+1]) and cells
-  /// likewise. Offsets have size() + 1 entries, starting at 0.
-  void assign(unsigned cell_dimension, std::vector<std::uint32_t> point_offsets, std::vector<std::uint32_t> points,
-              std::vector<std::uint32_t> cell_offsets, std::vector<Dart> cells);
+  /// (cell ids of dimension cell_dimension) likewise. Offsets have size() + 1 entries, start at 0
+  /// and never decrease; otherwise std::invalid_argument. Neighbours are cleared.
+  void assign(unsigned cell_dimension, std::vector<std::uint32_t> point_offsets,
+              std::vector<std::uint32_t> points, std::vector<std::uint32_t> cell_offsets,
+              std::vector<std::uint32_t> cells);
   void clear();
 
   std::span<const std::uint32_t> points(std::size_t cluster) const {
-    return {points_.data() + point_offsets_[cluster], point_offsets_[cluster + 1] - point_offsets_[cluster]};
+    return {points_.data() + point_offsets_[cluster],
+            point_offsets_[cluster + 1] - point_offsets_[cluster]};
   }
-  std::span<const Dart> cells(std::size_t cluster) const {
-    return {cells_.data() + cell_offsets_[cluster], cell_offsets_[cluster + 1] - cell_offsets_[cluster]};
+  std::span<const std::uint32_t> cells(std::size_t cluster) const {
+    return {cells_.data() + cell_offsets_[cluster],
+            cell_offsets_[cluster + 1] - cell_offsets_[cluster]};
+  }
+  /// Total memberships (sum over clusters).
+  std::size_t point_memberships() const { return points_.size(); }
+  std::size_t cell_memberships() const { return cells_.size(); }
+
+  /// The clusters holding cell id `cell`, ascending; empty for a cell in no cluster.
+  std::span<const std::uint32_t> clusters_of_cell(std::uint32_t cell) const {
+    if (std::size_t{cell} + 1 >= cell_index_offsets_.size()) return {};
+    return {cell_index_.data() + cell_index_offsets_[cell],
+            cell_index_offsets_[cell + 1] - cell_index_offsets_[cell]};
+  }
+  /// The clusters holding AFS point `point`, ascending.
+  std::span<const std::uint32_t> clusters_of_point(std::uint32_t point) const {
+    if (std::size_t{point} + 1 >= point_index_offsets_.size()) return {};
+    return {point_index_.data() + point_index_offsets_[point],
+            point_index_offsets_[point + 1] - point_index_offsets_[point]};
+  }
+  bool cluster_has_cell(std::size_t cluster, std::uint32_t cell) const;
+  /// One past the largest cell id / point index held (the size the inverse indices cover).
+  std::size_t cell_index_size() const {
+    return cell_index_offsets_.empty() ? 0 : cell_index_offsets_.size() - 1;
+  }
+  std::size_t point_index_size() const {
+    return point_index_offsets_.empty() ? 0 : point_index_offsets_.size() - 1;
   }
 
+  /// Adds cells to the clusters of others, in one batch: for each (cell, from), `cell` joins every
+  /// cluster that holds `from` (and that does not hold it yet). Rebuilds the storage and indices
+  /// once; returns the number of memberships added.
+  std::size_t inherit(std::span<const std::pair<std::uint32_t, std::uint32_t>> cell_from);
+
+  /// Numbers the cells of the cluster dimension of `map` and gives them the origin attribute, each
+  /// cell its own id (clustering time). Global clusterers call it after assign().
+  void bind(GMap& map) const;
+  /// New cells of `map` (in no cluster, with an origin that is in some) join the clusters of
+  /// their origin; then every cell's origin is set to itself. Returns the cells that joined.
+  /// Requires bind() to have been called on this map.
+  std::size_t adopt_split_cells(GMap& map);
+
+  /// Recomputes the neighbour pairs from the map (see the file comment). Scratch is kept.
+  void rebuild_neighbours(const GMap& map);
+  std::span<const ClusterPair> neighbours() const { return neighbours_; }
+  bool are_neighbours(std::uint32_t a, std::uint32_t b) const;
+
  private:
+  void rebuild_indices();
+
   unsigned cell_dimension_ = 0;
+  std::uint64_t revision_ = 0;
   std::vector<std::uint32_t> point_offsets_, points_;
-  std::vector<std::uint32_t> cell_offsets_;
-  std::vector<Dart> cells_;
+  std::vector<std::uint32_t> cell_offsets_, cells_;
+  std::vector<std::uint32_t> cell_index_offsets_, cell_index_;    // cell id -> clusters
+  std::vector<std::uint32_t> point_index_offsets_, point_index_;  // point -> clusters
+  std::vector<ClusterPair> neighbours_;                           // sorted, unique
+  // scratch, reused by inherit / adopt_split_cells
+  std::vector<std::uint32_t> scratch_offsets_, scratch_cells_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> scratch_pairs_;
 };
+
+// --- helpers for clusterers (flat, reusing the vectors they are given) ---------------------------
+
+/// The centre of every cell of dimension `dim` (numbered on the way): the mean of the vertex
+/// "position" of its darts, indexed by cell id (cells with no live dart get (0, 0, 0)).
+void cell_centres(GMap& map, unsigned dim, std::vector<glm::vec3>& centres);
+/// Cell adjacency through alpha_dim as CSR over cell ids: the cells sewn to cell c along alpha_dim
+/// are adjacent[offsets[c], offsets[c+1]), ascending, without c itself.
+void cell_adjacency(GMap& map, unsigned dim, std::vector<std::uint32_t>& offsets,
+                    std::vector<std::uint32_t>& adjacent);
 
 }  // namespace morphomap

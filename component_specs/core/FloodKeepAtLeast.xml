@@ -1,0 +1,8 @@
+<component name="FloodKeepAtLeast" family="global_clusterer">
+  <doc>Builds one cluster per AFS point by a topological flood over the cells of dimension `dimension` (after Jund et al. 2012). The rule: (1) seed: each point keeps the cell whose centre (mean vertex position) is nearest to the point's position at frame `frame` (ties: lowest cell id); (2) cover: the clusters grow together ring by ring over cells sewn along alpha_dimension (faces sharing an edge); a cell not kept yet joins every cluster whose previous ring touches it in the same ring (overlap on ties), until no more cell can be reached; (3) keep at least: every cluster with fewer than `keep` cells then grows best-first, adding the adjacent cell whose centre is nearest to its point (ties: lowest id), until it keeps `keep` cells or its connected component is exhausted. Cells of components that hold no seed are kept by no cluster. Writes the clusters (with their neighbour pairs) and outputs the point pairs of neighbouring clusters.</doc>
+  <param name="keep" type="int" default="1" min="1" max="1000000" doc="each point keeps at least this many cells"/>
+  <param name="dimension" type="int" default="-1" min="-1" max="30" doc="the dimension of the clustered cells; -1: the map's dimension (faces of a 2-map)"/>
+  <param name="frame" type="int" default="-1" min="-1" doc="the AFS frame whose positions are matched to the cells; -1: the first frame of the run"/>
+  <outlet name="neighbour_pairs" type="point_pairs" doc="point pairs (a, b) of clusters that have cells sewn to each other"/>
+  <state reads="motion gmap frame" writes="clusters gmap"/>
+</component>

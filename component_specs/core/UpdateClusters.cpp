@@ -1,0 +1,35 @@
+// @members
+bool first_ = true;
+
+// @process
+out.dropped = 0;
+const bool changed = !in.created.darts.empty();
+if (!changed && !first_) return;
+first_ = false;
+if (changed && !clusters.empty()) {
+  clusters.adopt_split_cells(gmap);
+  clusters.rebuild_neighbours(gmap);
+}
+const std::size_t before = out.candidates_left.size();
+out.candidates_left.clear();
+if (in.candidates.empty()) {
+  for (const ClusterPair& k : clusters.neighbours())
+    for (const std::uint32_t a : clusters.points(k.a))
+      for (const std::uint32_t b : clusters.points(k.b))
+        if (a != b) out.candidates_left.push_back({a, b});
+} else {
+  for (const PointPair& p : in.candidates) {
+    bool near = false;
+    for (const std::uint32_t a : clusters.clusters_of_point(p.a)) {
+      for (const std::uint32_t b : clusters.clusters_of_point(p.b))
+        if (a != b && clusters.are_neighbours(a, b)) {
+          near = true;
+          break;
+        }
+      if (near) break;
+    }
+    if (near) out.candidates_left.push_back(p);
+  }
+}
+out.dropped = static_cast<std::int64_t>(
+    before > out.candidates_left.size() ? before - out.candidates_left.size() : 0);
