@@ -167,6 +167,12 @@ const MotionSource& Context::motion() const {
   return *state_.motion;
 }
 
+void Context::set_motion(std::shared_ptr<const MotionSource> motion) {
+  if (!(spec_.writes & kStateMotion))
+    throw ComponentError("sets the motion but its spec does not declare it: add motion to <state writes=...>");
+  state_.motion = std::move(motion);
+}
+
 Clusters& Context::clusters() {
   if (!((spec_.reads | spec_.writes) & kStateClusters))
     throw ComponentError("uses the clusters but its spec declares no access to them: add clusters to <state ...>");

@@ -91,6 +91,8 @@ class Context {
   GMap& gmap();
   /// The motion (AFS); a ComponentError if the spec does not read motion or the model has none.
   const MotionSource& motion() const;
+  /// Replaces the motion (a simulator in an initial line); the spec must declare that it writes motion.
+  void set_motion(std::shared_ptr<const MotionSource> motion);
   /// The clusters; the spec must declare clusters in its reads or writes.
   Clusters& clusters();
 
