@@ -10,7 +10,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 jobs=${MORPHOMAP_JOBS:-$(nproc)}
 werror=${MORPHOMAP_WERROR:-OFF}
-main_example=${MORPHOMAP_EXAMPLE:-smoke}
+main_example=${MORPHOMAP_EXAMPLE:-fabric_tearing}
 
 configure() { # build-dir, extra cmake args...
   local dir=$1; shift
@@ -25,7 +25,9 @@ case "${1:-}" in
     cmake --build build -j "$jobs" --target morphomap morphomap_packs
     out="$here/build/out/$main_example"
     build/bin/morphomap run "examples/$main_example/model.json" --out "$out"
-    echo "MorphoMap: the output of examples/$main_example is in $out"
+    build/bin/morphomap render "$out" -o "$out/render" --sheet --quiet
+    echo "MorphoMap: the frames of examples/$main_example are in $out (run.json beside them),"
+    echo "           rendered one PNG per frame in $out/render, with a contact sheet: $out/render/sheet.png"
     ;;
   test)
     bash cmake/setup-debian.sh
