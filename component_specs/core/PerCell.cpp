@@ -57,8 +57,4 @@ clusters.assign(dim, std::move(point_offsets), std::move(point_list), std::move(
                 std::move(cell_list));
 clusters.bind(gmap);
 clusters.rebuild_neighbours(gmap);
-out.neighbour_pairs.clear();
-for (const ClusterPair& k : clusters.neighbours())
-  for (const std::uint32_t a : clusters.points(k.a))
-    for (const std::uint32_t b : clusters.points(k.b))
-      if (a != b) out.neighbour_pairs.push_back({a, b});
+neighbour_point_pairs(clusters, out.neighbour_pairs);

@@ -206,4 +206,12 @@ void cell_adjacency(GMap& map, unsigned dim, std::vector<std::uint32_t>& offsets
   for (std::size_t k = 0; k < links.size(); ++k) adjacent[k] = links[k].second;
 }
 
+void neighbour_point_pairs(const Clusters& clusters, std::vector<PointPair>& out) {
+  out.clear();
+  for (const ClusterPair& k : clusters.neighbours())
+    for (const std::uint32_t a : clusters.points(k.a))
+      for (const std::uint32_t b : clusters.points(k.b))
+        if (a != b) out.push_back({a, b});
+}
+
 }  // namespace morphomap

@@ -21,6 +21,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "morphomap/component/ports.hpp"
 #include "morphomap/topology/dart.hpp"
 
 namespace morphomap {
@@ -132,5 +133,9 @@ void cell_centres(GMap& map, unsigned dim, std::vector<glm::vec3>& centres);
 /// are adjacent[offsets[c], offsets[c+1]), ascending, without c itself.
 void cell_adjacency(GMap& map, unsigned dim, std::vector<std::uint32_t>& offsets,
                     std::vector<std::uint32_t>& adjacent);
+
+/// Every pair of distinct points of two neighbouring clusters (the candidate pairs a sensor
+/// watches), into `out` (cleared first; its capacity is kept from frame to frame).
+void neighbour_point_pairs(const Clusters& clusters, std::vector<PointPair>& out);
 
 }  // namespace morphomap
