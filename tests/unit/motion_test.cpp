@@ -255,7 +255,8 @@ TEST(Mapped, SameFramesAsInMemory) {
     EXPECT_EQ(last[99], afs.frame(8)[99]);
   }
   auto bytes = file_bytes(dir / "m.pc2");
-  bytes.resize(bytes.size() - 1);
+  ASSERT_FALSE(bytes.empty());
+  bytes.pop_back();
   write_bytes(dir / "short.pc2", bytes);
   EXPECT_THROW(MappedPointCache(dir / "short.pc2"), MotionFormatError);
   const auto opened = open_motion(dir / "m.pc2");
