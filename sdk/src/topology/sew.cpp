@@ -1,0 +1,200 @@
+// sew and unsew over whole orbits, and what they do to cells and attributes: an unsew splits
+// (new pieces copy every value), a sew merges (values by each column's MergePolicy).
+#include <algorithm>
+#include <unordered_map>
+
+#include "morphomap/topology/gmap.hpp"
+#include "morphomap/topology/traversal.hpp"
+
+namespace morphomap {
+
+namespace {
+std::string dart_name(Dart d) { return "dart " + std::to_string(d); }
+}  // namespace
+
+OrbitMask GMap::sew_mask(unsigned i) const {
+  OrbitMask excluded = alpha_bit(i);
+  if (i > 0) excluded |= alpha_bit(i - 1);
+  excluded |= alpha_bit(i + 1);
+  return all_alphas(dimension_) & ~excluded;
+}
+
+std::vector<std::pair<Dart, Dart>> GMap::sew_pairs(unsigned i, Dart d, Dart e, std::string* why) const {
+  auto fail = [&](std::string reason) {
+    if (why) *why = "sew(" + std::to_string(i) + ", " + std::to_string(d) + ", " + std::to_string(e) +
+                    "): " + std::move(reason);
+    return std::vector<std::pair<Dart, Dart>>{};
+  };
+  if (i > dimension_)
+    return fail("alpha_" + std::to_string(i) + " does not exist in a " + std::to_string(dimension_) + "-map");
+  if (!is_alive(d)) return fail(dart_name(d) + " is not a live dart");
+  if (!is_alive(e)) return fail(dart_name(e) + " is not a live dart");
+  if (d == e) return fail("a dart cannot be sewn to itself (a free dart is already its own alpha_" +
+                          std::to_string(i) + ")");
+
+  const OrbitMask mask = sew_mask(i);
+  std::vector<std::pair<Dart, Dart>> pairs{{d, e}};
+  std::unordered_map<Dart, Dart> image;  // only used once the orbit is large
+  constexpr std::size_t kLinear = 16;
+  auto image_of = [&](Dart x) -> Dart {
+    if (pairs.size() <= kLinear) {
+      for (const auto& [a, b] : pairs)
+        if (a == x) return b;
+      return kNoDart;
+    }
+    const auto it = image.find(x);
+    return it == image.end() ? kNoDart : it->second;
+  };
+  auto record = [&](Dart a, Dart b) {
+    pairs.emplace_back(a, b);
+    if (pairs.size() == kLinear + 1) {
+      for (const auto& [p, q] : pairs) image.emplace(p, q);
+    } else if (pairs.size() > kLinear + 1) {
+      image.emplace(a, b);
+    }
+  };
+  DartMarker from_d(*this), from_e(*this);
+  from_d.mark(d);
+  from_e.mark(e);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto [x, y] = pairs[k];
+    if (!is_free(i, x))
+      return fail(dart_name(x) + " is already sewn by alpha_" + std::to_string(i) + " (to dart " +
+                  std::to_string(alpha_[i][x]) + ")");
+    if (!is_free(i, y))
+      return fail(dart_name(y) + " is already sewn by alpha_" + std::to_string(i) + " (to dart " +
+                  std::to_string(alpha_[i][y]) + ")");
+    for (unsigned j = 0; j <= dimension_; ++j) {
+      if (!(mask & alpha_bit(j))) continue;
+      const Dart x2 = alpha_[j][x], y2 = alpha_[j][y];
+      // built only when the sew is refused: a successful sew formats nothing
+      auto rule = [&, x = x, y = y] {
+        return "the orbits are not isomorphic: alpha_" + std::to_string(j) + " of dart " + std::to_string(x) +
+               " is " + (x2 == x ? "free" : std::to_string(x2)) + " but alpha_" + std::to_string(j) + " of dart " +
+               std::to_string(y) + " is " + (y2 == y ? "free" : std::to_string(y2)) + " (alpha_" +
+               std::to_string(i) + " alpha_" + std::to_string(j) + " must stay an involution)";
+      };
+      if ((x2 == x) != (y2 == y)) return fail(rule());
+      if (x2 == x) continue;
+      if (from_d.is_marked(x2)) {
+        if (image_of(x2) != y2) return fail(rule());
+        continue;
+      }
+      if (from_e.is_marked(y2)) return fail(rule());
+      from_d.mark(x2);
+      from_e.mark(y2);
+      record(x2, y2);
+    }
+  }
+  // When the two orbits overlap (a cell sewn onto itself) the matching must be an involution.
+  for (const auto& [x, y] : pairs) {
+    if (x == y) return fail(dart_name(x) + " would be sewn to itself through the orbit of dart " +
+                            std::to_string(d));
+    if (from_d.is_marked(y) && image_of(y) != x)
+      return fail("the orbits of the two darts overlap and " + dart_name(x) + " -> " + std::to_string(y) +
+                  " is not matched back; alpha_" + std::to_string(i) + " would not be an involution");
+  }
+  if (why) why->clear();
+  return pairs;
+}
+
+std::optional<std::string> GMap::why_not_sewable(unsigned i, Dart d, Dart e) const {
+  std::string why;
+  if (sew_pairs(i, d, e, &why).empty()) return why;
+  return std::nullopt;
+}
+
+bool GMap::try_sew(unsigned i, Dart d, Dart e, std::string* why) {
+  std::string reason;
+  const auto pairs = sew_pairs(i, d, e, &reason);
+  if (pairs.empty()) {
+    if (why) *why = std::move(reason);
+    return false;
+  }
+  for (const auto& [x, y] : pairs) link(i, x, y);
+  merge_cells_after_sew(i, pairs);
+  ++events_.sews;
+  return true;
+}
+
+void GMap::sew(unsigned i, Dart d, Dart e) {
+  std::string why;
+  if (!try_sew(i, d, e, &why)) throw TopologyError(why);
+}
+
+void GMap::unsew(unsigned i, Dart d) {
+  if (i > dimension_)
+    throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): alpha_" +
+                        std::to_string(i) + " does not exist in a " + std::to_string(dimension_) + "-map");
+  if (!is_alive(d)) throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): " +
+                                        dart_name(d) + " is not a live dart");
+  if (is_free(i, d))
+    throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): " + dart_name(d) +
+                        " is free for alpha_" + std::to_string(i) + ", there is nothing to unsew");
+  std::vector<Dart> orbit;
+  foreach_dart_of_orbit(*this, d, sew_mask(i), [&](Dart x) { orbit.push_back(x); });
+  std::vector<std::pair<Dart, Dart>> pairs;
+  pairs.reserve(orbit.size());
+  for (const Dart x : orbit) {
+    const Dart y = alpha_[i][x];
+    if (y == x) continue;  // already unlinked as the partner of an earlier dart
+    pairs.emplace_back(x, y);
+    unlink(i, x);
+  }
+  split_cells_after_unsew(i, pairs);
+  ++events_.unsews;
+}
+
+void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs) {
+  for (unsigned j = 0; j <= dimension_; ++j) {
+    if (j == i || !levels_[j]->numbered) continue;
+    Level& l = *levels_[j];
+    const OrbitMask mask = cell_mask(dimension_, j);
+    DartMarker seen(*this);
+    std::vector<std::uint32_t> kept;  // old ids already claimed by one piece
+    auto visit = [&](Dart z) {
+      if (seen.is_marked(z)) return;
+      const std::uint32_t old = l.cell_of[z];
+      std::uint32_t id = old;
+      if (std::find(kept.begin(), kept.end(), old) == kept.end()) {
+        kept.push_back(old);
+      } else {
+        id = new_cell_id(j);
+        for (auto& c : l.columns) c->copy(old, id);
+      }
+      detail::walk_marked(*this, z, mask, seen, [&](Dart x) { l.cell_of[x] = id; });
+    };
+    for (const auto& [x, y] : pairs) {
+      visit(x);
+      visit(y);
+    }
+  }
+}
+
+void GMap::merge_cells_after_sew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs) {
+  for (unsigned j = 0; j <= dimension_; ++j) {
+    if (j == i || !levels_[j]->numbered) continue;
+    Level& l = *levels_[j];
+    const OrbitMask mask = cell_mask(dimension_, j);
+    DartMarker done(*this);
+    std::vector<std::uint32_t> others;
+    for (const auto& [x, y] : pairs) {
+      if (done.is_marked(x)) continue;
+      // All pairs are linked already: x's orbit is the whole merged cell, whatever it joined.
+      const std::uint32_t first = l.cell_of[x], second = l.cell_of[y];
+      others.clear();
+      detail::walk_marked(*this, x, mask, done, [&](Dart z) {
+        const std::uint32_t id = l.cell_of[z];
+        if (id != first && id != second && std::find(others.begin(), others.end(), id) == others.end())
+          others.push_back(id);
+        l.cell_of[z] = first;
+      });
+      if (second == first && others.empty()) continue;
+      for (auto& c : l.columns) c->merge_all(first, second, others);
+      if (second != first) free_cell_id(j, second);
+      for (const auto id : others) free_cell_id(j, id);
+    }
+  }
+}
+
+}  // namespace morphomap
