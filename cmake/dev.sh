@@ -40,6 +40,7 @@ case "${1:-}" in
         -DCMAKE_BUILD_TYPE=RelWithDebInfo
       cmake --build build-asan -j "$jobs"
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0" \
         ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE no-sanitize
     fi
     ;;
