@@ -91,8 +91,7 @@ TEST(Model, ReportsEveryProblemWithItsPointer) {
     load_model(file, core_packs());
     FAIL() << "the model should have been refused";
   } catch (const ModelError& e) {
-    std::map<std::string, std::string> by_pointer;
-    for (const auto& d : e.diagnostics()) by_pointer[d.pointer] = d.message;
+    auto by_pointer = e.by_pointer();
     EXPECT_THAT(by_pointer["/packs/1"], HasSubstr("pack 'ghost'"));
     EXPECT_THAT(by_pointer["/components/grid/params/width"], HasSubstr("expects int, got a string"));
     EXPECT_THAT(by_pointer["/components/grid/params/height"], HasSubstr("outside its range"));

@@ -92,8 +92,7 @@ TEST_F(PortsTest, WiringProblemsAreReportedWithPointersBeforeAnyFrame) {
     load_model(file, packs);
     FAIL();
   } catch (const ModelError& e) {
-    std::map<std::string, std::string> by;
-    for (const auto& d : e.diagnostics()) by[d.pointer] = d.message;
+    auto by = e.by_pointer();
     EXPECT_THAT(by["/components/a/inputs/value"], HasSubstr("type mismatch"));
     EXPECT_THAT(by["/components/a/inputs/value"], HasSubstr("takes int"));
     EXPECT_THAT(by["/components/a/inputs/value"], HasSubstr("gives ints"));
@@ -186,8 +185,7 @@ TEST_F(PortsTest, AnInletThatReadsBeforeItsOutletIsWrittenIsRefused) {
     load_model(file, packs);
     FAIL();
   } catch (const ModelError& e) {
-    std::map<std::string, std::string> by;
-    for (const auto& d : e.diagnostics()) by[d.pointer] = d.message;
+    auto by = e.by_pointer();
     EXPECT_THAT(by["/components/double/inputs/value"], HasSubstr("before 'count' first writes it (line animation)"));
     EXPECT_EQ(by.count("/components/double/inputs/extra"), 0u) << "an optional inlet may read an empty value";
     EXPECT_THAT(by["/components/late/inputs/value"], HasSubstr("'idle' runs in no line"));
@@ -328,8 +326,7 @@ TEST_F(PortsTest, MalformedBlocksAreReportedWithTheirPointer) {
     load_model(file, packs);
     FAIL();
   } catch (const ModelError& e) {
-    std::map<std::string, std::string> by;
-    for (const auto& d : e.diagnostics()) by[d.pointer] = d.message;
+    auto by = e.by_pointer();
     EXPECT_THAT(by["/lines/modification/0/if"], HasSubstr("expected \"instance.outlet\""));
     EXPECT_THAT(by["/lines/modification/1/do/0"], HasSubstr("no component instance 'ghost'"));
     EXPECT_THAT(by["/lines/modification/2/as"], HasSubstr("expected the name of the loop's element"));

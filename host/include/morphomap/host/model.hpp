@@ -33,6 +33,12 @@ class ModelError : public std::runtime_error {
  public:
   ModelError(std::string file, std::vector<Diagnostic> diagnostics);
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+  /// The message of each problem by its JSON pointer (for tools that annotate the model file).
+  std::map<std::string, std::string> by_pointer() const {
+    std::map<std::string, std::string> out;
+    for (const auto& d : diagnostics_) out[d.pointer] = d.message;
+    return out;
+  }
 
  private:
   std::vector<Diagnostic> diagnostics_;
