@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <string>
@@ -57,9 +58,17 @@ void set_map_counters(benchmark::State& state, std::size_t darts, std::size_t ce
   state.counters["cells"] = static_cast<double>(cells);
 }
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+// The hand-timed parts (unsew_ms, sew_ms) count this thread's CPU time, like the rows themselves:
+// on a shared machine wall time mostly measures how long the process waited for a core.
+struct Clock {
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+};
+double seconds_since(double start) {
+  return Clock::now() - start;
 }
 /// unsew_ms: the part of an iteration spent in the unsews alone; sew_ms: the untimed sewing
 /// back (ms per iteration).

@@ -2,10 +2,13 @@
 """Turns gmap_bench JSON output (--benchmark_format=json) into the Markdown table of README.md.
 
     python3 tests/bench/summarize.py results/warm/*.json
+    python3 tests/bench/summarize.py --median results/builders/gmap_bench_warm.json
 
 For every row it keeps the fastest repetition (the minimum of the CPU times: interference from
 other processes only ever adds time), pairs <Row>_MorphoMap with <Row>_CGAL at the same size and
 prints MorphoMap, CGAL and the ratio MorphoMap / CGAL (below 1: MorphoMap is faster or smaller).
+With --median it takes Google Benchmark's median aggregate of the repetitions instead (the
+numbers to quote from a shared, noisy machine, where the fastest repetition is luck).
 """
 import json
 import re
@@ -17,6 +20,7 @@ GOALS = {  # row -> (goal on the ratio MorphoMap / CGAL, what is compared)
     "CountVertices2": (0.5, "time"),
     "CountVertices3": (0.5, "time"),
     "Tear2": (0.5, "time"),
+    "IsValid2": (0.5, "time"),
     "UnsewPlane3": (0.5, "time"),
     "Memory2": (0.5, "bytes_per_dart"),
     "Memory3": (0.5, "bytes_per_dart"),
@@ -26,7 +30,7 @@ COUNTERS = ("unsew_ms", "sew_ms")
 TO_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
 
-def load(paths):
+def load(paths, median=False):
     best = {}
     context = {}
     for path in paths:
@@ -34,7 +38,10 @@ def load(paths):
             data = json.load(f)
         context = data.get("context", context)
         for b in data["benchmarks"]:
-            if b.get("run_type") == "aggregate":
+            aggregate = b.get("run_type") == "aggregate"
+            if aggregate and not (median and b.get("aggregate_name") == "median"):
+                continue
+            if median and not aggregate and not b.get("error_occurred"):
                 continue
             m = NAME.match(b["run_name"] if "run_name" in b else b["name"])
             if not m:
@@ -67,7 +74,8 @@ def fmt_ms(v):
 
 
 def main(paths):
-    best, context = load(paths)
+    median = "--median" in paths
+    best, context = load([p for p in paths if p != "--median"], median)
     print(f"heap mode: {context.get('heap', '?')}, host: {context.get('host_name', '?')}, "
           f"{context.get('num_cpus', '?')} CPUs, date: {context.get('date', '?')}\n")
     print("| Row | size | MorphoMap | CGAL | MorphoMap / CGAL | goal |")

@@ -1,9 +1,14 @@
 #include "morphomap/topology/gmap.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "morphomap/topology/traversal.hpp"
 
@@ -12,7 +17,23 @@ namespace morphomap {
 namespace {
 constexpr std::uint32_t kNoId = std::numeric_limits<std::uint32_t>::max();
 
-std::string dart_name(Dart d) { return "dart " + std::to_string(d); }
+std::string dart_name(Dart d) {
+  return "dart " + std::to_string(d);
+}
+
+// Asks for transparent huge pages on the 2 MiB-aligned part of a large array before it is first
+// written: a builder's first touch of fresh memory is then one fault per 2 MiB instead of per
+// 4 KiB (the faults, not the writes, dominate building a large map in memory the process has not
+// used yet). Memory already in use is left as it is; a refusal (no THP) changes nothing.
+void advise_huge_pages([[maybe_unused]] void* data, [[maybe_unused]] std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  if (bytes < 4 * kHuge) return;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+}
 }  // namespace
 
 template class AttributeColumn<float>;
@@ -28,10 +49,14 @@ template class AttributeColumn<glm::dvec3>;
 
 const char* to_string(MergePolicy policy) {
   switch (policy) {
-    case MergePolicy::keep_first: return "keep_first";
-    case MergePolicy::keep_second: return "keep_second";
-    case MergePolicy::average: return "average";
-    case MergePolicy::custom: return "custom";
+    case MergePolicy::keep_first:
+      return "keep_first";
+    case MergePolicy::keep_second:
+      return "keep_second";
+    case MergePolicy::average:
+      return "average";
+    case MergePolicy::custom:
+      return "custom";
   }
   return "?";
 }
@@ -41,8 +66,9 @@ void AttributeColumnBase::set_merge_policy(MergePolicy policy) {
     throw std::invalid_argument("attribute '" + name_ + "' of type " + type_name_ +
                                 " cannot be averaged; choose keep_first, keep_second or custom");
   if (policy == MergePolicy::custom && !has_custom_merge())
-    throw std::invalid_argument("attribute '" + name_ +
-                                "': set a merge function (set_merge_function) to use the custom policy");
+    throw std::invalid_argument(
+        "attribute '" + name_ +
+        "': set a merge function (set_merge_function) to use the custom policy");
   policy_ = policy;
 }
 
@@ -61,7 +87,8 @@ GMap::GMap(unsigned dimension)
     : dimension_(dimension), marker_pool_(std::make_unique<detail::MarkerPool>()) {
   if (dimension < 1 || dimension > kMaxDimension)
     throw std::invalid_argument("a G-map has a dimension between 1 and " +
-                                std::to_string(kMaxDimension) + ", not " + std::to_string(dimension));
+                                std::to_string(kMaxDimension) + ", not " +
+                                std::to_string(dimension));
   alpha_.resize(dimension + 1);
   levels_.resize(dimension + 2);
   for (auto& l : levels_) l = std::make_unique<Level>();
@@ -133,7 +160,9 @@ std::uint32_t GMap::new_cell_id(unsigned dim) {
   return id;
 }
 
-void GMap::free_cell_id(unsigned dim, std::uint32_t id) { level(dim).free_ids.push_back(id); }
+void GMap::free_cell_id(unsigned dim, std::uint32_t id) {
+  level(dim).free_ids.push_back(id);
+}
 
 void GMap::number_cells(unsigned dim) {
   Level& l = level(dim);
@@ -165,6 +194,10 @@ void GMap::rebuild_cell_ids() {
 
 std::vector<std::uint32_t>& GMap::cell_ids_for_building(unsigned dim) {
   Level& l = level(dim);
+  if (l.cell_of.capacity() < capacity()) {
+    l.cell_of.reserve(std::max(capacity(), 2 * l.cell_of.capacity()));
+    advise_huge_pages(l.cell_of.data(), l.cell_of.capacity() * sizeof(std::uint32_t));
+  }
   l.cell_of.resize(capacity(), kNoId);
   return l.cell_of;
 }
@@ -182,9 +215,9 @@ void GMap::adopt_cell_ids(unsigned dim, std::size_t count) {
 void GMap::install_column(unsigned dim, std::unique_ptr<AttributeColumnBase> column) {
   Level& l = level(dim);
   if (find_column(dim, column->name()))
-    throw std::invalid_argument("attribute '" + column->name() + "' already exists on " +
-                                (dim == kDartLevel ? std::string("darts")
-                                                   : std::to_string(dim) + "-cells"));
+    throw std::invalid_argument(
+        "attribute '" + column->name() + "' already exists on " +
+        (dim == kDartLevel ? std::string("darts") : std::to_string(dim) + "-cells"));
   if (dim == kDartLevel) {
     column->resize(capacity());
   } else {
@@ -202,8 +235,8 @@ AttributeColumnBase* GMap::find_column(unsigned dim, const std::string& name) co
   return nullptr;
 }
 
-void GMap::check_column_type(unsigned dim, const std::string& name, const AttributeColumnBase* column,
-                             const std::string& wanted) const {
+void GMap::check_column_type(unsigned dim, const std::string& name,
+                             const AttributeColumnBase* column, const std::string& wanted) const {
   const std::string where = dim == kDartLevel ? "darts" : std::to_string(dim) + "-cells";
   if (!column) throw std::out_of_range("no attribute '" + name + "' on " + where);
   if (column->type_name() != wanted)
@@ -242,8 +275,13 @@ Dart GMap::append_darts(std::size_t count, bool free_darts) {
   const std::size_t first = capacity();
   if (first + count >= kNoDart) throw std::length_error("a G-map holds fewer than 2^32 - 1 darts");
   for (auto& a : alpha_) {
+    if (a.capacity() < first + count) {  // growing geometrically, as resize() would
+      a.reserve(std::max(first + count, 2 * a.capacity()));
+      advise_huge_pages(a.data(), a.capacity() * sizeof(Dart));
+    }
     a.resize(first + count);
-    if (free_darts) std::iota(a.begin() + static_cast<std::ptrdiff_t>(first), a.end(), static_cast<Dart>(first));
+    if (free_darts)
+      std::iota(a.begin() + static_cast<std::ptrdiff_t>(first), a.end(), static_cast<Dart>(first));
   }
   for (unsigned dim = 0; dim <= dimension_; ++dim)
     if (levels_[dim]->numbered) levels_[dim]->cell_of.resize(capacity(), kNoId);
@@ -267,7 +305,8 @@ Dart GMap::add_dart() {
 }
 
 void GMap::remove_isolated_dart(Dart d) {
-  if (!is_alive(d)) throw TopologyError("remove_isolated_dart: " + dart_name(d) + " is not a live dart");
+  if (!is_alive(d))
+    throw TopologyError("remove_isolated_dart: " + dart_name(d) + " is not a live dart");
   for (unsigned i = 0; i <= dimension_; ++i)
     if (!is_free(i, d))
       throw TopologyError("remove_isolated_dart: " + dart_name(d) + " is still linked by alpha_" +
@@ -297,7 +336,8 @@ void GMap::release_component_cells(const std::vector<Dart>& darts) {
 }
 
 void GMap::remove_connected_component(Dart d) {
-  if (!is_alive(d)) throw TopologyError("remove_connected_component: " + dart_name(d) + " is not a live dart");
+  if (!is_alive(d))
+    throw TopologyError("remove_connected_component: " + dart_name(d) + " is not a live dart");
   std::vector<Dart> darts;
   foreach_dart_of_orbit(*this, d, all_alphas(dimension_), [&](Dart x) { darts.push_back(x); });
   release_component_cells(darts);
@@ -364,99 +404,12 @@ void GMap::unlink(unsigned i, Dart d) {
   alpha_[i][d] = d;
 }
 
-// --- validity ---------------------------------------------------------------------------------
-
-Validity GMap::validate() const {
-  auto broken = [](std::string rule, Dart d, std::string message) {
-    return Validity{false, std::move(rule), d, std::move(message)};
-  };
-  const std::size_t cap = capacity();
-  const unsigned n = dimension_;
-  for (unsigned i = 0; i <= n; ++i)
-    if (alpha_[i].size() != cap)
-      return broken("storage", kNoDart, "alpha_" + std::to_string(i) + " has " +
-                                            std::to_string(alpha_[i].size()) + " entries, alpha_0 has " +
-                                            std::to_string(cap));
-  for (Dart d = 0; d < cap; ++d) {
-    if (!is_alive(d)) continue;
-    for (unsigned i = 0; i <= n; ++i) {
-      const Dart e = alpha_[i][d];
-      if (e >= cap || !is_alive(e))
-        return broken("range", d, "alpha_" + std::to_string(i) + "(" + std::to_string(d) + ") = " +
-                                      std::to_string(e) + " is not a live dart");
-      if (alpha_[i][e] != d)
-        return broken("involution", d, "alpha_" + std::to_string(i) + " is not an involution: alpha_" +
-                                           std::to_string(i) + "(" + std::to_string(d) + ") = " +
-                                           std::to_string(e) + " but alpha_" + std::to_string(i) + "(" +
-                                           std::to_string(e) + ") = " + std::to_string(alpha_[i][e]));
-    }
-  }
-  for (Dart d = 0; d < cap; ++d) {
-    if (!is_alive(d)) continue;
-    for (unsigned i = 0; i + 2 <= n; ++i)
-      for (unsigned j = i + 2; j <= n; ++j)
-        if (alpha_[i][alpha_[j][d]] != alpha_[j][alpha_[i][d]])
-          return broken("commutation", d,
-                        "alpha_" + std::to_string(i) + " alpha_" + std::to_string(j) +
-                            " is not an involution at dart " + std::to_string(d) + ": alpha_" +
-                            std::to_string(i) + "(alpha_" + std::to_string(j) + "(d)) = " +
-                            std::to_string(alpha_[i][alpha_[j][d]]) + " but alpha_" + std::to_string(j) +
-                            "(alpha_" + std::to_string(i) + "(d)) = " + std::to_string(alpha_[j][alpha_[i][d]]));
-  }
-  for (unsigned dim = 0; dim <= n; ++dim) {
-    const Level& l = *levels_[dim];
-    if (!l.numbered) continue;
-    const std::string cells = std::to_string(dim) + "-cell";
-    if (l.cell_of.size() < cap)
-      return broken("cell-id", kNoDart, cells + " ids cover " + std::to_string(l.cell_of.size()) +
-                                            " darts of " + std::to_string(cap));
-    std::vector<std::uint8_t> used(l.id_capacity, 0);
-    for (const auto id : l.free_ids)
-      if (id < used.size()) used[id] = 2;  // free
-    Validity result;
-    const OrbitMask mask = cell_mask(n, dim);
-    foreach_orbit(*this, mask, [&](Dart d) {
-      const std::uint32_t id = l.cell_of[d];
-      if (id >= l.id_capacity) {
-        result = broken("cell-id", d, "dart " + std::to_string(d) + " has no valid " + cells + " id");
-        return false;
-      }
-      if (used[id] != 0) {
-        result = broken("cell-id", d, cells + " id " + std::to_string(id) + " of dart " + std::to_string(d) +
-                                          (used[id] == 2 ? " is in the free list"
-                                                         : " is shared with another " + cells));
-        return false;
-      }
-      used[id] = 1;
-      foreach_dart_of_orbit(*this, d, mask, [&](Dart x) {
-        if (l.cell_of[x] == id) return true;
-        result = broken("cell-id", x, "dart " + std::to_string(x) + " has " + cells + " id " +
-                                          std::to_string(l.cell_of[x]) + " but its " + cells +
-                                          " (dart " + std::to_string(d) + ") has id " + std::to_string(id));
-        return false;
-      });
-      return result.ok;
-    });
-    if (!result.ok) return result;
-    const std::size_t in_use = static_cast<std::size_t>(std::count(used.begin(), used.end(), std::uint8_t{0}));
-    if (in_use != 0)
-      return broken("cell-count", kNoDart, std::to_string(in_use) + " " + cells +
-                                               " ids are neither free nor used by a " + cells +
-                                               " (ids leaked by an operation)");
-    for (const auto& c : l.columns)
-      if (c->size() < l.id_capacity)
-        return broken("attribute", kNoDart, "attribute '" + c->name() + "' has " + std::to_string(c->size()) +
-                                                " values for " + std::to_string(l.id_capacity) + " " + cells +
-                                                " ids");
-  }
-  return {};
-}
-
 std::size_t GMap::memory_bytes() const {
   std::size_t bytes = free_darts_.capacity() * sizeof(Dart);
   for (const auto& a : alpha_) bytes += a.capacity() * sizeof(Dart);
   for (const auto& l : levels_) {
-    bytes += l->cell_of.capacity() * sizeof(std::uint32_t) + l->free_ids.capacity() * sizeof(std::uint32_t);
+    bytes += l->cell_of.capacity() * sizeof(std::uint32_t) +
+             l->free_ids.capacity() * sizeof(std::uint32_t);
     for (const auto& c : l->columns) bytes += c->memory_bytes();
   }
   return bytes;

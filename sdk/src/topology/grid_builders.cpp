@@ -16,6 +16,16 @@ constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
 // Within a quad, edge e (0 bottom, 1 right, 2 top, 3 left) runs from corner e to corner e+1 and
 // holds darts 2e (at corner e) and 2e+1 (at corner e+1).
 
+// out[k] = first + offset[k]: the shape of every builder entry. Fixed length and no aliasing, so
+// the compiler writes it with vector stores.
+constexpr std::array<std::uint32_t, 8> kIdentity8{0, 1, 2, 3, 4, 5, 6, 7};
+
+template <unsigned N>
+inline void write_offsets(std::uint32_t* __restrict out, std::uint32_t first,
+                          const std::uint32_t* __restrict offset) {
+  for (unsigned k = 0; k < N; ++k) out[k] = first + offset[k];
+}
+
 void check_grid_size(std::size_t cells, std::size_t darts_per_cell) {
   if (cells == 0) throw std::invalid_argument("a grid needs at least one cell in every direction");
   if (cells > (std::numeric_limits<Dart>::max() - 1) / darts_per_cell)
@@ -35,11 +45,12 @@ constexpr std::array<std::array<unsigned, 4>, 6> kHexFace{{
 }};
 
 struct HexTemplate {
-  std::array<unsigned, 48> corner{};  // local corner of each dart
-  std::array<unsigned, 48> alpha2{};  // partner inside the hexahedron
-  // alpha3 towards the +x/+y/+z neighbour: for darts of face 2k+1, the dart of the neighbour's
-  // face 2k it meets (the reverse pairing follows by symmetry).
-  std::array<unsigned, 48> alpha3_up{};
+  // Per local dart: its local corner, and its alpha_0, alpha_1, alpha_2 partners inside the
+  // hexahedron.
+  std::array<Dart, 48> corner{}, alpha0{}, alpha1{}, alpha2{};
+  // alpha_3 across the dart's face: the local index of the dart of the neighbour's facing face it
+  // meets (faces 2k / 2k+1 look down / up axis k).
+  std::array<Dart, 48> alpha3{};
 };
 
 HexTemplate make_hex_template() {
@@ -51,17 +62,23 @@ HexTemplate make_hex_template() {
   for (unsigned d = 0; d < 48; ++d) {
     const unsigned f = d / 8, e = (d % 8) / 2, s = d % 2;
     t.corner[d] = kHexFace[f][(e + s) % 4];
+    t.alpha0[d] = 8 * f + 2 * e + (1 - s);
+    t.alpha1[d] = s == 1 ? 8 * f + 2 * ((e + 1) % 4) : 8 * f + 2 * ((e + 3) % 4) + 1;
   }
   for (unsigned d = 0; d < 48; ++d) {
     for (unsigned o = 0; o < 48; ++o)
-      if (o / 8 != d / 8 && t.corner[o] == t.corner[d] && other_end(o) == other_end(d)) t.alpha2[d] = o;
+      if (o / 8 != d / 8 && t.corner[o] == t.corner[d] && other_end(o) == other_end(d))
+        t.alpha2[d] = o;
   }
   for (unsigned axis = 0; axis < 3; ++axis) {
     const unsigned bit = 1u << axis;
     for (unsigned d = 8 * (2 * axis + 1); d < 8 * (2 * axis + 2); ++d) {
       // the neighbour's corner is ours minus the axis bit
       for (unsigned o = 8 * (2 * axis); o < 8 * (2 * axis + 1); ++o)
-        if (t.corner[o] == (t.corner[d] & ~bit) && other_end(o) == (other_end(d) & ~bit)) t.alpha3_up[d] = o;
+        if (t.corner[o] == (t.corner[d] & ~bit) && other_end(o) == (other_end(d) & ~bit)) {
+          t.alpha3[d] = o;
+          t.alpha3[o] = d;
+        }
     }
   }
   return t;
@@ -79,51 +96,66 @@ GMap make_quad_grid(unsigned width, unsigned height) {
 GMap make_quad_grid(const QuadGridOptions& options) {
   const std::size_t W = options.width, H = options.height;
   check_grid_size(W * H, 8);
+  const std::size_t row = W + 1;
+  if ((H + 1) * row > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("quad grid: too many vertices for 32-bit cell ids");
   GMap map(2);
   map.append_darts(8 * W * H, /*free_darts=*/false);  // every entry is written below
-  auto a0 = map.alpha_array_for_building(0);
-  auto a1 = map.alpha_array_for_building(1);
-  auto a2 = map.alpha_array_for_building(2);
-  auto& vertex = map.cell_ids_for_building(kVertex);
-  const std::size_t row = W + 1;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, H), [&](const tbb::blocked_range<std::size_t>& ys) {
-    for (std::size_t y = ys.begin(); y != ys.end(); ++y)
-      for (std::size_t x = 0; x < W; ++x) {
-        const auto q = static_cast<Dart>(y * W + x);
-        const Dart base = 8 * q;
-        // alpha_0 pairs the two darts of an edge, alpha_1 the two darts at a corner
-        for (unsigned e = 0; e < 4; ++e) {
-          a0[base + 2 * e] = base + 2 * e + 1;
-          a0[base + 2 * e + 1] = base + 2 * e;
-          a1[base + 2 * e + 1] = base + 2 * ((e + 1) & 3);
-          a1[base + 2 * ((e + 1) & 3)] = base + 2 * e + 1;
-        }
-        // alpha_2 across each edge to the neighbour's opposite edge (e + 2), reversed; free on the border
-        const Dart below = y > 0 ? 8 * (q - static_cast<Dart>(W)) : kNoDart;
-        const Dart right = x + 1 < W ? 8 * (q + 1) : kNoDart;
-        const Dart above = y + 1 < H ? 8 * (q + static_cast<Dart>(W)) : kNoDart;
-        const Dart left = x > 0 ? 8 * (q - 1) : kNoDart;
-        a2[base + 0] = below != kNoDart ? below + 5 : base + 0;
-        a2[base + 1] = below != kNoDart ? below + 4 : base + 1;
-        a2[base + 2] = right != kNoDart ? right + 7 : base + 2;
-        a2[base + 3] = right != kNoDart ? right + 6 : base + 3;
-        a2[base + 4] = above != kNoDart ? above + 1 : base + 4;
-        a2[base + 5] = above != kNoDart ? above + 0 : base + 5;
-        a2[base + 6] = left != kNoDart ? left + 3 : base + 6;
-        a2[base + 7] = left != kNoDart ? left + 2 : base + 7;
-        // dart 2e + s sits at corner (e + s) % 4: corners (x, y), (x+1, y), (x+1, y+1), (x, y+1)
-        const auto v0 = static_cast<std::uint32_t>(y * row + x);
-        const std::uint32_t c[4] = {v0, v0 + 1, v0 + 1 + static_cast<std::uint32_t>(row), v0 + static_cast<std::uint32_t>(row)};
-        for (unsigned k = 0; k < 8; ++k) vertex[base + k] = c[((k >> 1) + (k & 1)) & 3];
-      }
-  });
+  Dart* const a0 = map.alpha_array_for_building(0).data();
+  Dart* const a1 = map.alpha_array_for_building(1).data();
+  Dart* const a2 = map.alpha_array_for_building(2).data();
+  std::uint32_t* const vertex = map.cell_ids_for_building(kVertex).data();
+  // ids and the position column exist before the loop, so that one pass writes everything
   map.adopt_cell_ids(kVertex, row * (H + 1));
   auto position = map.add_attribute<glm::vec3>(kVertex, kPositionAttribute);
-  auto& p = position.column().values();
-  for (std::size_t j = 0; j <= H; ++j)
-    for (std::size_t i = 0; i < row; ++i)
-      p[j * row + i] = options.origin + glm::vec3(static_cast<float>(i) * options.cell_size.x,
-                                                  static_cast<float>(j) * options.cell_size.y, 0.0f);
+  glm::vec3* const p = position.column().values().data();
+
+  // Every entry of a quad is its first dart (or first vertex) plus a constant: written as
+  // fixed-length loops the compiler turns into vector stores. Dart 2e + s sits at corner
+  // (e + s) % 4 of the corners (x, y), (x+1, y), (x+1, y+1), (x, y+1).
+  static constexpr std::array<Dart, 8> kAlpha0{1, 0, 3, 2, 5, 4, 7, 6};
+  static constexpr std::array<Dart, 8> kAlpha1{7, 2, 1, 4, 3, 6, 5, 0};
+  const auto w8 = static_cast<Dart>(8 * W), r = static_cast<std::uint32_t>(row);
+  // alpha_2 across each edge to the neighbour's opposite edge (e + 2), reversed (unsigned
+  // wrap-around: base + offset is the neighbour's dart)
+  const std::array<Dart, 8> alpha2_offset{5 - w8, 4 - w8, 15,          14,
+                                          w8 + 1, w8,     Dart(0) - 5, Dart(0) - 6};
+  const std::array<std::uint32_t, 8> vertex_offset{0, 1, 1, 1 + r, 1 + r, r, r, 0};
+  const glm::vec3 origin = options.origin, step = options.cell_size;
+
+  auto write_rows = [&](std::size_t y_begin, std::size_t y_end) {
+    for (std::size_t y = y_begin; y != y_end; ++y) {
+      for (std::size_t x = 0; x < W; ++x) {
+        const auto base = static_cast<Dart>(8 * (y * W + x));
+        const auto v0 = static_cast<std::uint32_t>(y * row + x);
+        write_offsets<8>(a0 + base, base, kAlpha0.data());
+        write_offsets<8>(a1 + base, base, kAlpha1.data());
+        write_offsets<8>(a2 + base, base, alpha2_offset.data());
+        write_offsets<8>(vertex + base, v0, vertex_offset.data());
+      }
+      // the border: free for alpha_2
+      const auto first = static_cast<Dart>(8 * y * W),
+                 last = static_cast<Dart>(8 * (y * W + W - 1));
+      a2[first + 6] = first + 6;
+      a2[first + 7] = first + 7;
+      a2[last + 2] = last + 2;
+      a2[last + 3] = last + 3;
+      if (y == 0 || y + 1 == H)
+        for (Dart b = first; b <= last; b += 8) {
+          if (y == 0) a2[b] = b, a2[b + 1] = b + 1;
+          if (y + 1 == H) a2[b + 4] = b + 4, a2[b + 5] = b + 5;
+        }
+      // vertex row y (and the top row with the last quad row)
+      for (std::size_t j = y; j <= (y + 1 == H ? H : y); ++j)
+        for (std::size_t i = 0; i < row; ++i)
+          p[j * row + i] = origin + glm::vec3(static_cast<float>(i) * step.x,
+                                              static_cast<float>(j) * step.y, 0.0f);
+    }
+  };
+  // Each row writes only its own darts and vertices: the result does not depend on the split.
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, H, 16),
+      [&](const tbb::blocked_range<std::size_t>& ys) { write_rows(ys.begin(), ys.end()); });
   return map;
 }
 
@@ -143,74 +175,111 @@ GMap make_hex_grid(const HexGridOptions& options) {
     throw std::invalid_argument("hex grid: " + std::to_string(options.occupied.size()) +
                                 " occupancy flags for " + std::to_string(voxels) + " voxels");
   const bool all = options.occupied.empty();
-  auto occupied = [&](std::size_t v) { return all || options.occupied[v] != 0; };
+  const std::size_t VX = W + 1, VY = H + 1, points = VX * VY * (D + 1);
+  if (points > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("hex grid: too many vertices for 32-bit cell ids");
 
-  // hexahedron number of each occupied voxel, vertex number of each used grid point
-  std::vector<std::uint32_t> hex_of(voxels, kUnused);
-  const std::size_t VX = W + 1, VY = H + 1;
-  std::vector<std::uint32_t> vertex_of(VX * VY * (D + 1), kUnused);
+  // Hexahedron number of each occupied voxel and vertex number of each used grid point. With
+  // every voxel occupied both are the identity and no table is made.
+  std::vector<std::uint32_t> hex_of, vertex_of;
   std::uint32_t hexes = 0, vertices = 0;
-  for (std::size_t v = 0; v < voxels; ++v) {
-    if (!occupied(v)) continue;
-    hex_of[v] = hexes++;
-    const std::size_t x = v % W, y = (v / W) % H, z = v / (W * H);
-    for (unsigned c = 0; c < 8; ++c) {
-      const std::size_t g = (x + (c & 1)) + VX * ((y + ((c >> 1) & 1)) + VY * (z + ((c >> 2) & 1)));
-      if (vertex_of[g] == kUnused) vertex_of[g] = vertices++;
+  if (all) {
+    hexes = static_cast<std::uint32_t>(voxels);
+    vertices = static_cast<std::uint32_t>(points);
+  } else {
+    hex_of.assign(voxels, kUnused);
+    vertex_of.assign(points, kUnused);
+    for (std::size_t v = 0; v < voxels; ++v) {
+      if (!options.occupied[v]) continue;
+      hex_of[v] = hexes++;
+      const std::size_t x = v % W, y = (v / W) % H, z = v / (W * H);
+      for (unsigned c = 0; c < 8; ++c) {
+        const std::size_t g =
+            (x + (c & 1)) + VX * ((y + ((c >> 1) & 1)) + VY * (z + ((c >> 2) & 1)));
+        if (vertex_of[g] == kUnused) vertex_of[g] = vertices++;
+      }
     }
+    if (hexes == 0) throw std::invalid_argument("hex grid: no voxel is occupied");
   }
-  if (hexes == 0) throw std::invalid_argument("hex grid: no voxel is occupied");
+  auto hex_at = [&](std::size_t v) { return all ? static_cast<std::uint32_t>(v) : hex_of[v]; };
 
   static const HexTemplate t = make_hex_template();
   GMap map(3);
-  map.append_darts(48 * static_cast<std::size_t>(hexes), /*free_darts=*/false);  // all written below
-  std::array<std::span<Dart>, 4> a{map.alpha_array_for_building(0), map.alpha_array_for_building(1),
-                                   map.alpha_array_for_building(2), map.alpha_array_for_building(3)};
-  auto& vertex = map.cell_ids_for_building(kVertex);
-  const std::array<std::size_t, 3> extent{W, H, D};
-  const std::array<std::size_t, 3> stride{1, W, W * H};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, voxels), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      if (hex_of[v] == kUnused) continue;
-      const std::size_t xyz[3] = {v % W, (v / W) % H, v / (W * H)};
-      const auto base = static_cast<Dart>(48 * static_cast<std::size_t>(hex_of[v]));
-      for (unsigned d = 0; d < 48; ++d) {
-        const unsigned f = d / 8, e = (d % 8) / 2, s = d % 2;
-        a[0][base + d] = base + 8 * f + 2 * e + (1 - s);
-        a[1][base + d] = s == 1 ? base + 8 * f + 2 * ((e + 1) % 4) : base + 8 * f + 2 * ((e + 3) % 4) + 1;
-        a[2][base + d] = base + t.alpha2[d];
-        // alpha_3 across face f: faces 2k / 2k+1 look down / up axis k
-        const unsigned axis = f / 2;
-        const bool up = f % 2 == 1;
-        Dart partner = base + d;
-        if (up ? xyz[axis] + 1 < extent[axis] : xyz[axis] > 0) {
-          const std::size_t nv = up ? v + stride[axis] : v - stride[axis];
-          if (hex_of[nv] != kUnused) {
-            const auto nbase = static_cast<Dart>(48 * static_cast<std::size_t>(hex_of[nv]));
-            if (up) {
-              partner = nbase + t.alpha3_up[d];
-            } else {
-              // the neighbour's up-face dart whose alpha3_up is d
-              for (unsigned o = 8 * (f + 1); o < 8 * (f + 2); ++o)
-                if (t.alpha3_up[o] == d) partner = nbase + o;
-            }
-          }
-        }
-        a[3][base + d] = partner;
-        const unsigned c = t.corner[d];
-        vertex[base + d] = vertex_of[(xyz[0] + (c & 1)) + VX * ((xyz[1] + ((c >> 1) & 1)) + VY * (xyz[2] + ((c >> 2) & 1)))];
-      }
-    }
-  });
+  map.append_darts(48 * static_cast<std::size_t>(hexes),
+                   /*free_darts=*/false);  // all written below
+  Dart* const a0 = map.alpha_array_for_building(0).data();
+  Dart* const a1 = map.alpha_array_for_building(1).data();
+  Dart* const a2 = map.alpha_array_for_building(2).data();
+  Dart* const a3 = map.alpha_array_for_building(3).data();
+  std::uint32_t* const vertex = map.cell_ids_for_building(kVertex).data();
   map.adopt_cell_ids(kVertex, vertices);
   auto position = map.add_attribute<glm::vec3>(kVertex, kPositionAttribute);
-  auto& p = position.column().values();
-  for (std::size_t g = 0; g < vertex_of.size(); ++g) {
-    if (vertex_of[g] == kUnused) continue;
-    const std::size_t i = g % VX, j = (g / VX) % VY, k = g / (VX * VY);
-    p[vertex_of[g]] = options.origin + glm::vec3(static_cast<float>(i), static_cast<float>(j),
-                                                 static_cast<float>(k)) * options.cell_size;
-  }
+  glm::vec3* const p = position.column().values().data();
+
+  // grid point offset of each local corner, and of the corner of each local dart
+  std::array<std::uint32_t, 8> corner_offset{};
+  for (unsigned c = 0; c < 8; ++c)
+    corner_offset[c] =
+        static_cast<std::uint32_t>((c & 1) + VX * (((c >> 1) & 1) + VY * ((c >> 2) & 1)));
+  std::array<std::uint32_t, 48> dart_corner_offset{};
+  for (unsigned d = 0; d < 48; ++d) dart_corner_offset[d] = corner_offset[t.corner[d]];
+  const std::array<std::size_t, 3> extent{W, H, D};
+  const std::array<std::size_t, 3> stride{1, W, W * H};
+
+  // One voxel at a time, every entry its hexahedron's first dart plus a template constant
+  // (fixed-length loops: vector stores); alpha_3 per face, to the neighbour or free.
+  auto write_voxel = [&](std::size_t v, std::size_t x, std::size_t y, std::size_t z) {
+    const std::uint32_t h = hex_at(v);
+    if (h == kUnused) return;
+    const auto base = static_cast<Dart>(48 * static_cast<std::size_t>(h));
+    write_offsets<48>(a0 + base, base, t.alpha0.data());
+    write_offsets<48>(a1 + base, base, t.alpha1.data());
+    write_offsets<48>(a2 + base, base, t.alpha2.data());
+    const std::size_t xyz[3] = {x, y, z};
+    for (unsigned f = 0; f < 6; ++f) {
+      const unsigned axis = f / 2;
+      const bool up = f % 2 == 1;
+      std::uint32_t neighbour = kUnused;
+      if (up ? xyz[axis] + 1 < extent[axis] : xyz[axis] > 0)
+        neighbour = hex_at(up ? v + stride[axis] : v - stride[axis]);
+      Dart* const out = a3 + base + 8 * f;
+      if (neighbour == kUnused) {
+        write_offsets<8>(out, base + 8 * f, kIdentity8.data());
+      } else {
+        const auto nbase = static_cast<Dart>(48 * static_cast<std::size_t>(neighbour));
+        write_offsets<8>(out, nbase, t.alpha3.data() + 8 * f);
+      }
+    }
+    const auto g0 = static_cast<std::uint32_t>(x + VX * (y + VY * z));
+    if (all) {
+      write_offsets<48>(vertex + base, g0, dart_corner_offset.data());
+    } else {
+      for (unsigned d = 0; d < 48; ++d) vertex[base + d] = vertex_of[g0 + dart_corner_offset[d]];
+    }
+  };
+  auto write_point = [&](std::size_t g, std::size_t i, std::size_t j, std::size_t k) {
+    const std::uint32_t id = all ? static_cast<std::uint32_t>(g) : vertex_of[g];
+    if (id != kUnused)
+      p[id] = options.origin +
+              glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k)) *
+                  options.cell_size;
+  };
+  // Rows of voxels (y, z): each writes only its own hexahedra's darts and its own grid points
+  // (row (y, z); the last rows of a layer or of the block also the points above), so the result
+  // does not depend on the split.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, D * H),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t zy = r.begin(); zy != r.end(); ++zy) {
+                        const std::size_t z = zy / H, y = zy % H;
+                        for (std::size_t x = 0; x < W; ++x) write_voxel(zy * W + x, x, y, z);
+                        // grid points of row (y, z); the last row of a layer also writes y = H, the
+                        // last layer z = D
+                        for (std::size_t k = z; k <= (z + 1 == D ? D : z); ++k)
+                          for (std::size_t j = y; j <= (y + 1 == H ? H : y); ++j)
+                            for (std::size_t i = 0; i < VX; ++i)
+                              write_point(i + VX * (j + VY * k), i, j, k);
+                      }
+                    });
   return map;
 }
 

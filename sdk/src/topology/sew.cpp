@@ -1,6 +1,7 @@
 // sew and unsew over whole orbits, and what they do to cells and attributes: an unsew splits
 // (new pieces copy every value), a sew merges (values by each column's MergePolicy).
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 
 #include "morphomap/topology/gmap.hpp"
@@ -9,7 +10,9 @@
 namespace morphomap {
 
 namespace {
-std::string dart_name(Dart d) { return "dart " + std::to_string(d); }
+std::string dart_name(Dart d) {
+  return "dart " + std::to_string(d);
+}
 }  // namespace
 
 OrbitMask GMap::sew_mask(unsigned i) const {
@@ -19,25 +22,33 @@ OrbitMask GMap::sew_mask(unsigned i) const {
   return all_alphas(dimension_) & ~excluded;
 }
 
-std::vector<std::pair<Dart, Dart>> GMap::sew_pairs(unsigned i, Dart d, Dart e, std::string* why) const {
+std::vector<std::pair<Dart, Dart>> GMap::sew_pairs(unsigned i, Dart d, Dart e,
+                                                   std::string* why) const {
   auto fail = [&](std::string reason) {
-    if (why) *why = "sew(" + std::to_string(i) + ", " + std::to_string(d) + ", " + std::to_string(e) +
-                    "): " + std::move(reason);
+    if (why)
+      *why = "sew(" + std::to_string(i) + ", " + std::to_string(d) + ", " + std::to_string(e) +
+             "): " + std::move(reason);
     return std::vector<std::pair<Dart, Dart>>{};
   };
   if (i > dimension_)
-    return fail("alpha_" + std::to_string(i) + " does not exist in a " + std::to_string(dimension_) + "-map");
+    return fail("alpha_" + std::to_string(i) + " does not exist in a " +
+                std::to_string(dimension_) + "-map");
   if (!is_alive(d)) return fail(dart_name(d) + " is not a live dart");
   if (!is_alive(e)) return fail(dart_name(e) + " is not a live dart");
-  if (d == e) return fail("a dart cannot be sewn to itself (a free dart is already its own alpha_" +
-                          std::to_string(i) + ")");
+  if (d == e)
+    return fail("a dart cannot be sewn to itself (a free dart is already its own alpha_" +
+                std::to_string(i) + ")");
 
   const OrbitMask mask = sew_mask(i);
   std::vector<std::pair<Dart, Dart>> pairs{{d, e}};
-  std::unordered_map<Dart, Dart> image;  // only used once the orbit is large
+  // Which darts the matching has reached on either side: while the orbits are small (an edge, a
+  // face) a linear search of `pairs`, then two markers and a hash map (taking a marker locks the
+  // pool; most sews never need one).
   constexpr std::size_t kLinear = 16;
+  std::unordered_map<Dart, Dart> image;
+  std::optional<DartMarker> from_d, from_e;
   auto image_of = [&](Dart x) -> Dart {
-    if (pairs.size() <= kLinear) {
+    if (!from_d) {
       for (const auto& [a, b] : pairs)
         if (a == x) return b;
       return kNoDart;
@@ -45,17 +56,31 @@ std::vector<std::pair<Dart, Dart>> GMap::sew_pairs(unsigned i, Dart d, Dart e, s
     const auto it = image.find(x);
     return it == image.end() ? kNoDart : it->second;
   };
+  auto reached_from_d = [&](Dart x) {
+    return from_d ? from_d->is_marked(x) : image_of(x) != kNoDart;
+  };
+  auto reached_from_e = [&](Dart y) {
+    if (from_e) return from_e->is_marked(y);
+    for (const auto& [a, b] : pairs)
+      if (b == y) return true;
+    return false;
+  };
   auto record = [&](Dart a, Dart b) {
     pairs.emplace_back(a, b);
-    if (pairs.size() == kLinear + 1) {
-      for (const auto& [p, q] : pairs) image.emplace(p, q);
-    } else if (pairs.size() > kLinear + 1) {
+    if (from_d) {
+      from_d->mark(a);
+      from_e->mark(b);
       image.emplace(a, b);
+    } else if (pairs.size() > kLinear) {
+      from_d.emplace(*this);
+      from_e.emplace(*this);
+      for (const auto& [p, q] : pairs) {
+        from_d->mark(p);
+        from_e->mark(q);
+        image.emplace(p, q);
+      }
     }
   };
-  DartMarker from_d(*this), from_e(*this);
-  from_d.mark(d);
-  from_e.mark(e);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto [x, y] = pairs[k];
     if (!is_free(i, x))
@@ -69,30 +94,31 @@ std::vector<std::pair<Dart, Dart>> GMap::sew_pairs(unsigned i, Dart d, Dart e, s
       const Dart x2 = alpha_[j][x], y2 = alpha_[j][y];
       // built only when the sew is refused: a successful sew formats nothing
       auto rule = [&, x = x, y = y] {
-        return "the orbits are not isomorphic: alpha_" + std::to_string(j) + " of dart " + std::to_string(x) +
-               " is " + (x2 == x ? "free" : std::to_string(x2)) + " but alpha_" + std::to_string(j) + " of dart " +
-               std::to_string(y) + " is " + (y2 == y ? "free" : std::to_string(y2)) + " (alpha_" +
-               std::to_string(i) + " alpha_" + std::to_string(j) + " must stay an involution)";
+        return "the orbits are not isomorphic: alpha_" + std::to_string(j) + " of dart " +
+               std::to_string(x) + " is " + (x2 == x ? "free" : std::to_string(x2)) +
+               " but alpha_" + std::to_string(j) + " of dart " + std::to_string(y) + " is " +
+               (y2 == y ? "free" : std::to_string(y2)) + " (alpha_" + std::to_string(i) +
+               " alpha_" + std::to_string(j) + " must stay an involution)";
       };
       if ((x2 == x) != (y2 == y)) return fail(rule());
       if (x2 == x) continue;
-      if (from_d.is_marked(x2)) {
+      if (reached_from_d(x2)) {
         if (image_of(x2) != y2) return fail(rule());
         continue;
       }
-      if (from_e.is_marked(y2)) return fail(rule());
-      from_d.mark(x2);
-      from_e.mark(y2);
+      if (reached_from_e(y2)) return fail(rule());
       record(x2, y2);
     }
   }
   // When the two orbits overlap (a cell sewn onto itself) the matching must be an involution.
   for (const auto& [x, y] : pairs) {
-    if (x == y) return fail(dart_name(x) + " would be sewn to itself through the orbit of dart " +
-                            std::to_string(d));
-    if (from_d.is_marked(y) && image_of(y) != x)
-      return fail("the orbits of the two darts overlap and " + dart_name(x) + " -> " + std::to_string(y) +
-                  " is not matched back; alpha_" + std::to_string(i) + " would not be an involution");
+    if (x == y)
+      return fail(dart_name(x) + " would be sewn to itself through the orbit of dart " +
+                  std::to_string(d));
+    if (reached_from_d(y) && image_of(y) != x)
+      return fail("the orbits of the two darts overlap and " + dart_name(x) + " -> " +
+                  std::to_string(y) + " is not matched back; alpha_" + std::to_string(i) +
+                  " would not be an involution");
   }
   if (why) why->clear();
   return pairs;
@@ -125,12 +151,15 @@ void GMap::sew(unsigned i, Dart d, Dart e) {
 void GMap::unsew(unsigned i, Dart d) {
   if (i > dimension_)
     throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): alpha_" +
-                        std::to_string(i) + " does not exist in a " + std::to_string(dimension_) + "-map");
-  if (!is_alive(d)) throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): " +
-                                        dart_name(d) + " is not a live dart");
+                        std::to_string(i) + " does not exist in a " + std::to_string(dimension_) +
+                        "-map");
+  if (!is_alive(d))
+    throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) +
+                        "): " + dart_name(d) + " is not a live dart");
   if (is_free(i, d))
-    throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): " + dart_name(d) +
-                        " is free for alpha_" + std::to_string(i) + ", there is nothing to unsew");
+    throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) +
+                        "): " + dart_name(d) + " is free for alpha_" + std::to_string(i) +
+                        ", there is nothing to unsew");
   std::vector<Dart> orbit;
   foreach_dart_of_orbit(*this, d, sew_mask(i), [&](Dart x) { orbit.push_back(x); });
   std::vector<std::pair<Dart, Dart>> pairs;
@@ -172,23 +201,48 @@ void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart,
 }
 
 void GMap::merge_cells_after_sew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs) {
+  // A pair whose first dart lies in a merged cell already walked is skipped. The ids tell: the
+  // walk relabels its whole cell with the id `first` of the cell it started from, and a dart not
+  // walked yet still has the id of its cell before the sew, which is `first` only if that cell was
+  // part of the walked one. So a short list of those ids replaces a marker while the sew is small.
+  constexpr std::size_t kFewPairs = 32;
+  const bool few = pairs.size() <= kFewPairs;
+  std::vector<std::uint32_t> others, walked;
+  std::optional<DartMarker>
+      marker;  // walks orbits of more than two involutions; reused per dimension
   for (unsigned j = 0; j <= dimension_; ++j) {
     if (j == i || !levels_[j]->numbered) continue;
     Level& l = *levels_[j];
     const OrbitMask mask = cell_mask(dimension_, j);
-    DartMarker done(*this);
-    std::vector<std::uint32_t> others;
+    const unsigned bits = detail::mask_bits(mask);
+    const bool unmarked_walk = few && bits <= 2;
+    if (!unmarked_walk) {
+      if (marker)
+        marker->clear();
+      else
+        marker.emplace(*this);
+    }
+    walked.clear();
     for (const auto& [x, y] : pairs) {
-      if (done.is_marked(x)) continue;
-      // All pairs are linked already: x's orbit is the whole merged cell, whatever it joined.
       const std::uint32_t first = l.cell_of[x], second = l.cell_of[y];
+      if (unmarked_walk ? std::find(walked.begin(), walked.end(), first) != walked.end()
+                        : marker->is_marked(x))
+        continue;
+      // All pairs are linked already: x's orbit is the whole merged cell, whatever it joined.
       others.clear();
-      detail::walk_marked(*this, x, mask, done, [&](Dart z) {
+      auto relabel = [&](Dart z) {
         const std::uint32_t id = l.cell_of[z];
-        if (id != first && id != second && std::find(others.begin(), others.end(), id) == others.end())
+        if (id != first && id != second &&
+            std::find(others.begin(), others.end(), id) == others.end())
           others.push_back(id);
         l.cell_of[z] = first;
-      });
+      };
+      if (unmarked_walk) {
+        walked.push_back(first);
+        foreach_dart_of_orbit(*this, x, mask, relabel);
+      } else {
+        detail::walk_marked(*this, x, mask, *marker, relabel);
+      }
       if (second == first && others.empty()) continue;
       for (auto& c : l.columns) c->merge_all(first, second, others);
       if (second != first) free_cell_id(j, second);

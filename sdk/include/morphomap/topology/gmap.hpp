@@ -54,10 +54,10 @@ using DartArray = std::vector<Dart, UninitializedAllocator<Dart>>;
 
 /// The cell ids and attribute columns of one cell dimension (or of the darts themselves).
 struct CellLevel {
-  bool numbered = false;               // cell ids exist for this dimension
-  std::vector<std::uint32_t> cell_of;  // per dart: its cell id (unused at the dart level)
-  std::vector<std::uint32_t> free_ids; // recycled ids
-  std::uint32_t id_capacity = 0;       // one past the largest id ever handed out
+  bool numbered = false;                // cell ids exist for this dimension
+  std::vector<std::uint32_t> cell_of;   // per dart: its cell id (unused at the dart level)
+  std::vector<std::uint32_t> free_ids;  // recycled ids
+  std::uint32_t id_capacity = 0;        // one past the largest id ever handed out
   std::vector<std::unique_ptr<AttributeColumnBase>> columns;
 
   CellLevel() = default;
@@ -248,6 +248,8 @@ class GMap {
   void merge_cells_after_sew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs);
   void release_component_cells(const std::vector<Dart>& darts);
   void grow_dart_columns();
+  bool passes_fast_checks() const;
+  Validity find_first_broken_rule() const;
 
   unsigned dimension_;
   std::vector<detail::DartArray> alpha_;  // alpha_[i][dart]

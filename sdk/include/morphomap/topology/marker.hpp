@@ -77,6 +77,10 @@ class DartMarker {
   void clear() { bits_->clear(); }
 
   std::vector<Dart>& scratch_stack() { return bits_->stack; }
+  /// The bit words (bit d % 64 of word d / 64), covering the capacity of the map when the marker
+  /// was made: whole-map traversals set them directly in their inner loop. Marking a dart beyond
+  /// that capacity through mark() may move them.
+  std::uint64_t* words() { return data_; }
 
  private:
   void grow(std::size_t word);

@@ -8,6 +8,7 @@
 // cell is the smallest index of its orbit, so iteration order is deterministic.
 
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -101,7 +102,9 @@ bool walk_marked(const GMap& m, Dart d, OrbitMask mask, DartMarker& marker, F&& 
   return true;
 }
 
-inline unsigned lowest_bit(OrbitMask mask) { return static_cast<unsigned>(__builtin_ctz(mask)); }
+inline unsigned lowest_bit(OrbitMask mask) {
+  return static_cast<unsigned>(__builtin_ctz(mask));
+}
 }  // namespace detail
 
 /// Calls f on every dart of the orbit of d over the involutions in `mask`.
@@ -159,17 +162,20 @@ void foreach_orbit(const GMap& m, OrbitMask mask, F&& f) {
   const unsigned bits = detail::mask_bits(mask);
   const unsigned a = bits ? detail::lowest_bit(mask) : 0;
   const unsigned b = bits > 1 ? detail::lowest_bit(mask & ~alpha_bit(a)) : 0;
-  auto mark = [&](Dart x) { visited.mark(x); };
+  // the marker covers every dart below n (f must not add darts, as alpha0 below assumes too):
+  // set and test its bits without its bounds checks
+  std::uint64_t* const words = visited.words();
+  auto mark = [words](Dart x) { words[x >> 6] |= std::uint64_t{1} << (x & 63); };
   const Dart* alpha0 = m.alpha_array(0).data();  // a deleted dart has alpha_0 == kNoDart
   for (Dart d = 0; d < n; ++d) {
-    if (alpha0[d] == kNoDart || visited.is_marked(d)) continue;
+    if (alpha0[d] == kNoDart || ((words[d >> 6] >> (d & 63)) & 1)) continue;
     if (!detail::call_continue(f, d)) return;
     if (bits == 2) {
       detail::walk_two(m, d, a, b, mark);  // vertices, edges and faces of a 2-map
     } else if (bits == 1) {
       detail::walk_one(m, d, a, mark);
     } else if (bits == 0) {
-      visited.mark(d);
+      mark(d);
     } else {
       detail::walk_marked(m, d, mask, visited, mark);
     }
