@@ -15,3 +15,9 @@ for (; torn_ < target; ++torn_) {
   gmap.unsew(2, top_edge);
   out.torn.push_back(top_edge);
 }
+
+// @save
+archive.write(torn_);
+
+// @load
+archive.read(torn_);

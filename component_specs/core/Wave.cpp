@@ -33,3 +33,11 @@ for (std::size_t c = 0; c < cells; ++c) {
   const glm::vec3 r = rest_[c];
   p[c] = {r.x, r.y + side_[c] * opening, static_cast<float>(param.amplitude * std::sin(k * r.x - w * t))};
 }
+
+// @save
+archive.write(rest_);  // the rest pose, taken at the first frame: not recomputable later
+archive.write(side_);
+
+// @load
+archive.read(rest_);
+archive.read(side_);

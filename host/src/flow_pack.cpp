@@ -24,6 +24,7 @@ class Jumper final : public Component {
     const bool condition = c.inlet<bool>(0);
     if (c.param_bool("always") || condition != c.param_bool("negate")) c.request_jump(c.param_int("offset"));
   }
+  Persistence persistence() const override { return Persistence::stateless; }
 };
 
 /// Pops one element of a list each time it runs; loops over a list with a Jumper.
@@ -58,6 +59,18 @@ class Popper final : public Component {
     c.outlet<std::int64_t>(2) = index_++;
     pending_.pop_front();
   }
+  // a round may span frames (a Popper outside a loop pops one element per frame)
+  Persistence persistence() const override { return Persistence::saved; }
+  void save_state(StateWriter& archive) const override {
+    archive.write(pending_);
+    archive.write(in_round_);
+    archive.write(index_);
+  }
+  void load_state(StateReader& archive) override {
+    archive.read(pending_);
+    archive.read(in_round_);
+    archive.read(index_);
+  }
 
  private:
   std::deque<std::int64_t> pending_;
@@ -78,6 +91,7 @@ class FixedJumper final : public Component {
   void process(Context& c) override {
     if (kAlways || c.inlet<bool>(0) != kNegate) c.request_jump(c.param_int("offset"));
   }
+  Persistence persistence() const override { return Persistence::stateless; }
 };
 
 using IfNot = FixedJumper<true, false>;

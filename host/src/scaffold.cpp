@@ -56,7 +56,8 @@ std::vector<fs::path> scaffold_component(const ScaffoldRequest& r) {
       "// The body of " + r.name + "::process, called once per step. `param`, `in`, `out`, `gmap` and `frame`\n"
       "// come from the spec; the generated code around this file is rebuilt from the spec every build.\n"
       "// Optional sections: `// @members` (state kept across frames), `// @helpers` (functions, #includes),\n"
-      "// then `// @process` before the body.\n"
+      "// then `// @process` before the body; with @members, `// @save` + `// @load` or `// @stateless` for\n"
+      "// --checkpoint-every (docs/components/writing-a-component.md).\n"
       "out.count = static_cast<std::int64_t>(static_cast<double>(gmap.dart_count()) * param.gain);\n";
 
   std::vector<fs::path> written;

@@ -164,5 +164,52 @@ TEST(Snippet, SectionsKeepTheirLineNumbers) {
   EXPECT_THAT(g.header, HasSubstr("int count_ = 0;"));
 }
 
+// Checkpoints (docs/design/0007-checkpoint-and-resume.md): what each snippet form generates.
+Snippet snippet_of(const std::string& text) {
+  const auto file = std::filesystem::temp_directory_path() / ("snippet_ck_" + std::to_string(::getpid()) + ".cpp");
+  std::ofstream(file) << text;
+  try {
+    Snippet s = read_snippet(file);
+    std::filesystem::remove(file);
+    return s;
+  } catch (...) {
+    std::filesystem::remove(file);
+    throw;
+  }
+}
+
+TEST(Snippet, CheckpointSectionsBecomeSaveAndLoadOrAStatelessDeclaration) {
+  const SpecFile spec = read_spec_json(R"({"component": "A", "family": "io"})", "A.json");
+  const auto saved = generate_component(
+      spec, snippet_of("// @members\nint n_ = 0;\n// @process\n++n_;\n// @save\narchive.write(n_);\n// @load\narchive.read(n_);\n"),
+      "p");
+  EXPECT_THAT(saved.header, HasSubstr("Persistence::saved"));
+  EXPECT_THAT(saved.source, HasSubstr("save_state([[maybe_unused]] morphomap::StateWriter& archive) const {"));
+  EXPECT_THAT(saved.source, HasSubstr("archive.read(n_);"));
+  EXPECT_EQ(saved.source.find("archive.write(n_);"), saved.source.rfind("archive.write(n_);"));  // only in save
+
+  const auto declared = generate_component(
+      spec, snippet_of("// @members\nint n_ = 0;\n// @process\n++n_;\n// @stateless\n// n_ is scratch\n"), "p");
+  EXPECT_THAT(declared.header, HasSubstr("Persistence::stateless"));
+  EXPECT_EQ(declared.source.find("n_ is scratch"), std::string::npos);  // a comment, not code
+
+  const auto no_members = generate_component(spec, snippet_of("// @process\nint x = 1; (void)x;\n"), "p");
+  EXPECT_THAT(no_members.header, HasSubstr("Persistence::stateless"));
+
+  const auto undeclared = generate_component(spec, snippet_of("// @members\nint n_ = 0;\n// @process\n++n_;\n"), "p");
+  EXPECT_EQ(undeclared.header.find("persistence()"), std::string::npos);  // the base's: undeclared
+}
+
+TEST(Snippet, SaveWithoutLoadOrWithStatelessIsRefused) {
+  try {
+    snippet_of("// @members\nint n_ = 0;\n// @save\narchive.write(n_);\n");
+    FAIL();
+  } catch (const SpecError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("// @save section but no // @load"));
+  }
+  EXPECT_THROW(snippet_of("// @load\nint n_ = 0;\n"), SpecError);
+  EXPECT_THROW(snippet_of("// @save\n// @load\n// @stateless\n"), SpecError);
+}
+
 }  // namespace
 }  // namespace morphomap::codegen

@@ -118,6 +118,7 @@ Snippet read_snippet(const std::filesystem::path& file) {
   if (!in) throw SpecError(file.string(), "0", "cannot read the snippet (the component's code, beside its spec)");
   std::string line;
   std::string* target = &s.body;
+  std::string ignored_text;  // a @stateless section's text (a comment saying why)
   int number_of_line = 0;
   bool sections = false;
   while (std::getline(in, line)) {
@@ -131,10 +132,24 @@ Snippet read_snippet(const std::filesystem::path& file) {
         (name == "members" ? s.members_line : name == "helpers" ? s.helpers_line : s.body_line) = number_of_line + 1;
         continue;
       }
+      if (name == "save" || name == "load" || name == "stateless") {
+        sections = true;
+        target = name == "save" ? &s.save : name == "load" ? &s.load : &ignored_text;
+        (name == "save" ? s.save_line : s.load_line) = number_of_line + 1;
+        (name == "save" ? s.has_save : name == "load" ? s.has_load : s.has_stateless) = true;
+        continue;
+      }
     }
     *target += line + "\n";
   }
   if (!sections) s.body_line = 1;
+  if (s.has_save != s.has_load)
+    throw SpecError(file.string(), "0",
+                    std::string("the snippet has a // @") + (s.has_save ? "save" : "load") + " section but no // @" +
+                        (s.has_save ? "load" : "save") + ": a checkpoint needs both, reading what the other writes");
+  if (s.has_stateless && s.has_save)
+    throw SpecError(file.string(), "0",
+                    "the snippet has both // @stateless and // @save: a component is either stateless or saves its state");
   return s;
 }
 
@@ -158,7 +173,17 @@ GeneratedComponent generate_component(const SpecFile& s, const Snippet& snippet,
   h << "  static morphomap::ComponentSpec spec();\n";
   h << "  static std::vector<morphomap::PortSlot> make_outlets();\n";
   h << "  static std::vector<morphomap::PortSlot> make_inlet_defaults();\n";
-  h << "  void process(morphomap::Context& context) override;\n\n private:\n";
+  h << "  void process(morphomap::Context& context) override;\n";
+  // no members: nothing can outlive a frame, so the component is stateless by construction
+  const bool stateless = snippet.has_stateless || (snippet.members.find_first_not_of(" \t\r\n") == std::string::npos);
+  if (snippet.has_save) {
+    h << "  morphomap::Persistence persistence() const override { return morphomap::Persistence::saved; }\n";
+    h << "  void save_state(morphomap::StateWriter& archive) const override;\n";
+    h << "  void load_state(morphomap::StateReader& archive) override;\n";
+  } else if (stateless) {
+    h << "  morphomap::Persistence persistence() const override { return morphomap::Persistence::stateless; }\n";
+  }
+  h << "\n private:\n";
   h << "  struct Params {\n";
   for (const auto& p : spec.params) h << "    " << param_cpp(p.type) << " " << p.name << ";  // " << p.doc << "\n";
   h << "  };\n  struct Inlets {\n";
@@ -221,6 +246,12 @@ GeneratedComponent generate_component(const SpecFile& s, const Snippet& snippet,
     for (const auto& p : *ports)
       c << "  slots.push_back(morphomap::PortSlot{" << quoted(p.type) << ", std::any(" << port_cpp(s, p.type) << "{})});\n";
     c << "  return slots;\n}\n\n";
+  }
+  if (snippet.has_save) {
+    c << "void " << name << "::save_state([[maybe_unused]] morphomap::StateWriter& archive) const {\n"
+      << line_directive(snippet.save_line, snippet.file) << snippet.save << "}\n\n";
+    c << "void " << name << "::load_state([[maybe_unused]] morphomap::StateReader& archive) {\n"
+      << line_directive(snippet.load_line, snippet.file) << snippet.load << "}\n\n";
   }
   c << "void " << name << "::process(morphomap::Context& context) {\n";
   c << "  const Params param{";

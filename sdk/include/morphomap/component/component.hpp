@@ -14,6 +14,7 @@
 #include "morphomap/clusters/clusters.hpp"
 #include "morphomap/component/ports.hpp"
 #include "morphomap/component/spec.hpp"
+#include "morphomap/component/state_archive.hpp"
 #include "morphomap/motion/afs.hpp"
 #include "morphomap/topology/gmap.hpp"
 
@@ -126,10 +127,24 @@ class Context {
   std::optional<long long> jump_;
 };
 
+/// How a component takes part in a checkpoint (docs/design/0007-checkpoint-and-resume.md).
+enum class Persistence : std::uint8_t {
+  undeclared,  ///< it may keep something between frames and does not say: a checkpoint is refused
+  stateless,   ///< a fresh instance behaves exactly as this one would from here: nothing to save
+  saved,       ///< save_state / load_state carry what it keeps between frames
+};
+
 class Component {
  public:
   virtual ~Component() = default;
   virtual void process(Context& context) = 0;
+  /// Generated from the snippet: no @members or a @stateless section = stateless; @save and
+  /// @load = saved; @members alone = undeclared.
+  virtual Persistence persistence() const { return Persistence::undeclared; }
+  /// Called between frames only; load_state on a freshly created instance, with what save_state
+  /// wrote, must make it behave as the saved one would have.
+  virtual void save_state(StateWriter& /*archive*/) const {}
+  virtual void load_state(StateReader& /*archive*/) {}
 };
 
 }  // namespace morphomap

@@ -17,6 +17,12 @@ namespace morphomap::codegen {
 struct Snippet {
   std::string members, helpers, body;
   int members_line = 1, helpers_line = 1, body_line = 1;  // where each part starts in the file
+  // Checkpoints (docs/design/0007-checkpoint-and-resume.md): @save / @load write and read what the
+  // members keep between frames; @stateless says a fresh instance behaves the same (its text is
+  // a comment saying why).
+  std::string save, load;
+  int save_line = 1, load_line = 1;
+  bool has_save = false, has_load = false, has_stateless = false;
   std::filesystem::path file;
 };
 Snippet read_snippet(const std::filesystem::path& file);

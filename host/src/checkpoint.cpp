@@ -1,0 +1,390 @@
+// Checkpoints: the whole state of a run between two frames, in one file written atomically, and
+// the resume that continues from it. Format and decisions:
+// docs/design/0007-checkpoint-and-resume.md.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "engine_step.hpp"
+#include "morphomap/clusters/clusters_archive.hpp"
+#include "morphomap/host/checkpoint.hpp"
+#include "morphomap/topology/serialize.hpp"
+#include "port_archive.hpp"
+
+namespace morphomap::host {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'C', 'K'};
+constexpr std::uint32_t kFormatVersion = 1;
+
+void write_header(const CheckpointHeader& h, StateWriter& w) {
+  w.write(h.model_file.string());
+  w.write(h.model_hash);
+  w.write(static_cast<std::uint64_t>(h.param_overrides.size()));
+  for (const auto& [key, value] : h.param_overrides) {
+    w.write(key);
+    w.write(value);
+  }
+  w.write(static_cast<std::uint64_t>(h.input_overrides.size()));
+  for (const auto& [name, file] : h.input_overrides) {
+    w.write(name);
+    w.write(file.string());
+  }
+  w.write(h.first_frame);
+  w.write(h.last_frame);
+  w.write(h.frame_step);
+  w.write(h.check);
+  w.write(h.max_steps_per_line);
+  w.write(h.checkpoint_every);
+  w.write(h.next_frame);
+}
+
+CheckpointHeader read_header(StateReader& r) {
+  CheckpointHeader h;
+  h.model_file = r.read<std::string>();
+  r.read(h.model_hash);
+  const auto sets = r.read<std::uint64_t>();
+  for (std::uint64_t i = 0; i < sets && !r.at_end(); ++i) {
+    auto key = r.read<std::string>();
+    h.param_overrides.emplace_back(std::move(key), r.read<std::string>());
+  }
+  const auto inputs = r.read<std::uint64_t>();
+  for (std::uint64_t i = 0; i < inputs && !r.at_end(); ++i) {
+    auto name = r.read<std::string>();
+    h.input_overrides[name] = r.read<std::string>();
+  }
+  r.read(h.first_frame);
+  r.read(h.last_frame);
+  r.read(h.frame_step);
+  r.read(h.check);
+  r.read(h.max_steps_per_line);
+  r.read(h.checkpoint_every);
+  r.read(h.next_frame);
+  return h;
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw CheckpointError(
+        "cannot read " + file.string() +
+        ": expected the checkpoint of a run made with --checkpoint-every in this directory");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+/// Reads the magic, the version and the header; the reader is left on what follows.
+CheckpointHeader open_checkpoint(StateReader& r) {
+  char magic[8];
+  for (char& c : magic) r.read(c);
+  if (!std::equal(std::begin(magic), std::end(magic), std::begin(kMagic)))
+    throw CheckpointError(r.source() +
+                          ": not a MorphoMap checkpoint (expected the bytes MORPHOCK first)");
+  const auto version = r.read<std::uint32_t>();
+  if (version != kFormatVersion)
+    throw CheckpointError(r.source() + ": checkpoint format " + std::to_string(version) +
+                          ", this morphomap reads " + std::to_string(kFormatVersion) +
+                          " only: resume it with the version that wrote it");
+  return read_header(r);
+}
+
+void write_record(const FrameRecord& f, StateWriter& w) {
+  w.write(f.frame);
+  w.write(static_cast<std::uint64_t>(f.darts));
+  w.write(f.cells);
+  w.write(static_cast<std::uint64_t>(f.line_ms.size()));
+  for (const auto& [line, ms] : f.line_ms) {
+    w.write(line);
+    w.write(ms);
+  }
+  w.write(f.events.sews);
+  w.write(f.events.unsews);
+  w.write(f.events.removed_darts);
+}
+
+FrameRecord read_record(StateReader& r) {
+  FrameRecord f;
+  r.read(f.frame);
+  f.darts = static_cast<std::size_t>(r.read<std::uint64_t>());
+  r.read(f.cells);
+  const auto lines = r.read<std::uint64_t>();
+  for (std::uint64_t i = 0; i < lines && !r.at_end(); ++i) {
+    auto line = r.read<std::string>();
+    f.line_ms.emplace_back(std::move(line), r.read<double>());
+  }
+  r.read(f.events.sews);
+  r.read(f.events.unsews);
+  r.read(f.events.removed_darts);
+  return f;
+}
+
+/// Every regular file under `dir`, relative, sorted; the checkpoint and its temporary excluded.
+std::vector<std::string> output_files(const fs::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string name = fs::relative(e.path(), dir).generic_string();
+    if (name == kCheckpointFile || name == std::string(kCheckpointFile) + ".tmp") continue;
+    files.push_back(name);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// write, fsync, rename, fsync the directory: after a crash the file is the old one or the new one.
+void write_atomically(const fs::path& file, const std::string& bytes) {
+  const fs::path tmp = file.string() + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw CheckpointError("cannot write " + tmp.string() + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw CheckpointError("cannot write " + tmp.string() + ": " + why);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw CheckpointError("cannot flush " + tmp.string() + " to disk: " + std::strerror(errno));
+  fs::rename(tmp, file);
+  const int dir = ::open(file.parent_path().empty() ? "." : file.parent_path().c_str(),
+                         O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);  // the rename itself; a file system that cannot do it still has the data
+    ::close(dir);
+  }
+}
+
+}  // namespace
+
+CheckpointHeader read_checkpoint_header(const fs::path& run_dir) {
+  const fs::path file = run_dir / kCheckpointFile;
+  const std::string bytes = read_file(file);
+  StateReader r(bytes, file.string());
+  try {
+    return open_checkpoint(r);
+  } catch (const SerializationError& e) {
+    throw CheckpointError(e.what());
+  }
+}
+
+RunOptions resume_options(const CheckpointHeader& header, const fs::path& run_dir) {
+  RunOptions options(run_dir);
+  options.first = header.first_frame;
+  options.last = header.last_frame;
+  options.frame_step = header.frame_step;
+  options.check = header.check;
+  options.max_steps_per_line = header.max_steps_per_line;
+  options.checkpoint_every = header.checkpoint_every;
+  options.param_overrides = header.param_overrides;
+  options.input_overrides = header.input_overrides;
+  return options;
+}
+
+void Engine::check_checkpointable() const {
+  for (const auto& s : steps_) {
+    const Instance& inst = *s->instance;
+    if (s->component->persistence() == Persistence::undeclared)
+      throw CheckpointError(
+          "component '" + inst.name + "' (" + inst.type +
+          ") keeps members between frames and does not say how to checkpoint them: its snippet "
+          "needs // @save and // @load sections, or // @stateless if a fresh instance behaves the "
+          "same (docs/components/writing-a-component.md). Run without --checkpoint-every "
+          "meanwhile");
+    const auto& outlets = inst.component.entry->spec.outlets;
+    for (std::size_t i = 0; i < outlets.size(); ++i)
+      if (!port_type_has_archive(s->outlets[i].type))
+        throw CheckpointError("outlet '" + inst.name + "." + outlets[i].name +
+                              "' has the pack-defined port type '" + s->outlets[i].type +
+                              "', which checkpoints cannot hold (only the built-in port types of "
+                              "component/ports.hpp): run without --checkpoint-every");
+  }
+}
+
+void Engine::write_checkpoint() {
+  if (phase_ != Phase::frames || frame_open_)
+    throw CheckpointError(
+        "a checkpoint is written between frames only (the engine is inside frame " +
+        std::to_string(state_.frame.current) + ")");
+  check_checkpointable();
+  StateWriter w;
+  for (const char c : kMagic) w.write(c);
+  w.write(kFormatVersion);
+  CheckpointHeader h;
+  h.model_file = model_.file;
+  h.model_hash = model_.hash;
+  h.param_overrides = options_.param_overrides;
+  h.input_overrides = options_.input_overrides;
+  h.first_frame = first_frame_;
+  h.last_frame = last_frame_;
+  h.frame_step = options_.frame_step;
+  h.check = options_.check;
+  h.max_steps_per_line = options_.max_steps_per_line;
+  h.checkpoint_every = options_.checkpoint_every;
+  h.next_frame = next_frame_;
+  write_header(h, w);
+
+  w.write(static_cast<std::uint64_t>(records_.size()));
+  for (const auto& r : records_) write_record(r, w);
+
+  w.write(state_.gmap.has_value());
+  if (state_.gmap) {
+    for (unsigned dim = 0; dim <= state_.gmap->dimension() + 1; ++dim) {
+      const unsigned level = dim <= state_.gmap->dimension() ? dim : kDartLevel;
+      for (const auto* column : state_.gmap->columns(level))
+        if (column->merge_policy() == MergePolicy::custom)
+          throw CheckpointError(
+              "frame " + std::to_string(records_.back().frame) + ": the map's attribute '" +
+              column->name() +
+              "' merges with a custom function, which is code and cannot be checkpointed: run "
+              "without --checkpoint-every, or give the column a built-in merge policy");
+    }
+    std::ostringstream map_bytes;
+    GMapSerializer::save(*state_.gmap, map_bytes);
+    w.write_block(map_bytes.str());
+  }
+  ClustersArchive::save(state_.clusters, w);
+
+  w.write(static_cast<std::uint64_t>(steps_.size()));
+  for (const auto& s : steps_) {
+    w.write(s->instance->name);
+    w.write(s->instance->type);
+    w.write(static_cast<std::uint64_t>(s->outlets.size()));
+    for (const auto& slot : s->outlets) {
+      w.write(slot.type);
+      StateWriter value;
+      save_port_value(slot, value);
+      w.write_block(value.bytes());
+    }
+    w.write(s->component->persistence());
+    StateWriter state;
+    if (s->component->persistence() == Persistence::saved) s->component->save_state(state);
+    w.write_block(state.bytes());
+  }
+  w.write(output_files(options_.output_dir));
+  write_atomically(options_.output_dir / kCheckpointFile, w.bytes());
+}
+
+void Engine::resume() {
+  if (stepped_) throw CheckpointError("resume() must come before any step of the engine");
+  const fs::path file = options_.output_dir / kCheckpointFile;
+  const std::string bytes = read_file(file);
+  StateReader r(bytes, file.string());
+  try {
+    const CheckpointHeader h = open_checkpoint(r);
+    if (h.model_hash != model_.hash)
+      throw CheckpointError(file.string() +
+                            " was written by a run of another model or other --set values (hash " +
+                            h.model_hash + ", this model has " + model_.hash +
+                            "): resume with the model and options of that run");
+    if (h.first_frame != first_frame_ || h.last_frame != last_frame_ ||
+        h.frame_step != options_.frame_step)
+      throw CheckpointError(file.string() + " is of a run over frames " +
+                            std::to_string(h.first_frame) + ":" + std::to_string(h.last_frame) +
+                            ":" + std::to_string(h.frame_step) +
+                            ", not the frames asked for now: resume without --frames");
+    // The initial lines rebuild what is not saved (the motion, attribute merge functions); then
+    // every component starts afresh and takes back what it saved.
+    initialise();
+    for (auto& s : steps_) s->component = s->instance->component.entry->create();
+
+    std::vector<FrameRecord> records;
+    const auto count = r.read<std::uint64_t>();
+    for (std::uint64_t i = 0; i < count; ++i) records.push_back(read_record(r));
+
+    if (r.read<bool>()) {
+      const auto map_bytes = r.read_block();
+      state_.gmap = GMapSerializer::load(map_bytes, file.string() + " (the map)");
+    } else {
+      state_.gmap.reset();
+    }
+    ClustersArchive::load(state_.clusters, r);
+
+    const auto steps = r.read<std::uint64_t>();
+    if (steps != steps_.size())
+      throw CheckpointError(file.string() + " holds " + std::to_string(steps) +
+                            " component instances, the model " + std::to_string(steps_.size()));
+    for (std::uint64_t i = 0; i < steps; ++i) {
+      const auto name = r.read<std::string>();
+      const auto type = r.read<std::string>();
+      const auto it = std::find_if(steps_.begin(), steps_.end(),
+                                   [&](const auto& s) { return s->instance->name == name; });
+      if (it == steps_.end() || (*it)->instance->type != type)
+        throw CheckpointError(file.string() + " holds component '" + name + "' (" + type +
+                              "), which this model does not have");
+      Step& s = **it;
+      const auto outlets = r.read<std::uint64_t>();
+      if (outlets != s.outlets.size())
+        throw CheckpointError(file.string() + ": component '" + name + "' saved " +
+                              std::to_string(outlets) + " outlets, its spec now has " +
+                              std::to_string(s.outlets.size()) +
+                              ": the pack changed since the checkpoint");
+      for (auto& slot : s.outlets) {
+        const auto slot_type = r.read<std::string>();
+        if (slot_type != slot.type)
+          throw CheckpointError(file.string() + ": an outlet of '" + name + "' saved as '" +
+                                slot_type + "' is now '" + slot.type +
+                                "': the pack changed since the checkpoint");
+        StateReader value(r.read_block(), file.string() + " (an outlet of '" + name + "')");
+        load_port_value(slot, value);
+      }
+      const auto persistence = r.read<Persistence>();
+      StateReader state(r.read_block(), file.string() + " (the state of '" + name + "')");
+      if (persistence != s.component->persistence())
+        throw CheckpointError(file.string() + ": component '" + name +
+                              "' saved its state another way than its pack now does: the pack "
+                              "changed since the checkpoint");
+      if (persistence == Persistence::saved) {
+        try {
+          s.component->load_state(state);
+        } catch (const std::exception& e) {
+          throw CheckpointError("component '" + name + "' (" + type +
+                                ") could not load its state: " + e.what());
+        }
+        if (!state.at_end())
+          throw CheckpointError("component '" + name + "' (" + type + ") read " +
+                                std::to_string(state.offset()) + " of the " +
+                                std::to_string(state.size()) +
+                                " bytes it saved: its @load does not read what its @save writes");
+      }
+    }
+    const auto listed = r.read<std::vector<std::string>>();
+    if (!r.at_end())
+      throw CheckpointError(file.string() + ": unexpected bytes after the end of the checkpoint");
+
+    // Files made after the checkpoint come from frames that run again; a file half-written when
+    // the run was killed must not survive them.
+    const std::set<std::string> keep(listed.begin(), listed.end());
+    for (const auto& name : output_files(options_.output_dir))
+      if (!keep.count(name)) fs::remove(options_.output_dir / name);
+
+    if (h.next_frame < first_frame_ || (h.next_frame - first_frame_) % options_.frame_step != 0 ||
+        static_cast<long long>(records.size()) !=
+            (h.next_frame - first_frame_) / options_.frame_step)
+      throw CheckpointError(file.string() + ": its next frame " + std::to_string(h.next_frame) +
+                            " and its " + std::to_string(records.size()) +
+                            " frame records do not fit frames " + std::to_string(first_frame_) +
+                            ":" + std::to_string(last_frame_) + ":" +
+                            std::to_string(options_.frame_step));
+    records_ = std::move(records);
+    next_frame_ = h.next_frame;
+    state_.frame.current = next_frame_;
+  } catch (const SerializationError& e) {
+    throw CheckpointError(std::string("cannot resume: ") + e.what());
+  }
+}
+
+}  // namespace morphomap::host

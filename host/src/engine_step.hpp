@@ -1,0 +1,21 @@
+#pragma once
+// The engine's view of one component instance, shared by engine.cpp and checkpoint.cpp.
+
+#include <memory>
+#include <vector>
+
+#include "morphomap/host/engine.hpp"
+
+namespace morphomap::host {
+
+/// A created component instance; it holds its pack so the library outlives the component.
+struct Engine::Step {
+  const Instance* instance;
+  std::shared_ptr<const LoadedPack> pack;
+  std::unique_ptr<Component> component;
+  std::vector<PortSlot> outlets;         // created once; inlets point into them, so never resized
+  std::vector<PortSlot> inlet_defaults;  // what an unwired optional inlet reads
+  std::vector<const PortSlot*> inlets;
+};
+
+}  // namespace morphomap::host
