@@ -2,9 +2,12 @@
 #include <algorithm>
 #include <limits>
 
+#include "morphomap/clusters/nearest_cell.hpp"
+
 // @members
 std::vector<glm::vec3> centre_;
 std::vector<std::uint32_t> adj_offsets_, adj_;
+std::vector<std::uint32_t> seed_;
 
 // @process
 const unsigned dim =
@@ -27,22 +30,10 @@ std::vector<std::uint8_t> live(cells, 0);
 foreach_cell(gmap, dim, [&](Dart x) { live[gmap.cell_id(dim, x)] = 1; });
 const std::uint32_t n = points.size();
 std::vector<std::vector<std::uint32_t>> kept(n);
-// (1) seeds
-for (std::uint32_t p = 0; p < n; ++p) {
-  const glm::vec3 q = points[p];
-  float best = std::numeric_limits<float>::infinity();
-  std::uint32_t seed = std::numeric_limits<std::uint32_t>::max();
-  for (std::uint32_t c = 0; c < cells; ++c) {
-    if (!live[c]) continue;
-    const glm::vec3 e = centre_[c] - q;
-    const float d2 = e.x * e.x + e.y * e.y + e.z * e.z;
-    if (d2 < best) {
-      best = d2;
-      seed = c;
-    }
-  }
-  if (seed != std::numeric_limits<std::uint32_t>::max()) kept[p].push_back(seed);
-}
+// (1) seeds: the nearest live centre of each point, through a bucket grid (not points x cells)
+nearest_centres(centre_, live, points, seed_);
+for (std::uint32_t p = 0; p < n; ++p)
+  if (seed_[p] != std::numeric_limits<std::uint32_t>::max()) kept[p].push_back(seed_[p]);
 // (2) cover, ring by ring
 constexpr long long kUnreached = -1;
 std::vector<long long> ring(cells, kUnreached);
@@ -113,3 +104,6 @@ clusters.assign(dim, std::move(point_offsets), std::move(point_list), std::move(
 clusters.bind(gmap);
 clusters.rebuild_neighbours(gmap);
 neighbour_point_pairs(clusters, out.neighbour_pairs);
+
+// @stateless
+// The centres, the adjacency and the seeds are scratch, refilled by every run.

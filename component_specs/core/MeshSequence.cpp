@@ -44,3 +44,7 @@ try {
 } catch (const MeshExportError& e) {
   throw ComponentError(e.what());
 }
+
+// @stateless
+// The extraction is a cache keyed by the map it was built from: a fresh instance rebuilds it and
+// writes the same file.

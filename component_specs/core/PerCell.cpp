@@ -58,3 +58,6 @@ clusters.assign(dim, std::move(point_offsets), std::move(point_list), std::move(
 clusters.bind(gmap);
 clusters.rebuild_neighbours(gmap);
 neighbour_point_pairs(clusters, out.neighbour_pairs);
+
+// @stateless
+// centre_ is scratch, refilled by every run.

@@ -33,3 +33,9 @@ if (in.candidates.empty()) {
 }
 out.dropped = static_cast<std::int64_t>(
     before > out.candidates_left.size() ? before - out.candidates_left.size() : 0);
+
+// @save
+archive.write(first_);
+
+// @load
+archive.read(first_);

@@ -5,19 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine_step.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap::host {
-
-/// A created component instance; it holds its pack so the library outlives the component.
-struct Engine::Step {
-  const Instance* instance;
-  std::shared_ptr<const LoadedPack> pack;
-  std::unique_ptr<Component> component;
-  std::vector<PortSlot> outlets;         // created once; inlets point into them, so never resized
-  std::vector<PortSlot> inlet_defaults;  // what an unwired optional inlet reads
-  std::vector<const PortSlot*> inlets;
-};
 
 Engine::Engine(const Model& model, RunOptions options)
     : model_(model),
@@ -67,6 +58,9 @@ Engine::Engine(const Model& model, RunOptions options)
         if (from->instance->name == inst.inputs[i]->instance) step->inlets[i] = &from->outlets[inst.inputs[i]->outlet];
     }
   }
+  if (options_.checkpoint_every < 0) throw std::invalid_argument("checkpoint_every must be 0 (never) or more");
+  if (options_.checkpoint_every > 0) check_checkpointable();
+  settle();  // the cursor on the first component (empty lines skipped)
 }
 
 Engine::~Engine() {
@@ -75,52 +69,131 @@ Engine::~Engine() {
   for (auto& s : steps_) s->component.reset();
 }
 
-double Engine::run_line(const std::string& line) {
-  const auto it = line_steps_.find(line);
-  if (it == line_steps_.end()) return 0.0;
+const std::vector<std::string>& Engine::phase_lines() const {
+  return phase_ == Phase::initial ? kInitialLines : kFrameLines;
+}
+
+const std::vector<Engine::Step*>& Engine::current_line() const {
+  static const std::vector<Step*> kEmpty;
+  const auto& lines = phase_lines();
+  if (line_index_ >= lines.size()) return kEmpty;
+  const auto it = line_steps_.find(lines[line_index_]);
+  return it == line_steps_.end() ? kEmpty : it->second;
+}
+
+void Engine::run_component() {
+  const std::vector<Step*>& steps = current_line();
+  const std::string& line = phase_lines()[line_index_];
+  Step& s = *steps[pc_];
+  const std::string& name = s.instance->name;
+  if (++executed_ > options_.max_steps_per_line)
+    throw RunError(state_.frame.current, last_jump_ ? last_jump_->instance->name : name,
+                   "frame " + std::to_string(state_.frame.current) + ", line " + line + ": ran " +
+                       std::to_string(options_.max_steps_per_line) +
+                       " steps without reaching its end, a loop that never ends? The last jump was made by '" +
+                       (last_jump_ ? last_jump_->instance->name : std::string("none")) +
+                       "'. Check its condition, or raise the bound with --max-steps");
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<Step*>& steps = it->second;
-  std::uint64_t executed = 0;
-  const Step* last_jump = nullptr;
-  for (std::size_t pc = 0; pc < steps.size();) {
-    Step& s = *steps[pc];
-    const std::string& name = s.instance->name;
-    if (++executed > options_.max_steps_per_line)
-      throw RunError(state_.frame.current, last_jump ? last_jump->instance->name : name,
-                     "frame " + std::to_string(state_.frame.current) + ", line " + line + ": ran " +
-                         std::to_string(options_.max_steps_per_line) +
-                         " steps without reaching its end, a loop that never ends? The last jump was made by '" +
-                         (last_jump ? last_jump->instance->name : std::string("none")) +
-                         "'. Check its condition, or raise the bound with --max-steps");
-    Context context(name, s.instance->component.entry->spec, s.instance->params, state_, s.inlets, s.outlets);
-    try {
-      s.component->process(context);
-    } catch (const std::exception& e) {
+  Context context(name, s.instance->component.entry->spec, s.instance->params, state_, s.inlets, s.outlets);
+  try {
+    s.component->process(context);
+  } catch (const std::exception& e) {
+    throw RunError(state_.frame.current, name,
+                   "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
+                       "' (" + s.instance->type + "): " + e.what());
+  }
+  if (options_.check && state_.gmap && s.instance->component.entry->spec.family == Family::topological_modifier) {
+    const Validity v = state_.gmap->validate();
+    if (!v.ok)
       throw RunError(state_.frame.current, name,
                      "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
-                         "' (" + s.instance->type + "): " + e.what());
-    }
-    if (options_.check && state_.gmap && s.instance->component.entry->spec.family == Family::topological_modifier) {
-      const Validity v = state_.gmap->validate();
-      if (!v.ok)
-        throw RunError(state_.frame.current, name,
-                       "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
-                           "' (" + s.instance->type + ") left a broken G-map: rule " + v.rule + ": " + v.message);
-    }
-    if (const auto& jump = context.jump_request()) {
-      const long long target = static_cast<long long>(pc) + *jump;
-      if (target < 0 || target > static_cast<long long>(steps.size()))
-        throw RunError(state_.frame.current, name,
-                       "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
-                           "': a jump of " + std::to_string(*jump) + " from step " + std::to_string(pc) +
-                           " leaves the line (it has " + std::to_string(steps.size()) + " steps)");
-      pc = static_cast<std::size_t>(target);
-      last_jump = &s;
-    } else {
-      ++pc;
-    }
+                         "' (" + s.instance->type + ") left a broken G-map: rule " + v.rule + ": " + v.message);
   }
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (const auto& jump = context.jump_request()) {
+    const long long target = static_cast<long long>(pc_) + *jump;
+    if (target < 0 || target > static_cast<long long>(steps.size()))
+      throw RunError(state_.frame.current, name,
+                     "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
+                         "': a jump of " + std::to_string(*jump) + " from step " + std::to_string(pc_) +
+                         " leaves the line (it has " + std::to_string(steps.size()) + " steps)");
+    pc_ = static_cast<std::size_t>(target);
+    last_jump_ = &s;
+  } else {
+    ++pc_;
+  }
+  line_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+Engine::Settled Engine::settle() {
+  Settled settled = Settled::none;
+  for (;;) {
+    const auto& lines = phase_lines();
+    if (phase_ == Phase::frames && !frame_open_) return settled;
+    if (line_index_ < lines.size() && pc_ < current_line().size()) return settled;
+    if (line_index_ < lines.size()) {  // the line has ended
+      if (!current_line().empty()) settled = Settled::line;
+      if (phase_ == Phase::frames) record_.line_ms.emplace_back(lines[line_index_], line_ms_);
+      ++line_index_;
+      pc_ = 0;
+      executed_ = 0;
+      last_jump_ = nullptr;
+      line_ms_ = 0.0;
+      continue;
+    }
+    line_index_ = 0;
+    if (phase_ == Phase::initial) {
+      phase_ = Phase::frames;
+      return settled;
+    }
+    close_frame();
+    return Settled::frame;
+  }
+}
+
+void Engine::open_frame() {
+  state_.frame.current = next_frame_;
+  record_ = FrameRecord{};
+  record_.frame = next_frame_;
+  before_ = state_.gmap ? state_.gmap->events() : TopologyEvents{};
+  frame_open_ = true;
+}
+
+void Engine::close_frame() {
+  if (state_.gmap) {
+    record_.darts = state_.gmap->dart_count();
+    record_.cells = census_.count(*state_.gmap);
+    const TopologyEvents& after = state_.gmap->events();
+    record_.events = {after.sews - before_.sews, after.unsews - before_.unsews,
+                      after.removed_darts - before_.removed_darts};
+  }
+  if (options_.log) {
+    *options_.log << "frame " << record_.frame << ": " << record_.darts << " darts";
+    if (!record_.cells.empty()) *options_.log << ", " << record_.cells.back() << " connected components";
+    *options_.log << "\n";
+  }
+  records_.push_back(std::move(record_));
+  record_ = FrameRecord{};
+  next_frame_ += options_.frame_step;
+  frame_open_ = false;
+  if (options_.checkpoint_every > 0 && next_frame_ <= last_frame_ &&
+      static_cast<long long>(records_.size()) % options_.checkpoint_every == 0)
+    write_checkpoint();
+}
+
+bool Engine::advance(Granularity granularity) {
+  stepped_ = true;
+  for (;;) {
+    if (phase_ == Phase::frames && !frame_open_) {
+      if (next_frame_ > last_frame_) return false;
+      open_frame();
+      if (settle() == Settled::frame) return true;  // a frame with no component
+    }
+    run_component();
+    const Settled settled = settle();
+    if (granularity == Granularity::component) return true;
+    if (granularity == Granularity::line && settled != Settled::none) return true;
+    if (settled == Settled::frame) return true;
+  }
 }
 
 const PortSlot& Engine::outlet(const std::string& instance, const std::string& outlet) const {
@@ -135,52 +208,58 @@ const PortSlot& Engine::outlet(const std::string& instance, const std::string& o
 }
 
 void Engine::initialise() {
-  if (initialised_) return;
-  for (const auto& line : kInitialLines) run_line(line);
-  initialised_ = true;
+  while (phase_ == Phase::initial) advance(Granularity::line);
 }
 
-bool Engine::step() {
-  initialise();
-  if (next_frame_ > last_frame_) return false;
-  state_.frame.current = next_frame_;
-  FrameRecord record;
-  record.frame = next_frame_;
-  const TopologyEvents before = state_.gmap ? state_.gmap->events() : TopologyEvents{};
-  for (const auto& line : kFrameLines) record.line_ms.emplace_back(line, run_line(line));
-  if (state_.gmap) {
-    record.darts = state_.gmap->dart_count();
-    record.cells = cell_counts(*state_.gmap);
-    const TopologyEvents& after = state_.gmap->events();
-    record.events = {after.sews - before.sews, after.unsews - before.unsews, after.removed_darts - before.removed_darts};
+bool Engine::step() { return advance(Granularity::frame); }
+bool Engine::step_line() { return advance(Granularity::line); }
+bool Engine::step_component() { return advance(Granularity::component); }
+
+EnginePosition Engine::position() const {
+  EnginePosition p;
+  p.initialised = phase_ == Phase::frames;
+  p.done = p.initialised && !frame_open_ && next_frame_ > last_frame_;
+  p.frame = frame_open_ ? state_.frame.current : next_frame_;
+  if (phase_ == Phase::initial || frame_open_) {
+    p.line = phase_lines()[line_index_];
+    p.index = pc_;
+    p.instance = current_line()[pc_]->instance->name;
   }
-  if (options_.log) {
-    *options_.log << "frame " << record.frame << ": " << record.darts << " darts";
-    if (!record.cells.empty()) *options_.log << ", " << record.cells.back() << " connected components";
-    *options_.log << "\n";
-  }
-  records_.push_back(std::move(record));
-  next_frame_ += options_.frame_step;
-  return true;
+  return p;
+}
+
+MapStatistics Engine::map_statistics() const {
+  MapStatistics m;
+  if (!state_.gmap) return m;
+  m.darts = state_.gmap->dart_count();
+  m.cells = cell_counts(*state_.gmap);
+  return m;
 }
 
 void Engine::run(const std::function<void(const FrameRecord&)>& on_frame) {
   try {
     while (step())
       if (on_frame) on_frame(records_.back());
+  } catch (const RunError& e) {
+    write_run_report("failed", &e);
+    throw;
   } catch (...) {
     write_run_report("failed");
     throw;
   }
   write_run_report("ok");
+  // a finished run leaves the same files as one made without checkpoints
+  if (options_.checkpoint_every > 0) std::filesystem::remove(options_.output_dir / kCheckpointFile);
 }
 
-void Engine::write_run_report(const std::string& status) const {
+void Engine::write_run_report(const std::string& status, const RunError* failure) const {
   nlohmann::ordered_json report;
   report["morphomap"] = kVersionString;
   report["model"] = model_.file.string();
   report["model_hash"] = model_.hash;
   report["status"] = status;
+  if (failure)  // every frame before this one is whole, in "frames" and in the output files
+    report["failure"] = {{"frame", failure->frame()}, {"component", failure->instance()}, {"message", failure->what()}};
   report["first_frame"] = first_frame_;
   report["last_frame"] = last_frame_;
   report["frame_step"] = options_.frame_step;

@@ -13,6 +13,45 @@ add_test(NAME simulator_bench_smoke
 set_tests_properties(simulator_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 
+# fabric_frame_bench (issue 10): the fabric tearing model per frame through the host and the core
+# pack (FabricFrame_Model) against the same frame as one plain function (FabricFrame_Plain), at
+# 100, 316 and 1000 quads a side. bench.Stopwatch, a pack of this folder, times each component
+# between two marks of a line. Smoke run: the 100 x 100 rows only (12 frames each).
+set(core_pack_dir "${MORPHOMAP_PACK_OUTPUT_DIR}")
+set(MORPHOMAP_PACK_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/bench_packs")
+set(MORPHOMAP_PACK_INSTALL_DIR_SAVED "${MORPHOMAP_PACK_INSTALL_DIR}")
+unset(MORPHOMAP_PACK_INSTALL_DIR)  # a benchmark pack is never installed
+morphomap_add_component_pack(bench VERSION 1.0.0 SPECS "${CMAKE_CURRENT_SOURCE_DIR}/bench_pack/Stopwatch.xml")
+set(MORPHOMAP_PACK_INSTALL_DIR "${MORPHOMAP_PACK_INSTALL_DIR_SAVED}")
+set(MORPHOMAP_PACK_OUTPUT_DIR "${core_pack_dir}")
+add_executable(fabric_frame_bench fabric_frame_bench.cpp fabric_frame_plain.cpp)
+target_link_libraries(fabric_frame_bench PRIVATE morphomap_engine morphomap_sdk benchmark::benchmark)
+morphomap_target_warnings(fabric_frame_bench)
+add_dependencies(fabric_frame_bench morphomap_pack_core morphomap_pack_bench)
+target_compile_definitions(fabric_frame_bench PRIVATE
+  MORPHOMAP_BENCH_CORE_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_BENCH_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_packs"
+  MORPHOMAP_BENCH_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/fabric_frame_model.json")
+add_test(NAME fabric_frame_bench_smoke
+  COMMAND fabric_frame_bench "--benchmark_filter=/100/" --benchmark_min_time=0)
+set_tests_properties(fabric_frame_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
+# fine_tear_bench (issue 11): ms per frame of a coarse motion driving a fine quad map through the
+# engine and the core pack (zones, border selection, zone animators): 512^2 quads by 1,024 points
+# and 2048^2 by 4,096. Smoke run: the 64^2 map by 16 points only.
+add_executable(fine_tear_bench fine_tear_bench.cpp)
+target_link_libraries(fine_tear_bench PRIVATE morphomap_engine morphomap_sdk benchmark::benchmark)
+morphomap_target_warnings(fine_tear_bench)
+add_dependencies(fine_tear_bench morphomap_pack_core)
+# the integration tests' support header writes, loads and runs the model
+target_include_directories(fine_tear_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests/integration")
+target_compile_definitions(fine_tear_bench PRIVATE MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")
+add_test(NAME fine_tear_bench_smoke
+  COMMAND fine_tear_bench "--benchmark_filter=FineFrame/64/" --benchmark_min_time=0)
+set_tests_properties(fine_tear_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
 if(NOT CGAL_FOUND)
   message(WARNING "CGAL not found: gmap_bench (MorphoMap vs CGAL) is not built (cmake/setup-debian.sh installs libcgal-dev)")
   return()

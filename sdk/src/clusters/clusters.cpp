@@ -1,11 +1,13 @@
 #include "morphomap/clusters/clusters.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "morphomap/topology/gmap.hpp"
 #include "morphomap/topology/traversal.hpp"
+#include "neighbour_pairs.hpp"
 
 namespace morphomap {
 
@@ -54,6 +56,7 @@ void Clusters::assign(unsigned cell_dimension, std::vector<std::uint32_t> point_
   points_ = std::move(points);
   cell_offsets_ = std::move(cell_offsets);
   cells_ = std::move(cells);
+  cell_weights_.clear();
   neighbours_.clear();
   rebuild_indices();
 }
@@ -63,6 +66,7 @@ void Clusters::clear() {
   points_.clear();
   cell_offsets_.clear();
   cells_.clear();
+  cell_weights_.clear();
   cell_index_offsets_.clear();
   cell_index_.clear();
   point_index_offsets_.clear();
@@ -93,19 +97,42 @@ std::size_t Clusters::inherit(std::span<const std::pair<std::uint32_t, std::uint
   scratch_pairs_.erase(std::unique(scratch_pairs_.begin(), scratch_pairs_.end()),
                        scratch_pairs_.end());
   const std::size_t clusters = size();
+  const bool weighted = has_cell_weights();
+  // the weight each new membership takes: that of its `from` cell in the same cluster
+  std::vector<float> inherited;
+  if (weighted) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_cell(cell_from.begin(),
+                                                                 cell_from.end());
+    std::sort(by_cell.begin(), by_cell.end());
+    inherited.reserve(scratch_pairs_.size());
+    for (const auto& [k, cell] : scratch_pairs_) {
+      float w = 0.0f;
+      auto it = std::lower_bound(by_cell.begin(), by_cell.end(), std::pair{cell, std::uint32_t{0}});
+      for (; it != by_cell.end() && it->first == cell; ++it)
+        if (cluster_has_cell(k, it->second)) w = std::max(w, cell_weight(k, it->second));
+      inherited.push_back(w);
+    }
+  }
   scratch_offsets_.assign(clusters + 1, 0);
   scratch_cells_.clear();
   scratch_cells_.reserve(cells_.size() + scratch_pairs_.size());
+  scratch_weights_.clear();
   std::size_t next = 0;
   for (std::size_t k = 0; k < clusters; ++k) {
     scratch_cells_.insert(scratch_cells_.end(), cells_.begin() + cell_offsets_[k],
                           cells_.begin() + cell_offsets_[k + 1]);
-    for (; next < scratch_pairs_.size() && scratch_pairs_[next].first == k; ++next)
+    if (weighted)
+      scratch_weights_.insert(scratch_weights_.end(), cell_weights_.begin() + cell_offsets_[k],
+                              cell_weights_.begin() + cell_offsets_[k + 1]);
+    for (; next < scratch_pairs_.size() && scratch_pairs_[next].first == k; ++next) {
       scratch_cells_.push_back(scratch_pairs_[next].second);
+      if (weighted) scratch_weights_.push_back(inherited[next]);
+    }
     scratch_offsets_[k + 1] = static_cast<std::uint32_t>(scratch_cells_.size());
   }
   cells_.swap(scratch_cells_);
   cell_offsets_.swap(scratch_offsets_);
+  if (weighted) cell_weights_.swap(scratch_weights_);
   rebuild_indices();
   return scratch_pairs_.size();
 }
@@ -128,12 +155,17 @@ std::size_t Clusters::adopt_split_cells(GMap& map) {
   auto origin = map.attribute<std::uint32_t>(d, kOriginAttribute);
   auto& values = origin.column().values();
   std::vector<std::pair<std::uint32_t, std::uint32_t>> joins;
-  foreach_cell(map, d, [&](Dart x) {
+  // cells in order of their smallest dart, as foreach_cell gives them, without walking orbits: a
+  // cell's origin is set to itself at its first dart, so its other darts pass by
+  const std::size_t n = map.capacity();
+  for (Dart x = 0; x < n; ++x) {
+    if (!map.is_alive(x)) continue;
     const std::uint32_t c = map.cell_id(d, x);
     const std::uint32_t from = values[c];
-    if (from != c && clusters_of_cell(c).empty() && !clusters_of_cell(from).empty())
-      joins.emplace_back(c, from);
-  });
+    if (from == c) continue;
+    values[c] = c;
+    if (clusters_of_cell(c).empty() && !clusters_of_cell(from).empty()) joins.emplace_back(c, from);
+  }
   const std::size_t added = inherit(joins);
   for (std::size_t c = 0; c < values.size(); ++c) values[c] = static_cast<std::uint32_t>(c);
   return added ? joins.size() : 0;
@@ -146,20 +178,29 @@ void Clusters::rebuild_neighbours(const GMap& map) {
     ++revision_;
     return;
   }
-  const std::size_t n = map.capacity();
-  for (Dart x = 0; x < n; ++x) {
-    if (!map.is_alive(x)) continue;
-    const Dart y = map.alpha(d, x);
-    if (y <= x) continue;  // free (y == x), or seen from the other side
-    const auto ka = clusters_of_cell(map.cell_id(d, x));
-    const auto kb = clusters_of_cell(map.cell_id(d, y));
-    for (const std::uint32_t a : ka)
-      for (const std::uint32_t b : kb)
-        if (a != b) neighbours_.push_back(a < b ? ClusterPair{a, b} : ClusterPair{b, a});
-  }
-  std::sort(neighbours_.begin(), neighbours_.end());
-  neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
+  clusters_detail::sorted_neighbour_pairs(map, *this, neighbours_);
   ++revision_;
+}
+
+void Clusters::set_cell_weights(std::vector<float> weights) {
+  if (weights.size() != cells_.size())
+    throw std::invalid_argument("clusters: " + std::to_string(weights.size()) +
+                                " cell weights for " + std::to_string(cells_.size()) +
+                                " cell memberships; give one weight per membership");
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    if (!(weights[i] >= 0.0f) || weights[i] > std::numeric_limits<float>::max())
+      throw std::invalid_argument("clusters: cell weight " + std::to_string(i) + " is " +
+                                  std::to_string(weights[i]) + "; weights must be finite and >= 0");
+  cell_weights_ = std::move(weights);
+  ++revision_;
+}
+
+float Clusters::cell_weight(std::size_t cluster, std::uint32_t cell) const {
+  const auto mine = cells(cluster);
+  const auto at = std::find(mine.begin(), mine.end(), cell);
+  if (at == mine.end()) return 0.0f;
+  if (!has_cell_weights()) return 1.0f;
+  return cell_weights_[cell_offsets_[cluster] + static_cast<std::size_t>(at - mine.begin())];
 }
 
 bool Clusters::are_neighbours(std::uint32_t a, std::uint32_t b) const {

@@ -1,7 +1,9 @@
 #pragma once
 // The process-line engine: runs a loaded model, the initial lines once, then every frame line
-// per frame, in order. It can be driven one frame at a time, with its state inspectable between
-// frames. A failure names the frame and the component instance.
+// per frame, in order. It can be driven one frame, one line or one component at a time, with its
+// state inspectable between steps (a debugger, an IDE). A failure names the frame and the
+// component instance. With checkpoint_every it writes checkpoints a killed run resumes from
+// (docs/design/0007-checkpoint-and-resume.md).
 
 #include <chrono>
 #include <filesystem>
@@ -16,8 +18,17 @@
 
 #include "morphomap/component/component.hpp"
 #include "morphomap/host/model.hpp"
+#include "morphomap/topology/census.hpp"
 
 namespace morphomap::host {
+
+/// The checkpoint's name in the output directory.
+inline constexpr const char* kCheckpointFile = "checkpoint.mmck";
+
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class RunError : public std::runtime_error {
  public:
@@ -44,6 +55,28 @@ struct RunOptions {
   long long frame_step = 1;
   /// A line that runs more steps than this in one frame is stopped (a loop that never ends).
   std::uint64_t max_steps_per_line = 1'000'000;
+  /// Write <output>/checkpoint.mmck after every K-th frame of the run (0: never). Components and
+  /// outlets that a checkpoint cannot hold are refused before frame 0.
+  long long checkpoint_every = 0;
+  /// How the model was loaded: kept in checkpoints, so that a resume loads it the same way.
+  ParamOverrides param_overrides;
+  InputOverrides input_overrides;
+};
+
+/// What the engine will run next; `instance` is empty between frames and once done.
+struct EnginePosition {
+  bool initialised = false;  // every initial line has run
+  bool done = false;         // the last frame has run
+  long long frame = 0;       // the frame in progress, or the next one
+  std::string line;
+  std::size_t index = 0;  // of the next component in its line
+  std::string instance;
+};
+
+/// The map's size now: darts, cells per dimension 0..n, then connected components.
+struct MapStatistics {
+  std::size_t darts = 0;
+  std::vector<std::size_t> cells;
 };
 
 /// What one frame did, for run.json.
@@ -60,11 +93,19 @@ class Engine {
   Engine(const Model& model, RunOptions options);
   ~Engine();
 
-  /// Runs the initial lines (once).
+  /// Runs the initial lines (once); what of them is left when stepping finer.
   void initialise();
-  /// Runs every frame line for the next frame; false once the last frame has run.
-  /// Frames: first, first + step, ... up to last.
+  /// Runs the rest of the frame in progress, or the whole next frame (the initial lines first);
+  /// false once the last frame has run. Frames: first, first + step, ... up to last.
   bool step();
+  /// Runs to the end of the current line (an initial line, then the frame lines one by one).
+  bool step_line();
+  /// Runs one component (one execution: a control-flow component counts as one). A line or frame
+  /// that it ends is closed before returning (the frame's record is in records()). A frame with
+  /// no component at all is one step by itself. False once the last frame has run.
+  bool step_component();
+  EnginePosition position() const;
+  MapStatistics map_statistics() const;
   /// initialise() then step() until done, then writes run.json (also when a frame fails, with
   /// status "failed"). `on_frame` is called after every frame.
   void run(const std::function<void(const FrameRecord&)>& on_frame = {});
@@ -76,11 +117,32 @@ class Engine {
   const PortSlot& outlet(const std::string& instance, const std::string& outlet) const;
   const std::vector<FrameRecord>& records() const { return records_; }
   /// Writes <output>/run.json (atomically): model, packs and versions, one record per frame.
-  void write_run_report(const std::string& status) const;
+  /// A failed run names the failing frame and component under "failure".
+  void write_run_report(const std::string& status, const RunError* failure = nullptr) const;
+
+  /// Writes <output>/checkpoint.mmck atomically (temporary file, fsync, rename); only between
+  /// frames. run() calls it every checkpoint_every frames.
+  void write_checkpoint();
+  /// Continues from <output>/checkpoint.mmck, before any step: reruns the initial lines (they
+  /// rebuild what is an input, such as the motion), then restores the map, the clusters, every
+  /// outlet and every component's state, the records and the frame. Files of the output
+  /// directory that the checkpoint does not list (written after it) are removed. Throws
+  /// CheckpointError when the checkpoint does not belong to this model and these options.
+  void resume();
 
  private:
   struct Step;
-  double run_line(const std::string& line);
+  enum class Granularity { component, line, frame };
+  enum class Settled { none, line, frame };
+  enum class Phase { initial, frames };
+  bool advance(Granularity granularity);
+  void run_component();
+  Settled settle();
+  void open_frame();
+  void close_frame();
+  const std::vector<Step*>& current_line() const;
+  const std::vector<std::string>& phase_lines() const;
+  void check_checkpointable() const;
 
   const Model& model_;
   RunOptions options_;
@@ -90,9 +152,19 @@ class Engine {
   std::map<std::string, std::vector<Step*>> line_steps_;  // each line's steps, in order
   State state_;
   std::vector<FrameRecord> records_;
-  bool initialised_ = false;
   long long first_frame_, last_frame_;
   long long next_frame_;
+  // the cursor: where the next component is
+  Phase phase_ = Phase::initial;
+  std::size_t line_index_ = 0, pc_ = 0;
+  std::uint64_t executed_ = 0;      // steps run by the current line in this frame
+  const Step* last_jump_ = nullptr;  // for the loop-bound message
+  double line_ms_ = 0.0;
+  bool frame_open_ = false;
+  bool stepped_ = false;  // resume() only before the first step
+  FrameRecord record_;
+  TopologyEvents before_;
+  CellCensus census_;  // the record's cell counts, reused over frames that change no topology
 };
 
 }  // namespace morphomap::host

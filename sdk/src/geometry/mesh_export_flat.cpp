@@ -1,0 +1,135 @@
+#include <algorithm>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "column_lookup.hpp"
+#include "morphomap/geometry/flat_mesh.hpp"
+#include "morphomap/geometry/mesh_export.hpp"
+#include "morphomap/topology/traversal.hpp"
+
+namespace morphomap {
+
+namespace {
+constexpr std::uint32_t kNoSlot = ~std::uint32_t{0};
+}  // namespace
+
+void FlatMesh::rebuild(const GMap& map) {
+  if (map.dimension() != 2)
+    throw MeshExportError("flat mesh: a " + std::to_string(map.dimension()) +
+                          "-map; the flat mesh takes 2-maps (use MeshExtraction for 3-maps)");
+  geometry_detail::require_positions<MeshExportError>(map, "flat mesh");
+  orient_and_collect(map);
+  capacity_ = map.capacity();
+  events_ = map.events();
+  built_ = true;
+  updated_corners_ = corners_.size();
+  refresh_positions(map);
+}
+
+// Signs alternate along each face and the two faces of an edge get opposite signs at the same
+// vertex, so every face walked from a positive dart runs a shared edge opposite to its neighbour:
+// a breadth-first walk over alpha_2 from the smallest dart of each component. A non-orientable
+// part keeps the first sign it got.
+void FlatMesh::orient_and_collect(const GMap& map) {
+  const std::size_t n = map.capacity();
+  sign_.assign(n, 0);
+  corner_slot_.assign(n, kNoSlot);
+  face_darts_.clear();
+  face_offsets_.assign(1, 0);
+  corners_.clear();
+  auto sign_face = [&](Dart d, std::int8_t s) {
+    Dart x = d;
+    do {
+      sign_[x] = s;
+      const Dart y = map.alpha(0, x);
+      if (y == x) return false;
+      sign_[y] = static_cast<std::int8_t>(-s);
+      x = map.alpha(1, y);
+      if (x == y) return false;
+    } while (x != d);
+    return true;
+  };
+  auto add_face = [&](Dart f) {
+    face_darts_.push_back(f);
+    Dart x = f;
+    do {
+      corner_slot_[x] = static_cast<std::uint32_t>(corners_.size());
+      corners_.push_back(map.cell_id(kVertex, x));
+      x = map.alpha(1, map.alpha(0, x));
+    } while (x != f);
+    face_offsets_.push_back(static_cast<std::uint32_t>(corners_.size()));
+  };
+  auto mark_open = [&](Dart d) {
+    foreach_dart_of_orbit(map, d, alpha_bit(0) | alpha_bit(1), [&](Dart z) { sign_[z] = 1; });
+  };
+  for (Dart start = 0; start < n; ++start) {
+    if (!map.is_alive(start) || sign_[start] != 0) continue;
+    if (!sign_face(start, 1)) {
+      mark_open(start);
+      continue;
+    }
+    queue_.assign(1, start);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const Dart f = queue_[head];
+      add_face(sign_[f] > 0 ? f : map.alpha(0, f));
+      Dart x = f;
+      do {
+        for (const Dart y : {x, map.alpha(0, x)}) {
+          const Dart e = map.alpha(2, y);
+          if (e == y || sign_[e] != 0) continue;
+          if (sign_face(e, static_cast<std::int8_t>(-sign_[y])))
+            queue_.push_back(e);
+          else
+            mark_open(e);
+        }
+        x = map.alpha(1, map.alpha(0, x));
+      } while (x != f);
+    }
+  }
+}
+
+// A corner starts at a positive dart c; its partner alpha_0 of the previous corner lies at the
+// same vertex and reaches c by alpha_1.
+std::uint32_t FlatMesh::slot_of(const GMap& map, Dart d) const {
+  const std::uint32_t s = corner_slot_[d];
+  return s != kNoSlot ? s : corner_slot_[map.alpha(1, d)];
+}
+
+void FlatMesh::update(const GMap& map, std::span<const Dart> created_vertices) {
+  const TopologyEvents& events = map.events();
+  if (!built_ || map.capacity() != capacity_ || map.dimension() != 2 ||
+      events.sews != events_.sews || events.removed_darts != events_.removed_darts) {
+    rebuild(map);
+    return;
+  }
+  // an unsew leaves the first piece of a split vertex its id: only the darts of the created
+  // vertex cells changed vertex
+  updated_corners_ = 0;
+  for (const Dart v : created_vertices) {
+    if (!map.is_alive(v))
+      throw MeshExportError("flat mesh: dart " + std::to_string(v) + " is not in the map");
+    foreach_dart_of_cell(map, kVertex, v, [&](Dart z) {
+      const std::uint32_t s = slot_of(map, z);
+      if (s == kNoSlot || corners_[s] == map.cell_id(kVertex, z)) return;
+      corners_[s] = map.cell_id(kVertex, z);
+      ++updated_corners_;
+    });
+  }
+  events_ = events;
+  refresh_positions(map);
+}
+
+void FlatMesh::refresh_positions(const GMap& map) {
+  const auto& source = geometry_detail::require_positions<MeshExportError>(map, "flat mesh");
+  const auto& values = source.values();
+  positions_.resize(values.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), 16384),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::copy(values.begin() + static_cast<std::ptrdiff_t>(r.begin()),
+                                values.begin() + static_cast<std::ptrdiff_t>(r.end()),
+                                positions_.begin() + static_cast<std::ptrdiff_t>(r.begin()));
+                    });
+}
+
+}  // namespace morphomap

@@ -1,0 +1,130 @@
+// The parallel cell census (topology/census.hpp) against an independent union-find reference
+// (topology_test_support.hpp) and the kernel's traversal, on seeded random maps of every small
+// dimension, with and without cell ids, and on grids large enough to be split between threads.
+
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+#include <random>
+
+#include "morphomap/topology/census.hpp"
+#include "morphomap/topology/grid_builders.hpp"
+#include "topology_test_support.hpp"
+
+namespace morphomap {
+namespace {
+
+using test::insert_template;
+using test::polygon_template;
+
+// Polygons of random sizes glued by random sews, some cut again, some removed: deleted darts,
+// free darts and cells of every shape the kernel allows.
+GMap random_map(unsigned n, unsigned seed) {
+  std::mt19937 rng(seed);
+  GMap m(n);
+  const int polygons = 6 + static_cast<int>(rng() % 10);
+  for (int p = 0; p < polygons; ++p)
+    insert_template(m, polygon_template(n, 1 + rng() % 5, n > 1 || rng() % 2));
+  auto random_dart = [&] { return static_cast<Dart>(rng() % m.capacity()); };
+  for (int step = 0; step < 200; ++step) {
+    const unsigned i = rng() % (n + 1);
+    const Dart d = random_dart(), e = random_dart();
+    if (!m.is_alive(d) || !m.is_alive(e)) continue;
+    if (rng() % 4 == 0) {
+      if (!m.is_free(i, d)) m.unsew(i, d);
+    } else if (m.is_free(i, d) && m.is_free(i, e)) {
+      m.try_sew(i, d, e);
+    }
+  }
+  for (int r = 0; r < 2; ++r) {
+    const Dart d = random_dart();
+    if (m.is_alive(d)) m.remove_top_cell(d);
+  }
+  return m;
+}
+
+std::size_t reference_orbits(const GMap& m, OrbitMask mask) {
+  const auto model = test::read_alphas(m);
+  return test::count_labels(model, test::orbit_labels(model, mask));
+}
+
+void expect_every_mask_counted(const GMap& m, const std::string& what) {
+  std::vector<std::uint32_t> scratch;
+  for (OrbitMask mask = 0; mask <= all_alphas(m.dimension()); ++mask)
+    EXPECT_EQ(parallel_count_orbits(m, mask, scratch), reference_orbits(m, mask))
+        << what << ", mask " << mask;
+  EXPECT_EQ(parallel_cell_counts(m, scratch), cell_counts(m)) << what;
+}
+
+TEST(ParallelCensus, CountsEveryOrbitOfRandomMapsLikeTheReference) {
+  for (unsigned n = 1; n <= 3; ++n)
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+      GMap m = random_map(n, seed);
+      ASSERT_TRUE(m.is_valid()) << m.validate().message;
+      ASSERT_LT(m.dart_count(), m.capacity()) << "the removals should leave deleted darts";
+      const std::string what = std::to_string(n) + "-map seed " + std::to_string(seed);
+      expect_every_mask_counted(m, what + ", ids as built");
+      // numbered dimensions change the path taken (ids, union-find over cells): count again
+      for (unsigned dim = 0; dim <= n; ++dim)
+        if (seed % (dim + 2) == 0) m.enable_cell_ids(dim);
+      expect_every_mask_counted(m, what + ", more ids");
+    }
+}
+
+TEST(ParallelCensus, SplitGridsCountAlikeOnOneAndTwoThreads) {
+  std::mt19937 rng(7);
+  GMap grid = make_quad_grid(300, 240);  // 576,000 darts: many chunks
+  // every other link cut: faces alone and in clumps
+  for (Dart d = 0; d < grid.capacity(); ++d)
+    if (!grid.is_free(2, d) && rng() % 2) grid.unsew(2, d);
+  GMap cube = make_hex_grid(30, 30, 20);
+  for (Dart d = 0; d < cube.capacity(); ++d)
+    if (!cube.is_free(3, d) && rng() % 2) cube.unsew(3, d);
+  for (const GMap* m : {&grid, &cube}) {
+    const auto want = cell_counts(*m);
+    ASSERT_GT(want.back(), 1u) << "the cuts should have split the map";
+    std::vector<std::uint32_t> scratch;
+    for (const int threads : {1, 2}) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      EXPECT_EQ(parallel_cell_counts(*m, scratch), want) << threads << " threads";
+      EXPECT_EQ(parallel_count_orbits(*m, all_alphas(m->dimension()), scratch),
+                reference_orbits(*m, all_alphas(m->dimension())));
+    }
+  }
+}
+
+TEST(CellCensus, ReusesItsCountsOnlyWhileTheMapIsUnchanged) {
+  GMap m = make_quad_grid(20, 10);
+  CellCensus census;
+  EXPECT_EQ(census.count(m), cell_counts(m));
+  EXPECT_FALSE(census.reused());
+  EXPECT_EQ(census.count(m), cell_counts(m));
+  EXPECT_TRUE(census.reused());
+  // each unsew(2) of an inner edge splits that edge in two
+  const auto before = census.count(m);
+  int unsewn = 0;
+  for (Dart d = 0; d < m.capacity() && unsewn < 5; d += 37)
+    if (!m.is_free(2, d)) {
+      m.unsew(2, d);
+      ++unsewn;
+    }
+  ASSERT_EQ(unsewn, 5);
+  const auto cut = census.count(m);
+  EXPECT_FALSE(census.reused());
+  EXPECT_EQ(cut, cell_counts(m));
+  EXPECT_EQ(cut[kEdge], before[kEdge] + 5);
+  census.count(m);
+  census.forget();
+  census.count(m);
+  EXPECT_FALSE(census.reused());
+  // another map with the same darts and events: its own storage, so counted anew
+  GMap other = make_quad_grid(10, 20);
+  GMap uncut = make_quad_grid(20, 10);
+  EXPECT_EQ(census.count(uncut), cell_counts(uncut));
+  EXPECT_FALSE(census.reused());
+  EXPECT_EQ(census.count(other).back(), 1u);
+  EXPECT_FALSE(census.reused());
+}
+
+}  // namespace
+}  // namespace morphomap
