@@ -1,0 +1,5 @@
+// @helpers
+#include "morphomap/component/primitive_shape.hpp"
+
+// @process
+context.set_gmap(make_primitive_shape(param));
