@@ -1,0 +1,6 @@
+<component name="VtkSeries" family="io">
+  <doc>Writes the map's surface for ParaView: one VTK XML UnstructuredGrid file (ASCII) per frame, OUT/PREFIX_FRAME.vtu with the frame on 4 digits, and the collection OUT/PREFIX.pvd that lists every frame written so far with its time (frame / rate). The polygons are the faces of the map (for a 3-map its boundary faces, unless `all_faces`), one point per vertex cell as core.MeshSequence, so the lips of a tear are separate points. Cell data: "cluster", the first cluster of the cell (of the clusters' dimension) the face bounds, -1 for none; "component", the connected component of the map the face is in (numbered by smallest dart). Point data: "vertex_cell", the vertex cell id; "displacement", position minus "rest_position" when an animator keeps rest positions. Every file, the collection included, is rewritten under a temporary name and renamed each frame, so a run that fails part way leaves a series that loads.</doc>
+  <param name="prefix" type="string" default="frame" doc="file name prefix (also names the .pvd)"/>
+  <param name="all_faces" type="bool" default="false" doc="3-maps: every face, not only the boundary"/>
+  <state reads="gmap clusters frame geometry"/>
+</component>

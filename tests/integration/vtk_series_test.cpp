@@ -1,0 +1,170 @@
+// core.VtkSeries end to end: the example's tearing cloth exported for ParaView, every file read
+// back with pugixml and compared with the map of the frame that wrote it.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <pugixml.hpp>
+
+#include "core_components_support.hpp"
+#include "morphomap/host/engine.hpp"
+#include "morphomap/host/model.hpp"
+#include "morphomap/topology/traversal.hpp"
+
+namespace morphomap::host {
+namespace {
+
+namespace fs = std::filesystem;
+using test::core_packs;
+using test::temp_dir;
+
+/// The example's model.json with a core.VtkSeries "vtk" after its exporter, run over frames
+/// 0 .. last of a scene simulated for `simulated` frames (0: the scene's own count).
+Model fabric_with_vtk(const fs::path& dir, long long last, long long simulated = 0) {
+  const fs::path example(MORPHOMAP_TEST_FABRIC_DIR);
+  nlohmann::json model = nlohmann::json::parse(std::ifstream(example / "model.json"));
+  model["inputs"]["scene"] = (example / "scene.json").string();
+  model["frames"]["last"] = last;
+  if (simulated > 0) model["components"]["simulate"]["params"]["frames"] = simulated;
+  model["components"]["vtk"] = {{"type", "core.VtkSeries"}, {"params", {{"prefix", "cloth"}}}};
+  model["lines"]["export"].push_back("vtk");
+  std::ofstream(dir / "model.json") << model.dump(2);
+  return load_model(dir / "model.json", core_packs());
+}
+
+std::string frame_file(long long frame) {
+  std::ostringstream name;
+  name << "cloth_" << std::setw(4) << std::setfill('0') << frame << ".vtu";
+  return name.str();
+}
+
+/// The whitespace-separated integers of a data array.
+std::vector<long long> integers(const pugi::xml_node& array) {
+  std::istringstream text(array.text().get());
+  std::vector<long long> values;
+  for (long long v; text >> v;) values.push_back(v);
+  return values;
+}
+
+pugi::xml_node data_array(const pugi::xml_node& parent, const char* name) {
+  return parent.find_child_by_attribute("DataArray", "Name", name);
+}
+
+/// The collection lists frames 0 .. last, in order, each at time frame / 24, each file present.
+void expect_collection_lists_frames(const fs::path& dir, long long last) {
+  pugi::xml_document pvd;
+  const auto parsed = pvd.load_file((dir / "cloth.pvd").c_str());
+  ASSERT_TRUE(parsed) << "cloth.pvd after frame " << last << ": " << parsed.description();
+  const auto collection = pvd.child("VTKFile").child("Collection");
+  ASSERT_STREQ(pvd.child("VTKFile").attribute("type").value(), "Collection");
+  long long expected = 0;
+  for (const auto& dataset : collection.children("DataSet")) {
+    EXPECT_EQ(dataset.attribute("file").value(), frame_file(expected));
+    EXPECT_DOUBLE_EQ(dataset.attribute("timestep").as_double(),
+                     static_cast<double>(expected) / 24.0);
+    EXPECT_TRUE(fs::exists(dir / dataset.attribute("file").value()));
+    ++expected;
+  }
+  EXPECT_EQ(expected, last + 1) << "frames listed after frame " << last;
+}
+
+TEST(VtkSeries, EveryFrameFileHoldsTheMapsVerticesAndFacesAndTheCollectionListsEveryFrame) {
+  const auto dir = temp_dir("series");
+  const Model model = fabric_with_vtk(dir, 20);
+  Engine engine(model, RunOptions(dir));
+  engine.initialise();
+  std::size_t last_components = 0;
+  while (engine.step()) {
+    const long long f = engine.records().back().frame;
+    GMap& map = *engine.state().gmap;
+    pugi::xml_document vtu;
+    const auto parsed = vtu.load_file((dir / frame_file(f)).c_str());
+    ASSERT_TRUE(parsed) << frame_file(f) << ": " << parsed.description();
+    const auto piece = vtu.child("VTKFile").child("UnstructuredGrid").child("Piece");
+    const auto points = piece.attribute("NumberOfPoints").as_ullong();
+    const auto cells = piece.attribute("NumberOfCells").as_ullong();
+    // a 2-map's vertex cells all lie on faces: one point per vertex cell, one polygon per face
+    EXPECT_EQ(points, count_cells(map, kVertex)) << "frame " << f;
+    EXPECT_EQ(cells, count_cells(map, kFace)) << "frame " << f;
+    const auto connectivity = integers(data_array(piece.child("Cells"), "connectivity"));
+    const auto offsets = integers(data_array(piece.child("Cells"), "offsets"));
+    const auto types = integers(data_array(piece.child("Cells"), "types"));
+    ASSERT_EQ(offsets.size(), cells);
+    ASSERT_EQ(types.size(), cells);
+    EXPECT_EQ(static_cast<std::size_t>(offsets.back()), connectivity.size());
+    EXPECT_EQ(std::count(types.begin(), types.end(), 9), static_cast<long>(cells));  // all quads
+    for (const long long v : connectivity) ASSERT_LT(static_cast<unsigned long long>(v), points);
+    std::istringstream xyz(piece.child("Points").child("DataArray").text().get());
+    std::size_t coordinates = 0;
+    for (double c; xyz >> c; ++coordinates) ASSERT_TRUE(std::isfinite(c));
+    EXPECT_EQ(coordinates, 3 * points) << "frame " << f;
+    const auto components = integers(data_array(piece.child("CellData"), "component"));
+    ASSERT_EQ(components.size(), cells);
+    const std::size_t pieces = count_cells(map, map.dimension() + 1);
+    EXPECT_EQ(static_cast<std::size_t>(*std::max_element(components.begin(), components.end()) + 1),
+              pieces)
+        << "frame " << f;
+    const auto clusters = integers(data_array(piece.child("CellData"), "cluster"));
+    ASSERT_EQ(clusters.size(), cells);
+    // one cluster per quad (keep 1): every face is in a cluster of its own
+    EXPECT_EQ(std::set<long long>(clusters.begin(), clusters.end()).size(), cells);
+    EXPECT_EQ(integers(data_array(piece.child("PointData"), "vertex_cell")).size(), points);
+    expect_collection_lists_frames(dir, f);
+    last_components = pieces;
+  }
+  EXPECT_EQ(last_components, 2u);  // the series shows the cloth in two pieces at its end
+}
+
+TEST(VtkSeries, ARunThatFailsPartWayLeavesASeriesThatLoads) {
+  const auto dir = temp_dir("failed");
+  // the motion has 12 frames but the model asks for 16: the sensor fails at frame 12
+  const Model model = fabric_with_vtk(dir, 15, 12);
+  Engine engine(model, RunOptions(dir));
+  engine.initialise();
+  EXPECT_THROW(
+      {
+        while (engine.step()) {
+        }
+      },
+      RunError);
+  expect_collection_lists_frames(dir, 11);
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+}
+
+std::string bytes_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(VtkSeries, TwoRunsWriteTheSameBytes) {
+  std::vector<fs::path> dirs;
+  for (const char* name : {"same_a", "same_b"}) {
+    dirs.push_back(temp_dir(name));
+    const Model model = fabric_with_vtk(dirs.back(), 16);
+    Engine engine(model, RunOptions(dirs.back()));
+    engine.run();
+  }
+  std::size_t compared = 0;
+  for (const auto& entry : fs::directory_iterator(dirs[0])) {
+    const auto ext = entry.path().extension();
+    if (ext != ".vtu" && ext != ".pvd") continue;
+    EXPECT_EQ(bytes_of(entry.path()), bytes_of(dirs[1] / entry.path().filename()))
+        << entry.path().filename();
+    ++compared;
+  }
+  EXPECT_EQ(compared, 18u);  // 17 frames and the collection
+}
+
+}  // namespace
+}  // namespace morphomap::host
