@@ -109,7 +109,29 @@ class Clusters {
   std::span<const ClusterPair> neighbours() const { return neighbours_; }
   bool are_neighbours(std::uint32_t a, std::uint32_t b) const;
 
+  // --- optional weights, one per cell membership (docs/design/0009-resolution-decoupling.md) ---
+  // A clusterer that makes overlapping zones says how much each cell belongs to each zone. The
+  // weights follow the cells: cells(k)[i] has weight cell_weights(k)[i]. assign() and clear()
+  // drop them (a clusterer that has weights sets them again); inherit() gives a new membership
+  // the weight its `from` cell has in that cluster.
+
+  /// True when every membership has a weight.
+  bool has_cell_weights() const { return !cells_.empty() && cell_weights_.size() == cells_.size(); }
+  /// One weight per membership, in the order of the cells (cluster after cluster); a size other
+  /// than cell_memberships() or a negative or non-finite weight throws std::invalid_argument.
+  void set_cell_weights(std::vector<float> weights);
+  /// The weights of cluster k's cells, in the order of cells(k); empty without weights.
+  std::span<const float> cell_weights(std::size_t cluster) const {
+    if (!has_cell_weights()) return {};
+    return {cell_weights_.data() + cell_offsets_[cluster],
+            cell_offsets_[cluster + 1] - cell_offsets_[cluster]};
+  }
+  /// The weight of `cell` in `cluster`: 0 when the cell is not in it, 1 for a member of clusters
+  /// without weights.
+  float cell_weight(std::size_t cluster, std::uint32_t cell) const;
+
  private:
+  friend struct ClustersArchive;  // checkpoints restore the neighbours and revision as they were
   void rebuild_indices();
 
   unsigned cell_dimension_ = 0;
@@ -119,6 +141,8 @@ class Clusters {
   std::vector<std::uint32_t> cell_index_offsets_, cell_index_;    // cell id -> clusters
   std::vector<std::uint32_t> point_index_offsets_, point_index_;  // point -> clusters
   std::vector<ClusterPair> neighbours_;                           // sorted, unique
+  std::vector<float> cell_weights_;                               // per membership, or empty
+  std::vector<float> scratch_weights_;
   // scratch, reused by inherit / adopt_split_cells
   std::vector<std::uint32_t> scratch_offsets_, scratch_cells_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> scratch_pairs_;

@@ -1,0 +1,20 @@
+// @helpers
+#include "morphomap/clusters/local_rbf.hpp"
+#include "morphomap/clusters/vertex_zones.hpp"
+
+// @members
+morphomap::VertexZones zones_;
+morphomap::LocalRbfs rbfs_;
+std::vector<glm::dvec3> point_displacement_;
+
+// @process
+const AnimationFrames at = animation_frames(gmap, clusters, motion, frame, param.rest_frame);
+zones_.update(gmap, clusters);
+rbfs_.fit(clusters, at.rest);
+point_displacements(at.now, at.rest, point_displacement_);
+rbfs_.solve(point_displacement_);
+rbfs_.blend(zones_, at.rest_position, at.position);
+
+// @stateless
+// The vertex table and the factorised systems are caches of the map, the clusters and the rest
+// frame (rebuilt when they change), the displacements scratch.

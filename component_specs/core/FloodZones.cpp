@@ -1,0 +1,38 @@
+// @helpers
+#include <cmath>
+
+#include "morphomap/clusters/zones.hpp"
+
+// @process
+const unsigned dim =
+    param.dimension < 0 ? gmap.dimension() : static_cast<unsigned>(param.dimension);
+if (dim == 0 || dim > gmap.dimension())
+  throw ComponentError("dimension " + std::to_string(dim) + " is not a cell dimension of this " +
+                       std::to_string(gmap.dimension()) + "-map (1.." +
+                       std::to_string(gmap.dimension()) + ")");
+const long long f = param.frame < 0 ? frame.first : param.frame;
+if (f < 0 || f >= static_cast<long long>(motion.frames()))
+  throw ComponentError("frame " + std::to_string(f) + " is not in the motion (" +
+                       std::to_string(motion.frames()) + " frames)");
+if (param.falloff != "geometric" && param.falloff != "topological")
+  throw ComponentError("falloff \"" + param.falloff +
+                       "\": expected \"geometric\" or \"topological\"");
+const FrameView points = motion.frame(static_cast<std::uint32_t>(f));
+if (points.empty()) throw ComponentError("the motion has no points to make zones of");
+ZoneOptions options;
+options.dimension = dim;
+options.falloff = param.falloff == "geometric" ? ZoneFalloff::geometric : ZoneFalloff::topological;
+if (param.zone_size > 0) {
+  options.zone_size = static_cast<std::size_t>(param.zone_size);
+} else {
+  const double cells = static_cast<double>(count_cells(gmap, dim));
+  options.zone_size = static_cast<std::size_t>(
+      std::max(1.0, std::round(param.overlap * cells / static_cast<double>(points.size()))));
+}
+try {
+  flood_zones(gmap, points, options, clusters);
+} catch (const std::invalid_argument& e) {
+  throw ComponentError(e.what());
+}
+out.zone_size = static_cast<std::int64_t>(options.zone_size);
+neighbour_point_pairs(clusters, out.neighbour_pairs);

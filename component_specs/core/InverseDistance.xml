@@ -1,0 +1,6 @@
+<component name="InverseDistance" family="animator">
+  <doc>Inverse-distance (Shepard) interpolation of the point displacements over a fine map. Every vertex moves from its rest position by the weighted mean of the displacements (since frame `rest_frame`) of the points of the clusters it follows — the clusters of its incident cells, as core.WeightedClusterAverage — point p weighing, summed over those clusters k that hold it, w_k(v) / d^power, d the distance between the vertex's rest position and p's position at the rest frame (a point at distance 0 gives its displacement exactly). The zone weight w_k(v) makes the field continuous where a zone ends; the mean is anchored at the heaviest point, so a rigid translation moves every vertex by exactly that vector. After a tear and core.UpdateZones, a lip follows only points on its side. Rest positions: the vertex attribute "rest_position", taken at the first run.</doc>
+  <param name="power" type="real" default="2" min="0" max="64" doc="the exponent of the distance"/>
+  <param name="rest_frame" type="int" default="-1" min="-1" doc="the AFS frame displacements and point rest positions are taken from; -1: the first frame of the run"/>
+  <state reads="motion gmap clusters frame" writes="geometry gmap"/>
+</component>

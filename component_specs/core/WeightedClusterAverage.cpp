@@ -1,0 +1,17 @@
+// @helpers
+#include "morphomap/clusters/vertex_zones.hpp"
+
+// @members
+morphomap::VertexZones zones_;
+std::vector<glm::dvec3> point_displacement_, cluster_displacement_;
+
+// @process
+const AnimationFrames at = animation_frames(gmap, clusters, motion, frame, param.rest_frame);
+zones_.update(gmap, clusters);
+point_displacements(at.now, at.rest, point_displacement_);
+blend_cluster_average(zones_, clusters, point_displacement_, at.rest_position, at.position,
+                      cluster_displacement_);
+
+// @stateless
+// The vertex table is a cache of the map and the clusters (rebuilt when either changes), the
+// displacements scratch; the rest positions live in the map.

@@ -1,0 +1,5 @@
+<component name="WeightedClusterAverage" family="animator">
+  <doc>A smooth deformation of a fine map between coarse points: every vertex moves from its rest position by the weighted mean of the mean displacements (since frame `rest_frame`) of the clusters it follows. A vertex follows the clusters of its incident cells (of the clusters' dimension) and nothing else, cluster k with weight w_k(v) = the mean over those incident cells of k's weight for the cell (core.FloodZones weights; 1 for clusters without weights, 0 for cells outside k). The mean is anchored at the heaviest cluster, so a rigid translation of the motion moves every vertex by exactly that vector. After a tear and core.UpdateZones, a lip follows only zones on its side. A vertex with no cluster stays at rest. Rest positions are taken at the first run into the vertex attribute "rest_position" (shared with core.ClusterAverage), which an unsew copies to new vertex cells.</doc>
+  <param name="rest_frame" type="int" default="-1" min="-1" doc="the AFS frame displacements are measured from; -1: the first frame of the run"/>
+  <state reads="motion gmap clusters frame" writes="geometry gmap"/>
+</component>

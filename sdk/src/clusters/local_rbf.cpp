@@ -1,0 +1,277 @@
+#include "morphomap/clusters/local_rbf.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+namespace morphomap {
+
+namespace {
+
+double cube_of_distance(const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 e = a - b;
+  const double r = std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
+  return r * r * r;
+}
+
+double monomial(const glm::dvec3& x, unsigned l) {
+  return l == 0 ? 1.0 : x[static_cast<int>(l) - 1];
+}
+
+/// In-place LU with partial pivoting of the n x n row-major matrix; false on a zero pivot.
+bool lu_factor(double* a, std::uint32_t* pivot, std::size_t n) {
+  for (std::size_t c = 0; c < n; ++c) {
+    std::size_t best = c;
+    for (std::size_t r = c + 1; r < n; ++r)
+      if (std::abs(a[r * n + c]) > std::abs(a[best * n + c])) best = r;
+    pivot[c] = static_cast<std::uint32_t>(best);
+    if (!(std::abs(a[best * n + c]) > 1e-300)) return false;
+    if (best != c)
+      for (std::size_t k = 0; k < n; ++k) std::swap(a[c * n + k], a[best * n + k]);
+    const double inv = 1.0 / a[c * n + c];
+    for (std::size_t r = c + 1; r < n; ++r) {
+      const double f = a[r * n + c] * inv;
+      a[r * n + c] = f;
+      if (f == 0.0) continue;
+      for (std::size_t k = c + 1; k < n; ++k) a[r * n + k] -= f * a[c * n + k];
+    }
+  }
+  return true;
+}
+
+void lu_solve(const double* a, const std::uint32_t* pivot, std::size_t n, glm::dvec3* b) {
+  for (std::size_t c = 0; c < n; ++c)
+    if (pivot[c] != c) std::swap(b[c], b[pivot[c]]);
+  for (std::size_t r = 1; r < n; ++r)
+    for (std::size_t k = 0; k < r; ++k) b[r] -= a[r * n + k] * b[k];
+  for (std::size_t r = n; r-- > 0;) {
+    for (std::size_t k = r + 1; k < n; ++k) b[r] -= a[r * n + k] * b[k];
+    b[r] /= a[r * n + r];
+  }
+}
+
+}  // namespace
+
+bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points) {
+  if (clusters.revision() == clusters_revision_ && rest_points.size() == point_count_) return false;
+  clusters_revision_ = clusters.revision();
+  point_count_ = rest_points.size();
+  const std::size_t zones = clusters.size();
+  const std::uint32_t n_points = rest_points.size();
+
+  // neighbourhoods, per cluster, in parallel; then concatenated in cluster order
+  std::vector<std::vector<std::uint32_t>> near(zones);
+  struct Stamps {
+    std::vector<std::uint32_t> cluster, point;
+  };
+  tbb::enumerable_thread_specific<Stamps> stamps;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, zones, 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      Stamps& s = stamps.local();
+                      if (s.cluster.size() != zones) s.cluster.assign(zones, 0);
+                      if (s.point.size() != n_points) s.point.assign(n_points, 0);
+                      std::vector<std::uint32_t> others;
+                      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                        const auto mark = static_cast<std::uint32_t>(k + 1);
+                        auto& list = near[k];
+                        const auto take = [&](std::uint32_t p) {
+                          if (p < n_points && s.point[p] != mark) {
+                            s.point[p] = mark;
+                            list.push_back(p);
+                          }
+                        };
+                        for (const std::uint32_t p : clusters.points(k)) take(p);
+                        s.cluster[k] = mark;
+                        others.clear();
+                        for (const std::uint32_t c : clusters.cells(k))
+                          for (const std::uint32_t j : clusters.clusters_of_cell(c))
+                            if (s.cluster[j] != mark) {
+                              s.cluster[j] = mark;
+                              others.push_back(j);
+                            }
+                        std::sort(others.begin(), others.end());
+                        for (const std::uint32_t j : others)
+                          for (const std::uint32_t p : clusters.points(j)) take(p);
+                      }
+                    });
+
+  fits_.assign(zones, Fit{});
+  points_.clear();
+  std::uint64_t matrix = 0, coefficient = 0;
+  std::uint32_t pivot = 0;
+  for (std::size_t k = 0; k < zones; ++k) {
+    Fit& f = fits_[k];
+    f.first_point = static_cast<std::uint32_t>(points_.size());
+    points_.insert(points_.end(), near[k].begin(), near[k].end());
+    f.points = static_cast<std::uint32_t>(near[k].size());
+    if (!near[k].empty() && !clusters.points(k).empty()) f.anchor_point = near[k].front();
+  }
+  scaled_.assign(points_.size(), glm::dvec3(0.0));
+
+  // centre, scale and drop exact duplicates (they would make the system singular)
+  for (std::size_t k = 0; k < zones; ++k) {
+    Fit& f = fits_[k];
+    if (f.points == 0) continue;
+    glm::dvec3 sum(0.0);
+    for (std::uint32_t i = 0; i < f.points; ++i)
+      sum += glm::dvec3(rest_points[points_[f.first_point + i]]);
+    f.centre = sum / static_cast<double>(f.points);
+    double radius = 0.0;
+    for (std::uint32_t i = 0; i < f.points; ++i) {
+      const glm::dvec3 e = glm::dvec3(rest_points[points_[f.first_point + i]]) - f.centre;
+      radius = std::max(radius, std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z));
+    }
+    f.inverse_scale = radius > 0.0 ? 1.0 / radius : 1.0;
+    std::uint32_t kept = 0;
+    for (std::uint32_t i = 0; i < f.points; ++i) {
+      const std::uint32_t p = points_[f.first_point + i];
+      const glm::dvec3 x = (glm::dvec3(rest_points[p]) - f.centre) * f.inverse_scale;
+      bool duplicate = false;
+      for (std::uint32_t j = 0; j < kept && !duplicate; ++j)
+        duplicate = scaled_[f.first_point + j] == x;
+      if (duplicate) continue;
+      points_[f.first_point + kept] = p;
+      scaled_[f.first_point + kept] = x;
+      ++kept;
+    }
+    f.points = kept;
+  }
+  for (auto& f : fits_) {
+    const std::uint64_t n = f.points + 4;
+    f.first_matrix = matrix;
+    f.first_pivot = pivot;
+    f.first_coefficient = coefficient;
+    matrix += n * n;
+    pivot += static_cast<std::uint32_t>(n);
+    coefficient += n;
+  }
+  lu_.assign(matrix, 0.0);
+  pivot_.assign(pivot, 0);
+  coefficients_.assign(coefficient, glm::dvec3(0.0));
+
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, zones, 8),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::vector<double> q;  // kept orthonormal polynomial columns, m entries each
+                      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                        Fit& f = fits_[k];
+                        const std::size_t m = f.points;
+                        if (m == 0) continue;
+                        const glm::dvec3* x = scaled_.data() + f.first_point;
+                        // Gram-Schmidt on the columns (1, x, y, z) over the points
+                        q.assign(4 * m, 0.0);
+                        f.terms = 0;
+                        for (unsigned l = 0; l < 4; ++l) {
+                          double* v = q.data() + f.terms * m;
+                          double coeff[4] = {0.0, 0.0, 0.0, 0.0};
+                          coeff[l] = 1.0;
+                          for (std::size_t i = 0; i < m; ++i) v[i] = monomial(x[i], l);
+                          for (std::uint32_t j = 0; j < f.terms; ++j) {
+                            const double* u = q.data() + j * m;
+                            double dot = 0.0;
+                            for (std::size_t i = 0; i < m; ++i) dot += u[i] * monomial(x[i], l);
+                            for (std::size_t i = 0; i < m; ++i) v[i] -= dot * u[i];
+                            for (unsigned t = 0; t < 4; ++t) coeff[t] -= dot * f.basis[j][t];
+                          }
+                          double norm = 0.0;
+                          for (std::size_t i = 0; i < m; ++i) norm += v[i] * v[i];
+                          norm = std::sqrt(norm);
+                          if (!(norm > 1e-7 * std::sqrt(static_cast<double>(m)))) continue;
+                          for (std::size_t i = 0; i < m; ++i) v[i] /= norm;
+                          for (unsigned t = 0; t < 4; ++t) f.basis[f.terms][t] = coeff[t] / norm;
+                          ++f.terms;
+                        }
+                        const std::size_t n = m + f.terms;
+                        double* a = lu_.data() + f.first_matrix;
+                        for (std::size_t i = 0; i < m; ++i) {
+                          for (std::size_t j = 0; j < m; ++j)
+                            a[i * n + j] = cube_of_distance(x[i], x[j]);
+                          for (std::size_t j = 0; j < f.terms; ++j) {
+                            a[i * n + m + j] = q[j * m + i];
+                            a[(m + j) * n + i] = q[j * m + i];
+                          }
+                        }
+                        if (!lu_factor(a, pivot_.data() + f.first_pivot, n)) {
+                          f.terms = 0;  // degenerate: the cluster moves by its anchor only
+                          f.points = 0;
+                        }
+                      }
+                    });
+  return true;
+}
+
+void LocalRbfs::solve(std::span<const glm::dvec3> point_displacement) {
+  const std::size_t n_points = point_displacement.size();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fits_.size(), 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                        Fit& f = fits_[k];
+                        f.anchor = f.anchor_point < n_points ? point_displacement[f.anchor_point]
+                                                             : glm::dvec3(0.0);
+                        const std::size_t m = f.points, n = m + f.terms;
+                        if (m == 0) continue;
+                        glm::dvec3* b = coefficients_.data() + f.first_coefficient;
+                        for (std::size_t i = 0; i < m; ++i) {
+                          const std::uint32_t p = points_[f.first_point + i];
+                          b[i] = p < n_points ? point_displacement[p] - f.anchor : glm::dvec3(0.0);
+                        }
+                        for (std::size_t j = m; j < n; ++j) b[j] = glm::dvec3(0.0);
+                        lu_solve(lu_.data() + f.first_matrix, pivot_.data() + f.first_pivot, n, b);
+                      }
+                    });
+}
+
+glm::dvec3 LocalRbfs::evaluate(const Fit& f, const glm::dvec3& at) const {
+  // the interpolant minus its anchor
+  const std::size_t m = f.points;
+  if (m == 0) return glm::dvec3(0.0);
+  const glm::dvec3 x = (at - f.centre) * f.inverse_scale;
+  const glm::dvec3* xs = scaled_.data() + f.first_point;
+  const glm::dvec3* c = coefficients_.data() + f.first_coefficient;
+  glm::dvec3 s(0.0);
+  for (std::size_t i = 0; i < m; ++i) s += c[i] * cube_of_distance(x, xs[i]);
+  for (std::uint32_t j = 0; j < f.terms; ++j) {
+    double q = 0.0;
+    for (unsigned l = 0; l < 4; ++l) q += f.basis[j][l] * monomial(x, l);
+    s += c[m + j] * q;
+  }
+  return s;
+}
+
+void LocalRbfs::blend(const VertexZones& zones, std::span<const glm::vec3> rest,
+                      std::span<glm::vec3> position) const {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, zones.vertex_count(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      const auto usable = [&](std::uint32_t k) {
+                        return k < fits_.size() && fits_[k].anchor_point != ~std::uint32_t{0};
+                      };
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        const std::uint32_t vc = zones.vertex(i);
+                        const auto ks = zones.clusters(i);
+                        const auto ws = zones.weights(i);
+                        std::size_t heaviest = ks.size();
+                        for (std::size_t j = 0; j < ks.size(); ++j)
+                          if (usable(ks[j]) && (heaviest == ks.size() || ws[j] > ws[heaviest]))
+                            heaviest = j;
+                        if (heaviest == ks.size()) {
+                          position[vc] = rest[vc];
+                          continue;
+                        }
+                        const glm::dvec3 x(rest[vc]);
+                        const glm::dvec3 a = fits_[ks[heaviest]].anchor;
+                        glm::dvec3 sum(0.0);
+                        double total = 0.0;
+                        for (std::size_t j = 0; j < ks.size(); ++j) {
+                          if (!usable(ks[j])) continue;
+                          const Fit& f = fits_[ks[j]];
+                          sum += static_cast<double>(ws[j]) * ((f.anchor - a) + evaluate(f, x));
+                          total += ws[j];
+                        }
+                        position[vc] = glm::vec3(x + a + sum / total);
+                      }
+                    });
+}
+
+}  // namespace morphomap
