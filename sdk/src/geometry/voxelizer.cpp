@@ -15,12 +15,13 @@
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/mesh_import.hpp"
 #include "morphomap/topology/grid_builders.hpp"
+#include "triangle_voxelizer.hpp"
 
 namespace morphomap {
 
 namespace {
 
-using Triangle = std::array<glm::dvec3, 3>;
+using geometry_detail::Triangle;
 
 void check_closed(const GMap& surface, const std::string& what) {
   if (surface.dimension() != 2)
@@ -196,7 +197,12 @@ std::size_t VoxelGrid::count() const {
 VoxelGrid voxelize_occupancy(const GMap& surface, const VoxelizeOptions& options,
                              const std::string& what) {
   check_closed(surface, what);
-  const std::vector<Triangle> triangles = triangles_of(surface);
+  return geometry_detail::voxelize_triangles(triangles_of(surface), options, what);
+}
+
+VoxelGrid geometry_detail::voxelize_triangles(const std::vector<Triangle>& triangles,
+                                              const VoxelizeOptions& options,
+                                              const std::string& what) {
   if (triangles.empty()) throw VoxelizeError(what + ": the surface has no face to voxelize");
   glm::dvec3 lo = triangles[0][0], hi = lo;
   for (const Triangle& t : triangles)
@@ -231,12 +237,16 @@ VoxelGrid voxelize_occupancy(const GMap& surface, const VoxelizeOptions& options
   } else {
     fill_by_winding_number(triangles, grid);
   }
+  if (options.largest_component_only) grid.keep_largest_component();
   return grid;
 }
 
 GMap voxelize_surface(const GMap& surface, const VoxelizeOptions& options,
                       const std::string& what) {
-  VoxelGrid grid = voxelize_occupancy(surface, options, what);
+  return geometry_detail::hex_grid_of(voxelize_occupancy(surface, options, what), what);
+}
+
+GMap geometry_detail::hex_grid_of(VoxelGrid grid, const std::string& what) {
   if (grid.count() == 0)
     throw VoxelizeError(what + ": no voxel centre lies inside the surface at voxel size " +
                         std::to_string(grid.voxel_size) + "; use a finer resolution");
@@ -247,7 +257,20 @@ GMap voxelize_surface(const GMap& surface, const VoxelizeOptions& options,
   hex.origin = grid.origin;
   hex.cell_size = glm::vec3(grid.voxel_size);
   hex.occupied = std::move(grid.occupied);
-  return make_hex_grid(hex);
+  GMap map = make_hex_grid(hex);
+  // make_hex_grid numbers one vertex per grid point, but voxels that touch only along an edge or
+  // at a corner are not sewn there, so such a point is several vertex orbits: renumber from the
+  // orbits, keeping every dart's position.
+  if (map.validate().ok) return map;
+  auto position = map.attribute<glm::vec3>(kVertex, kPositionAttribute);
+  std::vector<glm::vec3> at(map.capacity());
+  for (Dart d = 0; d < map.capacity(); ++d)
+    if (map.is_alive(d)) at[d] = position[d];
+  map.rebuild_cell_ids();
+  position = map.attribute<glm::vec3>(kVertex, kPositionAttribute);
+  for (Dart d = 0; d < map.capacity(); ++d)
+    if (map.is_alive(d)) position[d] = at[d];
+  return map;
 }
 
 GMap voxelize_mesh_file(const std::filesystem::path& file, const VoxelizeOptions& options,

@@ -31,6 +31,9 @@ struct VoxelizeOptions {
   /// When positive, the voxel edge length instead of `resolution`.
   float voxel_size = 0.0f;
   InsideTest test = InsideTest::ray_parity;
+  /// Keep only the largest set of voxels connected through faces: at a coarse resolution thin
+  /// parts (a scanned dragon's claws) come out as islands or touch the body along an edge only.
+  bool largest_component_only = false;
 };
 
 /// The voxel grid: centred on the bounding box, which it covers.
@@ -40,6 +43,9 @@ struct VoxelGrid {
   float voxel_size = 0.0f;
   std::vector<std::uint8_t> occupied;  // width * height * depth flags, x fastest
   std::size_t count() const;
+  /// Clears every voxel outside the largest face-connected set (ties: the one met first in voxel
+  /// order); returns how many were cleared.
+  std::size_t keep_largest_component();
 };
 
 /// Raised for a surface that cannot be voxelized (open, not a 2-map, no positions).
