@@ -1,6 +1,8 @@
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/model_graph.hpp"
 #include "line_compiler.hpp"
+#include "model_migration.hpp"
+#include "model_schema.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -125,6 +127,8 @@ ModelError::ModelError(std::string file, std::vector<Diagnostic> diagnostics)
 
 Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides,
                  const InputOverrides& input_overrides) {
+  // The schema's problems come first; the checks below need the packs and specs (types, ports,
+  // ranges) and skip what the schema already rejected, so nothing is reported twice.
   std::vector<Diagnostic> problems;
   Checker check(problems);
   Model model;
@@ -140,20 +144,15 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
   }
   if (!doc.is_object()) throw ModelError(file.string(), {{"", "a model is a JSON object"}});
 
-  // schema version
-  if (!doc.contains("morphomap")) {
-    check.fail("/morphomap", "missing: the schema version, \"morphomap\": " + std::to_string(kModelSchemaVersion));
-  } else if (!doc["morphomap"].is_number_integer()) {
-    check.fail("/morphomap", "expected the schema version as an integer, got " + doc["morphomap"].dump());
-  } else if (doc["morphomap"].get<int>() != kModelSchemaVersion) {
-    throw ModelError(file.string(), {{"/morphomap", "schema version " + doc["morphomap"].dump() +
-                                                        " is not supported; this host reads version " +
-                                                        std::to_string(kModelSchemaVersion)}});
+  // schema version: another version's keys mean other things, so it is migrated or refused alone
+  if (const auto version = doc.find("morphomap");
+      version != doc.end() && version->is_number_integer() &&
+      version->get<long long>() != kModelSchemaVersion) {
+    if (const std::string why = migrate_model(doc, version->get<long long>()); !why.empty())
+      throw ModelError(file.string(), {{"/morphomap", why}});
   }
-  static const std::vector<std::string> kKeys = {"morphomap", "packs", "inputs", "frames", "components", "lines", "doc"};
-  for (const auto& [key, value] : doc.items())
-    if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
-      check.fail("/" + escape_pointer(key), "unknown key (expected one of morphomap, packs, inputs, frames, components, lines, doc)");
+  std::vector<std::string> rejected_by_schema;
+  const std::vector<Diagnostic> structural = check_model_schema(doc, &rejected_by_schema);
 
   // packs
   if (const auto it = doc.find("packs"); it == doc.end() || !it->is_array()) {
@@ -227,7 +226,10 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
       if (model.motion && model.last_frame >= static_cast<long long>(model.motion->frames()))
         check.fail("/frames/last", "frame " + std::to_string(model.last_frame) + " is past the motion's last frame, " +
                                        std::to_string(static_cast<long long>(model.motion->frames()) - 1));
-      if (model.last_frame < model.first_frame)
+      const auto valid_frame = [&](const char* key) {
+        return !it->contains(key) || (*it)[key].is_number_integer();
+      };
+      if (valid_frame("first") && valid_frame("last") && model.last_frame < model.first_frame)
         check.fail("/frames", "last frame " + std::to_string(model.last_frame) + " is before first frame " +
                                   std::to_string(model.first_frame));
     }
@@ -248,10 +250,8 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     for (const auto& [name, decl] : it->items()) {
       declared.insert(name);
       const std::string ptr = "/components/" + escape_pointer(name);
-      if (!decl.is_object() || !decl.contains("type") || !decl["type"].is_string()) {
-        check.fail(ptr, "expected {\"type\": \"pack.Component\", \"params\": {...}}");
-        continue;
-      }
+      if (!decl.is_object() || !decl.contains("type") || !decl["type"].is_string())
+        continue;  // the schema said why
       Instance inst;
       inst.name = name;
       inst.type = decl["type"].get<std::string>();
@@ -263,9 +263,6 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
       }
       const ComponentSpec& spec = inst.component.entry->spec;
       for (const auto& p : spec.params) inst.params[p.name] = p.default_value;
-      for (const auto& [key, value] : decl.items())
-        if (key != "type" && key != "params" && key != "inputs" && key != "doc")
-          check.fail(ptr + "/" + escape_pointer(key), "unknown key (expected type, params, inputs, doc)");
       if (const auto params = decl.find("params"); params != decl.end()) {
         if (!params->is_object()) {
           check.fail(ptr + "/params", "expected an object of parameters");
@@ -405,10 +402,19 @@ Model load_model(const std::filesystem::path& file, const PackRegistry& packs, c
     if (auto value = check.param(ptr, *ps, v)) inst->second.params[ps->name] = *value;
   }
 
-  if (problems.empty()) {
+  if (problems.empty() && structural.empty()) {
     // wiring against the order of execution needs a model whose parts all resolved
     auto order = check_execution_order(model, build_model_graph(model));
     problems.insert(problems.end(), order.begin(), order.end());
+  }
+  if (!structural.empty()) {
+    const auto rejected = [&](const Diagnostic& d) {
+      return std::any_of(
+          rejected_by_schema.begin(), rejected_by_schema.end(),
+          [&](const std::string& r) { return !r.empty() && pointer_within(d.pointer, r); });
+    };
+    problems.erase(std::remove_if(problems.begin(), problems.end(), rejected), problems.end());
+    problems.insert(problems.begin(), structural.begin(), structural.end());
   }
   if (!problems.empty()) throw ModelError(file.string(), std::move(problems));
   model.hash = fingerprint(doc.dump(), overrides);
