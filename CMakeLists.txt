@@ -43,6 +43,7 @@ find_package(pugixml REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(GIF REQUIRED)  # morphomap render --gif / run --gif (giflib)
 
 include(MorphoMapPack)
 

@@ -2,6 +2,8 @@
 # The README's two commands:
 #   bash cmake/dev.sh example   set up, build (Release) and run the main example
 #   bash cmake/dev.sh test      set up, build and run the whole test suite (ctest)
+# and one for maintainers:
+#   bash cmake/dev.sh gallery   run every example of cmake/gallery.list, rewrite docs/gallery/*.png
 # Environment: MORPHOMAP_WERROR=ON (warnings are errors), MORPHOMAP_ALSO_SANITIZE=ON
 # (a second build under AddressSanitizer + UndefinedBehaviorSanitizer, tests run again),
 # MORPHOMAP_JOBS (parallel jobs, default: all cores).
@@ -24,10 +26,10 @@ case "${1:-}" in
     configure build
     cmake --build build -j "$jobs" --target morphomap morphomap_packs
     out="$here/build/out/$main_example"
-    build/bin/morphomap run "examples/$main_example/model.json" --out "$out"
-    build/bin/morphomap render "$out" -o "$out/render" --sheet --quiet
+    build/bin/morphomap run "examples/$main_example/model.json" --out "$out" --gif
     echo "MorphoMap: the frames of examples/$main_example are in $out (run.json beside them),"
-    echo "           rendered one PNG per frame in $out/render, with a contact sheet: $out/render/sheet.png"
+    echo "           rendered as the run went, one PNG per frame in $out/render, with a contact"
+    echo "           sheet $out/render/sheet.png and an animation $out/render/animation.gif"
     ;;
   test)
     bash cmake/setup-debian.sh
@@ -44,8 +46,25 @@ case "${1:-}" in
         ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE no-sanitize
     fi
     ;;
+  gallery)
+    bash cmake/setup-debian.sh
+    configure build
+    cmake --build build -j "$jobs" --target morphomap morphomap_packs
+    # Each line: name, model, frames A:B:S of the sheet, tile size, colouring, then --set overrides.
+    grep -v '^#' cmake/gallery.list | while read -r name model frames size color sets; do
+      [[ -n "$name" ]] || continue
+      out="$here/build/gallery/$name"
+      rm -rf "$out"
+      set_args=()
+      for s in $sets; do set_args+=(--set "$s"); done
+      build/bin/morphomap run "$model" --out "$out" --quiet "${set_args[@]}"
+      build/bin/morphomap render "$out" -o "docs/gallery/$name.png" --sheet --frames "$frames" \
+        --size "$size" --color-by "$color" --quiet
+      echo "MorphoMap: docs/gallery/$name.png"
+    done
+    ;;
   *)
-    echo "usage: bash cmake/dev.sh example|test" >&2
+    echo "usage: bash cmake/dev.sh example|test|gallery" >&2
     exit 2
     ;;
 esac

@@ -1,7 +1,8 @@
 # The host: plugin loading, model files, the process-line engine (a library, so tests and tools
 # can drive it step by step) and the `morphomap` command line.
 add_library(morphomap_engine STATIC
-  src/pack_registry.cpp src/flow_pack.cpp src/model.cpp src/line_compiler.cpp src/model_graph.cpp src/engine.cpp)
+  src/pack_registry.cpp src/flow_pack.cpp src/model.cpp src/line_compiler.cpp src/model_graph.cpp src/engine.cpp
+  src/checkpoint.cpp src/port_archive.cpp)
 target_include_directories(morphomap_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_compile_definitions(morphomap_engine PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(morphomap_engine
@@ -22,10 +23,25 @@ find_package(ZLIB REQUIRED)
 add_library(morphomap_render STATIC
   src/render/image.cpp src/render/png.cpp src/render/digit_font.cpp src/render/contact_sheet.cpp
   src/render/frame_files.cpp src/render/render_mesh.cpp src/render/camera.cpp
-  src/render/offscreen_renderer.cpp src/render/render_job.cpp src/render/render_command.cpp)
+  src/render/offscreen_renderer.cpp src/render/render_job.cpp src/render/render_command.cpp
+  src/render/gif.cpp src/render/run_renderer.cpp src/render/run_render_flags.cpp)
 target_include_directories(morphomap_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(morphomap_render
   PUBLIC morphomap_sdk CLI11::CLI11
-  PRIVATE PkgConfig::OSMESA ZLIB::ZLIB nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::OSMESA ZLIB::ZLIB GIF::GIF nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_render)
 target_link_libraries(morphomap PRIVATE morphomap_render)
+
+# The model file's JSON Schema: host/schema/model.schema.json is the one source. The loader
+# validates against a copy compiled in (a moved install still has it); editors read the file
+# installed beside the host, share/morphomap/model.schema.json (the build tree has it there too).
+find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
+set(morphomap_model_schema "${CMAKE_CURRENT_SOURCE_DIR}/schema/model.schema.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${morphomap_model_schema}")
+file(READ "${morphomap_model_schema}" MORPHOMAP_MODEL_SCHEMA_TEXT)
+configure_file(src/model_schema_text.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/model_schema_text.cpp" @ONLY)
+configure_file("${morphomap_model_schema}" "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/morphomap/model.schema.json" COPYONLY)
+target_sources(morphomap_engine PRIVATE src/model_schema.cpp src/model_migration.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/model_schema_text.cpp")
+target_include_directories(morphomap_engine SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")
+install(FILES "${morphomap_model_schema}" DESTINATION "${CMAKE_INSTALL_DATADIR}/morphomap")

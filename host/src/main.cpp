@@ -1,11 +1,13 @@
 // The morphomap command line.
 //
-// Exit codes: 0 success, 1 usage error, 2 bad model file, 3 bad input data, 4 a component failed.
+// Exit codes: 0 success, 1 usage error, 2 bad model file, 3 bad input data, 4 a component failed,
+// 5 a checkpoint cannot be written or resumed from.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "morphomap/host/checkpoint.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/model_graph.hpp"
@@ -13,6 +15,7 @@
 #include "morphomap/host/pack_registry.hpp"
 #include "morphomap/version.hpp"
 #include "render/render_command.hpp"
+#include "render/run_render_flags.hpp"
 #include "motion_cli.hpp"
 #include "scaffold.hpp"
 #include "subcommand.hpp"
@@ -23,7 +26,7 @@ namespace fs = std::filesystem;
 using namespace morphomap;
 using namespace morphomap::host;
 
-enum ExitCode { kOk = 0, kUsage = 1, kBadModel = 2, kBadInput = 3, kComponentFailed = 4 };
+enum ExitCode { kOk = 0, kUsage = 1, kBadModel = 2, kBadInput = 3, kComponentFailed = 4, kCheckpoint = 5 };
 
 PackRegistry load_packs(const std::vector<fs::path>& plugin_dirs, bool quiet) {
   PackRegistry registry;
@@ -89,7 +92,7 @@ int main(int argc, char** argv) {
   fs::path out_dir;
   std::vector<std::string> sets;
   bool quiet = false;
-  run->add_option("model", model_file, "the model file (JSON)")->required()->check(CLI::ExistingFile);
+  run->add_option("model", model_file, "the model file (JSON); with --resume, only if it moved")->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "output directory (default: morphomap-out/<model name>)");
   run->add_option("--set", sets, "override a parameter: instance.param=VALUE (repeatable)");
   std::vector<std::string> input_args;
@@ -101,6 +104,14 @@ int main(int argc, char** argv) {
   run->add_flag("--check", check, "validate the G-map after every topological modifier; stop at the first broken rule");
   std::uint64_t max_steps = RunOptions{}.max_steps_per_line;
   run->add_option("--max-steps", max_steps, "stop a line that runs more steps than this in one frame")->capture_default_str();
+  long long checkpoint_every = 0;
+  fs::path resume_dir;
+  run->add_option("--checkpoint-every", checkpoint_every, "write DIR/checkpoint.mmck every K frames (atomically)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--resume", resume_dir, "continue the killed run in DIR from its checkpoint, with its options")
+      ->check(CLI::ExistingDirectory);
+  render::RunRenderFlags render_flags;
+  render_flags.add_to(*run);
 
   auto* graph = app.add_subcommand("graph", "print the model's lines and connections as Graphviz dot");
   graph->add_option("model", model_file, "the model file (JSON)")->required()->check(CLI::ExistingFile);
@@ -202,6 +213,24 @@ int main(int argc, char** argv) {
       std::cout << "  reads: " << state_names(resolved.entry->spec.reads) << "; writes: " << state_names(resolved.entry->spec.writes) << "\n";
       return kOk;
     }
+    std::optional<CheckpointHeader> resumed;
+    if (*run && !resume_dir.empty()) {
+      if (!sets.empty() || !input_args.empty() || !frames.empty() || !out_dir.empty() || check || checkpoint_every) {
+        std::cerr << "morphomap run: --resume continues a run with the options it was started with: give no --set, "
+                     "--input, --frames, --out, --check or --checkpoint-every\n";
+        return kUsage;
+      }
+      resumed = read_checkpoint_header(resume_dir);
+      if (model_file.empty()) model_file = resumed->model_file;
+      if (!fs::exists(model_file))
+        throw CheckpointError("the checkpointed run's model " + model_file.string() +
+                              " is not found from here: give it again, morphomap run MODEL --resume DIR");
+      overrides = resumed->param_overrides;
+      inputs = resumed->input_overrides;
+    } else if (*run && model_file.empty()) {
+      std::cerr << "morphomap run: give a model file (or --resume DIR)\n";
+      return kUsage;
+    }
     const Model model = load_model(model_file, packs, overrides, inputs);
     if (*validate) {
       std::cout << model_file.string() << ": valid (" << model.instances.size() << " component instances, frames "
@@ -217,13 +246,40 @@ int main(int argc, char** argv) {
     options.output_dir = out_dir;
     options.check = check;
     options.max_steps_per_line = max_steps;
+    options.checkpoint_every = checkpoint_every;
+    options.param_overrides = overrides;
+    options.input_overrides = inputs;
+    if (resumed) options = resume_options(*resumed, out_dir = resume_dir);
     if (!frames.empty() && !parse_frames(frames, options)) {
       std::cerr << "morphomap run: --frames " << frames << ": expected A:B or A:B:S with integers, S >= 1\n";
       return kUsage;
     }
+    std::unique_ptr<render::RunRenderer> renderer;
+    try {
+      renderer = render_flags.make(out_dir, options.first.value_or(model.first_frame),
+                                   options.last.value_or(model.last_frame), options.frame_step,
+                                   quiet ? nullptr : &std::cout);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "morphomap run: " << e.what() << "\n";
+      return kUsage;
+    }
     Engine engine(model, options);
+    if (resumed) engine.resume();
     Progress progress(quiet ? nullptr : &std::cout, engine.frame_count());
-    engine.run([&](const FrameRecord& r) { progress.frame(r); });
+    try {
+      engine.run([&](const FrameRecord& r) {
+        if (renderer) renderer->frame(engine.state());
+        progress.frame(r);
+      });
+    } catch (...) {
+      try {
+        if (renderer) renderer->finish();  // what was rendered before the failure stays whole
+      } catch (const std::exception& e) {
+        std::cerr << "morphomap: " << e.what() << "\n";
+      }
+      throw;
+    }
+    if (renderer) renderer->finish();
     progress.done();
     if (!quiet) std::cout << "morphomap: output written to " << fs::absolute(out_dir).string() << "\n";
     return kOk;
@@ -233,6 +289,9 @@ int main(int argc, char** argv) {
   } catch (const RunError& e) {
     std::cerr << "morphomap: " << e.what() << "\n";
     return kComponentFailed;
+  } catch (const CheckpointError& e) {
+    std::cerr << "morphomap: " << e.what() << "\n";
+    return kCheckpoint;
   } catch (const std::exception& e) {
     std::cerr << "morphomap: " << e.what() << "\n";
     return kBadInput;

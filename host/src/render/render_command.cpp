@@ -17,6 +17,8 @@ struct RenderArgs {
   std::filesystem::path output;
   std::string frames, size = "640x480", camera = "auto", color_by = "component", shading = "flat";
   int supersample = 2, sheet_columns = 0, sheet_scale = 0;
+  std::filesystem::path gif;
+  double fps = 12.0;
   float outline = 2.0f;
   bool wireframe = false, sheet = false, quiet = false;
 };
@@ -39,6 +41,12 @@ int run(const RenderArgs& a) {
     job.sheet = a.sheet;
     job.sheet_layout.columns = a.sheet_columns;
     job.sheet_scale = a.sheet_scale;
+    if (!a.gif.empty()) {
+      if (a.gif.extension() != ".gif")
+        throw std::invalid_argument("--gif " + a.gif.string() + ": expected a file ending in .gif");
+      job.gif = a.gif;
+    }
+    job.fps = a.fps;
     if (!a.frames.empty()) render::parse_frame_range(a.frames);  // a usage error, reported as such
   } catch (const std::exception& e) {
     std::cerr << "morphomap render: " << e.what() << "\n";
@@ -88,6 +96,10 @@ Subcommand add_render_command(CLI::App& app) {
   cmd->add_option("--sheet-scale", args->sheet_scale,
                   "shrink tiles by this factor (default: to <= 320 px wide)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--gif", args->gif, "also an animated GIF of the frames (a .gif file)");
+  cmd->add_option("--fps", args->fps, "frames per second of the GIF")
+      ->check(CLI::Range(0.5, 50.0))
+      ->capture_default_str();
   cmd->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
   return {cmd, [args] { return run(*args); }};
 }

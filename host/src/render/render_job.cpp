@@ -1,9 +1,11 @@
 #include "render/render_job.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 #include "render/frame_files.hpp"
+#include "render/gif.hpp"
 #include "render/png.hpp"
 
 namespace morphomap::render {
@@ -81,6 +83,10 @@ RenderResult run_render_job(const RenderJob& job) {
       job.sheet_scale > 0 ? job.sheet_scale : std::max(1, (job.options.width + 319) / 320);
   std::vector<Image> tiles;
   std::vector<std::string> labels;
+  std::unique_ptr<GifWriter> gif;
+  if (job.gif)
+    gif = std::make_unique<GifWriter>(*job.gif, job.options.width, job.options.height,
+                                      gif_delay_for_rate(job.fps));
   std::string last_note;
   for (std::size_t i = 0; i < files.size(); ++i) {
     std::string note;
@@ -94,6 +100,7 @@ RenderResult run_render_job(const RenderJob& job) {
       write_png(png, image);
       result.frame_files.push_back(png);
     }
+    if (gif) gif->add(image);
     if (job.sheet) {
       tiles.push_back(downscale(image, scale));
       labels.push_back(std::to_string(files[i].frame));
@@ -103,7 +110,13 @@ RenderResult run_render_job(const RenderJob& job) {
     result.sheet_file = to_file ? job.output : dir / "sheet.png";
     write_png(*result.sheet_file, make_contact_sheet(tiles, labels, job.sheet_layout));
   }
+  if (gif) {
+    gif->close();
+    result.gif_file = job.gif;
+  }
   if (job.log) {
+    if (result.gif_file)
+      *job.log << "morphomap render: animation " << result.gif_file->string() << "\n";
     if (to_file && !result.frame_files.empty())
       *job.log << "morphomap render: wrote " << result.frame_files.front().string() << "\n";
     else if (!result.frame_files.empty())

@@ -30,11 +30,15 @@ struct RenderJob {
   int sheet_scale =
       0;  // tiles are frames shrunk by this factor; 0: the smallest making them <= 320 wide
   std::ostream* log = nullptr;  // progress and notes; nothing when null
+  /// Also an animated GIF of the selected frames, shown fps frames per second.
+  std::optional<std::filesystem::path> gif;
+  double fps = 12.0;
 };
 
 struct RenderResult {
   std::vector<std::filesystem::path> frame_files;  // PNGs written, in frame order
   std::optional<std::filesystem::path> sheet_file;
+  std::optional<std::filesystem::path> gif_file;
   std::optional<std::filesystem::path> camera_file;
   Camera camera;
   std::string renderer;  // GL_RENDERER

@@ -12,6 +12,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "morphomap/geometry/palette.hpp"
 #include "morphomap/geometry/polygon_soup.hpp"
 
 namespace morphomap::render {
@@ -46,8 +47,8 @@ Bounds mesh_bounds(const PolygonSoup& soup);
 enum class ColorBy { cluster, component, face };
 ColorBy parse_color_by(const std::string& text);  // throws std::invalid_argument naming choices
 
-/// The i-th colour of a palette of well-separated, mid-bright hues (deterministic).
-glm::vec3 palette_color(std::uint32_t i);
+/// The palette shared with exporters (morphomap/geometry/palette.hpp).
+using morphomap::palette_color;
 
 /// One RGB colour per face:
 /// - component: the palette colour of the face's connected component;
