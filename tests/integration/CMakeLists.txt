@@ -27,7 +27,64 @@ target_compile_definitions(host_tests PRIVATE
 
 # The tearing cloth end to end (issue 7): the example's scene and model through the core pack.
 morphomap_add_test(fabric_tests SOURCES fabric_test.cpp LINK morphomap_engine)
-add_dependencies(fabric_tests morphomap_pack_core)
+add_dependencies(fabric_tests morphomap_pack_core morphomap_pack_physics)
 target_compile_definitions(fabric_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing")
+
+# The core pack's builders, clusterers, selectors and modifiers through the real engine (issue 7).
+morphomap_add_test(core_components_tests SOURCES core_components_test.cpp core_topology_components_test.cpp
+  LINK morphomap_engine)
+add_dependencies(core_components_tests morphomap_pack_core)
+target_compile_definitions(core_components_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")
+
+# Data-parallel frames give the same bytes with one thread and two, and fabric_frame_bench's plain
+# baseline makes the model's frames (issue 10).
+morphomap_add_test(parallel_frames_tests
+  SOURCES parallel_frames_test.cpp ${PROJECT_SOURCE_DIR}/tests/bench/fabric_frame_plain.cpp
+  LINK morphomap_engine TBB::tbb)
+add_dependencies(parallel_frames_tests morphomap_pack_core)
+target_include_directories(parallel_frames_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/bench")
+target_compile_definitions(parallel_frames_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")
+
+# The core pack's motion sensors on hand-made motions, and the VTK series exporter read back.
+morphomap_add_test(core_sensor_tests SOURCES sensors_test.cpp vtk_series_test.cpp
+  LINK morphomap_engine pugixml::pugixml nlohmann_json::nlohmann_json)
+add_dependencies(core_sensor_tests morphomap_pack_core morphomap_pack_physics)
+target_compile_definitions(core_sensor_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing")
+
+# Checkpoints, resume (a run really killed), failures mid-way, and finer stepping (issue 5).
+morphomap_add_test(resume_tests SOURCES resume_test.cpp stepping_test.cpp LINK morphomap_engine nlohmann_json::nlohmann_json)
+add_dependencies(resume_tests morphomap morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack)
+target_compile_definitions(resume_tests PRIVATE
+  MORPHOMAP_TEST_BINARY="$<TARGET_FILE:morphomap>"
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
+  MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing")
+
+# Resolution decoupling (issue 11): zones, zone animators and border tears through the core pack.
+morphomap_add_test(fine_tear_tests SOURCES fine_tear_test.cpp LINK morphomap_engine)
+add_dependencies(fine_tear_tests morphomap_pack_core)
+target_compile_definitions(fine_tear_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")
+
+# Cracks and fractures of 3D objects (issue 8): the examples' models end to end.
+morphomap_add_test(fracture_tests SOURCES fracture_test.cpp LINK morphomap_engine)
+add_dependencies(fracture_tests morphomap_pack_core morphomap_pack_physics)
+target_compile_definitions(fracture_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# The model file's JSON Schema as the loader uses it; every example model validates (issue 5).
+morphomap_add_test(model_schema_tests SOURCES model_schema_test.cpp LINK morphomap_engine nlohmann_json::nlohmann_json)
+add_dependencies(model_schema_tests morphomap_pack_core)
+target_include_directories(model_schema_tests PRIVATE "${PROJECT_SOURCE_DIR}/host/src")
+target_compile_definitions(model_schema_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  MORPHOMAP_TEST_SCHEMA_FILE="${PROJECT_SOURCE_DIR}/host/schema/model.schema.json"
+  MORPHOMAP_TEST_BUILD_SCHEMA_FILE="${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/morphomap/model.schema.json")

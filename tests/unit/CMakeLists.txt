@@ -1,9 +1,10 @@
 morphomap_add_test(topology_tests
   SOURCES gmap_test.cpp grid_builders_test.cpp topology_properties_test.cpp topology_traversal_test.cpp
+  validity_test.cpp
   LINK TBB::tbb)
 
 morphomap_add_test(geometry_tests
-  SOURCES mesh_io_test.cpp primitives_test.cpp serialize_test.cpp)
+  SOURCES mesh_io_test.cpp primitives_test.cpp serialize_test.cpp soup_voxelizer_test.cpp)
 
 # CGAL's Generalized_map as an independent oracle (tests and benchmarks only).
 find_package(CGAL QUIET)
@@ -14,8 +15,23 @@ else()
 endif()
 
 morphomap_add_test(codegen_tests SOURCES codegen_test.cpp LINK morphomap_codegen_lib)
-morphomap_add_test(render_tests SOURCES render_test.cpp LINK morphomap_render)
+morphomap_add_test(render_tests SOURCES render_test.cpp run_render_test.cpp LINK morphomap_render GIF::GIF)
 morphomap_add_test(motion_tests SOURCES motion_test.cpp simulator_test.cpp LINK TBB::tbb)
 add_test(NAME motion_cli_info COMMAND morphomap motion info ${CMAKE_CURRENT_SOURCE_DIR}/motion_data/two_points.csv --json)
 set_tests_properties(motion_cli_info PROPERTIES PASS_REGULAR_EXPRESSION "\"points\": 2,[^}]*\"frames\": 2,[^}]*\"dimension\": 2")
 morphomap_add_test(clusters_tests SOURCES clusters_test.cpp)
+morphomap_add_test(split_tests SOURCES split_test.cpp append_test.cpp)
+morphomap_add_test(rigid_fit_tests SOURCES rigid_fit_test.cpp)
+morphomap_add_test(remove_cells_tests SOURCES remove_cells_test.cpp prune_test.cpp)
+
+# The SDK's data-parallel per-frame routines against plain oracles (issue 10).
+morphomap_add_test(frame_kernels_tests SOURCES frame_kernels_test.cpp LINK TBB::tbb)
+
+# The checkpoint archive and the clusters in it (docs/design/0007-checkpoint-and-resume.md).
+morphomap_add_test(state_archive_tests SOURCES state_archive_test.cpp)
+
+# The parallel cell census of the run reports against a reference (issue 10).
+morphomap_add_test(census_tests SOURCES census_test.cpp LINK TBB::tbb)
+
+# The common start of the cluster animators and the pair sensors.
+morphomap_add_test(animation_frames_tests SOURCES animation_frames_test.cpp)
