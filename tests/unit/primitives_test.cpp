@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/primitives.hpp"
@@ -293,6 +294,64 @@ TEST(PolyhedronBuilder, CubesTouchingAtACornerAreRefusedOrSplit) {
   GMap m = make_volume_from_polyhedra(soup, split);
   ASSERT_TRUE(m.is_valid());
   EXPECT_EQ(count_cells(m, kVertex), 16u);
+}
+
+// The signed volume enclosed by an exported mesh (divergence theorem over its faces): positive
+// when every face's normal, by the right-hand rule, points out.
+double enclosed_volume(const SurfaceMesh& mesh) {
+  double volume = 0.0;
+  for (const auto f : mesh.faces()) {
+    std::vector<glm::dvec3> corners;
+    for (const auto v : mesh.fv_range(f)) {
+      const auto& p = mesh.point(v);
+      corners.emplace_back(p[0], p[1], p[2]);
+    }
+    for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+      volume += glm::dot(corners[0], glm::cross(corners[i], corners[i + 1])) / 6.0;
+  }
+  return volume;
+}
+
+TEST(MeshExport, ClosedPiecesFaceOutward) {
+  // The orientation walk starts from an arbitrary sign; closed pieces must come out outward
+  // whatever the map, including the boundaries of volumes.
+  TorusOptions torus;
+  torus.major_radius = 2.0f;
+  torus.minor_radius = 0.5f;
+  const double torus_volume = 2.0 * M_PI * M_PI * 2.0 * 0.5 * 0.5;  // 2 pi^2 R r^2
+  {
+    MeshExtraction extraction;
+    extraction.rebuild(make_torus_surface(torus));
+    const double v = enclosed_volume(extraction.mesh());
+    EXPECT_GT(v, 0.8 * torus_volume);  // inscribed polygons: a little less than the torus
+    EXPECT_LT(v, torus_volume);
+  }
+  {
+    // The volume torus has its own cross-section; only the sign is asserted.
+    MeshExtraction extraction;
+    extraction.rebuild(make_torus_volume(torus));
+    EXPECT_GT(enclosed_volume(extraction.mesh()), 0.0);
+  }
+  BoxOptions box;
+  const GMap cube = make_box_surface(box);
+  MeshExtraction extraction;
+  extraction.rebuild(cube);
+  EXPECT_GT(enclosed_volume(extraction.mesh()), 0.0);
+}
+
+TEST(MeshExport, OpenPiecesKeepTheWalksOrientation) {
+  // A flat grid has no inside: its orientation must not depend on where it is (no flip as it
+  // moves, which would flicker between frames).
+  QuadGridOptions near_origin, far_away;
+  near_origin.width = far_away.width = 3;
+  near_origin.height = far_away.height = 2;
+  far_away.origin = {-50.0f, -50.0f, -10.0f};
+  MeshExtraction a, b;
+  a.rebuild(make_quad_grid(near_origin));
+  b.rebuild(make_quad_grid(far_away));
+  ASSERT_EQ(a.face_darts().size(), b.face_darts().size());
+  for (std::size_t k = 0; k < a.face_darts().size(); ++k)
+    EXPECT_EQ(a.face_darts()[k], b.face_darts()[k]);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "morphomap/geometry/mesh_export.hpp"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -105,6 +107,8 @@ void MeshExtraction::orient_faces(const GMap& map) {
       ++open_faces_;
       continue;
     }
+    const std::size_t first_face = face_darts_.size();
+    bool open = false;  // the piece has a border: its orientation is the walk's, kept as it is
     for (std::size_t head = 0; head < queue_.size(); ++head) {
       const Dart f = queue_[head];
       face_darts_.push_back(sign_[f] > 0 ? f : map.alpha(0, f));
@@ -112,6 +116,7 @@ void MeshExtraction::orient_faces(const GMap& map) {
       do {
         for (const Dart y : {x, map.alpha(0, x)}) {
           const Dart e = surface_neighbour(map, y);
+          open = open || e == y || !exported_[e];
           if (e == y || !exported_[e] || sign_[e] != 0) continue;
           if (sign_face(e, static_cast<std::int8_t>(-sign_[y]))) {
             queue_.push_back(e);
@@ -124,7 +129,31 @@ void MeshExtraction::orient_faces(const GMap& map) {
         x = map.alpha(1, map.alpha(0, x));
       } while (x != f);
     }
+    if (!open) face_outward(map, first_face);
   }
+}
+
+// A closed piece (a torus, the boundary of a volume) is walked from an arbitrary first sign, so
+// half of them would come out inside out: a viewer would show their back faces. The sign of
+// the enclosed volume (the divergence theorem over the faces) tells, and the piece is turned
+// when it is negative. Open pieces (a cloth) keep the walk's orientation.
+void MeshExtraction::face_outward(const GMap& map, std::size_t first_face) {
+  const auto& position = geometry_detail::require_positions<MeshExportError>(map, "mesh export");
+  double volume = 0.0;
+  for (std::size_t k = first_face; k < face_darts_.size(); ++k) {
+    const Dart p = face_darts_[k];
+    const glm::dvec3 origin(position[map.cell_id(kVertex, p)]);
+    Dart x = map.alpha(1, map.alpha(0, p));
+    glm::dvec3 previous(position[map.cell_id(kVertex, x)]);
+    for (x = map.alpha(1, map.alpha(0, x)); x != p; x = map.alpha(1, map.alpha(0, x))) {
+      const glm::dvec3 next(position[map.cell_id(kVertex, x)]);
+      volume += glm::dot(origin, glm::cross(previous, next));
+      previous = next;
+    }
+  }
+  if (volume < 0.0)
+    for (std::size_t k = first_face; k < face_darts_.size(); ++k)
+      face_darts_[k] = map.alpha(0, face_darts_[k]);
 }
 
 void MeshExtraction::build_mesh(const GMap& map) {

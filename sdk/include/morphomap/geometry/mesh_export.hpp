@@ -3,7 +3,8 @@
 //
 // One mesh vertex per vertex cell that lies on an exported face, so a seam that an unsew opened
 // shows as separate vertices; one mesh face per exported 2-cell. Faces are oriented
-// consistently across edges where the surface allows it (a breadth-first walk over the faces).
+// consistently across edges where the surface allows it (a breadth-first walk over the faces),
+// and closed pieces (a torus, the boundary of a volume) face outward.
 //
 // The extraction is an object kept from frame to frame: rebuild() after the topology changed,
 // refresh_positions() otherwise, which only copies the position of each vertex cell into the
@@ -57,6 +58,7 @@ class MeshExtraction {
   enum class ColorKind : std::uint8_t { none, rgb, rgba };
   void select_faces(const GMap& map);
   void orient_faces(const GMap& map);
+  void face_outward(const GMap& map, std::size_t first_face);
   Dart surface_neighbour(const GMap& map, Dart d) const;
   void build_mesh(const GMap& map);
 
