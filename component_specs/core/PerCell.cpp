@@ -1,8 +1,10 @@
 // @helpers
-#include <limits>
+#include "morphomap/clusters/nearest_cell.hpp"
 
 // @members
-std::vector<glm::vec3> centre_;
+std::vector<glm::vec3> centre_, point_, query_;
+std::vector<std::uint8_t> usable_;
+std::vector<std::uint32_t> nearest_;  // per cell id: its nearest point
 
 // @process
 const unsigned dim =
@@ -23,22 +25,23 @@ const std::uint32_t n = points.size();
 std::vector<std::uint32_t> choice;
 std::vector<std::uint32_t> count(std::size_t{n} + 1, 0);
 std::vector<std::uint32_t> cells_in_order;
-foreach_cell(gmap, dim, [&](Dart x) {
-  const std::uint32_t c = gmap.cell_id(dim, x);
-  float best = std::numeric_limits<float>::infinity();
-  std::uint32_t nearest = 0;
-  for (std::uint32_t p = 0; p < n; ++p) {
-    const glm::vec3 e = points[p] - centre_[c];
-    const float d2 = e.x * e.x + e.y * e.y + e.z * e.z;
-    if (d2 < best) {
-      best = d2;
-      nearest = p;
-    }
-  }
-  cells_in_order.push_back(c);
+foreach_cell(gmap, dim, [&](Dart x) { cells_in_order.push_back(gmap.cell_id(dim, x)); });
+// The nearest point of every cell centre through a bucket grid of the points (not points x
+// cells): the same answer, ties to the lowest point index.
+point_.resize(n);
+for (std::uint32_t p = 0; p < n; ++p) point_[p] = points[p];
+usable_.assign(n, 1);
+query_.resize(cells_in_order.size());
+for (std::size_t k = 0; k < cells_in_order.size(); ++k) query_[k] = centre_[cells_in_order[k]];
+nearest_.clear();
+if (!query_.empty()) {
+  const FrameView queries(&query_.data()->x, static_cast<std::uint32_t>(query_.size()), 3);
+  nearest_centres(point_, usable_, queries, nearest_);
+}
+for (const std::uint32_t nearest : nearest_) {
   choice.push_back(nearest);
   ++count[nearest + 1];
-});
+}
 std::vector<std::uint32_t> point_offsets{0}, point_list, cell_offsets{0},
     cell_list(cells_in_order.size());
 std::vector<std::uint32_t> start(n, 0);
@@ -60,4 +63,4 @@ clusters.rebuild_neighbours(gmap);
 neighbour_point_pairs(clusters, out.neighbour_pairs);
 
 // @stateless
-// centre_ is scratch, refilled by every run.
+// The members are scratch, refilled by every run.

@@ -137,6 +137,45 @@ TEST(NearestPoint, VolumesOfAHexGridGoToTheirNearestPoint) {
       scattered(11, glm::vec3(0), glm::vec3(2, 1.5f, 1.5f)));
 }
 
+// PerCell: one cluster per point nearest to at least one cell, in point order; each cell in the
+// cluster of its nearest point (brute force, in double).
+TEST(PerCell, EveryCellGoesToTheClusterOfItsNearestPoint) {
+  std::vector<glm::vec3> points = scattered(13, glm::vec3(0, 0, -0.5f), glm::vec3(9, 6, 0.5f));
+  points.push_back(glm::vec3(1e4f));  // nearest to nothing: in no cluster
+  const std::string model =
+      R"({ "morphomap": 1, "packs": ["core"], "frames": {"first": 0, "last": 1},
+    "components": { "build": { "type": "core.QuadGrid", "params": { "width": 9, "height": 6 } },
+                    "cluster": { "type": "core.PerCell" } },
+    "lines": { "initial_geometry": ["build"], "initial_clustering": ["cluster"] } })";
+  BuiltMap run = load_run("per_cell", model, {}, two_frames(points));
+  run.engine->initialise();
+  GMap& map = *run.engine->state().gmap;
+  const Clusters& clusters = run.engine->state().clusters;
+  std::uint32_t previous_point = 0;
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    ASSERT_EQ(clusters.points(k).size(), 1u);
+    EXPECT_FALSE(clusters.cells(k).empty());
+    if (k > 0) {
+      EXPECT_GT(clusters.points(k)[0], previous_point) << "clusters in point order";
+    }
+    previous_point = clusters.points(k)[0];
+    EXPECT_NE(clusters.points(k)[0], points.size() - 1);
+  }
+  std::size_t cells = 0;
+  foreach_cell(map, 2, [&](Dart x) {
+    ++cells;
+    const auto of = clusters.clusters_of_cell(map.cell_id(2, x));
+    ASSERT_EQ(of.size(), 1u) << "cell of dart " << x;
+    const glm::dvec3 c = centre_of(map, 2, x);
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& p : points)
+      best = std::min(best, glm::dot(glm::dvec3(p) - c, glm::dvec3(p) - c));
+    const glm::dvec3 mine = glm::dvec3(points[clusters.points(of[0])[0]]) - c;
+    EXPECT_LE(glm::dot(mine, mine), best + 1e-5) << "cell of dart " << x;
+  });
+  EXPECT_EQ(clusters.cell_memberships(), cells);
+}
+
 // --- CellsOfCluster ----------------------------------------------------------------------------
 
 // One point at the centre of each quad of a 3 x 3 grid: cluster k is exactly quad k (the quad
