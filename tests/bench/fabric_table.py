@@ -15,7 +15,7 @@ def main(paths):
         rows[(side, kind)] = b
     print("| size | row | ms/frame | " + " | ".join(l[:-3] for l in LINES) +
           " | bound ms | x bound | ns/quad | Model/Plain | max RSS MB |")
-    print("|---" * (len(LINES) + 9) + "|")
+    print("|---" * (len(LINES) + 8) + "|")
     for side in sorted({s for s, _ in rows}):
         for kind in ("Model", "Plain"):
             b = rows.get((side, kind))
