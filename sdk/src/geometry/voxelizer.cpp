@@ -257,20 +257,9 @@ GMap geometry_detail::hex_grid_of(VoxelGrid grid, const std::string& what) {
   hex.origin = grid.origin;
   hex.cell_size = glm::vec3(grid.voxel_size);
   hex.occupied = std::move(grid.occupied);
-  GMap map = make_hex_grid(hex);
-  // make_hex_grid numbers one vertex per grid point, but voxels that touch only along an edge or
-  // at a corner are not sewn there, so such a point is several vertex orbits: renumber from the
-  // orbits, keeping every dart's position.
-  if (map.validate().ok) return map;
-  auto position = map.attribute<glm::vec3>(kVertex, kPositionAttribute);
-  std::vector<glm::vec3> at(map.capacity());
-  for (Dart d = 0; d < map.capacity(); ++d)
-    if (map.is_alive(d)) at[d] = position[d];
-  map.rebuild_cell_ids();
-  position = map.attribute<glm::vec3>(kVertex, kPositionAttribute);
-  for (Dart d = 0; d < map.capacity(); ++d)
-    if (map.is_alive(d)) position[d] = at[d];
-  return map;
+  // voxels touching only along an edge or at a corner: make_hex_grid gives every vertex orbit
+  // there its own vertex cell, so the map is valid as built
+  return make_hex_grid(hex);
 }
 
 GMap voxelize_mesh_file(const std::filesystem::path& file, const VoxelizeOptions& options,

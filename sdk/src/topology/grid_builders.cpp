@@ -84,6 +84,45 @@ HexTemplate make_hex_template() {
   return t;
 }
 
+// The voxels around a grid point are its 8 octants, octant c being the voxel that has the point
+// at its local corner c. Darts of two octants are in one vertex orbit only if a chain of shared
+// faces (alpha_3) joins them around the point; octants sharing a face differ in one bit. Voxels
+// meeting only along an edge or at a corner therefore give the point several vertex orbits. For
+// each occupancy mask of the octants: the orbit (0, 1, ...) of each octant, and the orbit count.
+struct PointOrbits {
+  std::array<std::array<std::uint8_t, 8>, 256> orbit_of_octant{};
+  std::array<std::uint8_t, 256> orbits{};
+};
+
+PointOrbits make_point_orbits() {
+  PointOrbits t;
+  for (unsigned mask = 0; mask < 256; ++mask) {
+    std::array<int, 8> label;
+    label.fill(-1);
+    int next = 0;
+    for (unsigned seed = 0; seed < 8; ++seed) {
+      if (!(mask >> seed & 1u) || label[seed] >= 0) continue;
+      // flood the face-connected octants from seed
+      std::array<unsigned, 8> stack{};
+      unsigned top = 0;
+      stack[top++] = seed;
+      label[seed] = next;
+      while (top > 0) {
+        const unsigned c = stack[--top];
+        for (unsigned bit = 1; bit < 8; bit <<= 1) {
+          const unsigned o = c ^ bit;
+          if ((mask >> o & 1u) && label[o] < 0) label[o] = next, stack[top++] = o;
+        }
+      }
+      ++next;
+    }
+    for (unsigned c = 0; c < 8; ++c)
+      t.orbit_of_octant[mask][c] = static_cast<std::uint8_t>(label[c] < 0 ? 0 : label[c]);
+    t.orbits[mask] = static_cast<std::uint8_t>(next);
+  }
+  return t;
+}
+
 }  // namespace
 
 GMap make_quad_grid(unsigned width, unsigned height) {
@@ -179,9 +218,12 @@ GMap make_hex_grid(const HexGridOptions& options) {
   if (points > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error("hex grid: too many vertices for 32-bit cell ids");
 
-  // Hexahedron number of each occupied voxel and vertex number of each used grid point. With
+  // Hexahedron number of each occupied voxel and first vertex number of each used grid point
+  // (its vertex orbits, see PointOrbits, take consecutive numbers in grid point order). With
   // every voxel occupied both are the identity and no table is made.
+  static const PointOrbits point_orbits = make_point_orbits();
   std::vector<std::uint32_t> hex_of, vertex_of;
+  std::vector<std::uint8_t> octants_of;  // per grid point: which of its octants are occupied
   std::uint32_t hexes = 0, vertices = 0;
   if (all) {
     hexes = static_cast<std::uint32_t>(voxels);
@@ -189,6 +231,7 @@ GMap make_hex_grid(const HexGridOptions& options) {
   } else {
     hex_of.assign(voxels, kUnused);
     vertex_of.assign(points, kUnused);
+    octants_of.assign(points, 0);
     for (std::size_t v = 0; v < voxels; ++v) {
       if (!options.occupied[v]) continue;
       hex_of[v] = hexes++;
@@ -196,10 +239,19 @@ GMap make_hex_grid(const HexGridOptions& options) {
       for (unsigned c = 0; c < 8; ++c) {
         const std::size_t g =
             (x + (c & 1)) + VX * ((y + ((c >> 1) & 1)) + VY * (z + ((c >> 2) & 1)));
-        if (vertex_of[g] == kUnused) vertex_of[g] = vertices++;
+        octants_of[g] = static_cast<std::uint8_t>(octants_of[g] | (1u << c));
       }
     }
     if (hexes == 0) throw std::invalid_argument("hex grid: no voxel is occupied");
+    std::size_t orbits = 0;
+    for (std::size_t g = 0; g < points; ++g) {
+      if (octants_of[g] == 0) continue;
+      vertex_of[g] = static_cast<std::uint32_t>(orbits);
+      orbits += point_orbits.orbits[octants_of[g]];
+      if (orbits >= kUnused)
+        throw std::length_error("hex grid: too many vertices for 32-bit cell ids");
+    }
+    vertices = static_cast<std::uint32_t>(orbits);
   }
   auto hex_at = [&](std::size_t v) { return all ? static_cast<std::uint32_t>(v) : hex_of[v]; };
 
@@ -254,15 +306,21 @@ GMap make_hex_grid(const HexGridOptions& options) {
     if (all) {
       write_offsets<48>(vertex + base, g0, dart_corner_offset.data());
     } else {
-      for (unsigned d = 0; d < 48; ++d) vertex[base + d] = vertex_of[g0 + dart_corner_offset[d]];
+      for (unsigned d = 0; d < 48; ++d) {
+        const std::uint32_t g = g0 + dart_corner_offset[d];
+        vertex[base + d] = vertex_of[g] + point_orbits.orbit_of_octant[octants_of[g]][t.corner[d]];
+      }
     }
   };
   auto write_point = [&](std::size_t g, std::size_t i, std::size_t j, std::size_t k) {
     const std::uint32_t id = all ? static_cast<std::uint32_t>(g) : vertex_of[g];
-    if (id != kUnused)
-      p[id] = options.origin +
-              glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k)) *
-                  options.cell_size;
+    if (id == kUnused) return;
+    const glm::vec3 at = options.origin + glm::vec3(static_cast<float>(i), static_cast<float>(j),
+                                                    static_cast<float>(k)) *
+                                              options.cell_size;
+    // every vertex orbit at the point gets a copy of its position
+    const unsigned orbits = all ? 1u : point_orbits.orbits[octants_of[g]];
+    for (unsigned o = 0; o < orbits; ++o) p[id + o] = at;
   };
   // Rows of voxels (y, z): each writes only its own hexahedra's darts and its own grid points
   // (row (y, z); the last rows of a layer or of the block also the points above), so the result

@@ -38,7 +38,10 @@ struct HexGridOptions {
 };
 
 /// Hexahedra (48 darts each) for the occupied voxels, alpha_3 sewn between face neighbours,
-/// one vertex cell per used grid point with its position. Hexahedra are numbered in voxel order.
+/// one vertex cell per vertex orbit with its grid point's position. Hexahedra are numbered in voxel
+/// order. A grid point where occupied voxels meet only along an edge or at a corner is several
+/// vertex orbits, each its own vertex cell (numbered consecutively, in grid point order); with
+/// every voxel occupied, vertex ids are the grid point numbers.
 GMap make_hex_grid(const HexGridOptions& options);
 GMap make_hex_grid(unsigned width, unsigned height, unsigned depth);
 
