@@ -17,10 +17,7 @@ if (dim > gmap.dimension() || dim == 0)
                        std::to_string(gmap.dimension()) +
                        "-map that vertices can be matched to (1.." +
                        std::to_string(gmap.dimension()) + ")");
-const long long f = param.frame < 0 ? frame.first : param.frame;
-if (f < 0 || f >= static_cast<long long>(motion.frames()))
-  throw ComponentError("frame " + std::to_string(f) + " is not in the motion (" +
-                       std::to_string(motion.frames()) + " frames)");
+const long long f = clustering_frame(motion, frame, param.frame);
 const FrameView points = motion.frame(static_cast<std::uint32_t>(f));
 cell_centres(gmap, dim, centre_);
 cell_adjacency(gmap, dim, adj_offsets_, adj_);

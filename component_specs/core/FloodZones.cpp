@@ -4,16 +4,8 @@
 #include "morphomap/clusters/zones.hpp"
 
 // @process
-const unsigned dim =
-    param.dimension < 0 ? gmap.dimension() : static_cast<unsigned>(param.dimension);
-if (dim == 0 || dim > gmap.dimension())
-  throw ComponentError("dimension " + std::to_string(dim) + " is not a cell dimension of this " +
-                       std::to_string(gmap.dimension()) + "-map (1.." +
-                       std::to_string(gmap.dimension()) + ")");
-const long long f = param.frame < 0 ? frame.first : param.frame;
-if (f < 0 || f >= static_cast<long long>(motion.frames()))
-  throw ComponentError("frame " + std::to_string(f) + " is not in the motion (" +
-                       std::to_string(motion.frames()) + " frames)");
+const unsigned dim = clustered_cell_dimension(gmap, param.dimension);
+const long long f = clustering_frame(motion, frame, param.frame);
 if (param.falloff != "geometric" && param.falloff != "topological")
   throw ComponentError("falloff \"" + param.falloff +
                        "\": expected \"geometric\" or \"topological\"");

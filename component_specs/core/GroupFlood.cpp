@@ -8,18 +8,10 @@ std::vector<glm::vec3> centre_;
 std::vector<std::uint32_t> adj_offsets_, adj_;
 
 // @process
-const unsigned dim =
-    param.dimension < 0 ? gmap.dimension() : static_cast<unsigned>(param.dimension);
-if (dim > gmap.dimension() || dim == 0)
-  throw ComponentError("dimension " + std::to_string(dim) + " is not a cell dimension of this " +
-                       std::to_string(gmap.dimension()) + "-map (1.." +
-                       std::to_string(gmap.dimension()) + ")");
+const unsigned dim = clustered_cell_dimension(gmap, param.dimension);
 if (param.mode != "flood" && param.mode != "nearest")
   throw ComponentError("mode \"" + param.mode + "\": expected \"flood\" or \"nearest\"");
-const long long f = param.frame < 0 ? frame.first : param.frame;
-if (f < 0 || f >= static_cast<long long>(motion.frames()))
-  throw ComponentError("frame " + std::to_string(f) + " is not in the motion (" +
-                       std::to_string(motion.frames()) + " frames)");
+const long long f = clustering_frame(motion, frame, param.frame);
 // The groups, in the order given (empty: every group of the motion, in its order).
 std::vector<const PointGroup*> groups;
 {

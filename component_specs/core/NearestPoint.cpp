@@ -7,16 +7,8 @@ std::vector<std::uint8_t> usable_;
 std::vector<std::uint32_t> nearest_;
 
 // @process
-const unsigned dim =
-    param.dimension < 0 ? gmap.dimension() : static_cast<unsigned>(param.dimension);
-if (dim > gmap.dimension() || dim == 0)
-  throw ComponentError("dimension " + std::to_string(dim) + " is not a cell dimension of this " +
-                       std::to_string(gmap.dimension()) + "-map (1.." +
-                       std::to_string(gmap.dimension()) + ")");
-const long long f = param.frame < 0 ? frame.first : param.frame;
-if (f < 0 || f >= static_cast<long long>(motion.frames()))
-  throw ComponentError("frame " + std::to_string(f) + " is not in the motion (" +
-                       std::to_string(motion.frames()) + " frames)");
+const unsigned dim = clustered_cell_dimension(gmap, param.dimension);
+const long long f = clustering_frame(motion, frame, param.frame);
 const FrameView points = motion.frame(static_cast<std::uint32_t>(f));
 if (points.empty()) throw ComponentError("the motion has no points");
 const std::uint32_t n = points.size();

@@ -55,6 +55,23 @@ TEST(RestAndCurrentFrames, AFrameOutsideTheMotionIsRefusedNamingBothFrames) {
             "frames 7 (rest) and 1 must be in the motion (3 frames)");
 }
 
+TEST(ClusteringParams, DefaultsAreTheMapsDimensionAndTheRunsFirstFrame) {
+  const GMap map = make_quad_grid(2, 1);
+  EXPECT_EQ(clustered_cell_dimension(map, -1), 2u);
+  EXPECT_EQ(clustered_cell_dimension(map, 1), 1u);
+  EXPECT_EQ(message_of([&] { clustered_cell_dimension(map, 0); }),
+            "dimension 0 is not a cell dimension of this 2-map (1..2)");
+  EXPECT_EQ(message_of([&] { clustered_cell_dimension(map, 3); }),
+            "dimension 3 is not a cell dimension of this 2-map (1..2)");
+  const AnimationFunctionsSet afs = three_frames();
+  FrameClock clock;
+  clock.first = 1;
+  EXPECT_EQ(clustering_frame(afs, clock, -1), 1);
+  EXPECT_EQ(clustering_frame(afs, clock, 2), 2);
+  EXPECT_EQ(message_of([&] { clustering_frame(afs, clock, 3); }),
+            "frame 3 is not in the motion (3 frames)");
+}
+
 TEST(CheckPairInMotion, APairPastTheLastPointIsRefusedByName) {
   EXPECT_NO_THROW(check_pair_in_motion({0, 1}, 2));
   EXPECT_EQ(message_of([] {

@@ -19,6 +19,24 @@ RestAndCurrentFrames rest_and_current_frames(const MotionSource& motion, const F
           motion.frame(static_cast<std::uint32_t>(rf))};
 }
 
+unsigned clustered_cell_dimension(const GMap& map, long long dimension) {
+  const unsigned dim = dimension < 0 ? map.dimension() : static_cast<unsigned>(dimension);
+  if (dim > map.dimension() || dim == 0)
+    throw ComponentError("dimension " + std::to_string(dim) + " is not a cell dimension of this " +
+                         std::to_string(map.dimension()) + "-map (1.." +
+                         std::to_string(map.dimension()) + ")");
+  return dim;
+}
+
+long long clustering_frame(const MotionSource& motion, const FrameClock& frame,
+                           long long frame_param) {
+  const long long f = frame_param < 0 ? frame.first : frame_param;
+  if (f < 0 || f >= static_cast<long long>(motion.frames()))
+    throw ComponentError("frame " + std::to_string(f) + " is not in the motion (" +
+                         std::to_string(motion.frames()) + " frames)");
+  return f;
+}
+
 void throw_pair_past_motion(const PointPair& pair, std::uint32_t points) {
   throw ComponentError("pair (" + std::to_string(pair.a) + ", " + std::to_string(pair.b) +
                        ") names a point past the " + std::to_string(points) +

@@ -27,6 +27,13 @@ struct RestAndCurrentFrames {
 RestAndCurrentFrames rest_and_current_frames(const MotionSource& motion, const FrameClock& frame,
                                              long long rest_frame);
 
+/// A global clusterer's parameters: the dimension of the clustered cells (`dimension` < 0: the
+/// map's own) and the motion frame matched to them (`frame` < 0: the run's first). Each throws
+/// ComponentError when the value is not one of the map or of the motion.
+unsigned clustered_cell_dimension(const GMap& map, long long dimension);
+long long clustering_frame(const MotionSource& motion, const FrameClock& frame,
+                           long long frame_param);
+
 /// Throws ComponentError naming `pair` when one of its points is not among the motion's `points`
 /// (a sensor's check of every pair it reads; the throw is out of line so that the loop stays
 /// small).
