@@ -1,6 +1,7 @@
 #include "morphomap/topology/gmap.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <numeric>
 #include <sstream>
@@ -92,6 +93,7 @@ GMap::GMap(unsigned dimension)
   alpha_.resize(dimension + 1);
   levels_.resize(dimension + 2);
   for (auto& l : levels_) l = std::make_unique<Level>();
+  restart_journal();
 }
 
 GMap::GMap(const GMap& other)
@@ -102,6 +104,7 @@ GMap::GMap(const GMap& other)
       events_(other.events_) {
   levels_.reserve(other.levels_.size());
   for (const auto& l : other.levels_) levels_.push_back(std::make_unique<Level>(*l));
+  restart_journal();  // a copy has a history of its own
 }
 
 GMap& GMap::operator=(const GMap& other) {
@@ -165,6 +168,7 @@ void GMap::free_cell_id(unsigned dim, std::uint32_t id) {
 }
 
 void GMap::number_cells(unsigned dim) {
+  restart_journal();
   Level& l = level(dim);
   l.cell_of.assign(capacity(), kNoId);
   l.free_ids.clear();
@@ -193,6 +197,7 @@ void GMap::rebuild_cell_ids() {
 }
 
 std::vector<std::uint32_t>& GMap::cell_ids_for_building(unsigned dim) {
+  restart_journal();
   Level& l = level(dim);
   if (l.cell_of.capacity() < capacity()) {
     l.cell_of.reserve(std::max(capacity(), 2 * l.cell_of.capacity()));
@@ -203,6 +208,7 @@ std::vector<std::uint32_t>& GMap::cell_ids_for_building(unsigned dim) {
 }
 
 void GMap::adopt_cell_ids(unsigned dim, std::size_t count) {
+  restart_journal();
   Level& l = level(dim);
   l.numbered = true;
   l.free_ids.clear();
@@ -272,6 +278,7 @@ void GMap::reserve(std::size_t darts) {
 }
 
 Dart GMap::append_darts(std::size_t count, bool free_darts) {
+  restart_journal();
   const std::size_t first = capacity();
   if (first + count >= kNoDart) throw std::length_error("a G-map holds fewer than 2^32 - 1 darts");
   for (auto& a : alpha_) {
@@ -290,6 +297,7 @@ Dart GMap::append_darts(std::size_t count, bool free_darts) {
 }
 
 Dart GMap::add_dart() {
+  restart_journal();
   Dart d;
   if (!free_darts_.empty()) {
     d = free_darts_.back();
@@ -315,6 +323,7 @@ void GMap::remove_isolated_dart(Dart d) {
 }
 
 void GMap::release_component_cells(const std::vector<Dart>& darts) {
+  restart_journal();
   for (unsigned dim = 0; dim <= dimension_; ++dim) {
     Level& l = *levels_[dim];
     if (!l.numbered) continue;
@@ -354,6 +363,7 @@ void GMap::remove_top_cell(Dart d) {
 }
 
 std::vector<Dart> GMap::compact() {
+  restart_journal();
   const std::size_t cap = capacity();
   std::vector<Dart> remap(cap, kNoDart);
   std::vector<std::uint32_t> order;  // new index -> old index
@@ -394,14 +404,46 @@ std::vector<Dart> GMap::compact() {
 // --- involutions ---------------------------------------------------------------------------
 
 void GMap::link(unsigned i, Dart d, Dart e) {
+  restart_journal();
+  raw_link(i, d, e);
+}
+
+void GMap::unlink(unsigned i, Dart d) {
+  restart_journal();
+  raw_unlink(i, d);
+}
+
+void GMap::raw_link(unsigned i, Dart d, Dart e) {
   alpha_[i][d] = e;
   alpha_[i][e] = d;
 }
 
-void GMap::unlink(unsigned i, Dart d) {
+Dart GMap::raw_unlink(unsigned i, Dart d) {
   const Dart e = alpha_[i][d];
   alpha_[i][e] = e;
   alpha_[i][d] = d;
+  return e;
+}
+
+// --- change journal ------------------------------------------------------------------------
+
+namespace {
+std::atomic<std::uint64_t> next_epoch{1};
+}  // namespace
+
+void GMap::restart_journal() {
+  epoch_ = next_epoch.fetch_add(1, std::memory_order_relaxed);
+  journal_.clear();
+}
+
+void GMap::record(const LinkChange& change) {
+  // Bounded by the darts: a consumer that falls this far behind recomputes, which costs about as
+  // much as reading that many changes would.
+  if (journal_.size() >= std::max<std::size_t>(4096, capacity())) {
+    restart_journal();
+    journal_.shrink_to_fit();
+  }
+  journal_.push_back(change);
 }
 
 std::size_t GMap::memory_bytes() const {

@@ -137,7 +137,10 @@ bool GMap::try_sew(unsigned i, Dart d, Dart e, std::string* why) {
     if (why) *why = std::move(reason);
     return false;
   }
-  for (const auto& [x, y] : pairs) link(i, x, y);
+  for (const auto& [x, y] : pairs) {
+    raw_link(i, x, y);
+    record({x, y, static_cast<std::uint8_t>(i), true});
+  }
   merge_cells_after_sew(i, pairs);
   ++events_.sews;
   return true;
@@ -168,7 +171,8 @@ void GMap::unsew(unsigned i, Dart d) {
     const Dart y = alpha_[i][x];
     if (y == x) continue;  // already unlinked as the partner of an earlier dart
     pairs.emplace_back(x, y);
-    unlink(i, x);
+    raw_unlink(i, x);
+    record({x, y, static_cast<std::uint8_t>(i), false});
   }
   split_cells_after_unsew(i, pairs);
   ++events_.unsews;

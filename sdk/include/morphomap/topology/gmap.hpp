@@ -96,6 +96,22 @@ struct Validity {
   explicit operator bool() const { return ok; }
 };
 
+/// One link that sew or unsew made (linked) or broke: a and b are, or were, alpha_i partners.
+struct LinkChange {
+  Dart a = kNoDart;
+  Dart b = kNoDart;
+  std::uint8_t alpha = 0;
+  bool linked = false;
+};
+
+/// A place in a map's change journal (GMap::journal_mark()). The epoch names one history of one
+/// map: no two maps, and no two histories of a map broken by an untracked change, share it.
+struct JournalMark {
+  std::uint64_t epoch = 0;
+  std::size_t position = 0;
+  friend bool operator==(const JournalMark&, const JournalMark&) = default;
+};
+
 /// Running totals of the topological operations applied to a map, for run reports.
 struct TopologyEvents {
   std::uint64_t sews = 0;
@@ -147,12 +163,16 @@ class GMap {
   bool is_free(unsigned i, Dart d) const { return alpha_[i][d] == d; }
   /// The raw array of alpha_i, for data-parallel loops (read only).
   std::span<const Dart> alpha_array(unsigned i) const { return alpha_[i]; }
-  /// Builders only: the writable array of alpha_i.
-  std::span<Dart> alpha_array_for_building(unsigned i) { return alpha_[i]; }
+  /// Builders only: the writable array of alpha_i (starts a new journal epoch).
+  std::span<Dart> alpha_array_for_building(unsigned i) {
+    restart_journal();
+    return alpha_[i];
+  }
 
-  /// Low level: alpha_i(d) = e and alpha_i(e) = d, nothing else checked or updated.
+  /// Low level: alpha_i(d) = e and alpha_i(e) = d, nothing else checked or updated (starts a new
+  /// journal epoch).
   void link(unsigned i, Dart d, Dart e);
-  /// Low level: makes d and its alpha_i partner free for alpha_i.
+  /// Low level: makes d and its alpha_i partner free for alpha_i (starts a new journal epoch).
   void unlink(unsigned i, Dart d);
 
   /// Why sew(i, d, e) is impossible (darts, rule), or nothing when it is possible.
@@ -222,6 +242,20 @@ class GMap {
   /// How many sews, unsews and dart removals the map has seen (copied with the map).
   const TopologyEvents& events() const { return events_; }
 
+  // --- change journal (docs/design/0014-change-journal.md) -----------------------------------
+  // sew and unsew record every link they make or break, so that caches over the map (one dart per
+  // cell, neighbour pairs, per-vertex gathers) update only what a frame changed. Every other
+  // change of links, darts or cell ids (building, link/unlink, add_dart, removals, compact,
+  // renumbering, copies) starts a new epoch instead: whoever holds an older mark recomputes.
+
+  JournalMark journal_mark() const { return {epoch_, journal_.size()}; }
+  /// The links changed since `mark`, oldest first, or nothing when the journal cannot tell (the
+  /// mark is from another epoch, or the journal grew past its bound and started again).
+  std::optional<std::span<const LinkChange>> changes_since(const JournalMark& mark) const {
+    if (mark.epoch != epoch_ || mark.position > journal_.size()) return std::nullopt;
+    return std::span<const LinkChange>(journal_).subspan(mark.position);
+  }
+
   /// Approximate heap bytes held by the map (involutions, cell ids, attributes).
   std::size_t memory_bytes() const;
 
@@ -248,6 +282,10 @@ class GMap {
   void merge_cells_after_sew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs);
   void release_component_cells(const std::vector<Dart>& darts);
   void grow_dart_columns();
+  void restart_journal();
+  void record(const LinkChange& change);
+  void raw_link(unsigned i, Dart d, Dart e);
+  Dart raw_unlink(unsigned i, Dart d);
   bool passes_fast_checks() const;
   Validity find_first_broken_rule() const;
 
@@ -258,6 +296,8 @@ class GMap {
   std::vector<std::unique_ptr<Level>> levels_;
   std::unique_ptr<detail::MarkerPool> marker_pool_;
   TopologyEvents events_;
+  std::uint64_t epoch_ = 0;
+  std::vector<LinkChange> journal_;
 };
 
 }  // namespace morphomap
