@@ -4,8 +4,8 @@
 #include "morphomap/clusters/cluster_average.hpp"
 
 // @members
-// a morphomap::ClusterAverageCache (declared in the snippet's file only): one dart per vertex
-// cell, kept while the topology stays
+// a morphomap::ClusterAverageCache (declared in the snippet's file only): the points each vertex
+// cell follows, updated where the topology changed
 std::shared_ptr<void> cache_;
 
 // @process

@@ -11,7 +11,7 @@ std::shared_ptr<void> scratch_;
 // @process
 out.cells.dimension = static_cast<unsigned>(param.dimension);
 out.cells.darts.clear();
-if (in.pairs.empty() || clusters.empty()) return;
+if (clusters.empty()) return;
 const unsigned d = clusters.cell_dimension();
 if (d == 0 || static_cast<unsigned>(param.dimension) + 1 != d)
   throw ComponentError("dimension " + std::to_string(param.dimension) + ": the clusters hold " +
@@ -22,9 +22,9 @@ for (const PointPair& p : in.pairs)
   for (const std::uint32_t a : clusters.clusters_of_point(p.a))
     for (const std::uint32_t b : clusters.clusters_of_point(p.b))
       if (a != b) wanted_.push_back(a < b ? ClusterPair{a, b} : ClusterPair{b, a});
-if (wanted_.empty()) return;
 std::sort(wanted_.begin(), wanted_.end());
 wanted_.erase(std::unique(wanted_.begin(), wanted_.end()), wanted_.end());
+// called on quiet frames too: it keeps its view of the map current
 if (!scratch_) scratch_ = std::make_shared<SharedCellsScratch>();
 shared_cells(gmap, clusters, wanted_, out.cells.darts,
              *static_cast<SharedCellsScratch*>(scratch_.get()));

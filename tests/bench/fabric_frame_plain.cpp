@@ -58,7 +58,6 @@ void PlainFabric::sense(std::uint32_t f) {
 // the edges between the two clusters of each sensed pair, once each, by ascending dart
 void PlainFabric::select() {
   selected_.clear();
-  if (sensed_.empty()) return;
   wanted_.clear();
   for (const PointPair& p : sensed_)
     for (const std::uint32_t a : clusters_.clusters_of_point(p.a))

@@ -35,3 +35,6 @@ morphomap_add_test(census_tests SOURCES census_test.cpp LINK TBB::tbb)
 
 # The common start of the cluster animators and the pair sensors.
 morphomap_add_test(animation_frames_tests SOURCES animation_frames_test.cpp)
+
+# The change journal of the G-map kernel and the caches that update locally from it.
+morphomap_add_test(journal_tests SOURCES journal_test.cpp LINK TBB::tbb)

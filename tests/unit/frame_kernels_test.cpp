@@ -236,14 +236,15 @@ TEST(ClusterAveragePositions, MatchesTheSerialWalkOverVerticesBitForBit) {
   std::vector<glm::vec3> got(rest.size()), expected(rest.size());
   ClusterAverageCache cache;
   cluster_average_positions(grid.map, grid.clusters, afs.frame(1), afs.frame(0), rest, got, cache);
-  // the oracle: the serial walk ClusterAverage made before (stamps per vertex cell)
+  // the oracle: a serial walk with stamps per vertex cell, summing in ascending point order (the
+  // order the routine documents, so that the bits are comparable)
   const FrameView now = afs.frame(1), then = afs.frame(0);
   std::vector<std::uint32_t> face_stamp(grid.map.cell_id_capacity(kFace), kNone),
       point_stamp(600, kNone);
+  std::vector<std::uint32_t> followed;
   foreach_cell(grid.map, kVertex, [&](Dart v) {
     const std::uint32_t vc = grid.map.cell_id(kVertex, v);
-    glm::dvec3 sum(0.0);
-    std::uint32_t count = 0;
+    followed.clear();
     foreach_dart_of_cell(grid.map, kVertex, v, [&](Dart x) {
       const std::uint32_t f = grid.map.cell_id(kFace, x);
       if (face_stamp[f] == vc) return;
@@ -252,10 +253,13 @@ TEST(ClusterAveragePositions, MatchesTheSerialWalkOverVerticesBitForBit) {
         for (const std::uint32_t p : grid.clusters.points(k)) {
           if (point_stamp[p] == vc) continue;
           point_stamp[p] = vc;
-          sum += glm::dvec3(now[p]) - glm::dvec3(then[p]);
-          ++count;
+          followed.push_back(p);
         }
     });
+    std::sort(followed.begin(), followed.end());
+    glm::dvec3 sum(0.0);
+    for (const std::uint32_t p : followed) sum += glm::dvec3(now[p]) - glm::dvec3(then[p]);
+    const auto count = followed.size();
     const glm::dvec3 r(rest[vc]);
     expected[vc] = glm::vec3(count ? r + sum / static_cast<double>(count) : r);
   });

@@ -1,6 +1,7 @@
 #include "morphomap/clusters/clusters.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,13 @@
 namespace morphomap {
 
 namespace {
+// Revisions are drawn from one counter for every Clusters object, so that a cache keyed on a
+// revision cannot mistake a copy assigned from other clusters for the ones it saw.
+std::uint64_t next_revision() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 void check_offsets(const std::vector<std::uint32_t>& offsets, std::size_t items, const char* what) {
   if (offsets.empty() || offsets.front() != 0 || offsets.back() != items)
     throw std::invalid_argument(std::string("clusters: ") + what +
@@ -72,13 +80,15 @@ void Clusters::clear() {
   point_index_offsets_.clear();
   point_index_.clear();
   neighbours_.clear();
-  ++revision_;
+  revision_ = next_revision();
+  membership_revision_ = next_revision();
 }
 
 void Clusters::rebuild_indices() {
   invert(cell_offsets_, cells_, cell_index_offsets_, cell_index_);
   invert(point_offsets_, points_, point_index_offsets_, point_index_);
-  ++revision_;
+  revision_ = next_revision();
+  membership_revision_ = next_revision();
 }
 
 bool Clusters::cluster_has_cell(std::size_t cluster, std::uint32_t cell) const {
@@ -154,32 +164,117 @@ std::size_t Clusters::adopt_split_cells(GMap& map) {
                            "' attribute; call bind() first");
   auto origin = map.attribute<std::uint32_t>(d, kOriginAttribute);
   auto& values = origin.column().values();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> joins;
-  // cells in order of their smallest dart, as foreach_cell gives them, without walking orbits: a
-  // cell's origin is set to itself at its first dart, so its other darts pass by
-  const std::size_t n = map.capacity();
-  for (Dart x = 0; x < n; ++x) {
-    if (!map.is_alive(x)) continue;
+  auto& joins = scratch_joins_;
+  joins.clear();
+  const auto join_if_new = [&](Dart x) {
     const std::uint32_t c = map.cell_id(d, x);
     const std::uint32_t from = values[c];
-    if (from == c) continue;
-    values[c] = c;
+    if (from == c) return;
+    values[c] = c;  // so that its other darts pass by
     if (clusters_of_cell(c).empty() && !clusters_of_cell(from).empty()) joins.emplace_back(c, from);
+  };
+  const auto changes = map.changes_since(adopt_mark_);
+  if (changes) {
+    // every cell is its own origin since the mark, except the pieces of the cells split since,
+    // and each piece holds a dart of a broken link
+    for (const LinkChange& c : *changes)
+      for (const Dart z : {c.a, c.b})
+        if (map.is_alive(z)) join_if_new(z);
+  } else {
+    const std::size_t n = map.capacity();
+    for (Dart x = 0; x < n; ++x)
+      if (map.is_alive(x)) join_if_new(x);
+    for (std::size_t c = 0; c < values.size(); ++c) values[c] = static_cast<std::uint32_t>(c);
   }
+  adopt_mark_ = map.journal_mark();
   const std::size_t added = inherit(joins);
-  for (std::size_t c = 0; c < values.size(); ++c) values[c] = static_cast<std::uint32_t>(c);
   return added ? joins.size() : 0;
 }
 
 void Clusters::rebuild_neighbours(const GMap& map) {
   const unsigned d = cell_dimension_;
-  neighbours_.clear();
+  neighbours_full_ = true;
   if (d > map.dimension() || !map.has_cell_ids(d)) {
-    ++revision_;
+    neighbours_.clear();
+    neighbours_mark_ = {};
+    revision_ = next_revision();
     return;
   }
+  const auto changes = map.changes_since(neighbours_mark_);
+  if (changes && neighbours_membership_ == membership_revision_ &&
+      update_neighbours_locally(map, *changes)) {
+    neighbours_full_ = false;
+    neighbours_mark_ = map.journal_mark();
+    return;  // the local update bumped the revision if the pairs changed
+  }
+  scratch_neighbours_.swap(neighbours_);
   clusters_detail::sorted_neighbour_pairs(map, *this, neighbours_);
-  ++revision_;
+  cell_darts_.sync(map, d);  // ready for the next, local, update
+  const bool changed = neighbours_ != scratch_neighbours_;
+  neighbours_mark_ = map.journal_mark();
+  neighbours_membership_ = membership_revision_;
+  if (changed) revision_ = next_revision();
+}
+
+bool Clusters::clusters_sewn(const GMap& map, std::uint32_t a, std::uint32_t b) const {
+  const unsigned d = cell_dimension_;
+  const OrbitMask mask = cell_mask(map.dimension(), d);
+  if (cells(a).size() > cells(b).size()) std::swap(a, b);
+  for (const std::uint32_t c : cells(a)) {
+    const Dart start = cell_darts_.dart_of(map, c);
+    if (start == kNoDart) continue;
+    bool sewn = false;
+    foreach_dart_of_orbit(map, start, mask, [&](Dart x) {
+      const Dart y = map.alpha(d, x);
+      sewn = y != x && cluster_has_cell(b, map.cell_id(d, y));
+      return !sewn;
+    });
+    if (sewn) return true;
+  }
+  return false;
+}
+
+// Only cluster pairs on both sides of a changed alpha_d link can have started or stopped being
+// neighbours; each is checked again from the cells of its smaller cluster, and the sorted list is
+// merged with the answers once.
+bool Clusters::update_neighbours_locally(const GMap& map, std::span<const LinkChange> changes) {
+  const unsigned d = cell_dimension_;
+  auto& affected = scratch_affected_;
+  affected.clear();
+  for (const LinkChange& c : changes) {
+    // a link of another alpha may split or merge cells of the clusters' dimension
+    if (c.alpha != d || !map.is_alive(c.a) || !map.is_alive(c.b)) return false;
+    for (const std::uint32_t a : clusters_of_cell(map.cell_id(d, c.a)))
+      for (const std::uint32_t b : clusters_of_cell(map.cell_id(d, c.b)))
+        if (a != b) affected.push_back(a < b ? ClusterPair{a, b} : ClusterPair{b, a});
+  }
+  if (affected.empty()) return true;
+  std::sort(affected.begin(), affected.end());
+  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+  std::size_t walk = 0;
+  for (const ClusterPair& p : affected) walk += std::min(cells(p.a).size(), cells(p.b).size());
+  if (walk > cells_.size()) return false;  // cheaper to recompute every pair
+  cell_darts_.sync(map, d);
+  // merge: pairs not affected stay, affected ones are in when their clusters are still sewn
+  auto& merged = scratch_neighbours_;
+  merged.clear();
+  merged.reserve(neighbours_.size() + affected.size());
+  bool changed = false;
+  auto kept = neighbours_.begin();
+  for (const ClusterPair& p : affected) {
+    for (; kept != neighbours_.end() && *kept < p; ++kept) merged.push_back(*kept);
+    const bool was = kept != neighbours_.end() && *kept == p;
+    if (was) ++kept;
+    const bool is = clusters_sewn(map, p.a, p.b);
+    if (is) merged.push_back(p);
+    changed = changed || was != is;
+  }
+  merged.insert(merged.end(), kept, neighbours_.end());
+  if (changed) {
+    neighbours_.swap(merged);
+    revision_ = next_revision();
+  }
+  return true;
 }
 
 void Clusters::set_cell_weights(std::vector<float> weights) {
@@ -192,7 +287,7 @@ void Clusters::set_cell_weights(std::vector<float> weights) {
       throw std::invalid_argument("clusters: cell weight " + std::to_string(i) + " is " +
                                   std::to_string(weights[i]) + "; weights must be finite and >= 0");
   cell_weights_ = std::move(weights);
-  ++revision_;
+  revision_ = next_revision();
 }
 
 float Clusters::cell_weight(std::size_t cluster, std::uint32_t cell) const {

@@ -11,15 +11,60 @@ namespace morphomap {
 
 namespace {
 constexpr std::size_t kChunk = 65536;
+
+/// The smallest dart of x's (d-1)-cell that alpha_d sews: where the cell is reported.
+Dart smallest_sewn_dart(const GMap& m, unsigned d, Dart x) {
+  Dart smallest = x;
+  foreach_dart_of_cell(m, d - 1, x, [&](Dart z) {
+    if (z < smallest && !m.is_free(d, z)) smallest = z;
+  });
+  return smallest;
+}
+
+// Few cells to look at: walk the cells of the smaller cluster of each wanted pair from one dart
+// per cell, instead of scanning the map. Same cells, same order as the scan.
+void shared_cells_from_clusters(const GMap& m, const Clusters& clusters,
+                                std::span<const ClusterPair> wanted, std::vector<Dart>& cells,
+                                SharedCellsScratch& scratch) {
+  const unsigned d = clusters.cell_dimension();
+  const OrbitMask mask = cell_mask(m.dimension(), d);
+  for (const ClusterPair& p : wanted) {
+    if (p.a >= clusters.size() || p.b >= clusters.size()) continue;
+    const bool a_smaller = clusters.cells(p.a).size() <= clusters.cells(p.b).size();
+    const std::uint32_t from = a_smaller ? p.a : p.b, to = a_smaller ? p.b : p.a;
+    for (const std::uint32_t c : clusters.cells(from)) {
+      const Dart start = scratch.cell_darts.dart_of(m, c);
+      if (start == kNoDart) continue;
+      foreach_dart_of_orbit(m, start, mask, [&](Dart x) {
+        const Dart y = m.alpha(d, x);
+        if (y != x && clusters.cluster_has_cell(to, m.cell_id(d, y)))
+          cells.push_back(smallest_sewn_dart(m, d, x));
+      });
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+}
 }  // namespace
 
 void shared_cells(GMap& map, const Clusters& clusters, std::span<const ClusterPair> wanted,
                   std::vector<Dart>& cells, SharedCellsScratch& scratch) {
   cells.clear();
   const unsigned d = clusters.cell_dimension();
-  if (wanted.empty() || d == 0 || d > map.dimension()) return;
+  if (d == 0 || d > map.dimension()) return;
   const unsigned k = d - 1;
   map.enable_cell_ids(k);
+  // kept up to date on quiet frames too, so that a frame that tears reads only its own changes
+  if (map.has_cell_ids(d)) scratch.cell_darts.sync(map, d);
+  if (wanted.empty()) return;
+  std::size_t walk = 0;
+  for (const ClusterPair& p : wanted)
+    if (p.a < clusters.size() && p.b < clusters.size())
+      walk += std::min(clusters.cells(p.a).size(), clusters.cells(p.b).size());
+  if (walk * 4 <= clusters.cell_memberships()) {
+    shared_cells_from_clusters(map, clusters, wanted, cells, scratch);
+    return;
+  }
   // a dart can only be on a shared cell when its own cell is in a wanted cluster: one byte read
   // rejects almost every dart
   scratch.wanted_cluster.assign(clusters.size(), 0);
@@ -56,18 +101,15 @@ void shared_cells(GMap& map, const Clusters& clusters, std::span<const ClusterPa
                           const Dart y = m.alpha(d, x);
                           if (y == x || !in_wanted_cluster(m.cell_id(d, x)) || !shared(x, y))
                             continue;
-                          // every dart of the cell sewn along alpha_d joins the same two cells:
-                          // report the cell at its smallest such dart only
-                          bool smallest = true;
-                          foreach_dart_of_cell(m, k, x, [&](Dart z) {
-                            if (z < x && !m.is_free(d, z)) smallest = false;
-                            return smallest;
-                          });
-                          if (smallest) out.push_back(x);
+                          // reported at its smallest dart sewn along alpha_d, which may lie on a
+                          // pair not asked for when the cell joins more than two (d < n)
+                          out.push_back(smallest_sewn_dart(m, d, x));
                         }
                       }
                     });
   for (const auto& part : scratch.chunk_darts) cells.insert(cells.end(), part.begin(), part.end());
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
 }
 
 }  // namespace morphomap

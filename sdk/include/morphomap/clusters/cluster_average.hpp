@@ -3,10 +3,12 @@
 // cell moves from its rest position by the mean displacement of the AFS points of the clusters of
 // the cells around it, each point counted once.
 //
-// Vertex cells are processed in parallel, each by one task that walks its own orbit and sums in
-// the orbit's order (first-seen cells, clusters ascending, first-seen points), so every vertex gets
-// the same bits with one thread or many. One dart per vertex cell (the smallest) is kept between
-// frames and recomputed only when the topology changed.
+// Which points a vertex follows changes only with the topology or the clusters, so it is kept
+// between frames as one list per vertex cell (ascending point indices) and a frame is a gather:
+// each vertex sums its points' displacements in that order, the same bits with one thread or
+// many. After a frame that only tore cells apart along the clusters' dimension, only the vertex
+// cells the torn links touch get new lists (the map's change journal names them); anything else
+// (new memberships, sews, another map) lists every vertex again.
 
 #include <cstdint>
 #include <span>
@@ -16,6 +18,7 @@
 
 #include "morphomap/clusters/clusters.hpp"
 #include "morphomap/motion/afs.hpp"
+#include "morphomap/topology/cell_darts.hpp"
 #include "morphomap/topology/gmap.hpp"
 
 namespace morphomap {
@@ -23,17 +26,36 @@ namespace morphomap {
 /// State kept by the caller between frames.
 class ClusterAverageCache {
  public:
-  /// The smallest dart of every vertex cell of `map` (kNoDart for an unused id), recomputed when
-  /// the map's topology differs from the last call's.
-  std::span<const Dart> vertex_darts(const GMap& map);
+  /// Brings the per-vertex point lists up to date with `map` and `clusters`.
+  void sync(const GMap& map, const Clusters& clusters);
+  /// Whether vertex cell v was in use at the last sync.
+  bool in_use(std::uint32_t v) const { return v < count_.size() && count_[v] != kUnused; }
+  /// The points vertex cell v follows, ascending (empty for an unused id).
+  std::span<const std::uint32_t> points_of_vertex(std::uint32_t v) const {
+    if (!in_use(v)) return {};
+    return {points_.data() + start_[v], count_[v]};
+  }
+  std::size_t vertex_ids() const { return count_.size(); }
+  /// Whether the last sync listed every vertex again (for tests and benchmarks).
+  bool last_sync_was_full() const { return full_; }
   std::vector<glm::dvec3>& displacement() { return displacement_; }
 
  private:
-  std::vector<Dart> vertex_darts_;
-  const GMap* map_ = nullptr;
-  std::size_t capacity_ = 0;
-  TopologyEvents events_{};
+  static constexpr std::uint32_t kUnused = ~std::uint32_t{0};
+  void list_all(const GMap& map, const Clusters& clusters);
+  bool list_torn(const GMap& map, const Clusters& clusters);
+
+  CellDarts vertices_;
+  // vertex cell v follows points_[start_[v], start_[v] + count_[v]); count_ is kUnused for an id
+  // not in use. Lists rewritten after a tear go to the end; the old ones stay until a full listing.
+  std::vector<std::uint32_t> start_, count_, points_;
+  std::size_t listed_ = 0;  // points in current lists (points_ minus the abandoned ones)
+  const Clusters* clusters_ = nullptr;
+  std::uint64_t membership_ = 0;
+  JournalMark mark_;
+  bool full_ = false;
   std::vector<glm::dvec3> displacement_;
+  std::vector<std::uint32_t> faces_seen_, points_seen_;  // scratch of list_torn
 };
 
 /// positions[vc] = rest[vc] + mean displacement (now - then) of the points of the clusters of the

@@ -11,7 +11,11 @@
 //
 // Neighbours are the pairs of distinct clusters A < B such that a cell of A and a cell of B are
 // sewn along alpha_d (d the cell dimension): in a 2-map, faces that share an edge. They are the
-// candidate pairs of sensors; rebuild_neighbours() recomputes them from the map after a change.
+// candidate pairs of sensors; rebuild_neighbours() brings them up to date with the map after a
+// change. adopt_split_cells() and rebuild_neighbours() read the map's change journal, so after a
+// frame that tore k links they cost O(k) (plus one merge of the neighbour list), not a pass over
+// the map; their results are those of the full computation, which they fall back to when the
+// journal cannot tell.
 
 #include <cstdint>
 #include <span>
@@ -22,6 +26,7 @@
 #include <glm/vec3.hpp>
 
 #include "morphomap/component/ports.hpp"
+#include "morphomap/topology/cell_darts.hpp"
 #include "morphomap/topology/dart.hpp"
 
 namespace morphomap {
@@ -47,8 +52,12 @@ class Clusters {
   unsigned cell_dimension() const { return cell_dimension_; }
   std::size_t size() const { return point_offsets_.empty() ? 0 : point_offsets_.size() - 1; }
   bool empty() const { return size() == 0; }
-  /// Increases on every change (assign, inherit, clear, neighbours); lets components cache.
+  /// Changes on every change (assign, inherit, clear, weights, neighbours that differ), to a value
+  /// no other Clusters object had (copies aside); lets components cache.
   std::uint64_t revision() const { return revision_; }
+  /// Changes, likewise, when the memberships change (assign, inherit, clear), not when only the
+  /// neighbours or weights do: what caches of who-follows-which-points key on.
+  std::uint64_t membership_revision() const { return membership_revision_; }
 
   /// Replaces everything: cluster k has points[point_offsets[k], point_offsets[k+1]) and cells
   /// (cell ids of dimension cell_dimension) likewise. Offsets have size() + 1 entries, start at 0
@@ -104,8 +113,14 @@ class Clusters {
   /// Requires bind() to have been called on this map.
   std::size_t adopt_split_cells(GMap& map);
 
-  /// Recomputes the neighbour pairs from the map (see the file comment). Scratch is kept.
+  /// Brings the neighbour pairs up to date with the map (see the file comment): the same pairs as
+  /// recomputing them all, which it does when the journal cannot tell what changed, when the
+  /// memberships changed since, when a link other than alpha_d changed (it may split or merge
+  /// cells), or when rechecking would walk more cells than the clusters hold.
+  /// The revision changes only when the pairs differ. Scratch is kept.
   void rebuild_neighbours(const GMap& map);
+  /// Whether the last rebuild_neighbours() recomputed every pair (for tests and benchmarks).
+  bool last_neighbours_were_full() const { return neighbours_full_; }
   std::span<const ClusterPair> neighbours() const { return neighbours_; }
   bool are_neighbours(std::uint32_t a, std::uint32_t b) const;
 
@@ -133,9 +148,12 @@ class Clusters {
  private:
   friend struct ClustersArchive;  // checkpoints restore the neighbours and revision as they were
   void rebuild_indices();
+  bool update_neighbours_locally(const GMap& map, std::span<const LinkChange> changes);
+  bool clusters_sewn(const GMap& map, std::uint32_t a, std::uint32_t b) const;
 
   unsigned cell_dimension_ = 0;
   std::uint64_t revision_ = 0;
+  std::uint64_t membership_revision_ = 0;
   std::vector<std::uint32_t> point_offsets_, points_;
   std::vector<std::uint32_t> cell_offsets_, cells_;
   std::vector<std::uint32_t> cell_index_offsets_, cell_index_;    // cell id -> clusters
@@ -145,7 +163,13 @@ class Clusters {
   std::vector<float> scratch_weights_;
   // scratch, reused by inherit / adopt_split_cells
   std::vector<std::uint32_t> scratch_offsets_, scratch_cells_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> scratch_pairs_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> scratch_pairs_, scratch_joins_;
+  // what the journal-driven updates last saw
+  CellDarts cell_darts_;  // of the cluster dimension
+  JournalMark adopt_mark_, neighbours_mark_;
+  std::uint64_t neighbours_membership_ = ~std::uint64_t{0};
+  bool neighbours_full_ = false;
+  std::vector<ClusterPair> scratch_affected_, scratch_neighbours_;
 };
 
 // --- helpers for clusterers (flat, reusing the vectors they are given) ---------------------------
