@@ -126,5 +126,60 @@ TEST(CellCensus, ReusesItsCountsOnlyWhileTheMapIsUnchanged) {
   EXPECT_FALSE(census.reused());
 }
 
+// The darts of the vertical line x = column of a grid with unit cells that alpha_2 sews: cutting
+// them all separates the grid into two pieces.
+std::vector<Dart> column_line(GMap& m, unsigned column) {
+  auto position = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
+  std::vector<Dart> line;
+  for (Dart d = 0; d < m.capacity(); ++d)
+    if (m.is_alive(d) && !m.is_free(2, d) && position[d].x == static_cast<float>(column) &&
+        position[m.alpha(0, d)].x == static_cast<float>(column))
+      line.push_back(d);
+  return line;
+}
+
+// Frames that tear: whole columns cut in random order within a frame (strips fall off, the big
+// piece stays), random tears that isolate single quads, then sews back. After every frame the
+// census equals the traversal's counts; on frames that only unsew it carried the components over.
+TEST(CellCensus, CarriesComponentsThroughFramesThatTear) {
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    std::mt19937 rng(seed);
+    GMap m = make_quad_grid(24, 16);
+    m.enable_cell_ids(kEdge);
+    m.enable_cell_ids(kFace);
+    CellCensus census;
+    ASSERT_EQ(census.count(m), cell_counts(m));
+    std::vector<std::pair<Dart, Dart>> torn;
+    const auto tear = [&](Dart d) {
+      if (m.is_free(2, d)) return;
+      torn.emplace_back(d, m.alpha(2, d));
+      m.unsew(2, d);
+    };
+    for (unsigned frame = 0; frame < 8; ++frame) {
+      std::vector<Dart> cut;
+      for (unsigned column = 3 + 2 * frame; column < 5 + 2 * frame; ++column)
+        for (const Dart d : column_line(m, column)) cut.push_back(d);
+      std::shuffle(cut.begin(), cut.end(), rng);
+      for (const Dart d : cut) tear(d);
+      for (int k = 0; k < 30; ++k) tear(static_cast<Dart>(rng() % m.capacity()));
+      ASSERT_EQ(census.count(m), cell_counts(m)) << "seed " << seed << ", frame " << frame;
+      EXPECT_TRUE(census.components_carried()) << "seed " << seed << ", frame " << frame;
+    }
+    EXPECT_GT(census.count(m).back(), 8u);  // the strips, at least
+    // sews join pieces again: counted anew, still right
+    std::shuffle(torn.begin(), torn.end(), rng);
+    for (std::size_t k = 0; k < torn.size() / 2; ++k) {
+      const auto [a, b] = torn[k];
+      if (m.is_free(2, a) && m.is_free(2, b) && !m.why_not_sewable(2, a, b)) m.sew(2, a, b);
+    }
+    EXPECT_EQ(census.count(m), cell_counts(m));
+    EXPECT_FALSE(census.components_carried());
+    // and tearing again afterwards is carried again
+    for (int k = 0; k < 40; ++k) tear(static_cast<Dart>(rng() % m.capacity()));
+    EXPECT_EQ(census.count(m), cell_counts(m));
+    EXPECT_TRUE(census.components_carried());
+  }
+}
+
 }  // namespace
 }  // namespace morphomap

@@ -44,6 +44,9 @@ class ConcurrentForest {
                       });
   }
 
+  /// The root of x's class (once no unite runs any more: a stable class name).
+  std::uint32_t root(std::uint32_t x) { return find(x); }
+
   /// True when a and b were in different classes (and now are in one).
   bool unite(std::uint32_t a, std::uint32_t b) {
     for (;;) {
@@ -115,15 +118,34 @@ int coarsest_numbered_dimension(const GMap& m, OrbitMask mask) {
   return best;
 }
 
-std::size_t count_by_union_find(const GMap& m, OrbitMask mask, std::vector<std::uint32_t>& parent) {
+// With `labels`, also names each live dart's orbit: labels[d] is the root of its class, below
+// *label_end (dead darts get kNoDart).
+std::size_t count_by_union_find(const GMap& m, OrbitMask mask, std::vector<std::uint32_t>& parent,
+                                std::vector<std::uint32_t>* labels = nullptr,
+                                std::uint32_t* label_end = nullptr) {
   ConcurrentForest forest(parent);
+  const auto name_orbits = [&](auto node_of) {
+    if (!labels) return;
+    labels->resize(m.capacity());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.capacity(), kGrain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                          const auto d = static_cast<Dart>(i);
+                          (*labels)[i] = m.is_alive(d) ? forest.root(node_of(d)) : kNoDart;
+                        }
+                      });
+    *label_end = static_cast<std::uint32_t>(parent.size());
+  };
   const std::size_t n = m.capacity();
   const int coarse = coarsest_numbered_dimension(m, mask);
   if (coarse >= 0) {
     // the k-cells are already classes: only the alpha_k links (if any) can join two of them
     const auto k = static_cast<unsigned>(coarse);
-    if (!(mask & alpha_bit(k))) return m.cell_id_count(k);
     forest.reset(m.cell_id_capacity(k));
+    if (!(mask & alpha_bit(k))) {
+      name_orbits([&](Dart d) { return m.cell_id(k, d); });
+      return m.cell_id_count(k);
+    }
     // alpha_i (|i - k| >= 2, i in the k-cell) commutes with alpha_k: the link of alpha_i d joins
     // the same two k-cells as the link of d, so only the smaller of the two is tried
     std::vector<unsigned> twins;
@@ -136,6 +158,7 @@ std::size_t count_by_union_find(const GMap& m, OrbitMask mask, std::vector<std::
       const Dart e = m.alpha(k, d);
       return e > d && forest.unite(m.cell_id(k, d), m.cell_id(k, e));
     });
+    name_orbits([&](Dart d) { return m.cell_id(k, d); });
     return m.cell_id_count(k) - joins;
   }
   const std::vector<unsigned> alphas = involutions_of(mask);
@@ -149,6 +172,7 @@ std::size_t count_by_union_find(const GMap& m, OrbitMask mask, std::vector<std::
     }
     return j;
   });
+  name_orbits([](Dart d) { return d; });
   return m.dart_count() - joins;
 }
 
@@ -192,23 +216,26 @@ std::vector<std::size_t> parallel_cell_counts(const GMap& m, std::vector<std::ui
   return counts;
 }
 
-bool CellCensus::same_map(const GMap& m) const {
-  const TopologyEvents& e = m.events();
-  return known_ && storage_ == m.alpha_array(0).data() && capacity_ == m.capacity() &&
-         darts_ == m.dart_count() && counts_.size() == m.dimension() + 2 &&
-         e.sews == events_.sews && e.unsews == events_.unsews &&
-         e.removed_darts == events_.removed_darts;
-}
-
 const std::vector<std::size_t>& CellCensus::count(const GMap& m) {
-  reused_ = same_map(m);
+  const auto changes = m.changes_since(mark_);
+  reused_ = known_ && changes && changes->empty() && counts_.size() == m.dimension() + 2;
   if (reused_) return counts_;
-  counts_ = parallel_cell_counts(m, parent_);
+  const unsigned n = m.dimension();
+  counts_.resize(n + 2);
+  for (unsigned dim = 0; dim <= n; ++dim)
+    counts_[dim] = m.has_cell_ids(dim) ? m.cell_id_count(dim)
+                                       : parallel_count_orbits(m, cell_mask(n, dim), parent_);
+  // connected components: carried over through the journal when it can tell, else counted and
+  // named again
+  components_incremental_ = known_ && changes && components_.update(m, *changes, counts_[n + 1]);
+  if (!components_incremental_) {
+    std::uint32_t label_end = 0;
+    counts_[n + 1] =
+        count_by_union_find(m, all_alphas(n), parent_, &components_.labels(), &label_end);
+    components_.named(label_end);
+  }
   known_ = true;
-  storage_ = m.alpha_array(0).data();
-  capacity_ = m.capacity();
-  darts_ = m.dart_count();
-  events_ = m.events();
+  mark_ = m.journal_mark();
   return counts_;
 }
 
