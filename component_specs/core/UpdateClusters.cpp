@@ -10,6 +10,8 @@ if (changed && !clusters.empty()) {
   clusters.adopt_split_cells(gmap);
   clusters.rebuild_neighbours(gmap);
 }
+// the pairs left are as many as the candidates: not rebuilt for a run where nothing reads them
+if (!context.outlet_required("candidates_left") && !context.outlet_required("dropped")) return;
 const std::size_t before = out.candidates_left.size();
 out.candidates_left.clear();
 if (in.candidates.empty()) {

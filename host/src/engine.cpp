@@ -18,7 +18,8 @@ Engine::Engine(const Model& model, RunOptions options)
       next_frame_(first_frame_) {
   if (options_.frame_step < 1) throw std::invalid_argument("the frame step must be at least 1");
   if (last_frame_ < first_frame_)
-    throw std::invalid_argument("frames " + std::to_string(first_frame_) + ":" + std::to_string(last_frame_) +
+    throw std::invalid_argument("frames " + std::to_string(first_frame_) + ":" +
+                                std::to_string(last_frame_) +
                                 ": the last frame is before the first");
   state_.frame = {first_frame_, last_frame_, first_frame_, model.frame_rate};
   state_.output_dir = options_.output_dir;
@@ -32,14 +33,19 @@ Engine::Engine(const Model& model, RunOptions options)
     try {
       step->component = inst.component.entry->create();
     } catch (const std::exception& e) {
-      throw RunError(model.first_frame, name, "component '" + name + "' (" + inst.type + ") could not be created: " + e.what());
+      throw RunError(
+          model.first_frame, name,
+          "component '" + name + "' (" + inst.type + ") could not be created: " + e.what());
     }
     const ComponentEntry& entry = *inst.component.entry;
     step->outlets = entry.make_outlets();
     step->inlet_defaults = entry.make_inlet_defaults();
-    if (step->outlets.size() != entry.spec.outlets.size() || step->inlet_defaults.size() != entry.spec.inlets.size())
-      throw RunError(model.first_frame, name, "component '" + name + "' (" + inst.type +
-                                                  "): its pack gives port values that do not match its spec; rebuild the pack");
+    if (step->outlets.size() != entry.spec.outlets.size() ||
+        step->inlet_defaults.size() != entry.spec.inlets.size())
+      throw RunError(
+          model.first_frame, name,
+          "component '" + name + "' (" + inst.type +
+              "): its pack gives port values that do not match its spec; rebuild the pack");
     steps_.push_back(std::move(step));
   }
   for (const auto& [line, names] : model_.lines)
@@ -55,10 +61,13 @@ Engine::Engine(const Model& model, RunOptions options)
         continue;
       }
       for (const auto& from : steps_)
-        if (from->instance->name == inst.inputs[i]->instance) step->inlets[i] = &from->outlets[inst.inputs[i]->outlet];
+        if (from->instance->name == inst.inputs[i]->instance)
+          step->inlets[i] = &from->outlets[inst.inputs[i]->outlet];
     }
   }
-  if (options_.checkpoint_every < 0) throw std::invalid_argument("checkpoint_every must be 0 (never) or more");
+  mark_required_outlets();
+  if (options_.checkpoint_every < 0)
+    throw std::invalid_argument("checkpoint_every must be 0 (never) or more");
   if (options_.checkpoint_every > 0) check_checkpointable();
   settle();  // the cursor on the first component (empty lines skipped)
 }
@@ -87,41 +96,47 @@ void Engine::run_component() {
   Step& s = *steps[pc_];
   const std::string& name = s.instance->name;
   if (++executed_ > options_.max_steps_per_line)
-    throw RunError(state_.frame.current, last_jump_ ? last_jump_->instance->name : name,
-                   "frame " + std::to_string(state_.frame.current) + ", line " + line + ": ran " +
-                       std::to_string(options_.max_steps_per_line) +
-                       " steps without reaching its end, a loop that never ends? The last jump was made by '" +
-                       (last_jump_ ? last_jump_->instance->name : std::string("none")) +
-                       "'. Check its condition, or raise the bound with --max-steps");
+    throw RunError(
+        state_.frame.current, last_jump_ ? last_jump_->instance->name : name,
+        "frame " + std::to_string(state_.frame.current) + ", line " + line + ": ran " +
+            std::to_string(options_.max_steps_per_line) +
+            " steps without reaching its end, a loop that never ends? The last jump was made by '" +
+            (last_jump_ ? last_jump_->instance->name : std::string("none")) +
+            "'. Check its condition, or raise the bound with --max-steps");
   const auto start = std::chrono::steady_clock::now();
-  Context context(name, s.instance->component.entry->spec, s.instance->params, state_, s.inlets, s.outlets);
+  Context context(name, s.instance->component.entry->spec, s.instance->params, state_, s.inlets,
+                  s.outlets, s.outlets_required);
   try {
     s.component->process(context);
   } catch (const std::exception& e) {
     throw RunError(state_.frame.current, name,
-                   "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
-                       "' (" + s.instance->type + "): " + e.what());
+                   "frame " + std::to_string(state_.frame.current) + ", line " + line +
+                       ", component '" + name + "' (" + s.instance->type + "): " + e.what());
   }
-  if (options_.check && state_.gmap && s.instance->component.entry->spec.family == Family::topological_modifier) {
+  if (options_.check && state_.gmap &&
+      s.instance->component.entry->spec.family == Family::topological_modifier) {
     const Validity v = state_.gmap->validate();
     if (!v.ok)
       throw RunError(state_.frame.current, name,
-                     "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
-                         "' (" + s.instance->type + ") left a broken G-map: rule " + v.rule + ": " + v.message);
+                     "frame " + std::to_string(state_.frame.current) + ", line " + line +
+                         ", component '" + name + "' (" + s.instance->type +
+                         ") left a broken G-map: rule " + v.rule + ": " + v.message);
   }
   if (const auto& jump = context.jump_request()) {
     const long long target = static_cast<long long>(pc_) + *jump;
     if (target < 0 || target > static_cast<long long>(steps.size()))
       throw RunError(state_.frame.current, name,
-                     "frame " + std::to_string(state_.frame.current) + ", line " + line + ", component '" + name +
-                         "': a jump of " + std::to_string(*jump) + " from step " + std::to_string(pc_) +
-                         " leaves the line (it has " + std::to_string(steps.size()) + " steps)");
+                     "frame " + std::to_string(state_.frame.current) + ", line " + line +
+                         ", component '" + name + "': a jump of " + std::to_string(*jump) +
+                         " from step " + std::to_string(pc_) + " leaves the line (it has " +
+                         std::to_string(steps.size()) + " steps)");
     pc_ = static_cast<std::size_t>(target);
     last_jump_ = &s;
   } else {
     ++pc_;
   }
-  line_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  line_ms_ +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 Engine::Settled Engine::settle() {
@@ -168,7 +183,8 @@ void Engine::close_frame() {
   }
   if (options_.log) {
     *options_.log << "frame " << record_.frame << ": " << record_.darts << " darts";
-    if (!record_.cells.empty()) *options_.log << ", " << record_.cells.back() << " connected components";
+    if (!record_.cells.empty())
+      *options_.log << ", " << record_.cells.back() << " connected components";
     *options_.log << "\n";
   }
   records_.push_back(std::move(record_));
@@ -200,20 +216,60 @@ const PortSlot& Engine::outlet(const std::string& instance, const std::string& o
   for (const auto& s : steps_) {
     if (s->instance->name != instance) continue;
     const auto& outlets = s->instance->component.entry->spec.outlets;
-    for (std::size_t i = 0; i < outlets.size(); ++i)
-      if (outlets[i].name == outlet) return s->outlets[i];
+    for (std::size_t i = 0; i < outlets.size(); ++i) {
+      if (outlets[i].name != outlet) continue;
+      if (!s->outlets_required.empty() && !s->outlets_required[i])
+        throw std::logic_error("outlet '" + instance + "." + outlet +
+                               "' is not computed in this run: no inlet is wired to it; name it in "
+                               "RunOptions::read_outlets to read it");
+      return s->outlets[i];
+    }
     throw std::out_of_range(s->instance->type + " has no outlet '" + outlet + "'");
   }
   throw std::out_of_range("no component instance '" + instance + "'");
+}
+
+// With compute_unread_outlets off, an outlet is required when an inlet is wired to it or the
+// caller named it; everything else may be skipped by its component.
+void Engine::mark_required_outlets() {
+  if (options_.compute_unread_outlets) return;
+  for (auto& s : steps_) s->outlets_required.assign(s->outlets.size(), 0);
+  for (auto& s : steps_)
+    for (const PortSlot* in : s->inlets)
+      for (auto& from : steps_)
+        for (std::size_t i = 0; i < from->outlets.size(); ++i)
+          if (in == &from->outlets[i]) from->outlets_required[i] = 1;
+  for (const std::string& name : options_.read_outlets) {
+    const auto dot = name.find('.');
+    bool found = false;
+    for (auto& s : steps_) {
+      if (dot == std::string::npos || s->instance->name != name.substr(0, dot)) continue;
+      const auto& outlets = s->instance->component.entry->spec.outlets;
+      for (std::size_t i = 0; i < outlets.size(); ++i)
+        if (outlets[i].name == name.substr(dot + 1)) {
+          s->outlets_required[i] = 1;
+          found = true;
+        }
+    }
+    if (!found)
+      throw std::invalid_argument("read_outlets: '" + name +
+                                  "' names no outlet of the model; give instance.outlet");
+  }
 }
 
 void Engine::initialise() {
   while (phase_ == Phase::initial) advance(Granularity::line);
 }
 
-bool Engine::step() { return advance(Granularity::frame); }
-bool Engine::step_line() { return advance(Granularity::line); }
-bool Engine::step_component() { return advance(Granularity::component); }
+bool Engine::step() {
+  return advance(Granularity::frame);
+}
+bool Engine::step_line() {
+  return advance(Granularity::line);
+}
+bool Engine::step_component() {
+  return advance(Granularity::component);
+}
 
 EnginePosition Engine::position() const {
   EnginePosition p;
@@ -259,7 +315,9 @@ void Engine::write_run_report(const std::string& status, const RunError* failure
   report["model_hash"] = model_.hash;
   report["status"] = status;
   if (failure)  // every frame before this one is whole, in "frames" and in the output files
-    report["failure"] = {{"frame", failure->frame()}, {"component", failure->instance()}, {"message", failure->what()}};
+    report["failure"] = {{"frame", failure->frame()},
+                         {"component", failure->instance()},
+                         {"message", failure->what()}};
   report["first_frame"] = first_frame_;
   report["last_frame"] = last_frame_;
   report["frame_step"] = options_.frame_step;
@@ -276,7 +334,9 @@ void Engine::write_run_report(const std::string& status, const RunError* failure
     f["frame"] = r.frame;
     f["darts"] = r.darts;
     f["cells"] = r.cells;  // per dimension 0..n, then connected components
-    f["events"] = {{"sews", r.events.sews}, {"unsews", r.events.unsews}, {"removed_darts", r.events.removed_darts}};
+    f["events"] = {{"sews", r.events.sews},
+                   {"unsews", r.events.unsews},
+                   {"removed_darts", r.events.removed_darts}};
     for (const auto& [line, ms] : r.line_ms) f["ms"][line] = ms;
     frames.push_back(std::move(f));
   }

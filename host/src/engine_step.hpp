@@ -15,6 +15,7 @@ struct Engine::Step {
   std::unique_ptr<Component> component;
   std::vector<PortSlot> outlets;         // created once; inlets point into them, so never resized
   std::vector<PortSlot> inlet_defaults;  // what an unwired optional inlet reads
+  std::vector<std::uint8_t> outlets_required;  // per outlet, or empty: every outlet is
   std::vector<const PortSlot*> inlets;
 };
 

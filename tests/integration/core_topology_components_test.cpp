@@ -397,5 +397,61 @@ TEST(DeleteCells, RemovesAVolumeOfAHexGrid) {
   EXPECT_EQ(run.engine->state().clusters.cell_memberships(), 26u);
 }
 
+// --- outlets nothing reads -----------------------------------------------------------------------
+
+// With compute_unread_outlets off (as the run command), an outlet no inlet is wired to is not
+// computed and cannot be read from the engine, unless the caller names it; a wired one is.
+TEST(UnreadOutlets, AreSkippedUnlessWiredOrNamed) {
+  const std::string grid = R"({ "type": "core.QuadGrid", "params": { "width": 3, "height": 3 } })";
+  const std::string modifiers = R"(,
+    "select": { "type": "core.CellsOfCluster", "params": { "cluster": 4, "dimension": 1 } },
+    "tear": { "type": "core.Unsew", "inputs": { "cells": "select.cells" } },
+    "regroup": { "type": "core.UpdateClusters", "inputs": { "created": "tear.created" } })";
+  const std::string model_json =
+      nearest_point_model(grid, modifiers, R"(, "frame_updaters": ["select"],
+                                                "modification": ["tear"],
+                                                "modification_update": ["regroup"])");
+  const auto run = [&](bool compute_unread, std::vector<std::string> read) {
+    const auto dir = test::temp_dir("unread_outlets");
+    auto model = std::make_unique<Model>(test::write_and_load(dir, model_json, {}));
+    model->motion = two_frames(quad_centres(3, 3));
+    RunOptions options(dir / "out");
+    options.compute_unread_outlets = compute_unread;
+    options.read_outlets = std::move(read);
+    auto engine = std::make_unique<Engine>(*model, options);
+    while (engine->step()) {
+    }
+    return std::pair{std::move(model), std::move(engine)};
+  };
+  // the middle quad torn off a 3 x 3 grid: 12 inner edges, 4 of them gone
+  const auto pairs_left = [](const Engine& engine) {
+    return std::any_cast<const PointPairs&>(engine.outlet("regroup", "candidates_left").value);
+  };
+  {
+    const auto [model, engine] = run(true, {});
+    EXPECT_EQ(pairs_left(*engine).size(), 8u);
+  }
+  {
+    const auto [model, engine] = run(false, {});
+    try {
+      pairs_left(*engine);
+      ADD_FAILURE() << "an outlet nothing reads was readable";
+    } catch (const std::logic_error& e) {
+      EXPECT_NE(std::string(e.what()).find("'regroup.candidates_left'"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("read_outlets"), std::string::npos) << e.what();
+    }
+    // wired to regroup.created: computed and readable
+    EXPECT_EQ(std::any_cast<const Cells&>(engine->outlet("tear", "created").value).dimension, 0u);
+  }
+  {
+    const auto [model, engine] = run(false, {"regroup.candidates_left"});
+    const PointPairs& left = pairs_left(*engine);
+    EXPECT_EQ(left.size(), 8u);
+    for (const PointPair& p : left) EXPECT_TRUE(p.a != 4 && p.b != 4) << p.a << " " << p.b;
+  }
+  EXPECT_THROW(run(false, {"regroup.nothing"}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace morphomap::host

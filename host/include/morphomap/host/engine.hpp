@@ -43,7 +43,8 @@ class RunError : public std::runtime_error {
 };
 
 struct RunOptions {
-  RunOptions(std::filesystem::path out = {}, std::ostream* log_to = nullptr)  // NOLINT: {dir, log} reads well
+  RunOptions(std::filesystem::path out = {},
+             std::ostream* log_to = nullptr)  // NOLINT: {dir, log} reads well
       : output_dir(std::move(out)), log(log_to) {}
 
   std::filesystem::path output_dir;
@@ -58,6 +59,12 @@ struct RunOptions {
   /// Write <output>/checkpoint.mmck after every K-th frame of the run (0: never). Components and
   /// outlets that a checkpoint cannot hold are refused before frame 0.
   long long checkpoint_every = 0;
+  /// false: components may skip outlets that nothing reads (Context::outlet_required), those no
+  /// inlet is wired to and read_outlets does not name; Engine::outlet() refuses them. The run
+  /// command sets it; the default computes every outlet, for callers that inspect any of them.
+  bool compute_unread_outlets = true;
+  /// "instance.outlet" names the caller reads between steps (with compute_unread_outlets false).
+  std::vector<std::string> read_outlets;
   /// How the model was loaded: kept in checkpoints, so that a resume loads it the same way.
   ParamOverrides param_overrides;
   InputOverrides input_overrides;
@@ -143,6 +150,7 @@ class Engine {
   const std::vector<Step*>& current_line() const;
   const std::vector<std::string>& phase_lines() const;
   void check_checkpointable() const;
+  void mark_required_outlets();
 
   const Model& model_;
   RunOptions options_;
@@ -157,7 +165,7 @@ class Engine {
   // the cursor: where the next component is
   Phase phase_ = Phase::initial;
   std::size_t line_index_ = 0, pc_ = 0;
-  std::uint64_t executed_ = 0;      // steps run by the current line in this frame
+  std::uint64_t executed_ = 0;       // steps run by the current line in this frame
   const Step* last_jump_ = nullptr;  // for the loop-bound message
   double line_ms_ = 0.0;
   bool frame_open_ = false;

@@ -35,7 +35,8 @@ struct State {
   Clusters clusters;
   FrameClock frame;
   std::filesystem::path output_dir;
-  /// The model's other inputs by name ("mesh": a file for a builder), resolved against the model's folder.
+  /// The model's other inputs by name ("mesh": a file for a builder), resolved against the model's
+  /// folder.
   std::map<std::string, std::filesystem::path> input_files;
 };
 
@@ -47,14 +48,17 @@ class ComponentError : public std::runtime_error {
 
 class Context {
  public:
-  Context(std::string instance, const ComponentSpec& spec, const std::map<std::string, ParamValue>& params,
-          State& state, std::span<const PortSlot* const> inlets = {}, std::span<PortSlot> outlets = {})
+  Context(std::string instance, const ComponentSpec& spec,
+          const std::map<std::string, ParamValue>& params, State& state,
+          std::span<const PortSlot* const> inlets = {}, std::span<PortSlot> outlets = {},
+          std::span<const std::uint8_t> outlets_required = {})
       : instance_(std::move(instance)),
         spec_(spec),
         params_(params),
         state_(state),
         inlets_(inlets),
-        outlets_(outlets) {}
+        outlets_(outlets),
+        required_(outlets_required) {}
 
   const std::string& instance() const { return instance_; }
   const ComponentSpec& spec() const { return spec_; }
@@ -68,23 +72,40 @@ class Context {
   /// The value on inlet `index` (in spec order), read from the outlet it is wired to.
   template <class T>
   const T& inlet(std::size_t index) const {
-    if (index >= inlets_.size() || !inlets_[index]) throw ComponentError("inlet #" + std::to_string(index) + " is not wired");
+    if (index >= inlets_.size() || !inlets_[index])
+      throw ComponentError("inlet #" + std::to_string(index) + " is not wired");
     const T* v = std::any_cast<T>(&inlets_[index]->value);
-    if (!v) throw port_type_error(spec_.inlets.at(index).name, PortType<T>::name, inlets_[index]->type);
+    if (!v)
+      throw port_type_error(spec_.inlets.at(index).name, PortType<T>::name, inlets_[index]->type);
     return *v;
   }
   /// The value of outlet `index`; it keeps what was written until the component writes it again.
   template <class T>
   T& outlet(std::size_t index) {
-    if (index >= outlets_.size()) throw ComponentError("outlet #" + std::to_string(index) + " does not exist");
+    if (index >= outlets_.size())
+      throw ComponentError("outlet #" + std::to_string(index) + " does not exist");
     T* v = std::any_cast<T>(&outlets_[index].value);
-    if (!v) throw port_type_error(spec_.outlets.at(index).name, PortType<T>::name, outlets_[index].type);
+    if (!v)
+      throw port_type_error(spec_.outlets.at(index).name, PortType<T>::name, outlets_[index].type);
     return *v;
   }
+  /// Whether anything reads outlet `index` in this run (an inlet is wired to it, or the caller
+  /// asked for it): an outlet nobody reads may be left as it is, as Blender's nodes skip outputs
+  /// that are not required. True for every outlet unless the run says otherwise.
+  bool outlet_required(std::size_t index) const {
+    return required_.empty() || (index < required_.size() && required_[index]);
+  }
+  bool outlet_required(const std::string& name) const {
+    return outlet_required(port_index(spec_.outlets, name, "outlet"));
+  }
   template <class T>
-  const T& inlet(const std::string& name) const { return inlet<T>(port_index(spec_.inlets, name, "inlet")); }
+  const T& inlet(const std::string& name) const {
+    return inlet<T>(port_index(spec_.inlets, name, "inlet"));
+  }
   template <class T>
-  T& outlet(const std::string& name) { return outlet<T>(port_index(spec_.outlets, name, "outlet")); }
+  T& outlet(const std::string& name) {
+    return outlet<T>(port_index(spec_.outlets, name, "outlet"));
+  }
 
   State& state() { return state_; }
   const FrameClock& frame() const { return state_.frame; }
@@ -92,7 +113,8 @@ class Context {
   GMap& gmap();
   /// The motion (AFS); a ComponentError if the spec does not read motion or the model has none.
   const MotionSource& motion() const;
-  /// Replaces the motion (a simulator in an initial line); the spec must declare that it writes motion.
+  /// Replaces the motion (a simulator in an initial line); the spec must declare that it writes
+  /// motion.
   void set_motion(std::shared_ptr<const MotionSource> motion);
   /// The clusters; the spec must declare clusters in its reads or writes.
   Clusters& clusters();
@@ -115,8 +137,10 @@ class Context {
     throw ComponentError("parameter '" + name + "' is a " + to_string(type_of(it->second)));
   }
 
-  static std::size_t port_index(const std::vector<PortSpec>& ports, const std::string& name, const char* kind);
-  static ComponentError port_type_error(const std::string& port, const char* wanted, const std::string& held);
+  static std::size_t port_index(const std::vector<PortSpec>& ports, const std::string& name,
+                                const char* kind);
+  static ComponentError port_type_error(const std::string& port, const char* wanted,
+                                        const std::string& held);
 
   std::string instance_;
   const ComponentSpec& spec_;
@@ -124,6 +148,7 @@ class Context {
   State& state_;
   std::span<const PortSlot* const> inlets_;
   std::span<PortSlot> outlets_;
+  std::span<const std::uint8_t> required_;  // per outlet; empty: all
   std::optional<long long> jump_;
 };
 
