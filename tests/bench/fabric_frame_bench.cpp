@@ -31,7 +31,10 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr unsigned kFrames = 12;  // measured frames, after the untimed rest frame 0
+constexpr unsigned kFrames = 12;  // measured frames
+// Untimed before them: the rest frame 0, then the first tearing frame, which numbers the edges
+// and builds every per-cell cache once (reported apart, as first_tear_ms).
+constexpr unsigned kWarmupFrames = 2;
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -86,7 +89,7 @@ struct Totals {
 };
 
 void report(benchmark::State& state, const PullPlan& plan, const Totals& totals, double initial_ms,
-            std::size_t candidates, std::size_t vertices) {
+            double first_tear_ms, std::size_t candidates, std::size_t vertices) {
   const auto frames = static_cast<double>(state.iterations());
   const auto per_frame = [&](double total) { return benchmark::Counter(total / frames); };
   state.counters["ms_per_frame"] = per_frame(totals.frame_ms);
@@ -98,6 +101,7 @@ void report(benchmark::State& state, const PullPlan& plan, const Totals& totals,
   state.counters["geometry_ms"] = per_frame(totals.lines.geometry);
   state.counters["engine_ms"] = per_frame(totals.engine_ms);
   state.counters["initial_ms"] = initial_ms;
+  state.counters["first_tear_ms"] = first_tear_ms;
   const double quads = static_cast<double>(plan.side) * plan.side;
   state.counters["ns_per_quad"] = totals.frame_ms / frames * 1e6 / quads;
   state.counters["torn_percent"] =
@@ -130,18 +134,24 @@ double outlet_seconds(const host::Engine& engine, const char* mark) {
 
 void FabricFrame_Model(benchmark::State& state) {
   const auto side = static_cast<unsigned>(state.range(0));
-  const PullPlan plan = PullPlan::for_side(side, kFrames);
+  const PullPlan plan = PullPlan::for_side(side, kFrames + kWarmupFrames - 1);
   const auto motion = make_pull_motion(plan);
   const std::string size = std::to_string(side);
   host::Model model = host::load_model(fs::path(MORPHOMAP_BENCH_MODEL), packs(),
                                        {{"grid.width", size}, {"grid.height", size}});
   model.motion = motion;
   model.first_frame = 0;
-  model.last_frame = kFrames;
+  model.last_frame = kFrames + kWarmupFrames - 1;
   const fs::path out =
       fs::temp_directory_path() / ("morphomap_fabric_frame_bench_" + std::to_string(::getpid()));
   fs::create_directories(out);
-  host::Engine engine(model, host::RunOptions(out));
+  host::RunOptions options(out);
+  // as the run command: outlets nothing reads are not computed, except those read here
+  options.compute_unread_outlets = false;
+  options.read_outlets = {"tear.created", "tear.unsewn", "cluster.neighbour_pairs",
+                          "t0.seconds",   "t1.seconds",  "t2.seconds",
+                          "t3.seconds",   "t4.seconds",  "t5.seconds"};
+  host::Engine engine(model, options);
   const auto init_start = Clock::now();
   engine.initialise();
   const double initial_ms = ms_between(init_start, Clock::now());
@@ -149,6 +159,10 @@ void FabricFrame_Model(benchmark::State& state) {
   const GMap& map = *engine.state().gmap;
   FlatMesh mesh;
   mesh.rebuild(map);
+  const auto first_tear_start = Clock::now();
+  engine.step();
+  mesh.update(map, std::any_cast<const Cells&>(engine.outlet("tear", "created").value).darts);
+  const double first_tear_ms = ms_between(first_tear_start, Clock::now());
 
   Totals totals;
   for (auto _ : state) {
@@ -176,21 +190,25 @@ void FabricFrame_Model(benchmark::State& state) {
   }
   const auto& candidates =
       std::any_cast<const PointPairs&>(engine.outlet("cluster", "neighbour_pairs").value);
-  report(state, plan, totals, initial_ms, candidates.size(), mesh.positions().size());
+  report(state, plan, totals, initial_ms, first_tear_ms, candidates.size(),
+         mesh.positions().size());
   fs::remove_all(out);
 }
 
 void FabricFrame_Plain(benchmark::State& state) {
   const auto side = static_cast<unsigned>(state.range(0));
-  const PullPlan plan = PullPlan::for_side(side, kFrames);
+  const PullPlan plan = PullPlan::for_side(side, kFrames + kWarmupFrames - 1);
   const auto motion = make_pull_motion(plan);
   const auto init_start = Clock::now();
   PlainFabric fabric(side, motion);
   const double initial_ms = ms_between(init_start, Clock::now());
   const std::size_t candidates = plan.links();
   fabric.frame(0);  // the rest frame, as for the model
+  const auto first_tear_start = Clock::now();
+  fabric.frame(1);
+  const double first_tear_ms = ms_between(first_tear_start, Clock::now());
   Totals totals;
-  std::uint32_t f = 1;
+  std::uint32_t f = kWarmupFrames;
   for (auto _ : state) {
     const auto start = Clock::now();
     const LineTimes t = fabric.frame(f++);
@@ -199,7 +217,8 @@ void FabricFrame_Plain(benchmark::State& state) {
     totals.add(t);
     totals.torn += fabric.unsewn_last_frame();
   }
-  report(state, plan, totals, initial_ms, candidates, fabric.mesh().positions().size());
+  report(state, plan, totals, initial_ms, first_tear_ms, candidates,
+         fabric.mesh().positions().size());
 }
 
 // One iteration per frame of the pull; the engine's frame clock advances with them.
