@@ -181,5 +181,28 @@ TEST(CellCensus, CarriesComponentsThroughFramesThatTear) {
   }
 }
 
+// Many pieces at once: random tears on small grids isolate single cells and small islands in the
+// same frame, in 2D (faces, alpha_2) and in 3D (volumes, alpha_3); every frame is checked.
+TEST(CellCensus, CarriesComponentsWhenManyPiecesFallOffAtOnce) {
+  for (const unsigned seed : {11u, 12u, 13u, 14u, 15u, 16u}) {
+    std::mt19937 rng(seed);
+    const bool volume = seed % 2 == 0;
+    GMap m = volume ? make_hex_grid(5, 4, 3) : make_quad_grid(12, 12);
+    const unsigned n = m.dimension();
+    for (unsigned dim = 0; dim <= n; ++dim) m.enable_cell_ids(dim);
+    CellCensus census;
+    ASSERT_EQ(census.count(m), cell_counts(m));
+    for (unsigned frame = 0; frame < 10; ++frame) {
+      for (int k = 0; k < 40; ++k) {
+        const auto d = static_cast<Dart>(rng() % m.capacity());
+        if (!m.is_free(n, d)) m.unsew(n, d);
+      }
+      ASSERT_EQ(census.count(m), cell_counts(m)) << "seed " << seed << ", frame " << frame;
+      EXPECT_TRUE(census.components_carried()) << "seed " << seed << ", frame " << frame;
+    }
+    EXPECT_GT(census.count(m).back(), 10u);
+  }
+}
+
 }  // namespace
 }  // namespace morphomap

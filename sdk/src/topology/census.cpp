@@ -118,32 +118,37 @@ int coarsest_numbered_dimension(const GMap& m, OrbitMask mask) {
   return best;
 }
 
-// With `labels`, also names each live dart's orbit: labels[d] is the root of its class, below
-// *label_end (dead darts get kNoDart).
+// With `labels`, also names each node's orbit, a node being a cell of the numbered dimension the
+// count runs over (`prefer` when it is numbered and inside the orbits, else the coarsest) or a
+// dart: labels[node] is the root of its class, below *label_end, and *node_dim that dimension or
+// -1.
 std::size_t count_by_union_find(const GMap& m, OrbitMask mask, std::vector<std::uint32_t>& parent,
                                 std::vector<std::uint32_t>* labels = nullptr,
-                                std::uint32_t* label_end = nullptr) {
+                                std::uint32_t* label_end = nullptr, int* node_dim = nullptr,
+                                int prefer = -1) {
   ConcurrentForest forest(parent);
-  const auto name_orbits = [&](auto node_of) {
+  const std::size_t n = m.capacity();
+  int coarse = coarsest_numbered_dimension(m, mask);
+  if (prefer >= 0 && m.has_cell_ids(static_cast<unsigned>(prefer)) &&
+      !(cell_mask(m.dimension(), static_cast<unsigned>(prefer)) & ~mask))
+    coarse = prefer;
+  const auto name_nodes = [&] {
     if (!labels) return;
-    labels->resize(m.capacity());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.capacity(), kGrain),
+    labels->resize(parent.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, parent.size(), kGrain),
                       [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          const auto d = static_cast<Dart>(i);
-                          (*labels)[i] = m.is_alive(d) ? forest.root(node_of(d)) : kNoDart;
-                        }
+                        for (std::size_t i = r.begin(); i != r.end(); ++i)
+                          (*labels)[i] = forest.root(static_cast<std::uint32_t>(i));
                       });
     *label_end = static_cast<std::uint32_t>(parent.size());
+    *node_dim = coarse;
   };
-  const std::size_t n = m.capacity();
-  const int coarse = coarsest_numbered_dimension(m, mask);
   if (coarse >= 0) {
     // the k-cells are already classes: only the alpha_k links (if any) can join two of them
     const auto k = static_cast<unsigned>(coarse);
     forest.reset(m.cell_id_capacity(k));
     if (!(mask & alpha_bit(k))) {
-      name_orbits([&](Dart d) { return m.cell_id(k, d); });
+      name_nodes();
       return m.cell_id_count(k);
     }
     // alpha_i (|i - k| >= 2, i in the k-cell) commutes with alpha_k: the link of alpha_i d joins
@@ -158,7 +163,7 @@ std::size_t count_by_union_find(const GMap& m, OrbitMask mask, std::vector<std::
       const Dart e = m.alpha(k, d);
       return e > d && forest.unite(m.cell_id(k, d), m.cell_id(k, e));
     });
-    name_orbits([&](Dart d) { return m.cell_id(k, d); });
+    name_nodes();
     return m.cell_id_count(k) - joins;
   }
   const std::vector<unsigned> alphas = involutions_of(mask);
@@ -172,7 +177,7 @@ std::size_t count_by_union_find(const GMap& m, OrbitMask mask, std::vector<std::
     }
     return j;
   });
-  name_orbits([](Dart d) { return d; });
+  name_nodes();
   return m.dart_count() - joins;
 }
 
@@ -230,9 +235,11 @@ const std::vector<std::size_t>& CellCensus::count(const GMap& m) {
   components_incremental_ = known_ && changes && components_.update(m, *changes, counts_[n + 1]);
   if (!components_incremental_) {
     std::uint32_t label_end = 0;
-    counts_[n + 1] =
-        count_by_union_find(m, all_alphas(n), parent_, &components_.labels(), &label_end);
-    components_.named(label_end);
+    int node_dim = -1;
+    // nodes of the top dimension when it is numbered: tears unsew alpha_n, which splits none
+    counts_[n + 1] = count_by_union_find(m, all_alphas(n), parent_, &components_.labels(),
+                                         &label_end, &node_dim, static_cast<int>(n));
+    components_.named(label_end, node_dim);
   }
   known_ = true;
   mark_ = m.journal_mark();

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "morphomap/topology/gmap.hpp"
@@ -27,43 +27,55 @@ std::size_t parallel_count_orbits(const GMap& m, OrbitMask mask,
 /// the cells), the others parallel_count_orbits.
 std::vector<std::size_t> parallel_cell_counts(const GMap& m, std::vector<std::uint32_t>& parent);
 
-/// Names the connected components of a map (one label per live dart, equal labels for one
-/// component) and keeps the names true through frames that only unsew, from the change journal:
-/// a broken link whose two darts still share a numbered cell changes nothing; otherwise the two
-/// sides are explored in turns until they meet or one side runs out, and a side that runs out is a
-/// component of its own, named afresh. A piece torn off costs about its own size, the rest of the
-/// map nothing. See docs/design/0014-change-journal.md.
+/// Names the connected components of a map and keeps the names true through frames that only
+/// unsew, from the change journal. A name is kept per node: a cell of the map's top dimension when
+/// it is numbered (or of another numbered dimension), else a dart. The ends of the broken links
+/// fall in groups that provably still touch (two darts of one numbered cell); the groups of one
+/// old name are explored together, in turns, node by node: groups that meet are one piece, a set
+/// that runs out is a component of its own, named afresh, and the last set left keeps the old
+/// name unexplored. A piece torn off costs about its own size, the rest of the map nothing.
+/// See docs/design/0014-change-journal.md.
 class ComponentNames {
  public:
   /// Brings the names up to date after `changes` (all since the names were last true) and adjusts
-  /// `count`, the number of components then; false (names unchanged) when the changes are not
-  /// all unsews or the names are not known: count and name again then.
+  /// `count`, the number of components then; false (names unchanged) when it cannot: a sew, an
+  /// unsew that may split a node, or names not known. Count and name again then.
   bool update(const GMap& m, std::span<const LinkChange> changes, std::size_t& count);
-  /// The labels to overwrite with a full naming, then named(end) with labels all below `end`.
+  /// A full naming: labels() resized to the nodes and filled (all below `end`), then named().
   std::vector<std::uint32_t>& labels() { return labels_; }
-  void named(std::uint32_t end) {
+  /// node_dimension: the cell dimension of the nodes, or -1 for darts.
+  void named(std::uint32_t end, int node_dimension) {
     next_label_ = end;
+    node_dim_ = node_dimension;
     known_ = true;
   }
+  void forget() { known_ = false; }
 
  private:
-  enum class Meeting { met, first_alone, second_alone };
-  Meeting explore_in_turns(const GMap& m, Dart first, Dart second);
-  void name_afresh(std::span<const Dart> component);
+  std::uint32_t node_of(const GMap& m, Dart d) const {
+    return node_dim_ < 0 ? d : m.cell_id(static_cast<unsigned>(node_dim_), d);
+  }
+  std::size_t separate(const GMap& m, std::span<const std::pair<std::uint32_t, Dart>> groups);
 
   bool known_ = false;
-  std::vector<std::uint32_t> labels_;  // per dart
+  int node_dim_ = -1;
+  std::vector<std::uint32_t> labels_;  // per node
   std::uint32_t next_label_ = 0;
-  // scratch: per dart, which exploration saw it (two stamps per exploration: one per side)
+  // scratch: per node, which source of which exploration saw it
   std::vector<std::uint32_t> seen_;
   std::uint32_t stamp_ = 0;
-  std::vector<Dart> side_[2];
-  // per numbered dimension and cell id: the batch that last saw it and the first end seen there
-  std::vector<std::vector<std::uint32_t>> cell_batch_, cell_end_;
+  // per numbered dimension and cell id: (batch that last saw it << 32) | first end seen there
+  std::vector<std::vector<std::uint64_t>> cell_first_end_;
   std::uint32_t batch_ = 0;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> end_joins_;  // per dimension
   std::vector<std::uint32_t> end_parent_;  // union-find over the ends of the broken links
   std::vector<Dart> ends_;
-  std::unordered_map<std::uint32_t, Dart> witness_;  // old label -> a dart of its witness group
+  std::vector<std::pair<std::uint32_t, Dart>> groups_;  // (old name, a dart) per group of ends
+  // per source of an exploration: its queue (every node it reached) and where it stands; sets of
+  // sources that met, as a union-find with member lists and their queues still open
+  std::vector<std::vector<Dart>> queues_;
+  std::vector<std::size_t> head_;
+  std::vector<std::uint32_t> set_parent_, open_queues_, next_member_, last_member_;
 };
 
 /// parallel_cell_counts that remembers its last answer: asked again about a map with no change in
