@@ -15,10 +15,7 @@ if (!context.outlet_required("candidates_left") && !context.outlet_required("dro
 const std::size_t before = out.candidates_left.size();
 out.candidates_left.clear();
 if (in.candidates.empty()) {
-  for (const ClusterPair& k : clusters.neighbours())
-    for (const std::uint32_t a : clusters.points(k.a))
-      for (const std::uint32_t b : clusters.points(k.b))
-        if (a != b) out.candidates_left.push_back({a, b});
+  neighbour_point_pairs(clusters, out.candidates_left);
 } else {
   for (const PointPair& p : in.candidates) {
     bool near = false;

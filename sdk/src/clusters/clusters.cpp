@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/parallel_for.h>
+
 #include "morphomap/topology/gmap.hpp"
 #include "morphomap/topology/traversal.hpp"
 #include "neighbour_pairs.hpp"
@@ -343,11 +345,30 @@ void cell_adjacency(GMap& map, unsigned dim, std::vector<std::uint32_t>& offsets
 }
 
 void neighbour_point_pairs(const Clusters& clusters, std::vector<PointPair>& out) {
-  out.clear();
-  for (const ClusterPair& k : clusters.neighbours())
-    for (const std::uint32_t a : clusters.points(k.a))
-      for (const std::uint32_t b : clusters.points(k.b))
-        if (a != b) out.push_back({a, b});
+  // fixed chunks of neighbour pairs, counted then written in parallel: the same array with any
+  // number of threads (sensors rebuild it on every frame that tears)
+  constexpr std::size_t kChunk = 16384;
+  const std::span<const ClusterPair> pairs = clusters.neighbours();
+  const std::size_t chunks = (pairs.size() + kChunk - 1) / kChunk;
+  std::vector<std::size_t> start(chunks + 1, 0);
+  const auto each_pair = [&](std::size_t c, auto&& f) {
+    const std::size_t end = std::min(pairs.size(), (c + 1) * kChunk);
+    for (std::size_t i = c * kChunk; i < end; ++i)
+      for (const std::uint32_t a : clusters.points(pairs[i].a))
+        for (const std::uint32_t b : clusters.points(pairs[i].b))
+          if (a != b) f(a, b);
+  };
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    std::size_t n = 0;
+    each_pair(c, [&](std::uint32_t, std::uint32_t) { ++n; });
+    start[c + 1] = n;
+  });
+  for (std::size_t c = 0; c < chunks; ++c) start[c + 1] += start[c];
+  out.resize(start[chunks]);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    std::size_t at = start[c];
+    each_pair(c, [&](std::uint32_t a, std::uint32_t b) { out[at++] = {a, b}; });
+  });
 }
 
 }  // namespace morphomap
