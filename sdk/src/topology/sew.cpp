@@ -163,10 +163,12 @@ void GMap::unsew(unsigned i, Dart d) {
     throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) +
                         "): " + dart_name(d) + " is free for alpha_" + std::to_string(i) +
                         ", there is nothing to unsew");
-  std::vector<Dart> orbit;
+  // scratch kept by the map: a frame that tears thousands of links allocates nothing per link
+  auto& orbit = scratch_orbit_;
+  orbit.clear();
   foreach_dart_of_orbit(*this, d, sew_mask(i), [&](Dart x) { orbit.push_back(x); });
-  std::vector<std::pair<Dart, Dart>> pairs;
-  pairs.reserve(orbit.size());
+  auto& pairs = scratch_link_pairs_;
+  pairs.clear();
   for (const Dart x : orbit) {
     const Dart y = alpha_[i][x];
     if (y == x) continue;  // already unlinked as the partner of an earlier dart
@@ -179,14 +181,19 @@ void GMap::unsew(unsigned i, Dart d) {
 }
 
 void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs) {
+  std::optional<DartMarker> seen;  // one for every dimension, cleared in between
+  auto& kept = scratch_kept_;      // old ids already claimed by one piece
   for (unsigned j = 0; j <= dimension_; ++j) {
     if (j == i || !levels_[j]->numbered) continue;
     Level& l = *levels_[j];
     const OrbitMask mask = cell_mask(dimension_, j);
-    DartMarker seen(*this);
-    std::vector<std::uint32_t> kept;  // old ids already claimed by one piece
+    if (seen)
+      seen->clear();
+    else
+      seen.emplace(*this);
+    kept.clear();
     auto visit = [&](Dart z) {
-      if (seen.is_marked(z)) return;
+      if (seen->is_marked(z)) return;
       const std::uint32_t old = l.cell_of[z];
       std::uint32_t id = old;
       if (std::find(kept.begin(), kept.end(), old) == kept.end()) {
@@ -195,7 +202,7 @@ void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart,
         id = new_cell_id(j);
         for (auto& c : l.columns) c->copy(old, id);
       }
-      detail::walk_marked(*this, z, mask, seen, [&](Dart x) { l.cell_of[x] = id; });
+      detail::walk_marked(*this, z, mask, *seen, [&](Dart x) { l.cell_of[x] = id; });
     };
     for (const auto& [x, y] : pairs) {
       visit(x);

@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "morphomap/topology/attributes.hpp"
@@ -298,6 +299,10 @@ class GMap {
   TopologyEvents events_;
   std::uint64_t epoch_ = 0;
   std::vector<LinkChange> journal_;
+  // unsew's scratch (not part of the map's value: copies start without it)
+  std::vector<Dart> scratch_orbit_;
+  std::vector<std::pair<Dart, Dart>> scratch_link_pairs_;
+  std::vector<std::uint32_t> scratch_kept_;
 };
 
 }  // namespace morphomap
