@@ -176,9 +176,10 @@ TEST(Journal, OldMarksGiveNothingOnceTheJournalPassesItsBound) {
     const JournalMark late = m.journal_mark();
     sewn ? m.unsew(2, d) : m.sew(2, d, e);
     EXPECT_FALSE(m.changes_since(start).has_value());
-    if (const auto since = m.changes_since(late)) {  // kept or lost: never a wrong tail
-      EXPECT_EQ(since->size(), 2u);
-    }
+    // the oldest half went, not the recent changes: a mark taken lately still reads its tail
+    const auto since = m.changes_since(late);
+    ASSERT_TRUE(since.has_value());
+    EXPECT_EQ(since->size(), 2u);
     const JournalMark fresh = m.journal_mark();
     sewn = !sewn;
     sewn ? m.unsew(2, d) : m.sew(2, d, e);

@@ -434,20 +434,23 @@ std::atomic<std::uint64_t> next_epoch{1};
 void GMap::restart_journal() {
   epoch_ = next_epoch.fetch_add(1, std::memory_order_relaxed);
   journal_.clear();
+  journal_base_ = 0;
 }
 
 void GMap::record(const LinkChange& change) {
-  // Bounded by the darts: a consumer that falls this far behind recomputes, which costs about as
-  // much as reading that many changes would.
+  // Bounded by the darts: the oldest half goes, so only a consumer that fell that far behind
+  // recomputes, which costs about as much as reading that many changes would.
   if (journal_.size() >= std::max<std::size_t>(4096, capacity())) {
-    restart_journal();
-    journal_.shrink_to_fit();
+    const std::size_t dropped = journal_.size() / 2;
+    journal_.erase(journal_.begin(), journal_.begin() + static_cast<std::ptrdiff_t>(dropped));
+    journal_base_ += dropped;
   }
   journal_.push_back(change);
 }
 
 std::size_t GMap::memory_bytes() const {
-  std::size_t bytes = free_darts_.capacity() * sizeof(Dart);
+  std::size_t bytes =
+      free_darts_.capacity() * sizeof(Dart) + journal_.capacity() * sizeof(LinkChange);
   for (const auto& a : alpha_) bytes += a.capacity() * sizeof(Dart);
   for (const auto& l : levels_) {
     bytes += l->cell_of.capacity() * sizeof(std::uint32_t) +

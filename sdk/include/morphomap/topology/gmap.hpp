@@ -249,12 +249,16 @@ class GMap {
   // change of links, darts or cell ids (building, link/unlink, add_dart, removals, compact,
   // renumbering, copies) starts a new epoch instead: whoever holds an older mark recomputes.
 
-  JournalMark journal_mark() const { return {epoch_, journal_.size()}; }
-  /// The links changed since `mark`, oldest first, or nothing when the journal cannot tell (the
-  /// mark is from another epoch, or the journal grew past its bound and started again).
+  JournalMark journal_mark() const { return {epoch_, journal_base_ + journal_.size()}; }
+  /// The links changed since `mark`, oldest first, or nothing when the journal cannot tell: the
+  /// mark is from another epoch, or so old that its changes were dropped (the journal keeps at
+  /// most about as many changes as the map has darts, dropping the oldest half when full, so a
+  /// consumer that reads every frame never misses).
   std::optional<std::span<const LinkChange>> changes_since(const JournalMark& mark) const {
-    if (mark.epoch != epoch_ || mark.position > journal_.size()) return std::nullopt;
-    return std::span<const LinkChange>(journal_).subspan(mark.position);
+    if (mark.epoch != epoch_ || mark.position < journal_base_ ||
+        mark.position > journal_base_ + journal_.size())
+      return std::nullopt;
+    return std::span<const LinkChange>(journal_).subspan(mark.position - journal_base_);
   }
 
   /// Approximate heap bytes held by the map (involutions, cell ids, attributes).
@@ -299,6 +303,7 @@ class GMap {
   TopologyEvents events_;
   std::uint64_t epoch_ = 0;
   std::vector<LinkChange> journal_;
+  std::size_t journal_base_ = 0;  // the position of journal_[0]
   // unsew's scratch (not part of the map's value: copies start without it)
   std::vector<Dart> scratch_orbit_;
   std::vector<std::pair<Dart, Dart>> scratch_link_pairs_;
