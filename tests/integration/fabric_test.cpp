@@ -180,17 +180,21 @@ std::string test_name(const std::string& file) {
   return file.substr(0, file.find('.'));
 }
 
-/// Runs the model to its end, checking the map after every frame; the engine is kept for
-/// inspection.
+/// Runs the model to its end, checking the map after every frame, and the frame's record (whose
+/// census runs beside the animators, carrying components through the tears) against a traversal;
+/// the engine is kept for inspection.
 std::unique_ptr<Engine> run_to_end(const Model& model, const std::string& name) {
   RunOptions options(temp_dir(name));
   options.check = true;
   auto engine = std::make_unique<Engine>(model, options);
   engine->initialise();
   while (engine->step()) {
-    const auto validity = engine->state().gmap->validate();
-    EXPECT_TRUE(validity.ok) << name << " frame " << engine->records().back().frame << ": "
-                             << validity.rule << ": " << validity.message;
+    const GMap& map = *engine->state().gmap;
+    const auto validity = map.validate();
+    const auto frame = engine->records().back().frame;
+    EXPECT_TRUE(validity.ok) << name << " frame " << frame << ": " << validity.rule << ": "
+                             << validity.message;
+    EXPECT_EQ(engine->records().back().cells, cell_counts(map)) << name << " frame " << frame;
   }
   return engine;
 }
