@@ -8,6 +8,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "cluster_links.hpp"
 #include "morphomap/topology/gmap.hpp"
 #include "morphomap/topology/traversal.hpp"
 #include "neighbour_pairs.hpp"
@@ -219,21 +220,8 @@ void Clusters::rebuild_neighbours(const GMap& map) {
 }
 
 bool Clusters::clusters_sewn(const GMap& map, std::uint32_t a, std::uint32_t b) const {
-  const unsigned d = cell_dimension_;
-  const OrbitMask mask = cell_mask(map.dimension(), d);
-  if (cells(a).size() > cells(b).size()) std::swap(a, b);
-  for (const std::uint32_t c : cells(a)) {
-    const Dart start = cell_darts_.dart_of(map, c);
-    if (start == kNoDart) continue;
-    bool sewn = false;
-    foreach_dart_of_orbit(map, start, mask, [&](Dart x) {
-      const Dart y = map.alpha(d, x);
-      sewn = y != x && cluster_has_cell(b, map.cell_id(d, y));
-      return !sewn;
-    });
-    if (sewn) return true;
-  }
-  return false;
+  return !clusters_detail::foreach_link_between(map, *this, cell_darts_, a, b,
+                                                [](Dart) { return false; });
 }
 
 // Only cluster pairs on both sides of a changed alpha_d link can have started or stopped being

@@ -5,6 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "cluster_links.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap {
@@ -27,20 +28,12 @@ void shared_cells_from_clusters(const GMap& m, const Clusters& clusters,
                                 std::span<const ClusterPair> wanted, std::vector<Dart>& cells,
                                 SharedCellsScratch& scratch) {
   const unsigned d = clusters.cell_dimension();
-  const OrbitMask mask = cell_mask(m.dimension(), d);
   for (const ClusterPair& p : wanted) {
     if (p.a >= clusters.size() || p.b >= clusters.size()) continue;
-    const bool a_smaller = clusters.cells(p.a).size() <= clusters.cells(p.b).size();
-    const std::uint32_t from = a_smaller ? p.a : p.b, to = a_smaller ? p.b : p.a;
-    for (const std::uint32_t c : clusters.cells(from)) {
-      const Dart start = scratch.cell_darts.dart_of(m, c);
-      if (start == kNoDart) continue;
-      foreach_dart_of_orbit(m, start, mask, [&](Dart x) {
-        const Dart y = m.alpha(d, x);
-        if (y != x && clusters.cluster_has_cell(to, m.cell_id(d, y)))
-          cells.push_back(smallest_sewn_dart(m, d, x));
-      });
-    }
+    clusters_detail::foreach_link_between(m, clusters, scratch.cell_darts, p.a, p.b, [&](Dart x) {
+      cells.push_back(smallest_sewn_dart(m, d, x));
+      return true;
+    });
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());

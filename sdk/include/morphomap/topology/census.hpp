@@ -49,7 +49,6 @@ class ComponentNames {
     node_dim_ = node_dimension;
     known_ = true;
   }
-  void forget() { known_ = false; }
 
  private:
   std::uint32_t node_of(const GMap& m, Dart d) const {
