@@ -221,21 +221,14 @@ void FabricFrame_Plain(benchmark::State& state) {
          fabric.mesh().positions().size());
 }
 
-// One iteration per frame of the pull; the engine's frame clock advances with them.
-BENCHMARK(FabricFrame_Model)
-    ->Arg(100)
-    ->Arg(316)
-    ->Arg(1000)
-    ->Iterations(kFrames)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(FabricFrame_Plain)
-    ->Arg(100)
-    ->Arg(316)
-    ->Arg(1000)
-    ->Iterations(kFrames)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+// One iteration per frame of the pull; the engine's frame clock advances with them. Model and
+// Plain rows share their sizes and settings, so that they pair up in the output.
+void fabric_rows(benchmark::internal::Benchmark* rows) {
+  rows->Arg(100)->Arg(316)->Arg(1000)->Iterations(kFrames)->Unit(benchmark::kMillisecond);
+  rows->UseRealTime();
+}
+BENCHMARK(FabricFrame_Model)->Apply(fabric_rows);
+BENCHMARK(FabricFrame_Plain)->Apply(fabric_rows);
 
 }  // namespace
 }  // namespace morphomap::bench
