@@ -204,5 +204,30 @@ TEST(CellCensus, CarriesComponentsWhenManyPiecesFallOffAtOnce) {
   }
 }
 
+// No numbered cells: darts are the nodes, and an unsew of any alpha keeps the names. Random maps
+// hold several components from the start, so the ends of one frame carry several old names.
+TEST(CellCensus, CarriesComponentsWithDartsAsNodes) {
+  for (const unsigned n : {1u, 2u, 3u})
+    for (const unsigned seed : {21u, 22u, 23u}) {
+      std::mt19937 rng(seed);
+      GMap m = random_map(n, seed);
+      for (unsigned dim = 0; dim <= n; ++dim) ASSERT_FALSE(m.has_cell_ids(dim));
+      CellCensus census;
+      ASSERT_EQ(census.count(m), cell_counts(m));
+      ASSERT_GT(census.count(m).back(), 1u);
+      for (unsigned frame = 0; frame < 6; ++frame) {
+        for (int k = 0; k < 12; ++k) {
+          const unsigned i = rng() % (n + 1);
+          const auto d = static_cast<Dart>(rng() % m.capacity());
+          if (m.is_alive(d) && !m.is_free(i, d)) m.unsew(i, d);
+        }
+        const std::string where = "n " + std::to_string(n) + ", seed " + std::to_string(seed) +
+                                  ", frame " + std::to_string(frame);
+        ASSERT_EQ(census.count(m), cell_counts(m)) << where;
+        EXPECT_TRUE(census.components_carried()) << where;
+      }
+    }
+}
+
 }  // namespace
 }  // namespace morphomap

@@ -11,7 +11,8 @@ namespace morphomap {
 
 namespace {
 constexpr std::uint32_t kLastStamp = std::numeric_limits<std::uint32_t>::max() - 2;
-constexpr std::uint32_t kNoMember = std::numeric_limits<std::uint32_t>::max();
+constexpr unsigned kMaxTwins = kMaxDimension;  // alpha_i, |i - k| >= 2, i <= n
+constexpr std::uint32_t kNoLabel = std::numeric_limits<std::uint32_t>::max();
 }  // namespace
 
 bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
@@ -26,13 +27,54 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
     if (c.linked || (node_dim_ >= 0 && c.alpha != node_dim_)) return false;
   if (changes.empty()) return true;
 
-  // The ends of the broken links, grouped where they provably still touch: two darts of one
-  // numbered cell are connected (a cell is an orbit).
   ends_.clear();
   for (const LinkChange& c : changes) {
     ends_.push_back(c.a);
     ends_.push_back(c.b);
   }
+  if (node_dim_ >= 0)
+    group_by_node(m);
+  else
+    group_by_numbered_cells(m);
+  // Every piece a component broke into holds an end, so the groups of one old name are explored
+  // together, each from its ends, in turns, until one set of them is left. Groups come in the
+  // journal's order, the same each run; a stable sort keeps it within a name.
+  const auto by_name = [](const auto& a, const auto& b) { return a.first < b.first; };
+  if (!std::is_sorted(groups_.begin(), groups_.end(), by_name))
+    std::stable_sort(groups_.begin(), groups_.end(), by_name);
+  for (std::size_t first = 0; first < groups_.size();) {
+    std::size_t last = first + 1;
+    while (last < groups_.size() && groups_[last].first == groups_[first].first) ++last;
+    if (last - first > 1) count += separate(m, std::span(groups_).subspan(first, last - first));
+    first = last;
+  }
+  if (next_label_ >= kLastStamp) known_ = false;  // out of names: the next count names again
+  return true;
+}
+
+// Ends in one node are one group: a node is a cell, so connected. Grouping by the numbered cells
+// of other dimensions too would merge more of them, at a lookup per end and dimension; the few
+// more sources this leaves meet their neighbours at their first step instead.
+void ComponentNames::group_by_node(const GMap& m) {
+  const std::uint32_t* node_of_dart = m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
+  if (node_batch_.size() != labels_.size()) node_batch_.assign(labels_.size(), 0);
+  next_batch();
+  // the ends' nodes first, loads that do not wait for each other, then the tests on them
+  end_nodes_.resize(ends_.size());
+  for (std::size_t i = 0; i < ends_.size(); ++i) end_nodes_[i] = node_of_dart[ends_[i]];
+  groups_.clear();
+  for (std::size_t i = 0; i < ends_.size(); ++i) {
+    const std::uint32_t node = end_nodes_[i];
+    if (node_batch_[node] == batch_) continue;
+    node_batch_[node] = batch_;
+    groups_.emplace_back(labels_[node], ends_[i]);
+  }
+}
+
+// Darts as nodes: the ends are grouped where they provably still touch, two darts of one numbered
+// cell (a cell is an orbit), one pass per numbered dimension, in parallel, each listing the ends
+// it joins; a group is named by its first end.
+void ComponentNames::group_by_numbered_cells(const GMap& m) {
   const auto ends = static_cast<std::uint32_t>(ends_.size());
   end_parent_.resize(ends);
   std::iota(end_parent_.begin(), end_parent_.end(), 0u);
@@ -43,23 +85,17 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
   const auto unite = [&](std::uint32_t a, std::uint32_t b) {
     a = find(a);
     b = find(b);
-    if (a != b) end_parent_[std::max(a, b)] = std::min(a, b);  // a group is named by its first end
+    if (a != b) end_parent_[std::max(a, b)] = std::min(a, b);
   };
-  if (++batch_ == 0) {
-    for (auto& cells : cell_first_end_) std::fill(cells.begin(), cells.end(), 0);
-    batch_ = 1;
-  }
+  next_batch();
   const unsigned n = m.dimension();
   cell_first_end_.resize(n + 1);
   end_joins_.resize(n + 1);
   const std::uint64_t batch = std::uint64_t{batch_} << 32;
-  // One pass per numbered dimension, in parallel, each listing the ends it joins. After an unsew
-  // of alpha_n, an end's (n-1)-cell lies inside its n-cell: with n-cells as nodes that dimension
-  // proves nothing more.
   tbb::parallel_for(0u, n + 1, [&](unsigned dim) {
     auto& joins = end_joins_[dim];
     joins.clear();
-    if (!m.has_cell_ids(dim) || (node_dim_ == static_cast<int>(n) && dim + 1 == n)) return;
+    if (!m.has_cell_ids(dim)) return;
     auto& first_end = cell_first_end_[dim];
     first_end.resize(m.cell_id_capacity(dim), 0);
     for (std::uint32_t i = 0; i < ends; ++i) {
@@ -72,27 +108,24 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
   });
   for (const auto& joins : end_joins_)
     for (const auto& [a, b] : joins) unite(a, b);
-
-  // Every piece a component broke into holds an end, so the groups of one old name are explored
-  // together, each from its ends, in turns, until one set of them is left.
   groups_.clear();
   for (std::uint32_t i = 0; i < ends; ++i)
-    if (find(i) == i) groups_.emplace_back(labels_[node_of(m, ends_[i])], ends_[i]);
-  std::sort(groups_.begin(), groups_.end());  // by old name, then by dart: the same order each run
-  for (std::size_t first = 0; first < groups_.size();) {
-    std::size_t last = first + 1;
-    while (last < groups_.size() && groups_[last].first == groups_[first].first) ++last;
-    if (last - first > 1) count += separate(m, std::span(groups_).subspan(first, last - first));
-    first = last;
-  }
-  if (next_label_ >= kLastStamp) known_ = false;  // out of names: the next count names again
-  return true;
+    if (find(i) == i) groups_.emplace_back(labels_[ends_[i]], ends_[i]);
 }
 
-// The groups (all of one old name) are sources of one breadth-first exploration in turns: a node
-// reached from two sets of sources joins them; a set whose queues all run out is a component of
-// its own and gets a new name. When one set is left it is the rest of the old component, keeping
-// its name, and nobody explores it further: the cost is about the pieces torn off.
+void ComponentNames::next_batch() {
+  if (++batch_ != 0) return;
+  for (auto& cells : cell_first_end_) std::fill(cells.begin(), cells.end(), 0);
+  std::fill(node_batch_.begin(), node_batch_.end(), 0);
+  batch_ = 1;
+}
+
+// The groups (all of one old name) are the sources of one breadth-first exploration, their
+// queues taken together, one level after another: a node reached from two sets of sources joins
+// them; a set with nothing left to explore is a component of its own and gets a new name. When one
+// set is left it is the rest of the old component, keeping its name, and nobody explores it
+// further: the cost is about the pieces torn off. One queue for every source keeps the work in
+// the order the journal gave, which is the map's memory order when the tear went through it so.
 std::size_t ComponentNames::separate(const GMap& m,
                                      std::span<const std::pair<std::uint32_t, Dart>> groups) {
   const auto k = static_cast<std::uint32_t>(groups.size());
@@ -102,14 +135,10 @@ std::size_t ComponentNames::separate(const GMap& m,
   }
   const std::uint32_t base = stamp_;  // source j marks its nodes base + 1 + j
   stamp_ += k;
-  queues_.resize(std::max<std::size_t>(queues_.size(), k));
-  head_.assign(k, 0);
   set_parent_.resize(k);
   std::iota(set_parent_.begin(), set_parent_.end(), 0u);
-  open_queues_.assign(k, 1);  // per set root: member queues not run out
-  next_member_.assign(k, kNoMember);
-  last_member_.resize(k);
-  std::iota(last_member_.begin(), last_member_.end(), 0u);
+  pending_.assign(k, 0);  // per set root: its nodes queued and not explored yet
+  set_label_.assign(k, kNoLabel);
   const auto root = [&](std::uint32_t x) {
     while (set_parent_[x] != x) x = set_parent_[x] = set_parent_[set_parent_[x]];
     return x;
@@ -121,60 +150,67 @@ std::size_t ComponentNames::separate(const GMap& m,
     if (a == b) return;
     if (b < a) std::swap(a, b);
     set_parent_[b] = a;
-    open_queues_[a] += open_queues_[b];
-    next_member_[last_member_[a]] = b;
-    last_member_[a] = last_member_[b];
+    pending_[a] += pending_[b];
     --sets;
   };
-  for (std::uint32_t j = 0; j < k; ++j) {
-    queues_[j].clear();
-    const Dart start = groups[j].second;
-    std::uint32_t& seen = seen_[node_of(m, start)];
+  // raw arrays: the loop below writes uint32s, which would make the compiler reload the map's
+  const std::uint32_t* node_ids =
+      node_dim_ < 0 ? nullptr : m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
+  const auto node_at = [node_ids](Dart d) { return node_ids ? node_ids[d] : d; };
+  // marks the node of d for source j and queues it, or joins j to the source that marked it
+  const auto reach = [&](std::uint32_t j, Dart d) {
+    const std::uint32_t node = node_at(d);
+    std::uint32_t& seen = seen_[node];
+    if (seen == base + 1 + j) return;
     if (seen > base && seen <= base + k) {
-      join(j, seen - base - 1);  // two groups from one node
-      open_queues_[root(j)] -= 1;
-      continue;
+      join(j, seen - base - 1);
+      return;
     }
     seen = base + 1 + j;
-    queues_[j].push_back(start);
-  }
+    queue_.push_back({d, node, j});
+    ++pending_[root(j)];
+  };
+  queue_.clear();
+  for (std::uint32_t j = 0; j < k; ++j) reach(j, groups[j].second);
+
   const unsigned n = m.dimension();
   const auto kk = static_cast<unsigned>(node_dim_);
   const OrbitMask node_mask = node_dim_ < 0 ? OrbitMask{0} : cell_mask(n, kk);
+  const Dart* across = node_dim_ < 0 ? nullptr : m.alpha_array(kk).data();
+  // alpha_i with |i - k| >= 2 commutes with alpha_k: z and alpha_i z lead to one node, so only the
+  // smaller of the two is followed
+  const Dart* twins[kMaxTwins] = {};
+  unsigned twin_count = 0;
+  for (unsigned i = 0; i <= n && across; ++i)
+    if (i + 2 <= kk || i >= kk + 2) twins[twin_count++] = m.alpha_array(i).data();
+  const auto first_of_twins = [&](Dart z) {
+    for (unsigned t = 0; t < twin_count; ++t)
+      if (twins[t][z] < z) return false;
+    return true;
+  };
   std::size_t named = 0;
-  while (sets > 1) {
-    for (std::uint32_t j = 0; j < k && sets > 1; ++j) {
-      if (head_[j] == queues_[j].size()) continue;
-      const Dart x = queues_[j][head_[j]++];
-      // the links that leave x's node: every alpha from a dart, alpha_k from a k-cell's darts
-      const auto leave = [&](Dart z, unsigned i) {
-        const Dart y = m.alpha(i, z);
-        if (y == z) return;
-        std::uint32_t& seen = seen_[node_of(m, y)];
-        if (seen > base && seen <= base + k) {
-          join(j, seen - base - 1);
-          return;
-        }
-        seen = base + 1 + j;
-        queues_[j].push_back(y);
-      };
-      if (node_dim_ < 0) {
-        for (unsigned i = 0; i <= n; ++i) leave(x, i);
-      } else {
-        foreach_dart_of_orbit(m, x, node_mask, [&](Dart z) { leave(z, kk); });
-      }
-      if (head_[j] < queues_[j].size()) continue;
-      const std::uint32_t r = root(j);
-      if (--open_queues_[r] > 0) continue;
-      // every queue of the set ran out: a component of its own
-      const std::uint32_t label = next_label_++;
-      for (std::uint32_t member = r; member != kNoMember; member = next_member_[member])
-        for (const Dart d : queues_[member]) labels_[node_of(m, d)] = label;
-      ++named;
-      --sets;
-      // nothing else can reach it: a set joins every set its exploration touches
+  for (std::size_t head = 0; head < queue_.size() && sets > 1; ++head) {
+    const auto [x, node, j] = queue_[head];
+    // the links that leave x's node: every alpha from a dart, alpha_k from a k-cell's darts
+    if (node_dim_ < 0) {
+      for (unsigned i = 0; i <= n; ++i)
+        if (const Dart y = m.alpha(i, x); y != x) reach(j, y);
+    } else {
+      foreach_dart_of_orbit(m, x, node_mask, [&](Dart z) {
+        if (const Dart y = across[z]; y != z && first_of_twins(z)) reach(j, y);
+      });
     }
+    const std::uint32_t r = root(j);
+    if (--pending_[r] > 0) continue;
+    // nothing left to explore: a component of its own, which no other set can reach (a set joins
+    // every set whose nodes it meets)
+    set_label_[r] = next_label_++;
+    ++named;
+    --sets;
   }
+  if (named > 0)
+    for (const auto& [d, node, j] : queue_)
+      if (const std::uint32_t label = set_label_[root(j)]; label != kNoLabel) labels_[node] = label;
   return named;
 }
 

@@ -30,10 +30,11 @@ std::vector<std::size_t> parallel_cell_counts(const GMap& m, std::vector<std::ui
 /// Names the connected components of a map and keeps the names true through frames that only
 /// unsew, from the change journal. A name is kept per node: a cell of the map's top dimension when
 /// it is numbered (or of another numbered dimension), else a dart. The ends of the broken links
-/// fall in groups that provably still touch (two darts of one numbered cell); the groups of one
-/// old name are explored together, in turns, node by node: groups that meet are one piece, a set
-/// that runs out is a component of its own, named afresh, and the last set left keeps the old
-/// name unexplored. A piece torn off costs about its own size, the rest of the map nothing.
+/// fall in groups that provably still touch (one node; with darts as nodes, one numbered cell);
+/// the groups of one old name are explored together, breadth-first from one queue: groups that
+/// meet are one piece, a set with nothing left to explore is a component of its own, named
+/// afresh, and the last set left keeps the old name unexplored. A piece torn off costs about its
+/// own size, the rest of the map nothing.
 /// See docs/design/0014-change-journal.md.
 class ComponentNames {
  public:
@@ -51,9 +52,9 @@ class ComponentNames {
   }
 
  private:
-  std::uint32_t node_of(const GMap& m, Dart d) const {
-    return node_dim_ < 0 ? d : m.cell_id(static_cast<unsigned>(node_dim_), d);
-  }
+  void group_by_node(const GMap& m);
+  void group_by_numbered_cells(const GMap& m);
+  void next_batch();
   std::size_t separate(const GMap& m, std::span<const std::pair<std::uint32_t, Dart>> groups);
 
   bool known_ = false;
@@ -63,18 +64,23 @@ class ComponentNames {
   // scratch: per node, which source of which exploration saw it
   std::vector<std::uint32_t> seen_;
   std::uint32_t stamp_ = 0;
-  // per numbered dimension and cell id: (batch that last saw it << 32) | first end seen there
-  std::vector<std::vector<std::uint64_t>> cell_first_end_;
   std::uint32_t batch_ = 0;
+  std::vector<std::uint32_t> node_batch_;  // per node: the batch whose ends last met it
+  // darts as nodes, per numbered dimension and cell id: (batch that last saw it << 32) | first end
+  std::vector<std::vector<std::uint64_t>> cell_first_end_;
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> end_joins_;  // per dimension
   std::vector<std::uint32_t> end_parent_;  // union-find over the ends of the broken links
   std::vector<Dart> ends_;
+  std::vector<std::uint32_t> end_nodes_;
   std::vector<std::pair<std::uint32_t, Dart>> groups_;  // (old name, a dart) per group of ends
-  // per source of an exploration: its queue (every node it reached) and where it stands; sets of
-  // sources that met, as a union-find with member lists and their queues still open
-  std::vector<std::vector<Dart>> queues_;
-  std::vector<std::size_t> head_;
-  std::vector<std::uint32_t> set_parent_, open_queues_, next_member_, last_member_;
+  // one exploration: the queue of every source's nodes, in the order they were reached; sets of
+  // sources that met, as a union-find, with their nodes not explored yet and the name given
+  struct Reached {
+    Dart dart;
+    std::uint32_t node, source;
+  };
+  std::vector<Reached> queue_;
+  std::vector<std::uint32_t> set_parent_, pending_, set_label_;
 };
 
 /// parallel_cell_counts that remembers its last answer: asked again about a map with no change in

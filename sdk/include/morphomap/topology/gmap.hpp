@@ -204,6 +204,8 @@ class GMap {
   /// Attribute values are reset to their defaults.
   void rebuild_cell_ids();
   std::uint32_t cell_id(unsigned dim, Dart d) const { return levels_[dim]->cell_of[d]; }
+  /// The per-dart cell ids of a numbered dimension, for loops that read many (no copy).
+  std::span<const std::uint32_t> cell_id_array(unsigned dim) const { return levels_[dim]->cell_of; }
   /// Number of ids in use at `dim` (equals the number of cells when the map is consistent).
   std::size_t cell_id_count(unsigned dim) const;
   /// One past the largest cell id: the size of the attribute columns of `dim`.
