@@ -57,16 +57,15 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
 // more sources this leaves meet their neighbours at their first step instead.
 void ComponentNames::group_by_node(const GMap& m) {
   const std::uint32_t* node_of_dart = m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
-  if (node_batch_.size() != labels_.size()) node_batch_.assign(labels_.size(), 0);
-  next_batch();
+  const std::uint32_t mark = take_stamps(1) + 1;
   // the ends' nodes first, loads that do not wait for each other, then the tests on them
   end_nodes_.resize(ends_.size());
   for (std::size_t i = 0; i < ends_.size(); ++i) end_nodes_[i] = node_of_dart[ends_[i]];
   groups_.clear();
   for (std::size_t i = 0; i < ends_.size(); ++i) {
     const std::uint32_t node = end_nodes_[i];
-    if (node_batch_[node] == batch_) continue;
-    node_batch_[node] = batch_;
+    if (seen_[node] == mark) continue;
+    seen_[node] = mark;
     groups_.emplace_back(labels_[node], ends_[i]);
   }
 }
@@ -113,10 +112,20 @@ void ComponentNames::group_by_numbered_cells(const GMap& m) {
     if (find(i) == i) groups_.emplace_back(labels_[ends_[i]], ends_[i]);
 }
 
+// Stamps base + 1 .. base + k in seen_, unused so far: a node holding another is unseen.
+std::uint32_t ComponentNames::take_stamps(std::uint32_t k) {
+  if (seen_.size() != labels_.size() || stamp_ >= kLastStamp - k) {
+    seen_.assign(labels_.size(), 0);
+    stamp_ = 0;
+  }
+  const std::uint32_t base = stamp_;
+  stamp_ += k;
+  return base;
+}
+
 void ComponentNames::next_batch() {
   if (++batch_ != 0) return;
   for (auto& cells : cell_first_end_) std::fill(cells.begin(), cells.end(), 0);
-  std::fill(node_batch_.begin(), node_batch_.end(), 0);
   batch_ = 1;
 }
 
@@ -129,12 +138,7 @@ void ComponentNames::next_batch() {
 std::size_t ComponentNames::separate(const GMap& m,
                                      std::span<const std::pair<std::uint32_t, Dart>> groups) {
   const auto k = static_cast<std::uint32_t>(groups.size());
-  if (seen_.size() != labels_.size() || stamp_ >= kLastStamp - k) {
-    seen_.assign(labels_.size(), 0);
-    stamp_ = 0;
-  }
-  const std::uint32_t base = stamp_;  // source j marks its nodes base + 1 + j
-  stamp_ += k;
+  const std::uint32_t base = take_stamps(k);  // source j marks its nodes base + 1 + j
   set_parent_.resize(k);
   std::iota(set_parent_.begin(), set_parent_.end(), 0u);
   pending_.assign(k, 0);  // per set root: its nodes queued and not explored yet

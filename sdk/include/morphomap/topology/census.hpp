@@ -54,6 +54,7 @@ class ComponentNames {
  private:
   void group_by_node(const GMap& m);
   void group_by_numbered_cells(const GMap& m);
+  std::uint32_t take_stamps(std::uint32_t k);
   void next_batch();
   std::size_t separate(const GMap& m, std::span<const std::pair<std::uint32_t, Dart>> groups);
 
@@ -61,11 +62,10 @@ class ComponentNames {
   int node_dim_ = -1;
   std::vector<std::uint32_t> labels_;  // per node
   std::uint32_t next_label_ = 0;
-  // scratch: per node, which source of which exploration saw it
+  // scratch: per node, which grouping or which source of which exploration saw it
   std::vector<std::uint32_t> seen_;
   std::uint32_t stamp_ = 0;
   std::uint32_t batch_ = 0;
-  std::vector<std::uint32_t> node_batch_;  // per node: the batch whose ends last met it
   // darts as nodes, per numbered dimension and cell id: (batch that last saw it << 32) | first end
   std::vector<std::vector<std::uint64_t>> cell_first_end_;
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> end_joins_;  // per dimension
