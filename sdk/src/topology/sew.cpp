@@ -187,6 +187,9 @@ void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart,
     if (j == i || !levels_[j]->numbered) continue;
     Level& l = *levels_[j];
     const OrbitMask mask = cell_mask(dimension_, j);
+    // a cell of at most two involutions is a path or a cycle, walked without a stack; the marks
+    // only say which ends were walked already
+    const bool path_or_cycle = detail::mask_bits(mask) <= 2;
     if (seen)
       seen->clear();
     else
@@ -202,7 +205,13 @@ void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart,
         id = new_cell_id(j);
         for (auto& c : l.columns) c->copy(old, id);
       }
-      detail::walk_marked(*this, z, mask, *seen, [&](Dart x) { l.cell_of[x] = id; });
+      if (path_or_cycle)
+        foreach_dart_of_orbit(*this, z, mask, [&](Dart x) {
+          seen->mark(x);
+          l.cell_of[x] = id;
+        });
+      else
+        detail::walk_marked(*this, z, mask, *seen, [&](Dart x) { l.cell_of[x] = id; });
     };
     for (const auto& [x, y] : pairs) {
       visit(x);
