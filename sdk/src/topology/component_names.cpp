@@ -138,7 +138,7 @@ void ComponentNames::next_batch() {
 std::size_t ComponentNames::separate(const GMap& m,
                                      std::span<const std::pair<std::uint32_t, Dart>> groups) {
   const auto k = static_cast<std::uint32_t>(groups.size());
-  const std::uint32_t base = take_stamps(k);  // source j marks its nodes base + 1 + j
+  const std::uint32_t base = take_stamps(k);  // set root r marks its nodes base + 1 + r
   set_parent_.resize(k);
   std::iota(set_parent_.begin(), set_parent_.end(), 0u);
   pending_.assign(k, 0);  // per set root: its nodes queued and not explored yet
@@ -148,34 +148,34 @@ std::size_t ComponentNames::separate(const GMap& m,
     return x;
   };
   std::uint32_t sets = k;
-  const auto join = [&](std::uint32_t a, std::uint32_t b) {
-    a = root(a);
-    b = root(b);
-    if (a == b) return;
-    if (b < a) std::swap(a, b);
-    set_parent_[b] = a;
-    pending_[a] += pending_[b];
-    --sets;
-  };
   // raw arrays: the loop below writes uint32s, which would make the compiler reload the map's
   const std::uint32_t* node_ids =
       node_dim_ < 0 ? nullptr : m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
   const auto node_at = [node_ids](Dart d) { return node_ids ? node_ids[d] : d; };
-  // marks the node of d for source j and queues it, or joins j to the source that marked it
-  const auto reach = [&](std::uint32_t j, Dart d) {
+  // From a node of the set whose root is r (kept current as sets join): marks the node of d with
+  // r and queues it, or joins the set that marked it, whose root then names both.
+  const auto reach = [&](std::uint32_t& r, Dart d) {
     const std::uint32_t node = node_at(d);
     std::uint32_t& seen = seen_[node];
-    if (seen == base + 1 + j) return;
+    if (seen == base + 1 + r) return;
     if (seen > base && seen <= base + k) {
-      join(j, seen - base - 1);
+      std::uint32_t other = root(seen - base - 1);
+      if (other == r) return;
+      if (other < r) std::swap(other, r);
+      set_parent_[other] = r;
+      pending_[r] += pending_[other];
+      --sets;
       return;
     }
-    seen = base + 1 + j;
-    queue_.push_back({d, node, j});
-    ++pending_[root(j)];
+    seen = base + 1 + r;
+    queue_.push_back({d, node, r});
+    ++pending_[r];
   };
   queue_.clear();
-  for (std::uint32_t j = 0; j < k; ++j) reach(j, groups[j].second);
+  for (std::uint32_t j = 0; j < k; ++j) {
+    std::uint32_t r = root(j);
+    reach(r, groups[j].second);
+  }
 
   const unsigned n = m.dimension();
   const auto kk = static_cast<unsigned>(node_dim_);
@@ -194,17 +194,17 @@ std::size_t ComponentNames::separate(const GMap& m,
   };
   std::size_t named = 0;
   for (std::size_t head = 0; head < queue_.size() && sets > 1; ++head) {
-    const auto [x, node, j] = queue_[head];
+    const auto [x, node, source] = queue_[head];
+    std::uint32_t r = root(source);
     // the links that leave x's node: every alpha from a dart, alpha_k from a k-cell's darts
     if (node_dim_ < 0) {
       for (unsigned i = 0; i <= n; ++i)
-        if (const Dart y = m.alpha(i, x); y != x) reach(j, y);
+        if (const Dart y = m.alpha(i, x); y != x) reach(r, y);
     } else {
       foreach_dart_of_orbit(m, x, node_mask, [&](Dart z) {
-        if (const Dart y = across[z]; y != z && first_of_twins(z)) reach(j, y);
+        if (const Dart y = across[z]; y != z && first_of_twins(z)) reach(r, y);
       });
     }
-    const std::uint32_t r = root(j);
     if (--pending_[r] > 0) continue;
     // nothing left to explore: a component of its own, which no other set can reach (a set joins
     // every set whose nodes it meets)
@@ -213,8 +213,9 @@ std::size_t ComponentNames::separate(const GMap& m,
     --sets;
   }
   if (named > 0)
-    for (const auto& [d, node, j] : queue_)
-      if (const std::uint32_t label = set_label_[root(j)]; label != kNoLabel) labels_[node] = label;
+    for (const auto& [d, node, source] : queue_)
+      if (const std::uint32_t label = set_label_[root(source)]; label != kNoLabel)
+        labels_[node] = label;
   return named;
 }
 
