@@ -5,8 +5,6 @@
 #include "morphomap/topology/census.hpp"
 #include "morphomap/topology/traversal.hpp"
 
-#include <tbb/parallel_for.h>
-
 namespace morphomap {
 
 namespace {
@@ -32,13 +30,10 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
     ends_.push_back(c.a);
     ends_.push_back(c.b);
   }
-  if (node_dim_ >= 0)
-    group_by_node(m);
-  else
-    group_by_numbered_cells(m);
+  group_by_node(m);
   // Every piece a component broke into holds an end, so the groups of one old name are explored
-  // together, each from its ends, in turns, until one set of them is left. Groups come in the
-  // journal's order, the same each run; a stable sort keeps it within a name.
+  // together until one set of them is left. Groups come in the journal's order, the same each
+  // run; a stable sort keeps it within a name.
   const auto by_name = [](const auto& a, const auto& b) { return a.first < b.first; };
   if (!std::is_sorted(groups_.begin(), groups_.end(), by_name))
     std::stable_sort(groups_.begin(), groups_.end(), by_name);
@@ -52,15 +47,18 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
   return true;
 }
 
-// Ends in one node are one group: a node is a cell, so connected. Grouping by the numbered cells
-// of other dimensions too would merge more of them, at a lookup per end and dimension; the few
-// more sources this leaves meet their neighbours at their first step instead.
+// Ends in one node are one group: a node is a cell (or a dart), so connected. Grouping by the
+// numbered cells of other dimensions too would merge more of them, at a lookup per end and
+// dimension; the few more sources this leaves meet their neighbours at their first step instead.
+// (Darts are the nodes only when no dimension is numbered, so there is nothing else to group by.)
 void ComponentNames::group_by_node(const GMap& m) {
-  const std::uint32_t* node_of_dart = m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
+  const std::uint32_t* node_ids =
+      node_dim_ < 0 ? nullptr : m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
   const std::uint32_t mark = take_stamps(1) + 1;
   // the ends' nodes first, loads that do not wait for each other, then the tests on them
   end_nodes_.resize(ends_.size());
-  for (std::size_t i = 0; i < ends_.size(); ++i) end_nodes_[i] = node_of_dart[ends_[i]];
+  for (std::size_t i = 0; i < ends_.size(); ++i)
+    end_nodes_[i] = node_ids ? node_ids[ends_[i]] : ends_[i];
   groups_.clear();
   for (std::size_t i = 0; i < ends_.size(); ++i) {
     const std::uint32_t node = end_nodes_[i];
@@ -68,48 +66,6 @@ void ComponentNames::group_by_node(const GMap& m) {
     seen_[node] = mark;
     groups_.emplace_back(labels_[node], ends_[i]);
   }
-}
-
-// Darts as nodes: the ends are grouped where they provably still touch, two darts of one numbered
-// cell (a cell is an orbit), one pass per numbered dimension, in parallel, each listing the ends
-// it joins; a group is named by its first end.
-void ComponentNames::group_by_numbered_cells(const GMap& m) {
-  const auto ends = static_cast<std::uint32_t>(ends_.size());
-  end_parent_.resize(ends);
-  std::iota(end_parent_.begin(), end_parent_.end(), 0u);
-  const auto find = [&](std::uint32_t x) {
-    while (end_parent_[x] != x) x = end_parent_[x] = end_parent_[end_parent_[x]];
-    return x;
-  };
-  const auto unite = [&](std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) end_parent_[std::max(a, b)] = std::min(a, b);
-  };
-  next_batch();
-  const unsigned n = m.dimension();
-  cell_first_end_.resize(n + 1);
-  end_joins_.resize(n + 1);
-  const std::uint64_t batch = std::uint64_t{batch_} << 32;
-  tbb::parallel_for(0u, n + 1, [&](unsigned dim) {
-    auto& joins = end_joins_[dim];
-    joins.clear();
-    if (!m.has_cell_ids(dim)) return;
-    auto& first_end = cell_first_end_[dim];
-    first_end.resize(m.cell_id_capacity(dim), 0);
-    for (std::uint32_t i = 0; i < ends; ++i) {
-      std::uint64_t& seen = first_end[m.cell_id(dim, ends_[i])];
-      if ((seen & ~std::uint64_t{0xffffffff}) == batch)
-        joins.emplace_back(i, static_cast<std::uint32_t>(seen));
-      else
-        seen = batch | i;
-    }
-  });
-  for (const auto& joins : end_joins_)
-    for (const auto& [a, b] : joins) unite(a, b);
-  groups_.clear();
-  for (std::uint32_t i = 0; i < ends; ++i)
-    if (find(i) == i) groups_.emplace_back(labels_[ends_[i]], ends_[i]);
 }
 
 // Stamps base + 1 .. base + k in seen_, unused so far: a node holding another is unseen.
@@ -121,12 +77,6 @@ std::uint32_t ComponentNames::take_stamps(std::uint32_t k) {
   const std::uint32_t base = stamp_;
   stamp_ += k;
   return base;
-}
-
-void ComponentNames::next_batch() {
-  if (++batch_ != 0) return;
-  for (auto& cells : cell_first_end_) std::fill(cells.begin(), cells.end(), 0);
-  batch_ = 1;
 }
 
 // The groups (all of one old name) are the sources of one breadth-first exploration, their

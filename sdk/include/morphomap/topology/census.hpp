@@ -30,11 +30,10 @@ std::vector<std::size_t> parallel_cell_counts(const GMap& m, std::vector<std::ui
 /// Names the connected components of a map and keeps the names true through frames that only
 /// unsew, from the change journal. A name is kept per node: a cell of the map's top dimension when
 /// it is numbered (or of another numbered dimension), else a dart. The ends of the broken links
-/// fall in groups that provably still touch (one node; with darts as nodes, one numbered cell);
-/// the groups of one old name are explored together, breadth-first from one queue: groups that
-/// meet are one piece, a set with nothing left to explore is a component of its own, named
-/// afresh, and the last set left keeps the old name unexplored. A piece torn off costs about its
-/// own size, the rest of the map nothing.
+/// fall in groups that provably still touch (one node); the groups of one old name are explored
+/// together, breadth-first from one queue: groups that meet are one piece, a set with nothing left
+/// to explore is a component of its own, named afresh, and the last set left keeps the old name
+/// unexplored. A piece torn off costs about its own size, the rest of the map nothing.
 /// See docs/design/0014-change-journal.md.
 class ComponentNames {
  public:
@@ -53,9 +52,7 @@ class ComponentNames {
 
  private:
   void group_by_node(const GMap& m);
-  void group_by_numbered_cells(const GMap& m);
   std::uint32_t take_stamps(std::uint32_t k);
-  void next_batch();
   std::size_t separate(const GMap& m, std::span<const std::pair<std::uint32_t, Dart>> groups);
 
   bool known_ = false;
@@ -65,11 +62,6 @@ class ComponentNames {
   // scratch: per node, which grouping or which source of which exploration saw it
   std::vector<std::uint32_t> seen_;
   std::uint32_t stamp_ = 0;
-  std::uint32_t batch_ = 0;
-  // darts as nodes, per numbered dimension and cell id: (batch that last saw it << 32) | first end
-  std::vector<std::vector<std::uint64_t>> cell_first_end_;
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> end_joins_;  // per dimension
-  std::vector<std::uint32_t> end_parent_;  // union-find over the ends of the broken links
   std::vector<Dart> ends_;
   std::vector<std::uint32_t> end_nodes_;
   std::vector<std::pair<std::uint32_t, Dart>> groups_;  // (old name, a dart) per group of ends
@@ -77,7 +69,8 @@ class ComponentNames {
   // sources that met, as a union-find, with their nodes not explored yet and the name given
   struct Reached {
     Dart dart;
-    std::uint32_t node, source;
+    std::uint32_t node;
+    std::uint32_t source;  // a member of the set that reached it (its root then)
   };
   std::vector<Reached> queue_;
   std::vector<std::uint32_t> set_parent_, pending_, set_label_;
