@@ -11,16 +11,15 @@
 #include <sys/mman.h>
 #endif
 
+#include "dart_name.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap {
 
+using detail::dart_name;
+
 namespace {
 constexpr std::uint32_t kNoId = std::numeric_limits<std::uint32_t>::max();
-
-std::string dart_name(Dart d) {
-  return "dart " + std::to_string(d);
-}
 
 // Asks for transparent huge pages on the 2 MiB-aligned part of a large array before it is first
 // written: a builder's first touch of fresh memory is then one fault per 2 MiB instead of per

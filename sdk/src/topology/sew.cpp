@@ -4,16 +4,13 @@
 #include <optional>
 #include <unordered_map>
 
+#include "dart_name.hpp"
 #include "morphomap/topology/gmap.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap {
 
-namespace {
-std::string dart_name(Dart d) {
-  return "dart " + std::to_string(d);
-}
-}  // namespace
+using detail::dart_name;
 
 OrbitMask GMap::sew_mask(unsigned i) const {
   OrbitMask excluded = alpha_bit(i);

@@ -6,20 +6,19 @@
 
 #include <glm/vec3.hpp>
 
+#include "dart_name.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 #include "morphomap/topology/marker.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap {
 
+using detail::dart_name;
+
 namespace {
 
 [[noreturn]] void refuse(const std::string& what) {
   throw TopologyError(what);
-}
-
-std::string dart_name(Dart d) {
-  return "dart " + std::to_string(d);
 }
 
 void check_alive(const GMap& map, Dart d, const char* operation) {
