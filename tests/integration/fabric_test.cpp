@@ -181,8 +181,8 @@ std::string test_name(const std::string& file) {
 }
 
 /// Runs the model to its end, checking the map after every frame, and the frame's record (whose
-/// census runs beside the animators, carrying components through the tears) against a traversal;
-/// the engine is kept for inspection.
+/// census carries the components through the tears) against a traversal; the engine is kept for
+/// inspection.
 std::unique_ptr<Engine> run_to_end(const Model& model, const std::string& name) {
   RunOptions options(temp_dir(name));
   options.check = true;
