@@ -52,8 +52,7 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
 // dimension; the few more sources this leaves meet their neighbours at their first step instead.
 // (Darts are the nodes only when no dimension is numbered, so there is nothing else to group by.)
 void ComponentNames::group_by_node(const GMap& m) {
-  const std::uint32_t* node_ids =
-      node_dim_ < 0 ? nullptr : m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
+  const std::uint32_t* node_ids = node_id_array(m);
   const std::uint32_t mark = take_stamps(1) + 1;
   // the ends' nodes first, loads that do not wait for each other, then the tests on them
   end_nodes_.resize(ends_.size());
@@ -66,6 +65,11 @@ void ComponentNames::group_by_node(const GMap& m) {
     seen_[node] = mark;
     groups_.emplace_back(labels_[node], ends_[i]);
   }
+}
+
+// The node of each dart as an array, or null when the darts are the nodes.
+const std::uint32_t* ComponentNames::node_id_array(const GMap& m) const {
+  return node_dim_ < 0 ? nullptr : m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
 }
 
 // Stamps base + 1 .. base + k in seen_, unused so far: a node holding another is unseen.
@@ -99,8 +103,7 @@ std::size_t ComponentNames::separate(const GMap& m,
   };
   std::uint32_t sets = k;
   // raw arrays: the loop below writes uint32s, which would make the compiler reload the map's
-  const std::uint32_t* node_ids =
-      node_dim_ < 0 ? nullptr : m.cell_id_array(static_cast<unsigned>(node_dim_)).data();
+  const std::uint32_t* node_ids = node_id_array(m);
   const auto node_at = [node_ids](Dart d) { return node_ids ? node_ids[d] : d; };
   // From a node of the set whose root is r (kept current as sets join): marks the node of d with
   // r and queues it, or joins the set that marked it, whose root then names both.

@@ -52,6 +52,7 @@ class ComponentNames {
 
  private:
   void group_by_node(const GMap& m);
+  const std::uint32_t* node_id_array(const GMap& m) const;
   std::uint32_t take_stamps(std::uint32_t k);
   std::size_t separate(const GMap& m, std::span<const std::pair<std::uint32_t, Dart>> groups);
 
