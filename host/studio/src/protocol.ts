@@ -1,0 +1,180 @@
+// The studio protocol's messages as TypeScript types: the typed mirror of
+// ../protocol.schema.json (the one description; the browser test validates every frame against
+// it). Geometry frames are binary, decoded by geometry_frame.ts.
+
+export type Granularity = "frame" | "line" | "component";
+
+export interface Problem {
+  pointer: string;
+  message: string;
+}
+
+export interface Condition {
+  outlet: string; // instance.outlet
+  measure: "size" | "value" | "min" | "max";
+  op: ">" | ">=" | "<" | "<=" | "==" | "!=";
+  value: number;
+}
+
+export interface Position {
+  initialised: boolean;
+  done: boolean;
+  frame: number;
+  line: string;
+  index: number;
+  instance: string;
+}
+
+export interface StepStats {
+  runs_frame: number;
+  ms_frame: number;
+  runs_total: number;
+  ms_total: number;
+}
+export type ComponentStats = Record<string, StepStats>;
+
+export interface ValueSummary {
+  outlet: string;
+  type: string;
+  size: number;
+  first: string[];
+  min?: number;
+  max?: number;
+  changed?: boolean;
+}
+
+export interface ParamSpec {
+  name: string;
+  type: "bool" | "int" | "real" | "string" | "vec3";
+  default: unknown;
+  min?: number | null;
+  max?: number | null;
+  doc: string;
+}
+
+export interface PortSpec {
+  name: string;
+  type: string;
+  doc: string;
+  optional?: boolean;
+}
+
+export interface ComponentSpec {
+  name: string; // pack.Component
+  family: string;
+  doc: string;
+  params: ParamSpec[];
+  inlets: PortSpec[];
+  outlets: PortSpec[];
+  state: { reads: string; writes: string };
+}
+
+export interface StructureInstance {
+  name: string;
+  type: string;
+  family: string;
+  synthetic: boolean;
+  inputs: Record<string, string>; // inlet -> instance.outlet
+}
+
+export interface Structure {
+  instances: StructureInstance[];
+  lines: Record<string, string[]>;
+  line_order: string[];
+  jumps: { line: string; from: number; to: number }[];
+}
+
+export interface Breakpoint {
+  instance: string;
+  enabled: boolean;
+  condition?: Condition | null;
+}
+
+// ---- client -> server ----
+export type ClientMessage =
+  | { type: "edit"; id?: number; text: string }
+  | { type: "run"; id?: number }
+  | { type: "pause"; id?: number }
+  | { type: "step"; id?: number; granularity: Granularity; count?: number }
+  | { type: "restart"; id?: number; run?: boolean }
+  | { type: "set_param"; id?: number; instance: string; param: string; value: unknown }
+  | { type: "save"; id?: number; text: string; path?: string; base_revision?: number; force?: boolean }
+  | { type: "reload"; id?: number }
+  | { type: "breakpoint"; id?: number; instance: string; enabled: boolean; remove?: boolean; condition?: Condition | null }
+  | { type: "bypass"; id?: number; instance: string; enabled: boolean }
+  | { type: "inspect"; id?: number; instance: string; outlet: string }
+  | { type: "watch"; id?: number; outlets: string[] }
+  | { type: "ping"; id?: number };
+
+// ---- server -> client ----
+export interface HelloMessage {
+  type: "hello";
+  protocol: 1;
+  version: string;
+  model_file: string;
+  output_dir: string;
+  components: ComponentSpec[];
+  pack_problems?: string[];
+}
+export interface ModelMessage {
+  type: "model";
+  id?: number;
+  revision: number;
+  disk_revision?: number;
+  text?: string;
+  valid: boolean;
+  problems: Problem[];
+  structure?: Structure;
+  frames?: { first: number; last: number };
+}
+export type RunStatus = "idle" | "running" | "paused" | "done" | "failed" | "invalid";
+export interface StateMessage {
+  type: "state";
+  status: RunStatus;
+  reason?: string;
+  position: Position;
+  frames_done: number;
+  last_instance?: string;
+  stats?: ComponentStats;
+  breakpoints?: Breakpoint[];
+  bypassed?: string[];
+}
+export interface FrameDoneMessage {
+  type: "frame_done";
+  frame: number;
+  darts: number;
+  cells: number[];
+  events: { sews: number; unsews: number; removed_darts: number };
+  ms: Record<string, number>;
+  stats: ComponentStats;
+  watches?: ValueSummary[];
+}
+export interface LogMessage {
+  type: "log";
+  level: "info" | "warning" | "error";
+  message: string;
+  frame?: number;
+  line?: string;
+  instance?: string;
+  pointer?: string;
+}
+export interface RunErrorMessage {
+  type: "run_error";
+  frame: number;
+  line: string;
+  instance: string;
+  message: string;
+  pointer: string;
+}
+export type ServerMessage =
+  | HelloMessage
+  | ModelMessage
+  | { type: "reply"; id: number }
+  | { type: "error"; id?: number; message: string; pointer?: string }
+  | StateMessage
+  | FrameDoneMessage
+  | LogMessage
+  | RunErrorMessage
+  | { type: "outlet_value"; id?: number; value: ValueSummary }
+  | { type: "file_changed"; text: string; disk_revision: number }
+  | { type: "saved"; id?: number; file: string; backup?: string; disk_revision: number };
