@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "morphomap/geometry/mesh_export.hpp"
+#include "morphomap/io/write_atomically.hpp"
 
 // @members
 std::shared_ptr<void>
@@ -38,9 +39,7 @@ try {
   char number[32];
   std::snprintf(number, sizeof number, "_%04lld", frame.current);
   const auto path = context.output_dir() / (param.prefix + number + "." + ext);
-  const auto tmp = context.output_dir() / (param.prefix + number + ".partial." + ext);
-  write_mesh_file(extraction, tmp);
-  std::filesystem::rename(tmp, path);
+  write_atomically_via(path, [&](const std::filesystem::path& tmp) { write_mesh_file(extraction, tmp); });
 } catch (const MeshExportError& e) {
   throw ComponentError(e.what());
 }

@@ -1,16 +1,15 @@
 // @helpers
 #include <cstdio>
-#include <fstream>
+#include <ostream>
+
+#include "morphomap/io/write_atomically.hpp"
 
 // @process
 auto position = gmap.attribute<glm::vec3>(kVertex, kPositionAttribute);
 char number[32];
 std::snprintf(number, sizeof number, "_%04lld.obj", frame.current);
 const auto path = context.output_dir() / (param.prefix + number);
-const auto tmp = std::filesystem::path(path.string() + ".tmp");
-{
-  std::ofstream file(tmp);
-  if (!file) throw ComponentError("cannot write " + tmp.string());
+write_atomically(path, [&](std::ostream& file) {
   // vertices numbered in cell order: the file lists live vertex cells only
   const auto& p = position.column().values();
   std::vector<std::uint32_t> index(gmap.cell_id_capacity(kVertex), 0);
@@ -29,6 +28,4 @@ const auto tmp = std::filesystem::path(path.string() + ".tmp");
     } while (d != f);
     file << '\n';
   });
-  if (!file.flush()) throw ComponentError("cannot write " + tmp.string());
-}
-std::filesystem::rename(tmp, path);
+});

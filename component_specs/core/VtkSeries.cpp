@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "morphomap/geometry/mesh_export.hpp"
+#include "morphomap/io/write_atomically.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace {
@@ -40,24 +41,6 @@ void append_escaped(std::string& out, const std::string& text) {
     }
 }
 
-// Writes `text` under a temporary name beside `path`, then renames it: a file that exists is whole.
-void write_whole(const std::filesystem::path& path, const std::string& text) {
-  auto tmp = path;
-  tmp += ".partial";
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (!file)
-    throw morphomap::ComponentError("cannot write '" + tmp.string() +
-                                    "': check that the output folder exists and is writable "
-                                    "and that the prefix names no missing folder");
-  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  if (std::fclose(file) != 0 || !written)
-    throw morphomap::ComponentError("writing '" + tmp.string() + "' failed (disk full?)");
-  std::error_code error;
-  std::filesystem::rename(tmp, path, error);
-  if (error)
-    throw morphomap::ComponentError("cannot rename '" + tmp.string() + "' to '" + path.string() +
-                                    "': " + error.message());
-}
 
 }  // namespace
 
@@ -177,7 +160,7 @@ text_ += "\n</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n"
 char number[32];
 std::snprintf(number, sizeof number, "_%04lld", frame.current);
 const std::string file_name = param.prefix + number + ".vtu";
-write_whole(context.output_dir() / file_name, text_);
+write_atomically(context.output_dir() / file_name, text_);
 
 // the collection names every frame written so far, so a run stopped later still loads
 written_.emplace_back(frame.current, static_cast<double>(frame.current) / frame.rate);
@@ -194,7 +177,7 @@ for (const auto& [f, time] : written_) {
   text_ += "\"/>\n";
 }
 text_ += "</Collection>\n</VTKFile>\n";
-write_whole(context.output_dir() / (param.prefix + ".pvd"), text_);
+write_atomically(context.output_dir() / (param.prefix + ".pvd"), text_);
 
 // @save
 // The extraction is a cache rebuilt on a miss; the frames written so far make the .pvd.

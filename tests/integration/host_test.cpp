@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -141,7 +142,9 @@ TEST(Engine, SmokeModelTearsAsItSays) {
     std::snprintf(name, sizeof name, "frame_%04d.obj", f);
     EXPECT_TRUE(fs::exists(out / name)) << name;
   }
-  EXPECT_FALSE(fs::exists(out / "frame_0015.obj.tmp"));
+  EXPECT_TRUE(std::none_of(fs::directory_iterator(out), fs::directory_iterator(), [](const fs::directory_entry& e) {
+    return e.path().filename().string().find(".partial") != std::string::npos;
+  }));
 }
 
 TEST(Engine, AFailingComponentNamesTheFrameAndTheInstance) {

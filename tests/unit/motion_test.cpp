@@ -1,4 +1,5 @@
 // The AFS, the PC2 / MDD / CSV readers and writers, and the memory-mapped reader.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -103,7 +104,10 @@ TEST(Pc2, WriterMatchesTheHandWrittenBytes) {
   write_pc2(afs, dir / "a.pc2");
   const std::vector<float> xyz(afs.data().begin(), afs.data().end());
   EXPECT_EQ(file_bytes(dir / "a.pc2"), hand_pc2(3, 4, xyz, 0.0f, 1.0f));
-  EXPECT_FALSE(fs::exists(dir / ("a.pc2.part-" + std::to_string(::getpid()))));
+  EXPECT_TRUE(std::none_of(
+      fs::directory_iterator(dir), fs::directory_iterator(), [](const fs::directory_entry& e) {
+        return e.path().filename().string().find(".partial") != std::string::npos;
+      }));
 }
 
 TEST(Formats, RoundTrips) {

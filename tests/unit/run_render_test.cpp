@@ -1,6 +1,7 @@
 // Rendering as a run goes (morphomap run --render) and the animated GIF it can write.
 #include <gif_lib.h>
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cmath>
 #include <filesystem>
@@ -67,7 +68,10 @@ TEST(Gif, FramesPaletteAndDelayDecodeBack) {
     writer.close();
   }
   ASSERT_TRUE(fs::exists(file));
-  EXPECT_FALSE(fs::exists(dir / "a.gif.partial"));
+  EXPECT_TRUE(std::none_of(
+      fs::directory_iterator(dir), fs::directory_iterator(), [](const fs::directory_entry& e) {
+        return e.path().filename().string().find(".partial") != std::string::npos;
+      }));
   const DecodedGif gif = decode(file);
   EXPECT_EQ(gif.width, 32);
   EXPECT_EQ(gif.height, 24);

@@ -3,6 +3,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cstring>
 #include <sstream>
@@ -135,14 +136,21 @@ TEST(Serialize, FilesAreWrittenWhole) {
   test::TempDir dir;
   GMap m = eventful_map();
   save_gmap(m, dir.file("map.gmap"));
-  EXPECT_FALSE(std::filesystem::exists(dir.file("map.gmap.partial")));
+  const auto no_temporary = [&] {
+    namespace fs = std::filesystem;
+    return std::none_of(fs::directory_iterator(dir.file("")), fs::directory_iterator(),
+                        [](const fs::directory_entry& e) {
+                          return e.path().filename().string().find(".partial") != std::string::npos;
+                        });
+  };
+  EXPECT_TRUE(no_temporary());
   GMap back = load_gmap(dir.file("map.gmap"));
   expect_same_map(m, back);
   // a refused save leaves nothing behind
   m.add_attribute<std::string>(kFace, "label");
   EXPECT_THROW(save_gmap(m, dir.file("other.gmap")), std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(dir.file("other.gmap")));
-  EXPECT_FALSE(std::filesystem::exists(dir.file("other.gmap.partial")));
+  EXPECT_TRUE(no_temporary());
 }
 
 TEST(Serialize, NonSerializableColumnsAreRefusedByName) {

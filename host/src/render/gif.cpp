@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "morphomap/io/write_atomically.hpp"
+
 namespace morphomap::render {
 namespace fs = std::filesystem;
 namespace {
@@ -77,8 +79,7 @@ GifWriter::GifWriter(fs::path file, int width, int height, int delay_centisecond
       height_(height),
       delay_(std::max(2, delay_centiseconds)),
       gif_(std::make_unique<File>()) {
-  partial_ = file_;
-  partial_ += ".partial";
+  partial_ = temporary_beside(file_);
   const auto fail = [&](const std::string& what) { return GifError(file_.string() + ": " + what); };
   if (width < 1 || height < 1 || width > 65535 || height > 65535)
     throw fail("a GIF image is 1..65535 pixels wide and high, not " + std::to_string(width) + "x" +
@@ -159,9 +160,11 @@ void GifWriter::close() {
     fs::remove(partial_, ignored);
     throw GifError(file_.string() + ": " + gif_message(error));
   }
-  std::error_code ec;
-  fs::rename(partial_, file_, ec);
-  if (ec) throw GifError(file_.string() + ": cannot be given its name (" + ec.message() + ")");
+  try {
+    replace_with(partial_, file_);
+  } catch (const WriteError& e) {
+    throw GifError(e.what());
+  }
 }
 
 }  // namespace morphomap::render

@@ -37,11 +37,6 @@ void decode_frame(std::span<const std::byte> bytes, const CacheLayout& layout, s
 void check_finite(const float* values, const CacheLayout& layout, std::uint32_t f,
                   const std::string& source);
 
-/// Write through `body` into a temporary file beside `file`, then rename it over `file`; on any
-/// failure the temporary is removed and `file` is left as it was.
-void write_whole_file(const std::filesystem::path& file,
-                      const std::function<void(std::ostream&)>& body);
-
 /// Throws std::invalid_argument naming the file, frame, point and axis of the first value that is
 /// not finite, so no writer writes what a reader would refuse.
 void check_writable(const FrameView& frame, std::uint32_t f, const std::filesystem::path& file);

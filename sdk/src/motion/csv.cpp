@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cache_layout.hpp"
+#include "morphomap/io/write_atomically.hpp"
 
 namespace morphomap {
 
@@ -167,7 +168,7 @@ AnimationFunctionsSet read_csv(std::string_view text, const std::string& source)
 
 void write_csv(const MotionSource& motion, const std::filesystem::path& file) {
   const auto& info = motion.info();
-  detail::write_whole_file(file, [&](std::ostream& out) {
+  write_atomically(file, [&](std::ostream& out) {
     out << "# morphomap motion: " << kRateKey;
     put_number(out, info.frame_rate);
     out << ' ' << kStartKey;

@@ -1,10 +1,8 @@
-// Formats by extension, whole-file reads, and the write-then-rename every writer goes through.
+// Formats by extension and whole-file reads (writers go through morphomap/io/write_atomically.hpp).
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <vector>
-
-#include <unistd.h>
 
 #include "cache_layout.hpp"
 
@@ -69,29 +67,6 @@ void write_motion(const MotionSource& motion, const std::filesystem::path& file)
   }
 }
 
-namespace detail {
 
-void write_whole_file(const std::filesystem::path& file,
-                      const std::function<void(std::ostream&)>& body) {
-  // Beside the target (same file system, so the rename is atomic), unique to this process.
-  auto temporary = file;
-  temporary += ".part-" + std::to_string(::getpid());
-  try {
-    {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      if (!out) throw std::runtime_error(file.string() + ": cannot create " + temporary.string());
-      body(out);
-      out.flush();
-      if (!out) throw std::runtime_error(file.string() + ": writing failed");
-    }
-    std::filesystem::rename(temporary, file);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw;
-  }
-}
-
-}  // namespace detail
 
 }  // namespace morphomap

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cache_layout.hpp"
+#include "morphomap/io/write_atomically.hpp"
 
 namespace morphomap {
 
@@ -257,7 +258,7 @@ void write_pc2(const MotionSource& motion, const std::filesystem::path& file,
   const auto& info = motion.info();
   const auto start_frame = static_cast<float>(info.start_time * options.scene_fps);
   const auto sampling = static_cast<float>(options.scene_fps / info.frame_rate);
-  detail::write_whole_file(file, [&](std::ostream& out) {
+  write_atomically(file, [&](std::ostream& out) {
     out.write(detail::kPc2Magic, sizeof detail::kPc2Magic);
     put(out, 1u, false);
     put(out, info.points, false);
@@ -278,7 +279,7 @@ void write_pc2(const MotionSource& motion, const std::filesystem::path& file,
 void write_mdd(const MotionSource& motion, const std::filesystem::path& file) {
   check_counts(motion, file);
   const auto& info = motion.info();
-  detail::write_whole_file(file, [&](std::ostream& out) {
+  write_atomically(file, [&](std::ostream& out) {
     put(out, info.frames, true);
     put(out, info.points, true);
     for (std::uint32_t f = 0; f < info.frames; ++f)

@@ -12,6 +12,8 @@
 #include <ostream>
 #include <vector>
 
+#include "morphomap/io/write_atomically.hpp"
+
 namespace morphomap {
 
 static_assert(std::endian::native == std::endian::little,
@@ -396,24 +398,7 @@ GMap GMapSerializer::load(std::istream& in, const std::string& source) {
 }
 
 void save_gmap(const GMap& map, const std::filesystem::path& file) {
-  const std::filesystem::path temporary = file.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw std::runtime_error(file.string() + ": cannot open " + temporary.string() +
-                               " for writing");
-    try {
-      GMapSerializer::save(map, out);
-      out.close();
-      if (!out) throw std::runtime_error(file.string() + ": writing failed");
-    } catch (...) {
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(temporary, ec);
-      throw;
-    }
-  }
-  std::filesystem::rename(temporary, file);
+  write_atomically(file, [&](std::ostream& out) { GMapSerializer::save(map, out); });
 }
 
 GMap load_gmap(const std::filesystem::path& file) {
