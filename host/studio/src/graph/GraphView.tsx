@@ -1,0 +1,503 @@
+// The pane's React tree: React Flow with the lanes, boxes, wires and jumps, the palette, the
+// legend, the connection hint and the context menu. Edits go to GraphHost.applyEdit only.
+import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore, type DragEvent, type KeyboardEvent } from "react";
+import {
+  ReactFlow,
+  Background,
+  Controls,
+  applyEdgeChanges,
+  applyNodeChanges,
+  useReactFlow,
+  type Connection,
+  type Edge,
+  type EdgeChange,
+  type IsValidConnection,
+  type NodeChange,
+  type OnSelectionChangeParams,
+  type Viewport,
+} from "@xyflow/react";
+import type { ComponentSpec } from "../protocol";
+import type { GraphHost, ModelDoc } from "../graph_api";
+import type { PaneStore } from "./store";
+import { baseName, findPort, indexSpecs } from "./specs";
+import { buildModel, wiredOutlets, UNPLACED_LINE, type GraphModel } from "./model";
+import { dropTarget, layout } from "./layout";
+import { EMPTY_RUN, GraphCache, indexRun } from "./overlay";
+import { nodeTypes } from "./nodes";
+import { edgeTypes } from "./edges";
+import { Palette, PALETTE_MIME } from "./palette";
+import { Legend } from "./legend";
+import { Menu, type MenuItem } from "./menu";
+import { ActionsContext, type AnyEdge, type AnyNode, type GraphActions } from "./types";
+import * as edits from "./edits";
+
+let clipboard: edits.Clip | null = null;
+
+const EMPTY_DOC: ModelDoc = {};
+const LOW_ZOOM = 0.5;
+
+type Studio = { graphReady?: boolean; graphNodeCount?: number; graphStepCount?: number };
+function studio(): Studio {
+  const w = window as unknown as { __studio?: Studio };
+  w.__studio = w.__studio || {};
+  return w.__studio;
+}
+
+function sameSet(a: ReadonlySet<string>, b: ReadonlySet<string>): boolean {
+  if (a.size !== b.size) return false;
+  for (const x of a) if (!b.has(x)) return false;
+  return true;
+}
+
+export function GraphView({ store, specs, host }: { store: PaneStore; specs: readonly ComponentSpec[]; host: GraphHost }) {
+  const { doc: givenDoc, structure, run, reveal } = useSyncExternalStore(store.subscribe, store.get);
+  const doc = givenDoc ?? EMPTY_DOC;
+  const rf = useReactFlow<AnyNode, AnyEdge>();
+  const specIndex = useMemo(() => indexSpecs(specs), [specs]);
+  const model = useMemo(() => buildModel(doc, structure, specIndex), [doc, structure, specIndex]);
+  const [collapsed, setCollapsed] = useState<ReadonlySet<string>>(new Set());
+  const lay = useMemo(() => layout(model, collapsed), [model, collapsed]);
+  const runIdx = useMemo(() => (run ? indexRun(run) : EMPTY_RUN), [run]);
+  const [selected, setSelected] = useState<ReadonlySet<string>>(new Set());
+  const [selectedEdges, setSelectedEdges] = useState<ReadonlySet<string>>(new Set());
+  const [selectedLine, setSelectedLine] = useState<string | null>(null);
+  const [hint, setHint] = useState<string | null>(null);
+  const [menu, setMenu] = useState<{ x: number; y: number; items: MenuItem[] } | null>(null);
+  const [showPalette, setShowPalette] = useState(true);
+  const cache = useRef(new GraphCache());
+  const [nodes, setNodes] = useState<AnyNode[]>([]);
+  const [edges, setEdges] = useState<AnyEdge[]>([]);
+  const container = useRef<HTMLDivElement>(null);
+
+  // the latest values, for callbacks that stay the same objects
+  const live = useRef({ doc, model, lay, selected, selectedEdges, selectedLine, runIdx, host });
+  live.current = { doc, model, lay, selected, selectedEdges, selectedLine, runIdx, host };
+
+  const rebuild = useCallback(() => {
+    const l = live.current;
+    setNodes(cache.current.buildNodes(l.model, l.lay, l.runIdx, l.selected, l.selectedLine));
+  }, []);
+
+  useEffect(() => {
+    setNodes(cache.current.buildNodes(model, lay, runIdx, selected, selectedLine));
+  }, [model, lay, runIdx, selected, selectedLine]);
+  useEffect(() => {
+    setEdges(cache.current.buildEdges(model, lay, runIdx, selectedEdges));
+  }, [model, lay, runIdx, selectedEdges]);
+
+  // selection the shell asked for (reveal) or an edit made (paste, rename), applied once the model has the names
+  const pendingSelect = useRef<string[] | null>(null);
+  const reported = useRef<string | null>(null);
+  useEffect(() => {
+    const p = pendingSelect.current;
+    if (p && p.every((n) => model.boxes.has(n))) {
+      pendingSelect.current = null;
+      setSelected(new Set(p));
+    }
+    // forget selected boxes that are gone
+    setSelected((s) => {
+      const kept = new Set([...s].filter((n) => model.boxes.has(n)));
+      return kept.size === s.size ? s : kept;
+    });
+  }, [model]);
+
+  // watch every wired outlet
+  const watched = useRef<string>("\u0000");
+  useEffect(() => {
+    if (!givenDoc) return;
+    const outs = wiredOutlets(model);
+    const key = outs.join("\n");
+    if (key !== watched.current) {
+      watched.current = key;
+      host.watchOutlets(outs);
+    }
+  }, [model, givenDoc, host]);
+
+  // first view, then ready
+  const fitted = useRef(false);
+  useEffect(() => {
+    if (!givenDoc || nodes.length === 0) return;
+    studio().graphNodeCount = model.componentCount;
+    studio().graphStepCount = model.boxes.size;
+    if (fitted.current) return;
+    fitted.current = true;
+    requestAnimationFrame(() => {
+      if (model.boxes.size <= 80) void rf.fitView({ padding: 0.06, maxZoom: 1.1 });
+      else void rf.setViewport({ x: 10, y: 10, zoom: 0.8 });
+      requestAnimationFrame(() => {
+        studio().graphReady = true;
+      });
+    });
+  }, [nodes, givenDoc, model, rf]);
+
+  // reveal: expand its line if collapsed, select it and centre on it
+  useEffect(() => {
+    if (!reveal) return;
+    const box = model.boxes.get(reveal.instance);
+    if (!box) return;
+    if (collapsed.has(box.line)) {
+      setCollapsed((c) => {
+        const n = new Set(c);
+        n.delete(box.line);
+        return n;
+      });
+      return; // runs again with the new layout
+    }
+    const r = lay.boxes.get(reveal.instance);
+    reported.current = reveal.instance;
+    setSelected(new Set([reveal.instance]));
+    if (r) void rf.setCenter(r.x + r.w / 2, r.y + r.h / 2, { zoom: Math.max(rf.getZoom(), 0.9), duration: 250 });
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [reveal, lay]);
+
+  const edit = useCallback((next: ModelDoc, label: string, select?: string[]) => {
+    if (select) pendingSelect.current = select;
+    live.current.host.applyEdit(next, label);
+  }, []);
+
+  const targetLine = useCallback((): string => {
+    const l = live.current;
+    if (l.selectedLine && l.selectedLine !== UNPLACED_LINE) return l.selectedLine;
+    for (const s of l.selected) {
+      const b = l.model.boxes.get(s);
+      if (b && b.line !== UNPLACED_LINE) return b.line;
+    }
+    return l.model.lines.some((x) => x.name === "modification") ? "modification" : (l.model.lines[0]?.name ?? "modification");
+  }, []);
+
+  const addType = useCallback(
+    (type: string, line?: string, before?: string | null) => {
+      const l = live.current;
+      const name = edits.uniqueName(l.doc, baseName(type));
+      const where = line ?? targetLine();
+      let next = edits.addComponent(l.doc, type, where, name);
+      if (before) next = edits.moveStep(next, name, where, before);
+      edit(next, `add ${name} (${type})`, [name]);
+    },
+    [edit, targetLine],
+  );
+
+  const actions = useMemo<GraphActions>(
+    () => ({
+      toggleBreakpoint(instance, remove) {
+        const l = live.current;
+        const has = l.runIdx.bp.has(instance);
+        if (remove) {
+          if (has) l.host.setBreakpoint(instance, false, true);
+          return;
+        }
+        l.host.setBreakpoint(instance, has ? !l.runIdx.bp.get(instance) : true);
+      },
+      toggleBypass(instance) {
+        const l = live.current;
+        l.host.setBypass(instance, !l.runIdx.bypassed.has(instance));
+      },
+      rename(from, to) {
+        const l = live.current;
+        const why = edits.nameProblem(l.doc, to, from);
+        if (why) return why;
+        edit(edits.renameInstance(l.doc, from, to), `rename ${from} to ${to}`, [to]);
+        return null;
+      },
+      inspect(instance, outlet) {
+        live.current.host.inspectOutlet(instance, outlet);
+      },
+      toggleCollapse(line) {
+        setCollapsed((c) => {
+          const n = new Set(c);
+          if (n.has(line)) n.delete(line);
+          else n.add(line);
+          return n;
+        });
+      },
+      selectLine(line) {
+        setSelectedLine((s) => (s === line ? null : line));
+      },
+    }),
+    [edit],
+  );
+
+  const onNodesChange = useCallback((changes: NodeChange<AnyNode>[]) => {
+    setNodes((ns) => {
+      const next = applyNodeChanges(changes, ns);
+      cache.current.adoptNodes(next);
+      return next;
+    });
+  }, []);
+  const onEdgesChange = useCallback((changes: EdgeChange<AnyEdge>[]) => {
+    setEdges((es) => {
+      const next = applyEdgeChanges(changes, es);
+      cache.current.adoptEdges(next);
+      return next;
+    });
+  }, []);
+
+  const onSelectionChange = useCallback(({ nodes: ns, edges: es }: OnSelectionChangeParams) => {
+    const boxes = new Set(ns.filter((n) => n.type === "box").map((n) => n.id));
+    setSelected((s) => (sameSet(s, boxes) ? s : boxes));
+    const wires = new Set(es.filter((e) => e.type === "wire").map((e) => e.id));
+    setSelectedEdges((s) => (sameSet(s, wires) ? s : wires));
+    const one = boxes.size === 1 ? [...boxes][0]! : boxes.size === 0 ? null : [...boxes][0]!;
+    if (one !== reported.current) {
+      reported.current = one;
+      live.current.host.select(one);
+    }
+  }, []);
+
+  // ---- connecting, with the type check live ----
+  const whyNot = useCallback((c: Connection | Edge): string | null => {
+    const m: GraphModel = live.current.model;
+    const src = m.boxes.get(c.source);
+    const tgt = m.boxes.get(c.target);
+    if (!src || !tgt) return "connect the boxes of an expanded line";
+    if (src.synthetic || tgt.synthetic) return "control-flow steps are edited in the model text";
+    if (c.source === c.target) return "a component cannot feed itself";
+    const out = findPort(src.outlets, c.sourceHandle ?? "");
+    const inl = findPort(tgt.inlets, c.targetHandle ?? "");
+    if (!out || !inl) return "connect an outlet to an inlet";
+    if (out.type !== inl.type) return `${out.type} cannot feed ${inl.type} (${c.source}.${out.name} → ${c.target}.${inl.name})`;
+    return null;
+  }, []);
+  const lastHint = useRef<string | null>(null);
+  const isValidConnection = useCallback<IsValidConnection<AnyEdge>>(
+    (c) => {
+      const why = whyNot(c);
+      if (why !== lastHint.current) {
+        lastHint.current = why;
+        setHint(why);
+      }
+      return why === null;
+    },
+    [whyNot],
+  );
+  const hintTimer = useRef<number | undefined>(undefined);
+  const onConnectStart = useCallback(() => {
+    window.clearTimeout(hintTimer.current);
+    lastHint.current = null;
+    setHint(null);
+  }, []);
+  const onConnectEnd = useCallback(() => {
+    window.clearTimeout(hintTimer.current);
+    hintTimer.current = window.setTimeout(() => {
+      lastHint.current = null;
+      setHint(null);
+    }, 2500);
+  }, []);
+  const onConnect = useCallback(
+    (c: Connection) => {
+      if (whyNot(c) !== null || !c.sourceHandle || !c.targetHandle) return;
+      const l = live.current;
+      const ref = `${c.source}.${c.sourceHandle}`;
+      const old = l.doc.components?.[c.target]?.inputs?.[c.targetHandle];
+      if (old === ref) return;
+      edit(edits.connect(l.doc, c.target, c.targetHandle, ref), `connect ${ref} to ${c.target}.${c.targetHandle}`);
+    },
+    [edit, whyNot],
+  );
+
+  // ---- moving a box by dragging it in or across the lanes ----
+  const onNodeDragStop = useCallback(
+    (_e: unknown, node: AnyNode) => {
+      const l = live.current;
+      if (node.type !== "box" || node.data.box.synthetic) return rebuild();
+      const r = l.lay.boxes.get(node.id);
+      const w = r?.w ?? 0;
+      const h = r?.h ?? 0;
+      const t = dropTarget(l.model, l.lay, node.position.x + w / 2, node.position.y + h / 2, node.id);
+      if (t && t.line !== UNPLACED_LINE) {
+        const next = edits.moveStep(l.doc, node.id, t.line, t.before);
+        if (JSON.stringify(next.lines) !== JSON.stringify(l.doc.lines)) {
+          edit(next, `move ${node.id} to ${t.line}`, [node.id]);
+        }
+      }
+      rebuild();
+    },
+    [edit, rebuild],
+  );
+
+  // ---- keys: Delete, Ctrl+C / Ctrl+V, Alt+Up / Alt+Down, F2 ----
+  const onKeyDown = useCallback(
+    (e: KeyboardEvent<HTMLDivElement>) => {
+      const t = e.target as HTMLElement;
+      if (t.tagName === "INPUT" || t.tagName === "TEXTAREA" || t.isContentEditable) return;
+      const l = live.current;
+      const boxes = [...l.selected].filter((n) => !l.model.boxes.get(n)?.synthetic && l.doc.components?.[n]);
+      const mod = e.ctrlKey || e.metaKey;
+      if (e.key === "Delete" || e.key === "Backspace") {
+        if (boxes.length > 0) {
+          edit(edits.deleteInstances(l.doc, boxes), `delete ${boxes.join(", ")}`);
+        } else if (l.selectedEdges.size > 0) {
+          let next = l.doc;
+          for (const id of l.selectedEdges) {
+            const w = l.model.wires.find((x) => x.id === id);
+            if (w) next = edits.disconnect(next, w.target, w.inlet);
+          }
+          if (next !== l.doc) edit(next, "disconnect");
+        } else return;
+        e.preventDefault();
+      } else if (mod && e.key.toLowerCase() === "c") {
+        if (boxes.length === 0) return;
+        clipboard = edits.copyComponents(l.doc, boxes, (n) => l.model.boxes.get(n)?.line);
+        try {
+          void navigator.clipboard?.writeText(JSON.stringify(clipboard.components, null, 2)).catch(() => {});
+        } catch {
+          /* the system clipboard is optional */
+        }
+        e.preventDefault();
+      } else if (mod && e.key.toLowerCase() === "v") {
+        if (!clipboard) return;
+        const line = l.selectedLine && l.selectedLine !== UNPLACED_LINE ? l.selectedLine : null;
+        const { doc: next, names } = edits.pasteComponents(l.doc, clipboard, line);
+        edit(next, `paste ${names.join(", ")}`, names);
+        e.preventDefault();
+      } else if (e.altKey && (e.key === "ArrowUp" || e.key === "ArrowDown" || e.key === "ArrowLeft" || e.key === "ArrowRight")) {
+        if (boxes.length !== 1) return;
+        const next = edits.shiftStep(l.doc, boxes[0]!, e.key === "ArrowUp" || e.key === "ArrowLeft" ? -1 : 1);
+        if (next) edit(next, `move ${boxes[0]} ${e.key === "ArrowUp" || e.key === "ArrowLeft" ? "earlier" : "later"}`, [boxes[0]!]);
+        e.preventDefault();
+      } else if (e.key === "Escape") {
+        setSelected(new Set());
+        setMenu(null);
+      }
+    },
+    [edit],
+  );
+
+  // ---- the context menu ----
+  const onNodeContextMenu = useCallback(
+    (e: React.MouseEvent, node: AnyNode) => {
+      if (node.type !== "box") return;
+      e.preventDefault();
+      const l = live.current;
+      const name = node.id;
+      const box = l.model.boxes.get(name);
+      if (!box) return;
+      const rect = container.current!.getBoundingClientRect();
+      const editable = !box.synthetic && !!l.doc.components?.[name];
+      const items: MenuItem[] = [
+        {
+          label: "Rename…",
+          testid: "menu-rename",
+          disabled: !editable,
+          run: () => {
+            const to = window.prompt(`Rename ${name} to`, name);
+            if (to !== null && to.trim() !== name) {
+              const why = actions.rename(name, to.trim());
+              if (why) setHint(why);
+            }
+          },
+        },
+        { label: "Copy (Ctrl+C)", disabled: !editable, run: () => (clipboard = edits.copyComponents(l.doc, [name], (n) => l.model.boxes.get(n)?.line)) },
+        { label: "Delete (Del)", testid: "menu-delete", disabled: !editable, run: () => edit(edits.deleteInstances(l.doc, [name]), `delete ${name}`) },
+        {
+          label: "Move earlier (Alt+Up)",
+          disabled: !editable,
+          run: () => {
+            const n = edits.shiftStep(l.doc, name, -1);
+            if (n) edit(n, `move ${name} earlier`, [name]);
+          },
+        },
+        {
+          label: "Move later (Alt+Down)",
+          disabled: !editable,
+          run: () => {
+            const n = edits.shiftStep(l.doc, name, 1);
+            if (n) edit(n, `move ${name} later`, [name]);
+          },
+        },
+        {
+          label: "Move to line",
+          children: l.model.lines
+            .filter((x) => x.name !== UNPLACED_LINE && x.name !== box.line)
+            .map((x) => ({ label: x.name, testid: `menu-move-${x.name}`, disabled: !editable, run: () => edit(edits.moveStep(l.doc, name, x.name, null), `move ${name} to ${x.name}`, [name]) })),
+        },
+        { label: l.runIdx.bp.has(name) ? "Remove breakpoint" : "Add breakpoint", run: () => (l.runIdx.bp.has(name) ? l.host.setBreakpoint(name, false, true) : l.host.setBreakpoint(name, true)) },
+        { label: l.runIdx.bypassed.has(name) ? "Stop bypassing" : "Bypass", disabled: box.synthetic, run: () => l.host.setBypass(name, !l.runIdx.bypassed.has(name)) },
+      ];
+      setMenu({ x: e.clientX - rect.left, y: e.clientY - rect.top, items });
+    },
+    [actions, edit],
+  );
+
+  // ---- palette drops ----
+  const onDragOver = useCallback((e: DragEvent) => {
+    if (e.dataTransfer.types.includes(PALETTE_MIME)) {
+      e.preventDefault();
+      e.dataTransfer.dropEffect = "copy";
+    }
+  }, []);
+  const onDrop = useCallback(
+    (e: DragEvent) => {
+      const type = e.dataTransfer.getData(PALETTE_MIME);
+      if (!type) return;
+      e.preventDefault();
+      const l = live.current;
+      const p = rf.screenToFlowPosition({ x: e.clientX, y: e.clientY });
+      const t = dropTarget(l.model, l.lay, p.x, p.y, null);
+      addType(type, t && t.line !== UNPLACED_LINE ? t.line : undefined, t?.before ?? null);
+    },
+    [rf, addType],
+  );
+
+  const low = useRef<boolean | null>(null);
+  const onMove = useCallback((_e: unknown, vp: Viewport) => {
+    const isLow = vp.zoom < LOW_ZOOM;
+    if (isLow !== low.current) {
+      low.current = isLow;
+      container.current?.classList.toggle("mm-low", isLow);
+    }
+  }, []);
+
+  const line = targetLine();
+  return (
+    <ActionsContext.Provider value={actions}>
+      <div className={"mm-graph" + (showPalette ? "" : " mm-nopalette")} ref={container} tabIndex={0} onKeyDown={onKeyDown} data-testid="graph">
+        {showPalette && <Palette specs={specs} targetLine={line} onAdd={addType} />}
+        <div className="mm-flow" onDragOver={onDragOver} onDrop={onDrop}>
+          <ReactFlow<AnyNode, AnyEdge>
+            nodes={nodes}
+            edges={edges}
+            nodeTypes={nodeTypes}
+            edgeTypes={edgeTypes}
+            onNodesChange={onNodesChange}
+            onEdgesChange={onEdgesChange}
+            onSelectionChange={onSelectionChange}
+            onConnect={onConnect}
+            onConnectStart={onConnectStart}
+            onConnectEnd={onConnectEnd}
+            isValidConnection={isValidConnection}
+            onNodeDragStop={onNodeDragStop}
+            onNodeContextMenu={onNodeContextMenu}
+            onMove={onMove}
+            onInit={(inst) => onMove(null, inst.getViewport())}
+            onlyRenderVisibleElements
+            minZoom={0.05}
+            maxZoom={2.5}
+            deleteKeyCode={null}
+            disableKeyboardA11y
+            connectOnClick={false}
+            zoomOnDoubleClick={false}
+            elevateNodesOnSelect={false}
+            nodeDragThreshold={4}
+            selectionKeyCode="Shift"
+            multiSelectionKeyCode={["Meta", "Control"]}
+            proOptions={{ hideAttribution: true }}
+          >
+            <Background gap={24} size={1} />
+            <Controls showInteractive={false} />
+          </ReactFlow>
+          {hint && (
+            <div className="mm-toast" data-testid="graph-hint">
+              {hint}
+            </div>
+          )}
+          <button className="mm-palette-toggle" onClick={() => setShowPalette((s) => !s)} title="show or hide the palette">
+            {showPalette ? "◂ palette" : "▸ palette"}
+          </button>
+          <Legend model={model} />
+        </div>
+        {menu && <Menu x={menu.x} y={menu.y} items={menu.items} onClose={() => setMenu(null)} />}
+      </div>
+    </ActionsContext.Provider>
+  );
+}

@@ -1,0 +1,158 @@
+// Positions: one lane per line, top to bottom in execution order, the steps of a line left to
+// right. A line's step moves right of the boxes of earlier lines that feed it (so wires go
+// left to right down the lanes); a long line wraps into rows instead.
+import type { BoxModel, GraphModel } from "./model";
+import { outerPorts, type OuterPorts } from "./collapse";
+
+export const SIZE = {
+  laneHead: 170,
+  boxW: 210,
+  flowW: 140,
+  gapX: 64,
+  header: 42,
+  badges: 18,
+  row: 18,
+  footer: 18,
+  lanePadTop: 38,
+  lanePadBottom: 18,
+  laneGap: 10,
+  emptyLane: 58,
+  rowGap: 40,
+  wrap: 12,
+} as const;
+
+export interface Rect {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+export interface LaneLayout extends Rect {
+  name: string;
+  count: number;
+  collapsed: boolean;
+}
+
+export interface Layout {
+  lanes: LaneLayout[];
+  boxes: Map<string, Rect>;
+  collapsed: Map<string, { rect: Rect; ports: OuterPorts }>;
+  width: number;
+  height: number;
+}
+
+/** The height of the state badges: one row per four badges (none without state). */
+export function badgesHeight(b: BoxModel): number {
+  const n = b.reads.length + b.writes.length;
+  return n === 0 ? 0 : Math.ceil(n / BADGES_PER_ROW) * (SIZE.badges - 2) + 2;
+}
+const BADGES_PER_ROW = 4;
+
+export function boxHeight(b: BoxModel): number {
+  const rows = Math.max(b.inlets.length, b.outlets.length, 1);
+  return SIZE.header + badgesHeight(b) + rows * SIZE.row + SIZE.footer;
+}
+
+export function boxWidth(b: BoxModel): number {
+  return b.synthetic ? SIZE.flowW : SIZE.boxW;
+}
+
+export function portTop(b: BoxModel, i: number): number {
+  return SIZE.header + badgesHeight(b) + i * SIZE.row + SIZE.row / 2;
+}
+
+export function collapsedHeight(p: OuterPorts): number {
+  return SIZE.header + Math.max(p.inlets.length, p.outlets.length, 1) * SIZE.row + SIZE.footer;
+}
+
+export function layout(m: GraphModel, collapsed: ReadonlySet<string>): Layout {
+  const colW = SIZE.boxW + SIZE.gapX;
+  const boxes = new Map<string, Rect>();
+  const col = new Map<string, number>();
+  const laneOf = new Map<string, number>();
+  m.lines.forEach((l, li) => l.steps.forEach((s) => laneOf.has(s) || laneOf.set(s, li)));
+  const lanes: LaneLayout[] = [];
+  const coll = new Map<string, { rect: Rect; ports: OuterPorts }>();
+  let y = 0;
+  let maxCols = 1;
+  m.lines.forEach((line, li) => {
+    const steps = line.steps.filter((s) => laneOf.get(s) === li);
+    if (collapsed.has(line.name)) {
+      const ports = outerPorts(m, line.name);
+      const h = collapsedHeight(ports);
+      const laneH = Math.max(SIZE.emptyLane, SIZE.lanePadTop + h + SIZE.lanePadBottom);
+      coll.set(line.name, { rect: { x: SIZE.laneHead + 20, y: y + SIZE.lanePadTop, w: SIZE.boxW + 40, h }, ports });
+      for (const s of steps) col.set(s, 0);
+      lanes.push({ name: line.name, x: 0, y, w: 0, h: laneH, count: steps.length, collapsed: true });
+      y += laneH + SIZE.laneGap;
+      return;
+    }
+    if (steps.length === 0) {
+      lanes.push({ name: line.name, x: 0, y, w: 0, h: SIZE.emptyLane, count: 0, collapsed: false });
+      y += SIZE.emptyLane + SIZE.laneGap;
+      return;
+    }
+    const wrap = steps.length > SIZE.wrap;
+    const cols: number[] = [];
+    let prev = -1;
+    for (const s of steps) {
+      let c = prev + 1;
+      if (!wrap) {
+        for (const w of m.wires)
+          if (w.target === s) {
+            const sl = laneOf.get(w.source);
+            if (sl !== undefined && sl < li) c = Math.max(c, (col.get(w.source) ?? 0) + 1);
+          }
+      }
+      cols.push(c);
+      prev = c;
+    }
+    const rows: string[][] = [];
+    steps.forEach((s, i) => {
+      const r = wrap ? Math.floor(i / SIZE.wrap) : 0;
+      (rows[r] = rows[r] ?? []).push(s);
+      const c = wrap ? i % SIZE.wrap : cols[i]!;
+      col.set(s, c);
+      maxCols = Math.max(maxCols, c + 1);
+    });
+    let rowY = y + SIZE.lanePadTop;
+    for (const row of rows) {
+      let rowH = 0;
+      for (const s of row) {
+        const b = m.boxes.get(s)!;
+        const h = boxHeight(b);
+        rowH = Math.max(rowH, h);
+        boxes.set(s, { x: SIZE.laneHead + 20 + col.get(s)! * colW, y: rowY, w: boxWidth(b), h });
+      }
+      rowY += rowH + SIZE.rowGap;
+    }
+    const laneH = rowY - SIZE.rowGap - y + SIZE.lanePadBottom;
+    lanes.push({ name: line.name, x: 0, y, w: 0, h: laneH, count: steps.length, collapsed: false });
+    y += laneH + SIZE.laneGap;
+  });
+  const width = SIZE.laneHead + 20 + maxCols * colW;
+  for (const l of lanes) l.w = width;
+  return { lanes, boxes, collapsed: coll, width, height: y };
+}
+
+/** The lane at a flow y, and the step of that lane a box dropped at flow x goes before. */
+export function dropTarget(m: GraphModel, lay: Layout, x: number, y: number, moving: string | null): { line: string; before: string | null } | null {
+  const lane = lay.lanes.find((l) => y >= l.y && y < l.y + l.h + SIZE.laneGap);
+  if (!lane || lane.collapsed) return lane ? { line: lane.name, before: null } : null;
+  const steps = m.lines.find((l) => l.name === lane.name)?.steps ?? [];
+  let before: string | null = null;
+  let best = Infinity;
+  for (const s of steps) {
+    if (s === moving) continue;
+    const r = lay.boxes.get(s);
+    if (!r) continue;
+    if (y < r.y - SIZE.rowGap || y > r.y + r.h + SIZE.rowGap) continue;
+    const mid = r.x + r.w / 2;
+    if (x < mid && mid - x < best) {
+      best = mid - x;
+      before = s;
+    }
+  }
+  return { line: lane.name, before };
+}
