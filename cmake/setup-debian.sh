@@ -12,7 +12,11 @@ packages=(
   libcgal-dev                                                # tests and benchmarks only (the oracle)
   libosmesa6-dev libgl-dev zlib1g-dev libgif-dev             # morphomap render (offscreen OpenGL, PNG, GIF)
   libvalijson-dev                                            # the model file's JSON Schema (header-only)
+  nodejs chromium                                            # the studio: its front end's build, the browser tests
 )
+# npm: Debian's package, unless the nodejs installed already brings its own (NodeSource's nodejs
+# provides npm and conflicts with Debian's npm package, so asking for both would fail).
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

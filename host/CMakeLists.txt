@@ -45,3 +45,6 @@ target_sources(morphomap_engine PRIVATE src/model_schema.cpp src/model_migration
   "${CMAKE_CURRENT_BINARY_DIR}/model_schema_text.cpp")
 target_include_directories(morphomap_engine SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")
 install(FILES "${morphomap_model_schema}" DESTINATION "${CMAKE_INSTALL_DATADIR}/morphomap")
+
+# The studio's front end (TypeScript, bundled when node and npm are found).
+add_subdirectory(studio)

@@ -17,6 +17,7 @@ if(MORPHOMAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 add_subdirectory(integration)
+add_subdirectory(browser)   # the studio in headless Chromium (label browser)
 
 # A pack built out of tree against the installed SDK, loaded beside the built-in packs.
 add_test(NAME third_party_pack

@@ -1,0 +1,85 @@
+// Decoder of the binary geometry frame (docs/design/0016-studio.md, "Geometry is binary"):
+// little-endian, 4-byte aligned; every array is a zero-copy view into the message's buffer.
+
+export const FRAME_MAGIC = 0x314d4d46; // "FMM1" read as bytes F M M 1
+export const FLAG_CONNECTIVITY = 1;
+export const FLAG_COLOURS = 2;
+export const FLAG_POINTS = 4;
+export const FLAG_HIGHLIGHT = 8;
+const HEADER_BYTES = 40;
+export const NO_CLUSTER = 0xffffffff;
+
+export interface GeometryFrame {
+  frame: number;
+  flags: number;
+  topologyRevision: number;
+  vertexCount: number;
+  positions: Float32Array; // 3V
+  faceOffsets: Uint32Array | null; // F+1
+  corners: Uint32Array | null; // C vertex indices
+  faceCluster: Uint32Array | null; // F
+  facePiece: Uint32Array | null; // F
+  points: Float32Array | null; // 3P
+  highlight: Uint32Array | null; // H vertex indices
+  byteLength: number;
+}
+
+export class FrameDecodeError extends Error {}
+
+/** Decodes one binary message; throws FrameDecodeError when it does not fit the layout. */
+export function decodeGeometryFrame(buffer: ArrayBuffer): GeometryFrame {
+  if (buffer.byteLength < HEADER_BYTES) throw new FrameDecodeError(`frame of ${buffer.byteLength} bytes: shorter than its header`);
+  const head = new DataView(buffer, 0, HEADER_BYTES);
+  const magic = head.getUint32(0, true);
+  if (magic !== FRAME_MAGIC) throw new FrameDecodeError(`bad magic 0x${magic.toString(16)}`);
+  const flags = head.getUint32(4, true);
+  const frame = Number(head.getBigInt64(8, true));
+  const V = head.getUint32(16, true);
+  const F = head.getUint32(20, true);
+  const C = head.getUint32(24, true);
+  const P = head.getUint32(28, true);
+  const H = head.getUint32(32, true);
+  const topologyRevision = head.getUint32(36, true);
+
+  let offset = HEADER_BYTES;
+  const take = <T extends Float32Array | Uint32Array>(make: (b: ArrayBuffer, o: number, n: number) => T, n: number): T => {
+    const end = offset + n * 4;
+    if (end > buffer.byteLength) throw new FrameDecodeError(`frame ${frame}: ${buffer.byteLength} bytes, layout needs at least ${end}`);
+    const view = make(buffer, offset, n);
+    offset = end;
+    return view;
+  };
+  const f32 = (b: ArrayBuffer, o: number, n: number) => new Float32Array(b, o, n);
+  const u32 = (b: ArrayBuffer, o: number, n: number) => new Uint32Array(b, o, n);
+
+  const positions = take(f32, 3 * V);
+  const hasConnectivity = (flags & FLAG_CONNECTIVITY) !== 0;
+  const faceOffsets = hasConnectivity ? take(u32, F + 1) : null;
+  const corners = hasConnectivity ? take(u32, C) : null;
+  const hasColours = (flags & FLAG_COLOURS) !== 0;
+  const faceCluster = hasColours ? take(u32, F) : null;
+  const facePiece = hasColours ? take(u32, F) : null;
+  const points = (flags & FLAG_POINTS) !== 0 ? take(f32, 3 * P) : null;
+  const highlight = (flags & FLAG_HIGHLIGHT) !== 0 ? take(u32, H) : null;
+  return { frame, flags, topologyRevision, vertexCount: V, positions, faceOffsets, corners, faceCluster, facePiece, points, highlight, byteLength: buffer.byteLength };
+}
+
+/** Polygons (face offsets + corners) triangulated as fans: three vertex indices per triangle. */
+export function triangulateFans(faceOffsets: Uint32Array, corners: Uint32Array): Uint32Array {
+  const faces = faceOffsets.length - 1;
+  let triangles = 0;
+  for (let f = 0; f < faces; ++f) triangles += Math.max(0, faceOffsets[f + 1]! - faceOffsets[f]! - 2);
+  const out = new Uint32Array(triangles * 3);
+  let k = 0;
+  for (let f = 0; f < faces; ++f) {
+    const a = faceOffsets[f]!;
+    const b = faceOffsets[f + 1]!;
+    const first = corners[a]!;
+    for (let i = a + 1; i + 1 < b; ++i) {
+      out[k++] = first;
+      out[k++] = corners[i]!;
+      out[k++] = corners[i + 1]!;
+    }
+  }
+  return out;
+}

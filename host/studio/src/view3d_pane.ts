@@ -1,0 +1,318 @@
+// The 3D view: the current frame's mesh (three.js), an orbit camera, colour by cluster, piece or
+// plain, the AFS points and the last modification's vertices as overlays, and a slider over the
+// frames computed so far. Renders on demand only.
+
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import type { GeometryFrame } from "./geometry_frame";
+import { triangulateFans } from "./geometry_frame";
+import { FrameStore, type StoredFrame, type Topology } from "./frame_store";
+import { paletteColour } from "./palette";
+import { el } from "./dom";
+
+export type ColourMode = "cluster" | "piece" | "plain";
+
+export interface View3dStats {
+  framesReceived: number;
+  framesDrawn: number;
+  lastFrame: number;
+  firstFrameMs: number | null;
+  renders: number;
+  bytesReceived: number;
+  decodeMs: number;
+  uploadMs: number;
+  drawMs: number;
+}
+
+const BACKGROUND = 0x1d1f24;
+
+export class View3dPane {
+  readonly stats: View3dStats = {
+    framesReceived: 0, framesDrawn: 0, lastFrame: -1, firstFrameMs: null, renders: 0,
+    bytesReceived: 0, decodeMs: 0, uploadMs: 0, drawMs: 0,
+  };
+  readonly store = new FrameStore();
+  private renderer: THREE.WebGLRenderer | null = null;
+  private scene = new THREE.Scene();
+  private camera = new THREE.PerspectiveCamera(40, 1, 0.001, 1000);
+  private controls: OrbitControls | null = null;
+  private geometry = new THREE.BufferGeometry();
+  private colourMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, flatShading: true, side: THREE.DoubleSide, roughness: 0.8, metalness: 0 });
+  private plainMaterial = new THREE.MeshStandardMaterial({ color: 0xc9b8a0, flatShading: true, side: THREE.DoubleSide, roughness: 0.8, metalness: 0 });
+  private mesh = new THREE.Mesh(this.geometry, this.colourMaterial);
+  private pointsGeometry = new THREE.BufferGeometry();
+  private points = new THREE.Points(this.pointsGeometry, new THREE.PointsMaterial({ color: 0x7fd4ff, size: 4, sizeAttenuation: false }));
+  private highlightGeometry = new THREE.BufferGeometry();
+  private highlight = new THREE.Points(this.highlightGeometry, new THREE.PointsMaterial({ color: 0xff2bd6, size: 5, sizeAttenuation: false }));
+  private colourMode: ColourMode = "cluster";
+  private shownTopologySerial = -1;
+  private shownColourKey = "";
+  private shownVertexCount = -1;
+  private pending: StoredFrame | null = null;
+  private shown: StoredFrame | null = null;
+  private live: StoredFrame | null = null;
+  private pendingIsLive = false;
+  private followLive = true;
+  private fitted = false;
+  private frameRequested = false;
+  private readonly canvasHost: HTMLElement;
+  private readonly slider: HTMLInputElement;
+  private readonly frameLabel: HTMLElement;
+  private readonly note: HTMLElement;
+  private readonly showPoints: HTMLInputElement;
+  private readonly showHighlight: HTMLInputElement;
+  readonly webglError: string | null = null;
+
+  constructor(container: HTMLElement) {
+    container.classList.add("view3d");
+    const bar = container.appendChild(el("div", { class: "view3d-bar" }));
+    const mode = bar.appendChild(el("select", { title: "colour the faces by cluster, by connected piece, or plain", "data-testid": "colour-mode" })) as HTMLSelectElement;
+    for (const [v, t] of [["cluster", "by cluster"], ["piece", "by piece"], ["plain", "plain"]] as const) mode.appendChild(el("option", { value: v }, t));
+    mode.onchange = () => this.setColourMode(mode.value as ColourMode);
+    this.showPoints = checkbox(bar, "AFS points", "show the animation functions' points", false, () => this.refreshOverlays());
+    this.showHighlight = checkbox(bar, "last change", "highlight the vertices of the cells the last modification selected or created", true, () => this.refreshOverlays());
+    const fit = bar.appendChild(el("button", { title: "fit the camera to the mesh" }, "fit"));
+    fit.onclick = () => this.fitCamera();
+    this.slider = bar.appendChild(el("input", { type: "range", min: "0", max: "0", value: "0", class: "frame-slider", title: "frames computed so far", "data-testid": "frame-slider" })) as HTMLInputElement;
+    this.slider.oninput = () => this.showFrame(Number(this.slider.value));
+    this.frameLabel = bar.appendChild(el("span", { class: "frame-label" }, "no frame"));
+    this.note = bar.appendChild(el("span", { class: "view3d-note" }));
+    this.canvasHost = container.appendChild(el("div", { class: "view3d-canvas" }));
+
+    try {
+      this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, powerPreference: "high-performance" });
+    } catch (e) {
+      this.webglError = `no WebGL: ${String(e)}`;
+      this.canvasHost.appendChild(el("div", { class: "view3d-error" }, this.webglError));
+      return;
+    }
+    const r = this.renderer;
+    r.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    r.setClearColor(BACKGROUND);
+    r.domElement.dataset["testid"] = "view3d-canvas";
+    this.canvasHost.appendChild(r.domElement);
+    this.controls = new OrbitControls(this.camera, r.domElement);
+    this.controls.addEventListener("change", () => this.requestRender());
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 1.6));
+    const key = new THREE.DirectionalLight(0xffffff, 1.6);
+    key.position.set(1, 2, 3);
+    this.camera.add(key);
+    this.scene.add(this.camera);
+    this.mesh.frustumCulled = false;
+    this.points.frustumCulled = false;
+    this.highlight.frustumCulled = false;
+    this.points.visible = false;
+    this.scene.add(this.mesh, this.points, this.highlight);
+    this.camera.position.set(0, 0, 3);
+    new ResizeObserver(() => this.resize()).observe(this.canvasHost);
+    this.resize();
+  }
+
+  /** A frame from the server: stored, and drawn at the next animation frame when following. */
+  receive(g: GeometryFrame): void {
+    this.stats.framesReceived++;
+    this.stats.bytesReceived += g.byteLength;
+    if (g.frame <= this.stats.lastFrame && this.live && g.frame <= this.live.frame) {
+      // a rerun from frame 0 (or an earlier frame): the old frames are another run's
+      this.store.clear();
+    }
+    const stored = this.store.add(g);
+    this.stats.lastFrame = g.frame;
+    this.live = stored;
+    this.updateSlider();
+    if (this.followLive) {
+      this.pending = stored;
+      this.pendingIsLive = true;
+      this.requestRender();
+    }
+  }
+
+  /** The run went back to before frame 0 (restart, a new model). */
+  reset(): void {
+    this.store.clear();
+    this.live = null;
+    this.stats.lastFrame = -1;
+    this.followLive = true;
+    this.updateSlider();
+  }
+
+  setColourMode(mode: ColourMode): void {
+    this.colourMode = mode;
+    this.shownColourKey = "";
+    if (this.shown) this.pending = this.shown;
+    this.requestRender();
+  }
+
+  private showFrame(frame: number): void {
+    const live = this.live;
+    this.followLive = !!live && frame >= live.frame;
+    const stored = this.followLive ? live : this.store.get(frame);
+    if (!stored) {
+      this.note.textContent = `frame ${frame} was evicted (memory budget): showing the live frame`;
+      this.pending = live;
+    } else {
+      this.note.textContent = "";
+      this.pending = stored;
+    }
+    this.pendingIsLive = this.followLive;
+    this.requestRender();
+  }
+
+  private updateSlider(): void {
+    const lo = Number.isFinite(this.store.lowest) ? this.store.lowest : 0;
+    const hi = this.live ? this.live.frame : 0;
+    this.slider.min = String(lo);
+    this.slider.max = String(hi);
+    if (this.followLive) this.slider.value = String(hi);
+  }
+
+  requestRender(): void {
+    if (this.frameRequested || !this.renderer) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => {
+      this.frameRequested = false;
+      this.draw();
+    });
+  }
+
+  private draw(): void {
+    const r = this.renderer;
+    if (!r) return;
+    let newLiveFrame = false;
+    if (this.pending) {
+      const t0 = performance.now();
+      this.apply(this.pending);
+      this.stats.uploadMs += performance.now() - t0;
+      newLiveFrame = this.pendingIsLive;
+      this.pending = null;
+    }
+    const t1 = performance.now();
+    r.render(this.scene, this.camera);
+    this.stats.drawMs += performance.now() - t1;
+    this.stats.renders++;
+    if (newLiveFrame) {
+      this.stats.framesDrawn++;
+      if (this.stats.firstFrameMs === null) this.stats.firstFrameMs = performance.now();
+    }
+  }
+
+  /** Puts a stored frame into the geometry: positions in place when the count is unchanged. */
+  private apply(f: StoredFrame): void {
+    const g = this.geometry;
+    const V = f.vertexCount;
+    let pos = g.getAttribute("position") as THREE.BufferAttribute | undefined;
+    if (pos && this.shownVertexCount === V) {
+      (pos.array as Float32Array).set(f.positions);
+      pos.needsUpdate = true;
+    } else {
+      pos = new THREE.BufferAttribute(new Float32Array(f.positions), 3);
+      pos.setUsage(THREE.DynamicDrawUsage);
+      g.setAttribute("position", pos);
+      this.shownVertexCount = V;
+      this.shownTopologySerial = -1;
+      this.shownColourKey = "";
+    }
+    const topo = f.topology;
+    if (topo && topo.serial !== this.shownTopologySerial) {
+      const maxIndex = V;
+      const index = triangulateFans(topo.faceOffsets, topo.corners);
+      let ok = true;
+      for (let i = 0; i < index.length; ++i) if (index[i]! >= maxIndex) { ok = false; break; }
+      g.setIndex(ok ? new THREE.BufferAttribute(index, 1) : null);
+      this.shownTopologySerial = topo.serial;
+      this.shownColourKey = "";
+    } else if (!topo) {
+      g.setIndex(null);
+    }
+    const colourKey = `${this.colourMode}:${topo?.serial ?? -1}:${V}`;
+    if (colourKey !== this.shownColourKey) {
+      this.applyColours(topo, V);
+      this.shownColourKey = colourKey;
+    }
+    g.setDrawRange(0, topo ? Infinity : 0);
+    this.shown = f;
+    this.refreshOverlays();
+    this.frameLabel.textContent = `frame ${f.frame}${f === this.live ? " (live)" : ""}`;
+    if (!this.fitted && V > 0) {
+      this.fitCamera();
+      this.fitted = true;
+    }
+  }
+
+  private applyColours(topo: Topology | null, V: number): void {
+    const ids = !topo ? null : this.colourMode === "cluster" ? topo.faceCluster : this.colourMode === "piece" ? topo.facePiece : null;
+    if (!topo || !ids) {
+      this.mesh.material = this.plainMaterial;
+      this.geometry.deleteAttribute("color");
+      return;
+    }
+    const colours = new Float32Array(3 * V).fill(0.5);
+    const { faceOffsets, corners } = topo;
+    const F = faceOffsets.length - 1;
+    for (let f = 0; f < F; ++f) {
+      const c = paletteColour(ids[f]!);
+      for (let i = faceOffsets[f]!; i < faceOffsets[f + 1]!; ++i) {
+        const v = corners[i]!;
+        if (v < V) colours.set(c, 3 * v);
+      }
+    }
+    this.geometry.setAttribute("color", new THREE.BufferAttribute(colours, 3));
+    this.mesh.material = this.colourMaterial;
+  }
+
+  private refreshOverlays(): void {
+    const f = this.shown;
+    this.points.visible = this.showPoints.checked && !!f?.points;
+    if (f?.points && this.points.visible) {
+      this.pointsGeometry.setAttribute("position", new THREE.BufferAttribute(f.points, 3));
+    }
+    this.highlight.visible = this.showHighlight.checked && !!f?.highlight && f.highlight.length > 0;
+    if (f?.highlight && this.highlight.visible) {
+      const h = f.highlight;
+      const out = new Float32Array(3 * h.length);
+      for (let i = 0; i < h.length; ++i) {
+        const v = h[i]!;
+        if (3 * v + 2 < f.positions.length) out.set(f.positions.subarray(3 * v, 3 * v + 3), 3 * i);
+      }
+      this.highlightGeometry.setAttribute("position", new THREE.BufferAttribute(out, 3));
+    }
+    this.requestRender();
+  }
+
+  fitCamera(): void {
+    const pos = this.geometry.getAttribute("position");
+    if (!pos || !this.controls) return;
+    this.geometry.computeBoundingSphere();
+    const s = this.geometry.boundingSphere;
+    if (!s || !Number.isFinite(s.radius)) return;
+    const radius = Math.max(s.radius, 1e-3);
+    const dist = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.1;
+    this.controls.target.copy(s.center);
+    this.camera.position.copy(s.center).add(new THREE.Vector3(0.25, -0.35, 1).normalize().multiplyScalar(dist));
+    this.camera.near = dist / 1000;
+    this.camera.far = dist * 100;
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+    this.requestRender();
+  }
+
+  private resize(): void {
+    const r = this.renderer;
+    if (!r) return;
+    const w = Math.max(1, this.canvasHost.clientWidth);
+    const h = Math.max(1, this.canvasHost.clientHeight);
+    r.setSize(w, h, true);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+}
+
+function checkbox(parent: HTMLElement, label: string, title: string, checked: boolean, onChange: () => void): HTMLInputElement {
+  const l = parent.appendChild(el("label", { title, class: "check" }));
+  const box = l.appendChild(el("input", { type: "checkbox" })) as HTMLInputElement;
+  box.checked = checked;
+  box.onchange = onChange;
+  l.appendChild(document.createTextNode(label));
+  return box;
+}
