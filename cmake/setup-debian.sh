@@ -10,7 +10,7 @@ packages=(
   nlohmann-json3-dev libglm-dev libopenmesh-dev libpugixml-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev                 # tests and benchmarks
   libcgal-dev                                                # tests and benchmarks only (the oracle)
-  libosmesa6-dev libgl-dev zlib1g-dev libgif-dev             # morphomap render (offscreen OpenGL, PNG, GIF)
+  libosmesa6-dev libgl-dev libpng-dev libgif-dev             # morphomap render (offscreen OpenGL, PNG, GIF)
   libvalijson-dev                                            # the model file's JSON Schema (header-only)
   nodejs chromium                                            # the studio: its front end's build, the browser tests
 )

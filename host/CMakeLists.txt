@@ -16,10 +16,10 @@ morphomap_target_warnings(morphomap)
 install(TARGETS morphomap EXPORT MorphoMapTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `morphomap render`: offscreen OpenGL through Mesa's OSMesa (no display, no GPU needed), PNGs
-# through zlib. A library, so the tests render too.
+# through libpng. A library, so the tests render too.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
 add_library(morphomap_render STATIC
   src/render/image.cpp src/render/png.cpp src/render/digit_font.cpp src/render/contact_sheet.cpp
   src/render/frame_files.cpp src/render/render_mesh.cpp src/render/camera.cpp
@@ -28,7 +28,7 @@ add_library(morphomap_render STATIC
 target_include_directories(morphomap_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(morphomap_render
   PUBLIC morphomap_sdk CLI11::CLI11
-  PRIVATE PkgConfig::OSMESA ZLIB::ZLIB GIF::GIF nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::OSMESA PNG::PNG GIF::GIF nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_render)
 target_link_libraries(morphomap PRIVATE morphomap_render)
 

@@ -16,7 +16,7 @@ else()
 endif()
 
 morphomap_add_test(codegen_tests SOURCES codegen_test.cpp LINK morphomap_codegen_lib)
-morphomap_add_test(render_tests SOURCES render_test.cpp run_render_test.cpp LINK morphomap_render GIF::GIF)
+morphomap_add_test(render_tests SOURCES render_test.cpp run_render_test.cpp LINK morphomap_render GIF::GIF ZLIB::ZLIB)
 morphomap_add_test(motion_tests SOURCES motion_test.cpp simulator_test.cpp LINK TBB::tbb)
 add_test(NAME motion_cli_info COMMAND morphomap motion info ${CMAKE_CURRENT_SOURCE_DIR}/motion_data/two_points.csv --json)
 set_tests_properties(motion_cli_info PROPERTIES PASS_REGULAR_EXPRESSION "\"points\": 2,[^}]*\"frames\": 2,[^}]*\"dimension\": 2")

@@ -213,8 +213,8 @@ TEST(Render, RendersAreDeterministic) {
   EXPECT_EQ(encode_png(first), encode_png(second));
 }
 
-// A small PNG reader for what encode_png writes: checks the signature, every chunk's CRC and the
-// IHDR, inflates the IDATs and undoes filter 0.
+// A small PNG reader of our own over zlib, independent of libpng which writes the files: checks
+// the signature, every chunk's CRC and the IHDR, inflates the IDATs and undoes the five filters.
 struct DecodedPng {
   std::uint32_t width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
@@ -226,7 +226,7 @@ std::uint32_t be32(const std::uint8_t* p) {
          p[3];
 }
 
-DecodedPng decode_png(const std::vector<std::uint8_t>& file) {
+DecodedPng decode_independently(const std::vector<std::uint8_t>& file) {
   static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   DecodedPng out;
   EXPECT_GE(file.size(), 8u);
@@ -264,10 +264,21 @@ DecodedPng decode_png(const std::vector<std::uint8_t>& file) {
   EXPECT_EQ(uncompress(raw.data(), &raw_size, packed.data(), static_cast<uLong>(packed.size())),
             Z_OK);
   EXPECT_EQ(raw_size, raw.size());
+  const std::size_t stride = row - 1;
+  out.rgba.assign(stride * out.height, 0);
   for (std::uint32_t y = 0; y < out.height; ++y) {
-    EXPECT_EQ(raw[y * row], 0) << "filter of row " << y;
-    out.rgba.insert(out.rgba.end(), raw.begin() + static_cast<std::ptrdiff_t>(y * row + 1),
-                    raw.begin() + static_cast<std::ptrdiff_t>((y + 1) * row));
+    const std::uint8_t filter = raw[y * row];
+    EXPECT_LE(filter, 4) << "filter of row " << y;
+    const std::uint8_t* in = &raw[y * row + 1];
+    std::uint8_t* now = &out.rgba[y * stride];
+    const std::uint8_t* up = y ? now - stride : nullptr;
+    for (std::size_t x = 0; x < stride; ++x) {
+      const int a = x >= 4 ? now[x - 4] : 0, b = up ? up[x] : 0, c = up && x >= 4 ? up[x - 4] : 0;
+      const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+      const int paeth = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      const int predicted[5] = {0, a, b, (a + b) / 2, paeth};
+      now[x] = static_cast<std::uint8_t>(in[x] + predicted[filter <= 4 ? filter : 0]);
+    }
   }
   return out;
 }
@@ -277,17 +288,40 @@ TEST(Png, OutputDecodesToTheSamePixels) {
   for (int x = 0; x < image.width; ++x)
     image.set(x, x % image.height, {255, static_cast<std::uint8_t>(x * 7), 0, 128});
   const auto bytes = encode_png(image);
-  const DecodedPng png = decode_png(bytes);
+  const DecodedPng png = decode_independently(bytes);
   EXPECT_EQ(png.width, 37u);
   EXPECT_EQ(png.height, 11u);
   EXPECT_TRUE(png.ended);
   EXPECT_EQ(png.rgba, image.pixels);
 }
 
+TEST(Png, TheReaderRoundTripsAndRefusesDamagedOrHugeFiles) {
+  Image image(19, 7, {0, 0, 0, 255});
+  for (int x = 0; x < image.width; ++x) image.set(x, x % image.height, {200, 100, 50, 255});
+  auto bytes = encode_png(image);
+  EXPECT_EQ(morphomap::render::decode_png(bytes), image);
+  auto damaged = bytes;
+  damaged.resize(damaged.size() / 2);
+  EXPECT_THROW(morphomap::render::decode_png(damaged), PngError);
+  // the IHDR's width (bytes 16..19) claims 100000 pixels, within libpng's own limit; the CRC is
+  // fixed so that only the size is wrong
+  auto huge = bytes;
+  const std::uint8_t wide[4] = {0x00, 0x01, 0x86, 0xA0};
+  std::copy(wide, wide + 4, huge.begin() + 16);
+  const uLong crc = crc32(0L, &huge[12], 17);
+  for (int i = 0; i < 4; ++i) huge[29 + i] = static_cast<std::uint8_t>(crc >> (24 - 8 * i));
+  try {
+    morphomap::render::decode_png(huge);
+    FAIL() << "a PNG claiming 100000 pixels a row was read";
+  } catch (const PngError& e) {
+    EXPECT_NE(std::string(e.what()).find("pixels"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Png, ARenderDecodes) {
   const Image image =
       draw(make_render_mesh(unit_square()), front_camera(2.0f), plain_options(50, 40));
-  const DecodedPng png = decode_png(encode_png(image));
+  const DecodedPng png = decode_independently(encode_png(image));
   EXPECT_EQ(png.width, 50u);
   EXPECT_EQ(png.height, 40u);
   EXPECT_EQ(png.rgba, image.pixels);
@@ -385,7 +419,7 @@ TEST(RenderJob, RendersARunDirectoryWithASheet) {
   std::ifstream in(*result.sheet_file, std::ios::binary);
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
-  const DecodedPng sheet = decode_png(bytes);
+  const DecodedPng sheet = decode_independently(bytes);
   const SheetLayout layout;
   EXPECT_EQ(sheet.width,
             static_cast<std::uint32_t>(2 * 48 + 3 * layout.padding));  // 3 tiles: 2 columns

@@ -1,7 +1,6 @@
 #pragma once
-// A PNG writer of our own over zlib (8-bit RGBA, no interlace, filter "none" on every row):
-// enough for renders and contact sheets, and simple enough that the output is the same bytes for
-// the same image on every machine with the same zlib (the tests rely on that).
+// PNG files of renders and contact sheets (8-bit RGBA), through libpng's simplified API: the same
+// bytes for the same image with the same libpng, which the tests rely on.
 
 #include <cstdint>
 #include <filesystem>
@@ -19,7 +18,9 @@ class PngError : public std::runtime_error {
 
 /// The PNG file of the image, in memory.
 std::vector<std::uint8_t> encode_png(const Image& image);
-/// encode_png + write; throws PngError naming the file when it cannot be written.
+/// encode_png, then written whole (write_atomically); throws PngError naming the file.
 void write_png(const std::filesystem::path& file, const Image& image);
+/// A PNG file in memory back to 8-bit RGBA (any colour type libpng reads); throws PngError.
+Image decode_png(const std::vector<std::uint8_t>& bytes);
 
 }  // namespace morphomap::render
