@@ -23,7 +23,7 @@ import { baseName, findPort, indexSpecs } from "./specs";
 import { buildModel, wiredOutlets, UNPLACED_LINE, type GraphModel } from "./model";
 import { dropTarget, layout } from "./layout";
 import { EMPTY_RUN, GraphCache, indexRun } from "./overlay";
-import { nodeTypes } from "./nodes";
+import { LOW_ZOOM, nodeTypes } from "./nodes";
 import { edgeTypes } from "./edges";
 import { Palette, PALETTE_MIME } from "./palette";
 import { Legend } from "./legend";
@@ -34,7 +34,6 @@ import * as edits from "./edits";
 let clipboard: edits.Clip | null = null;
 
 const EMPTY_DOC: ModelDoc = {};
-const LOW_ZOOM = 0.5;
 
 type Studio = { graphReady?: boolean; graphNodeCount?: number; graphStepCount?: number };
 function studio(): Studio {

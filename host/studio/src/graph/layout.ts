@@ -1,6 +1,7 @@
 // Positions: one lane per line, top to bottom in execution order, the steps of a line left to
 // right. A line's step moves right of the boxes of earlier lines that feed it (so wires go
 // left to right down the lanes); a long line wraps into rows instead.
+import { Position, type NodeHandle } from "@xyflow/react";
 import type { BoxModel, GraphModel } from "./model";
 import { outerPorts, type OuterPorts } from "./collapse";
 
@@ -155,4 +156,30 @@ export function dropTarget(m: GraphModel, lay: Layout, x: number, y: number, mov
     }
   }
   return { line: lane.name, before };
+}
+
+/**
+ * Where a box's handles are, for React Flow's `handles`: edges are drawn from these without
+ * measuring the DOM, so a box drawn simplified (no handles, at low zoom) or not yet drawn
+ * still has its wires. Must match the CSS (.mm-handle 10 px, centred on the box's border).
+ */
+export function boxHandles(b: BoxModel, w: number): NodeHandle[] {
+  const hs: NodeHandle[] = [];
+  b.inlets.forEach((p, i) => hs.push({ id: p.name, type: "target", position: Position.Left, x: -5, y: portTop(b, i) - 5, width: 10, height: 10 }));
+  b.outlets.forEach((p, i) => hs.push({ id: p.name, type: "source", position: Position.Right, x: w - 5, y: portTop(b, i) - 5, width: 10, height: 10 }));
+  hs.push({ id: "__jo", type: "source", position: Position.Top, x: w * 0.7 - 2, y: -2, width: 4, height: 4 });
+  hs.push({ id: "__ji", type: "target", position: Position.Top, x: w * 0.3 - 2, y: -2, width: 4, height: 4 });
+  return hs;
+}
+
+export function collapsedHandles(p: OuterPorts, w: number): NodeHandle[] {
+  const top = (i: number) => SIZE.header + i * SIZE.row + SIZE.row / 2;
+  const hs: NodeHandle[] = [];
+  p.inlets.forEach((q, i) => hs.push({ id: q.id, type: "target", position: Position.Left, x: -5, y: top(i) - 5, width: 10, height: 10 }));
+  p.outlets.forEach((q, i) => hs.push({ id: q.id, type: "source", position: Position.Right, x: w - 5, y: top(i) - 5, width: 10, height: 10 }));
+  return hs;
+}
+
+export function laneHandles(w: number): NodeHandle[] {
+  return [{ id: "__end", type: "target", position: Position.Top, x: w - 10, y: 24, width: 4, height: 4 }];
 }

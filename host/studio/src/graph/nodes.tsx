@@ -1,7 +1,7 @@
 // The custom nodes: a component box (ports, state badges, family band, run state), a lane
 // (one per process line, behind its boxes) and a collapsed line (one box with its outer ports).
 import { memo, useContext, useState, type KeyboardEvent, type MouseEvent } from "react";
-import { Handle, Position, type NodeProps } from "@xyflow/react";
+import { Handle, Position, useStore, type NodeProps, type ReactFlowState } from "@xyflow/react";
 import { ActionsContext, type BoxNode as BoxNodeT, type CollapsedNode as CollapsedNodeT, type LaneNode as LaneNodeT, type BoxRun } from "./types";
 import { familyColour, familyLabel, portColour } from "./specs";
 import { badgesHeight, portTop, SIZE } from "./layout";
@@ -122,7 +122,26 @@ function Ports({ instance, inlets, outlets, top }: { instance: string; inlets: P
   );
 }
 
-export const BoxNode = memo(function BoxNode({ data, selected }: NodeProps<BoxNodeT>) {
+/** Below this zoom boxes are drawn simplified: the title and the run state, no ports or labels. */
+export const LOW_ZOOM = 0.45;
+const isLow = (s: ReactFlowState) => s.transform[2] < LOW_ZOOM;
+
+export const BoxNode = memo(function BoxNode(props: NodeProps<BoxNodeT>) {
+  const low = useStore(isLow);
+  return low ? <LowBox {...props} /> : <FullBox {...props} />;
+});
+
+function LowBox({ data, selected }: NodeProps<BoxNodeT>) {
+  const { box, run } = data;
+  return (
+    <div className={boxClass(run, !!selected, box.synthetic) + " mm-lowbox"} data-testid={box.synthetic ? `step-${box.name}` : `box-${box.name}`} style={{ borderLeftColor: familyColour(box.family) }}>
+      <div className="mm-low-title">{box.name}</div>
+      {run.bp !== "none" && <span className={`mm-bp mm-bp-${run.bp} mm-low-bp`} />}
+    </div>
+  );
+}
+
+function FullBox({ data, selected }: NodeProps<BoxNodeT>) {
   const actions = useContext(ActionsContext);
   const { box, run } = data;
   const fam = familyColour(box.family);
@@ -181,7 +200,7 @@ export const BoxNode = memo(function BoxNode({ data, selected }: NodeProps<BoxNo
       <Handle type="target" position={Position.Top} id="__ji" className="mm-jh mm-ji" isConnectable={false} />
     </div>
   );
-});
+}
 
 export const LaneNode = memo(function LaneNode({ data }: NodeProps<LaneNodeT>) {
   const actions = useContext(ActionsContext);
@@ -202,7 +221,7 @@ export const LaneNode = memo(function LaneNode({ data }: NodeProps<LaneNodeT>) {
           {lane.collapsed ? "▸ expand" : "▾ collapse"}
         </button>
       </div>
-      <Handle type="target" position={Position.Right} id="__end" className="mm-jh mm-end" isConnectable={false} />
+      <Handle type="target" position={Position.Top} id="__end" className="mm-jh mm-end" isConnectable={false} />
     </div>
   );
 });

@@ -5,7 +5,7 @@ import { MarkerType } from "@xyflow/react";
 import type { ValueSummary } from "../protocol";
 import type { RunView } from "../graph_api";
 import type { GraphModel } from "./model";
-import type { Layout } from "./layout";
+import { boxHandles, collapsedHandles, laneHandles, type Layout } from "./layout";
 import { NO_RUN, type AnyEdge, type AnyNode, type BoxData, type BoxRun, type CollapsedData, type LaneData, type WireData, type BreakpointState } from "./types";
 
 export interface RunIndex {
@@ -95,6 +95,8 @@ export class GraphCache {
           width: lane.w,
           height: lane.h,
           data: { lane, selected: sel },
+          handles: laneHandles(lane.w),
+          measured: { width: lane.w, height: lane.h },
           draggable: false,
           selectable: false,
           connectable: false,
@@ -117,7 +119,7 @@ export class GraphCache {
       const od = old?.data as CollapsedData | undefined;
       const data: CollapsedData = od && od.ports === c.ports && sameRun(od.run, run) ? od : { line, ports: c.ports, count: inside.length, run };
       if (old && old.data === data && old.position.x === c.rect.x && old.position.y === c.rect.y) put(old);
-      else put({ id, type: "collapsed", position: { x: c.rect.x, y: c.rect.y }, width: c.rect.w, height: c.rect.h, data, draggable: false, connectable: false });
+      else put({ id, type: "collapsed", position: { x: c.rect.x, y: c.rect.y }, width: c.rect.w, height: c.rect.h, data, handles: collapsedHandles(c.ports, c.rect.w), measured: { width: c.rect.w, height: c.rect.h }, draggable: false, connectable: false });
     }
     for (const [name, rect] of lay.boxes) {
       const box = m.boxes.get(name)!;
@@ -135,11 +137,14 @@ export class GraphCache {
           width: rect.w,
           height: rect.h,
           data,
+          handles: od && od.box === box && old?.handles ? old.handles : boxHandles(box, rect.w),
           selected: sel,
           draggable: !box.synthetic,
           connectable: !box.synthetic,
           deletable: !box.synthetic,
-          ...(old?.measured ? { measured: old.measured } : {}),
+          // measured as laid out: React Flow then never measures the DOM for these boxes and
+          // keeps `handles` as the handle bounds (a simplified box has no handle elements)
+          measured: { width: rect.w, height: rect.h },
         });
     }
     this.nodes = seen;
