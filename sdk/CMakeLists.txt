@@ -18,7 +18,8 @@ target_include_directories(morphomap_sdk PUBLIC
 target_link_libraries(morphomap_sdk
   PUBLIC glm::glm OpenMeshCore Boost::headers
   PRIVATE TBB::tbb Threads::Threads)
-target_link_libraries(morphomap_sdk PRIVATE nlohmann_json::nlohmann_json)  # scene files (motion/)
+target_link_libraries(morphomap_sdk PRIVATE nlohmann_json::nlohmann_json  # scene files (motion/)
+  pugixml::pugixml)                                                     # VTK files (geometry/)
 # Boost.DLL on std::filesystem: packs need no Boost.Filesystem library.
 target_compile_definitions(morphomap_sdk PUBLIC BOOST_DLL_USE_STD_FS)
 morphomap_target_warnings(morphomap_sdk)

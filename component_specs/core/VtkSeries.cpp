@@ -1,48 +1,11 @@
 // @helpers
-#include <charconv>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <utility>
 
 #include "morphomap/geometry/mesh_export.hpp"
-#include "morphomap/io/write_atomically.hpp"
+#include "morphomap/geometry/vtk_export.hpp"
 #include "morphomap/topology/traversal.hpp"
-
-namespace {
-
-void append_number(std::string& out, auto value) {
-  char text[48];
-  out.append(text, std::to_chars(text, text + sizeof text, value).ptr);
-}
-
-// One value of a data array: the number and a separator.
-void append_value(std::string& out, auto value) {
-  append_number(out, value);
-  out.push_back(' ');
-}
-
-void append_escaped(std::string& out, const std::string& text) {
-  for (const char c : text) switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out.push_back(c);
-    }
-}
-
-
-}  // namespace
 
 // @members
 std::shared_ptr<void> extraction_;  // a morphomap::MeshExtraction (declared in the snippet only)
@@ -51,7 +14,10 @@ std::size_t seen_darts_ = 0;
 const morphomap::GMap* seen_map_ = nullptr;
 std::vector<std::int64_t> component_of_dart_;  // per dart: its connected component, by topology
 std::vector<std::pair<long long, double>> written_;  // (frame, time) of every file of this run
-std::string text_;                                   // the file being written, reused
+// the arrays of the file being written, reused from frame to frame
+std::vector<float> points_, displacement_;
+std::vector<std::uint32_t> offsets_, corners_;
+std::vector<std::int64_t> vertex_cell_, cluster_, component_;
 
 // @process
 const TopologyEvents& events = gmap.events();
@@ -91,93 +57,55 @@ const unsigned cluster_dim = clusters.cell_dimension();
 const bool clustered = !clusters.empty() && gmap.has_cell_ids(cluster_dim);
 const bool has_rest = gmap.has_attribute(kVertex, "rest_position");
 
-text_.clear();
-text_ +=
-    "<?xml version=\"1.0\"?>\n"
-    "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-    "<UnstructuredGrid>\n<Piece NumberOfPoints=\"";
-append_number(text_, mesh.n_vertices());
-text_ += "\" NumberOfCells=\"";
-append_number(text_, mesh.n_faces());
-text_ +=
-    "\">\n<PointData>\n"
-    "<DataArray type=\"Int64\" Name=\"vertex_cell\" format=\"ascii\">\n";
-for (const std::uint32_t c : vertex_cells) append_value(text_, c);
-text_ += "\n</DataArray>\n";
-if (has_rest) {
-  auto rest = gmap.attribute<glm::vec3>(kVertex, "rest_position");
-  const auto& rest_of = rest.column().values();
-  text_ +=
-      "<DataArray type=\"Float32\" Name=\"displacement\" NumberOfComponents=\"3\" "
-      "format=\"ascii\">\n";
-  for (std::size_t v = 0; v < vertex_cells.size(); ++v) {
-    const auto p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)));
-    const glm::vec3& r = rest_of[vertex_cells[v]];
-    for (int axis = 0; axis < 3; ++axis) append_value(text_, p[axis] - r[axis]);
-  }
-  text_ += "\n</DataArray>\n";
-}
-text_ +=
-    "</PointData>\n<CellData>\n"
-    "<DataArray type=\"Int64\" Name=\"cluster\" format=\"ascii\">\n";
-// the face's cluster: the first cluster of the cell (of the clusters' dimension) it bounds
-for (const Dart d : face_darts) {
-  std::int64_t cluster = -1;
-  if (clustered) {
-    const auto of = clusters.clusters_of_cell(gmap.cell_id(cluster_dim, d));
-    if (!of.empty()) cluster = of.front();
-  }
-  append_value(text_, cluster);
-}
-text_ += "\n</DataArray>\n<DataArray type=\"Int64\" Name=\"component\" format=\"ascii\">\n";
-for (const Dart d : face_darts) append_value(text_, component_of_dart_[d]);
-text_ +=
-    "\n</DataArray>\n</CellData>\n<Points>\n"
-    "<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+points_.assign(mesh.n_vertices() * 3, 0.0f);
 for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
   const auto p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)));
-  for (int axis = 0; axis < 3; ++axis) append_value(text_, p[axis]);
+  for (int axis = 0; axis < 3; ++axis) points_[3 * v + static_cast<std::size_t>(axis)] = p[axis];
 }
-text_ +=
-    "\n</DataArray>\n</Points>\n<Cells>\n"
-    "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-for (const auto f : mesh.faces())
-  for (const auto v : mesh.fv_range(f)) append_value(text_, v.idx());
-text_ += "\n</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-std::size_t corners = 0;
+offsets_.assign(1, 0);
+corners_.clear();
 for (const auto f : mesh.faces()) {
-  corners += f.valence();
-  append_value(text_, corners);
+  for (const auto v : mesh.fv_range(f)) corners_.push_back(static_cast<std::uint32_t>(v.idx()));
+  offsets_.push_back(static_cast<std::uint32_t>(corners_.size()));
 }
-// VTK cell types: 5 triangle, 9 quad, 7 any other polygon
-text_ += "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-for (const auto f : mesh.faces()) {
-  const auto valence = f.valence();
-  append_value(text_, valence == 3 ? 5 : valence == 4 ? 9 : 7);
+VtkSurface surface{points_, offsets_, corners_, {}, {}};
+vertex_cell_.assign(vertex_cells.begin(), vertex_cells.end());
+surface.point_data.push_back({"vertex_cell", 1, std::span<const std::int64_t>(vertex_cell_)});
+if (has_rest) {
+  const auto& rest_of = gmap.attribute<glm::vec3>(kVertex, "rest_position").column().values();
+  displacement_.resize(points_.size());
+  for (std::size_t v = 0; v < vertex_cells.size(); ++v)
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      displacement_[3 * v + axis] =
+          points_[3 * v + axis] - rest_of[vertex_cells[v]][static_cast<int>(axis)];
+  surface.point_data.push_back({"displacement", 3, std::span<const float>(displacement_)});
 }
-text_ += "\n</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+// the face's cluster: the first cluster of the cell (of the clusters' dimension) it bounds
+cluster_.assign(face_darts.size(), -1);
+component_.resize(face_darts.size());
+for (std::size_t f = 0; f < face_darts.size(); ++f) {
+  if (clustered) {
+    const auto of = clusters.clusters_of_cell(gmap.cell_id(cluster_dim, face_darts[f]));
+    if (!of.empty()) cluster_[f] = of.front();
+  }
+  component_[f] = component_of_dart_[face_darts[f]];
+}
+surface.cell_data.push_back({"cluster", 1, std::span<const std::int64_t>(cluster_)});
+surface.cell_data.push_back({"component", 1, std::span<const std::int64_t>(component_)});
 
 char number[32];
 std::snprintf(number, sizeof number, "_%04lld", frame.current);
-const std::string file_name = param.prefix + number + ".vtu";
-write_atomically(context.output_dir() / file_name, text_);
+write_vtu(context.output_dir() / (param.prefix + number + ".vtu"), surface);
 
 // the collection names every frame written so far, so a run stopped later still loads
 written_.emplace_back(frame.current, static_cast<double>(frame.current) / frame.rate);
-text_.clear();
-text_ +=
-    "<?xml version=\"1.0\"?>\n"
-    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+std::vector<VtkSeriesEntry> entries;
+entries.reserve(written_.size());
 for (const auto& [f, time] : written_) {
   std::snprintf(number, sizeof number, "_%04lld", f);
-  text_ += "<DataSet timestep=\"";
-  append_number(text_, time);
-  text_ += "\" group=\"\" part=\"0\" file=\"";
-  append_escaped(text_, param.prefix + number + ".vtu");
-  text_ += "\"/>\n";
+  entries.push_back({time, param.prefix + number + ".vtu"});
 }
-text_ += "</Collection>\n</VTKFile>\n";
-write_atomically(context.output_dir() / (param.prefix + ".pvd"), text_);
+write_pvd(context.output_dir() / (param.prefix + ".pvd"), entries);
 
 // @save
 // The extraction is a cache rebuilt on a miss; the frames written so far make the .pvd.

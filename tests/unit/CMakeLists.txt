@@ -16,6 +16,7 @@ else()
 endif()
 
 morphomap_add_test(codegen_tests SOURCES codegen_test.cpp LINK morphomap_codegen_lib)
+find_package(ZLIB REQUIRED)  # the render tests read PNGs back with a decoder of their own
 morphomap_add_test(render_tests SOURCES render_test.cpp run_render_test.cpp LINK morphomap_render GIF::GIF ZLIB::ZLIB)
 morphomap_add_test(motion_tests SOURCES motion_test.cpp simulator_test.cpp LINK TBB::tbb)
 add_test(NAME motion_cli_info COMMAND morphomap motion info ${CMAKE_CURRENT_SOURCE_DIR}/motion_data/two_points.csv --json)
