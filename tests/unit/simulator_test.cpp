@@ -192,6 +192,10 @@ TEST(SceneJson, ReadsBuildersMassesLinksAndNamesTheCulprit) {
   EXPECT_EQ(pointer_of(R"({"masses": [{"position": [0,0,0]}, {"position": [1,0,0]}],
                            "links": [{"type": "cohesive", "masses": [0, 1]}]})"),
             "/links/0/break_elongation");
+  // RFC 6901: '~' is written ~0 and '/' ~1 inside a token
+  EXPECT_EQ(pointer_of(R"({"builders": [{"type": "cloth", "a/b~c": 3}]})"), "/builders/0/a~1b~0c");
+  EXPECT_EQ(pointer_of(R"({"masses": [{"position": [0,0,0]}], "groups": {"x/y": 7}})"),
+            "/groups/x~1y");
   EXPECT_EQ(pointer_of("{"), "");
 }
 

@@ -20,17 +20,9 @@ using nlohmann::json;
 constexpr const char* kBuilders =
     "\"cloth\", \"lattice\", \"thick_plate\", \"deformable_box\" or \"two_tetrahedra\"";
 
-std::string escape(const std::string& key) {
-  std::string out;
-  for (const char c : key) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
+// A JSON pointer one key below `at`, escaped as RFC 6901 says (nlohmann's json_pointer does it).
+std::string below(const std::string& at, const std::string& key) {
+  return (json::json_pointer(at) / key).to_string();
 }
 
 // The scene's own numbering ("/links/12/damping") back to the document's: the builders' masses
@@ -65,7 +57,7 @@ class SceneReader {
       if (known) continue;
       std::string list;
       for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(at + "/" + escape(key), "unknown key; expected one of " + list);
+      fail(below(at, key), "unknown key; expected one of " + list);
     }
   }
 
@@ -414,7 +406,7 @@ class SceneReader {
       const auto& groups = doc["groups"];
       if (!groups.is_object()) fail("/groups", "expected {\"name\": [mass, ...], ...}");
       for (const auto& [name, members] : groups.items()) {
-        const std::string p = "/groups/" + escape(name);
+        const std::string p = below("/groups", name);
         if (!members.is_array()) fail(p, "expected an array of masses");
         PointGroup g{name, {}};
         for (std::size_t i = 0; i < members.size(); ++i)
