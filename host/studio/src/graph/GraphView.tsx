@@ -72,33 +72,35 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
   const live = useRef({ doc, model, lay, selected, selectedEdges, selectedLine, runIdx, host });
   live.current = { doc, model, lay, selected, selectedEdges, selectedLine, runIdx, host };
 
-  const rebuild = useCallback(() => {
-    const l = live.current;
-    setNodes(cache.current.buildNodes(l.model, l.lay, l.runIdx, l.selected, l.selectedLine));
-  }, []);
-
-  useEffect(() => {
-    setNodes(cache.current.buildNodes(model, lay, runIdx, selected, selectedLine));
-  }, [model, lay, runIdx, selected, selectedLine]);
-  useEffect(() => {
-    setEdges(cache.current.buildEdges(model, lay, runIdx, selectedEdges));
-  }, [model, lay, runIdx, selectedEdges]);
-
-  // selection the shell asked for (reveal) or an edit made (paste, rename), applied once the model has the names
+  // React Flow's nodes own the selection (a click, a rubber band); selRef mirrors it, and a
+  // selection made here (a paste, a rename, reveal) is written into the nodes, never fed back
+  // through state, so the two cannot chase each other.
+  const selRef = useRef<ReadonlySet<string>>(new Set());
+  const selEdgesRef = useRef<ReadonlySet<string>>(new Set());
   const pendingSelect = useRef<string[] | null>(null);
   const reported = useRef<string | null>(null);
+
+  const rebuild = useCallback(() => {
+    const l = live.current;
+    setNodes(cache.current.buildNodes(l.model, l.lay, l.runIdx, selRef.current, l.selectedLine));
+  }, []);
+
   useEffect(() => {
     const p = pendingSelect.current;
     if (p && p.every((n) => model.boxes.has(n))) {
       pendingSelect.current = null;
-      setSelected(new Set(p));
+      selRef.current = new Set(p);
     }
-    // forget selected boxes that are gone
-    setSelected((s) => {
-      const kept = new Set([...s].filter((n) => model.boxes.has(n)));
-      return kept.size === s.size ? s : kept;
-    });
-  }, [model]);
+    setNodes(cache.current.buildNodes(model, lay, runIdx, selRef.current, selectedLine));
+  }, [model, lay, runIdx, selectedLine]);
+  useEffect(() => {
+    setEdges(cache.current.buildEdges(model, lay, runIdx, selEdgesRef.current));
+  }, [model, lay, runIdx]);
+
+  const selectBoxes = useCallback((names: readonly string[]) => {
+    selRef.current = new Set(names);
+    rebuild();
+  }, [rebuild]);
 
   // watch every wired outlet
   const watched = useRef<string>("\u0000");
@@ -144,7 +146,7 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
     }
     const r = lay.boxes.get(reveal.instance);
     reported.current = reveal.instance;
-    setSelected(new Set([reveal.instance]));
+    selectBoxes([reveal.instance]);
     if (r) void rf.setCenter(r.x + r.w / 2, r.y + r.h / 2, { zoom: Math.max(rf.getZoom(), 0.9), duration: 250 });
     // eslint-disable-next-line react-hooks/exhaustive-deps
   }, [reveal, lay]);
@@ -233,8 +235,10 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
 
   const onSelectionChange = useCallback(({ nodes: ns, edges: es }: OnSelectionChangeParams) => {
     const boxes = new Set(ns.filter((n) => n.type === "box").map((n) => n.id));
+    selRef.current = boxes;
     setSelected((s) => (sameSet(s, boxes) ? s : boxes));
     const wires = new Set(es.filter((e) => e.type === "wire").map((e) => e.id));
+    selEdgesRef.current = wires;
     setSelectedEdges((s) => (sameSet(s, wires) ? s : wires));
     const one = boxes.size === 1 ? [...boxes][0]! : boxes.size === 0 ? null : [...boxes][0]!;
     if (one !== reported.current) {
@@ -320,14 +324,16 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
       const t = e.target as HTMLElement;
       if (t.tagName === "INPUT" || t.tagName === "TEXTAREA" || t.isContentEditable) return;
       const l = live.current;
-      const boxes = [...l.selected].filter((n) => !l.model.boxes.get(n)?.synthetic && l.doc.components?.[n]);
+      // the store's selection, not the state's: a key pressed right after a click sees it
+      const selectedNow = rf.getNodes().filter((n) => n.selected && n.type === "box").map((n) => n.id);
+      const boxes = selectedNow.filter((n) => !l.model.boxes.get(n)?.synthetic && l.doc.components?.[n]);
       const mod = e.ctrlKey || e.metaKey;
       if (e.key === "Delete" || e.key === "Backspace") {
         if (boxes.length > 0) {
           edit(edits.deleteInstances(l.doc, boxes), `delete ${boxes.join(", ")}`);
-        } else if (l.selectedEdges.size > 0) {
+        } else if (rf.getEdges().some((x) => x.selected)) {
           let next = l.doc;
-          for (const id of l.selectedEdges) {
+          for (const id of rf.getEdges().filter((x) => x.selected).map((x) => x.id)) {
             const w = l.model.wires.find((x) => x.id === id);
             if (w) next = edits.disconnect(next, w.target, w.inlet);
           }
@@ -355,11 +361,11 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
         if (next) edit(next, `move ${boxes[0]} ${e.key === "ArrowUp" || e.key === "ArrowLeft" ? "earlier" : "later"}`, [boxes[0]!]);
         e.preventDefault();
       } else if (e.key === "Escape") {
-        setSelected(new Set());
+        selectBoxes([]);
         setMenu(null);
       }
     },
-    [edit],
+    [edit, selectBoxes, rf],
   );
 
   // ---- the context menu ----

@@ -21,9 +21,10 @@ export const WireEdge = memo(function WireEdge(p: EdgeProps<WireEdgeT>) {
     <>
       <BaseEdge id={p.id} path={path} className={cls} style={{ stroke: colour }} interactionWidth={12} />
       {d.label !== null && (
-        <g className={"mm-watch" + (d.changed ? " mm-changed" : "")} transform={`translate(${lx},${ly})`}>
-          <rect x={-d.label.length * 3.4 - 5} y={-9} width={d.label.length * 6.8 + 10} height={17} rx={4} />
-          <text textAnchor="middle" dy={4}>
+        <g className={"mm-watch" + (d.changed ? " mm-changed" : "")} transform={`translate(${lx},${ly - 12})`} data-testid={`watch-${d.wire.source}.${d.wire.outlet}`}>
+          <title>{`${d.wire.source}.${d.wire.outlet}: ${d.label}${d.changed ? " (changed)" : ""}`}</title>
+          <rect x={-d.label.length * 3.1 - 4} y={-8} width={d.label.length * 6.2 + 8} height={15} rx={4} />
+          <text textAnchor="middle" dy={3.5}>
             {d.label}
           </text>
         </g>

@@ -9,7 +9,7 @@ export const SIZE = {
   laneHead: 170,
   boxW: 210,
   flowW: 140,
-  gapX: 64,
+  gapX: 100,
   header: 42,
   badges: 18,
   row: 18,
