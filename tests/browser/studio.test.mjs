@@ -58,17 +58,21 @@ test("studio on fabric_tearing: boxes, parameters, stepping, 3D view, diagnostic
     const field = page.locator('#side-top [data-testid="param-threshold"]');
     await field.waitFor({ timeout: 10000 });
     await field.fill("1.05");
-    await field.press("Enter");
-    await field.dispatchEvent("change");
+    await field.press("Enter"); // commits the field: change, set_param
     await waitInPage(page, () => /"threshold":\s*1\.05/.test(window.__studio.text), undefined, { what: "set_param's new text in the editor" });
+    // the server reruns from frame 0; let that rerun end, then start again and step
+    await waitInPage(page, () => window.__studio.status !== "running" && window.__studio.status !== null, undefined, { timeoutMs: 60000, what: "the rerun's end" });
+    await page.locator('[data-testid="restart"]').click();
+    await waitInPage(page, () => window.__studio.framesDone === 0 && window.__studio.status !== "running", undefined, { what: "restarted" });
 
     // ten frames, stepped
     await waitInPage(page, () => window.__studio.valid && !document.querySelector('[data-testid="step-frame"]').disabled, undefined, { what: "stepping enabled" });
+    const framesBefore = await page.evaluate(() => window.__studio.framesReceived);
     for (let i = 0; i < 10; ++i) {
       await page.locator('[data-testid="step-frame"]').click();
       await waitInPage(page, (n) => window.__studio.framesDone >= n && window.__studio.status !== "running", i + 1, { what: `frame ${i + 1} stepped` });
     }
-    await waitInPage(page, () => window.__studio.lastFrame >= 9, undefined, { what: "ten frames received" });
+    await waitInPage(page, (n) => window.__studio.lastFrame === 9 && window.__studio.framesReceived >= n + 10, framesBefore, { what: "ten frames received, the last one frame 9" });
     await page.waitForTimeout(300);
     const st = await studioState(page);
     assert.ok(st.framesDrawn >= 1 && st.lastFrame >= 9, `frames drawn ${JSON.stringify(st)}`);
@@ -126,9 +130,12 @@ test("studio on fabric_tearing: boxes, parameters, stepping, 3D view, diagnostic
     await page.reload();
     await waitInPage(page, (t) => window.__studio && window.__studio.text === t, onDisk, { what: "the saved text after a reload" });
 
+    console.log(`studio protocol: ${JSON.stringify({ sent: check.sent, received: check.received, binary: check.binary, errors: check.errors })}`);
     assert.deepEqual(pageErrors, [], "no errors in the page");
     assert.deepEqual(check.violations, [], "every WebSocket frame fits the protocol");
+    console.log(`studio page: ${JSON.stringify(await page.evaluate(() => window.__studio.stats))}`);
     assert.ok(check.binary >= 10, `binary frames received: ${check.binary}`);
-    console.log(`studio protocol: ${JSON.stringify({ sent: check.sent, received: check.received, binary: check.binary })}`);
+    assert.ok((check.received.model ?? 0) >= 2 && (check.received.hello ?? 0) >= 2, "hello and model on each connection");
+
   });
 });

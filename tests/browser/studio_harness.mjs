@@ -108,13 +108,14 @@ export function checkProtocol(page) {
   ajv.addSchema(schema, "protocol");
   const client = ajv.getSchema("protocol#/definitions/client_message");
   const server = ajv.getSchema("protocol#/definitions/server_message");
-  const check = { violations: [], sent: {}, received: {}, binary: 0, binaryBytes: 0, sockets: 0 };
+  const check = { violations: [], errors: [], sent: {}, received: {}, binary: 0, binaryBytes: 0, sockets: 0 };
   const one = (payload, way) => {
     if (typeof payload === "string") {
       let msg;
       try { msg = JSON.parse(payload); } catch { check.violations.push(`${way}: not JSON: ${payload.slice(0, 200)}`); return; }
       const validate = way === "sent" ? client : server;
       if (!validate(msg)) check.violations.push(`${way} ${msg?.type}: ${ajv.errorsText(validate.errors)}: ${payload.slice(0, 300)}`);
+      if (way === "received" && msg?.type === "error") check.errors.push(msg);
       const counts = way === "sent" ? check.sent : check.received;
       counts[msg?.type] = (counts[msg?.type] ?? 0) + 1;
     } else {

@@ -64,6 +64,16 @@ export function decodeGeometryFrame(buffer: ArrayBuffer): GeometryFrame {
   return { frame, flags, topologyRevision, vertexCount: V, positions, faceOffsets, corners, faceCluster, facePiece, points, highlight, byteLength: buffer.byteLength };
 }
 
+/** The face each triangle of triangulateFans comes from. */
+export function triangleFaces(faceOffsets: Uint32Array, triangleCount: number): Uint32Array {
+  const out = new Uint32Array(triangleCount);
+  let k = 0;
+  for (let f = 0; f + 1 < faceOffsets.length; ++f) {
+    for (let n = faceOffsets[f + 1]! - faceOffsets[f]! - 2; n > 0; --n) out[k++] = f;
+  }
+  return out;
+}
+
 /** Polygons (face offsets + corners) triangulated as fans: three vertex indices per triangle. */
 export function triangulateFans(faceOffsets: Uint32Array, corners: Uint32Array): Uint32Array {
   const faces = faceOffsets.length - 1;

@@ -49,6 +49,8 @@ class Studio {
   private pendingReloads = new Set<number>();
   private pendingInspect = new Map<number, string>();
   private firstModel = true;
+  private watchList: string[] = [];
+  private watchSent = "";
   private graphReadyAt: number | null = null;
   private sideTab: (name: "params" | "inspector") => void;
 
@@ -224,6 +226,7 @@ class Studio {
   private onHello(m: HelloMessage): void {
     const reconnect = this.hello !== null;
     this.hello = m;
+    this.watchSent = ""; // a new connection watches nothing yet
     this.specs.set(m.components);
     this.toolbar.setFile(this.fileName(), this.editor.dirty);
     document.title = `${this.fileName() || "new model"} — MorphoMap Studio`;
@@ -252,7 +255,8 @@ class Studio {
         this.send({ type: "bypass", instance, enabled });
       },
       watchOutlets: (outlets) => {
-        this.send({ type: "watch", outlets: outlets.slice(0, 10000) });
+        this.watchList = outlets.slice(0, 10000);
+        this.sendWatch();
       },
     };
     try {
@@ -281,6 +285,7 @@ class Studio {
     this.revision = m.revision;
     if (m.disk_revision !== undefined) this.diskRevision = m.disk_revision;
     this.valid = m.valid;
+    if (!m.valid) this.watchSent = "";
     this.editor.setProblems(m.problems);
     const n = m.problems.length;
     this.toolbar.setRunBlocked(m.valid ? "" : n ? `the model has ${n} problem${n > 1 ? "s" : ""}: ${m.problems[0]!.message}` : "the model is not valid");
@@ -296,6 +301,7 @@ class Studio {
       this.lastDoc = doc;
       this.graph?.setModel(doc, m.valid ? (m.structure ?? this.structure) : null);
       this.watchGraphReady();
+      this.sendWatch();
       if (this.selected) this.select(this.selected, false);
     }
   }
@@ -373,6 +379,14 @@ class Studio {
     check();
   }
 
+  /** The watch list goes to the server when it changed and the model is valid (else refused). */
+  private sendWatch(): void {
+    const key = JSON.stringify(this.watchList);
+    if (!this.valid || key === this.watchSent) return;
+    this.watchSent = key;
+    this.send({ type: "watch", outlets: this.watchList });
+  }
+
   reload(): number {
     const id = this.send({ type: "reload" });
     this.pendingReloads.add(id);
@@ -406,6 +420,7 @@ class Studio {
     for (const [k, get] of Object.entries(getters)) Object.defineProperty(api, k, { get, enumerable: true, configurable: true });
     api["reload"] = () => self.reload();
     api["editor"] = this.editor;
+    api["view3d"] = this.view3d;
     this.markGraphReady = () => {
       api["graphReady"] = true;
     };

@@ -5,10 +5,15 @@
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { GeometryFrame } from "./geometry_frame";
-import { triangulateFans } from "./geometry_frame";
+import { triangleFaces, triangulateFans } from "./geometry_frame";
 import { FrameStore, type StoredFrame, type Topology } from "./frame_store";
 import { paletteColour } from "./palette";
 import { el } from "./dom";
+import { buildLod, gatherPositions, type Lod } from "./lod";
+
+/** Above this many triangles the view draws a level of detail (unless "full detail" is asked). */
+const LOD_TRIANGLES = 200_000;
+const LOD_TARGET_TRIANGLES = 40_000;
 
 export type ColourMode = "cluster" | "piece" | "plain";
 
@@ -19,7 +24,7 @@ export interface View3dStats {
   firstFrameMs: number | null;
   renders: number;
   bytesReceived: number;
-  decodeMs: number;
+  topologyMs: number;
   uploadMs: number;
   drawMs: number;
 }
@@ -29,7 +34,7 @@ const BACKGROUND = 0x1d1f24;
 export class View3dPane {
   readonly stats: View3dStats = {
     framesReceived: 0, framesDrawn: 0, lastFrame: -1, firstFrameMs: null, renders: 0,
-    bytesReceived: 0, decodeMs: 0, uploadMs: 0, drawMs: 0,
+    bytesReceived: 0, topologyMs: 0, uploadMs: 0, drawMs: 0,
   };
   readonly store = new FrameStore();
   private renderer: THREE.WebGLRenderer | null = null;
@@ -54,6 +59,12 @@ export class View3dPane {
   private pendingIsLive = false;
   private followLive = true;
   private fitted = false;
+  private lod: Lod | null = null;
+  /** the vertex each drawn position is taken from (null: all vertices, in place) */
+  private gather: Uint32Array | null = null;
+  private triangleFace: Uint32Array | null = null;
+  private detail: "auto" | "full" = "auto";
+  private readonly detailNote: HTMLElement;
   private frameRequested = false;
   private readonly canvasHost: HTMLElement;
   private readonly slider: HTMLInputElement;
@@ -71,12 +82,19 @@ export class View3dPane {
     mode.onchange = () => this.setColourMode(mode.value as ColourMode);
     this.showPoints = checkbox(bar, "AFS points", "show the animation functions' points", false, () => this.refreshOverlays());
     this.showHighlight = checkbox(bar, "last change", "highlight the vertices of the cells the last modification selected or created", true, () => this.refreshOverlays());
+    const full = checkbox(bar, "full detail", "draw every triangle of a large mesh (slow in a software renderer); otherwise a level of detail above 200,000 triangles", false, () => {
+      this.detail = full.checked ? "full" : "auto";
+      this.shownTopologySerial = -1;
+      if (this.shown) this.pending = this.shown;
+      this.requestRender();
+    });
     const fit = bar.appendChild(el("button", { title: "fit the camera to the mesh" }, "fit"));
     fit.onclick = () => this.fitCamera();
     this.slider = bar.appendChild(el("input", { type: "range", min: "0", max: "0", value: "0", class: "frame-slider", title: "frames computed so far", "data-testid": "frame-slider" })) as HTMLInputElement;
     this.slider.oninput = () => this.showFrame(Number(this.slider.value));
     this.frameLabel = bar.appendChild(el("span", { class: "frame-label" }, "no frame"));
     this.note = bar.appendChild(el("span", { class: "view3d-note" }));
+    this.detailNote = bar.appendChild(el("span", { class: "view3d-detail", "data-testid": "lod-note" }));
     this.canvasHost = container.appendChild(el("div", { class: "view3d-canvas" }));
 
     try {
@@ -196,35 +214,32 @@ export class View3dPane {
     }
   }
 
-  /** Puts a stored frame into the geometry: positions in place when the count is unchanged. */
+  /**
+   * Puts a stored frame into the geometry. Three ways to draw, chosen per connectivity:
+   * - up to LOD_TRIANGLES triangles: every triangle with its own corners (exact face colours);
+   *   each frame the corners' positions are gathered from the frame's vertices;
+   * - more, "auto": a level of detail (lod.ts), its representatives' positions gathered;
+   * - more, "full detail": indexed triangles, the positions copied in place.
+   * The attribute's array is reused (needsUpdate) while its size is unchanged.
+   */
   private apply(f: StoredFrame): void {
     const g = this.geometry;
     const V = f.vertexCount;
+    const topo = f.topology;
+    if (!topo || topo.serial !== this.shownTopologySerial || V !== this.shownVertexCount) this.rebuildTopology(topo, V, f.positions);
+    const gather = this.gather;
+    const drawn = gather ? gather.length : V;
     let pos = g.getAttribute("position") as THREE.BufferAttribute | undefined;
-    if (pos && this.shownVertexCount === V) {
-      (pos.array as Float32Array).set(f.positions);
-      pos.needsUpdate = true;
-    } else {
-      pos = new THREE.BufferAttribute(new Float32Array(f.positions), 3);
+    if (!pos || pos.count !== drawn) {
+      pos = new THREE.BufferAttribute(new Float32Array(3 * drawn), 3);
       pos.setUsage(THREE.DynamicDrawUsage);
       g.setAttribute("position", pos);
-      this.shownVertexCount = V;
-      this.shownTopologySerial = -1;
-      this.shownColourKey = "";
     }
-    const topo = f.topology;
-    if (topo && topo.serial !== this.shownTopologySerial) {
-      const maxIndex = V;
-      const index = triangulateFans(topo.faceOffsets, topo.corners);
-      let ok = true;
-      for (let i = 0; i < index.length; ++i) if (index[i]! >= maxIndex) { ok = false; break; }
-      g.setIndex(ok ? new THREE.BufferAttribute(index, 1) : null);
-      this.shownTopologySerial = topo.serial;
-      this.shownColourKey = "";
-    } else if (!topo) {
-      g.setIndex(null);
-    }
-    const colourKey = `${this.colourMode}:${topo?.serial ?? -1}:${V}`;
+    const array = pos.array as Float32Array;
+    if (gather) gatherPositions(f.positions, gather, array);
+    else array.set(f.positions.subarray(0, 3 * V));
+    pos.needsUpdate = true;
+    const colourKey = `${this.colourMode}:${this.shownTopologySerial}:${drawn}`;
     if (colourKey !== this.shownColourKey) {
       this.applyColours(topo, V);
       this.shownColourKey = colourKey;
@@ -239,6 +254,43 @@ export class View3dPane {
     }
   }
 
+  /** A new connectivity: the triangles (fans), and a level of detail when there are too many. */
+  private rebuildTopology(topo: Topology | null, V: number, positions: Float32Array): void {
+    const g = this.geometry;
+    this.shownTopologySerial = topo?.serial ?? -1;
+    this.shownVertexCount = V;
+    this.shownColourKey = "";
+    this.lod = null;
+    this.gather = null;
+    this.triangleFace = null;
+    this.detailNote.textContent = "";
+    g.setIndex(null);
+    if (!topo) return;
+    const t0 = performance.now();
+    let index = triangulateFans(topo.faceOffsets, topo.corners);
+    for (let i = 0; i < index.length; ++i) {
+      if (index[i]! >= V) {
+        console.error(`studio: frame connectivity names vertex ${index[i]} of ${V}`);
+        index = new Uint32Array(0);
+        break;
+      }
+    }
+    const triangles = index.length / 3;
+    if (triangles <= LOD_TRIANGLES) {
+      this.gather = index;
+      this.triangleFace = triangleFaces(topo.faceOffsets, triangles);
+    } else if (this.detail === "auto") {
+      const lod = buildLod(V, positions, topo.faceOffsets, topo.corners, index, LOD_TARGET_TRIANGLES / 2);
+      this.lod = lod;
+      this.gather = lod.reps;
+      g.setIndex(new THREE.BufferAttribute(lod.index, 1));
+      this.detailNote.textContent = `level of detail: ${(lod.index.length / 3).toLocaleString("en")} of ${triangles.toLocaleString("en")} triangles`;
+    } else {
+      g.setIndex(new THREE.BufferAttribute(index, 1));
+    }
+    this.stats.topologyMs += performance.now() - t0;
+  }
+
   private applyColours(topo: Topology | null, V: number): void {
     const ids = !topo ? null : this.colourMode === "cluster" ? topo.faceCluster : this.colourMode === "piece" ? topo.facePiece : null;
     if (!topo || !ids) {
@@ -246,17 +298,36 @@ export class View3dPane {
       this.geometry.deleteAttribute("color");
       return;
     }
-    const colours = new Float32Array(3 * V).fill(0.5);
-    const { faceOffsets, corners } = topo;
-    const F = faceOffsets.length - 1;
-    for (let f = 0; f < F; ++f) {
-      const c = paletteColour(ids[f]!);
-      for (let i = faceOffsets[f]!; i < faceOffsets[f + 1]!; ++i) {
-        const v = corners[i]!;
-        if (v < V) colours.set(c, 3 * v);
+    let drawn: Float32Array;
+    if (this.triangleFace) {
+      // every triangle its own corners: the exact colour of its face
+      const tf = this.triangleFace;
+      drawn = new Float32Array(9 * tf.length);
+      for (let t = 0; t < tf.length; ++t) {
+        const c = paletteColour(ids[tf[t]!] ?? 0xffffffff);
+        drawn.set(c, 9 * t);
+        drawn.set(c, 9 * t + 3);
+        drawn.set(c, 9 * t + 6);
+      }
+    } else {
+      // shared vertices: a vertex takes the colour of one of its faces
+      const colours = new Float32Array(3 * V).fill(0.5);
+      const { faceOffsets, corners } = topo;
+      const F = faceOffsets.length - 1;
+      for (let f = 0; f < F; ++f) {
+        const c = paletteColour(ids[f]!);
+        for (let i = faceOffsets[f]!; i < faceOffsets[f + 1]!; ++i) {
+          const v = corners[i]!;
+          if (v < V) colours.set(c, 3 * v);
+        }
+      }
+      drawn = colours;
+      if (this.lod) {
+        drawn = new Float32Array(3 * this.lod.reps.length);
+        gatherPositions(colours, this.lod.reps, drawn);
       }
     }
-    this.geometry.setAttribute("color", new THREE.BufferAttribute(colours, 3));
+    this.geometry.setAttribute("color", new THREE.BufferAttribute(drawn, 3));
     this.mesh.material = this.colourMaterial;
   }
 
@@ -277,6 +348,25 @@ export class View3dPane {
       this.highlightGeometry.setAttribute("position", new THREE.BufferAttribute(out, 3));
     }
     this.requestRender();
+  }
+
+  /** For measurements: one render waited for (gl.finish), in ms. */
+  timeRender(variant = ""): number {
+    const r = this.renderer;
+    if (!r) return NaN;
+    if (variant === "hide") this.mesh.visible = false;
+    if (variant === "show") this.mesh.visible = true;
+    if (variant === "small") this.renderer!.setSize(100, 100);
+    if (variant === "full") {
+      this.detail = "full";
+      this.shownTopologySerial = -1;
+      if (this.shown) this.apply(this.shown);
+    }
+    const t0 = performance.now();
+    r.render(this.scene, this.camera);
+    const gl = r.getContext();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    return performance.now() - t0;
   }
 
   fitCamera(): void {

@@ -1,0 +1,90 @@
+// The studio's speed (issue 25): the fabric example shows the graph and frame 0 within 2 s of
+// navigation; the 3D view of a 1000 x 1000 quad cloth keeps up with the run (frames received and
+// drawn per second, measured in the page and printed as `studio perf: ...`).
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import fs from "node:fs";
+import path from "node:path";
+import { copyExample, repoRoot, tempDir, waitInPage, withStudio } from "./studio_harness.mjs";
+
+/** Frame 0 drawn: sent by the server on opening, or asked for with one step. */
+async function firstFrame(page, timeoutMs) {
+  const early = await page.waitForFunction(() => window.__studio && window.__studio.firstFrameMs !== null, undefined, { timeout: 1000, polling: 20 }).then(() => true, () => false);
+  if (!early) {
+    await waitInPage(page, () => window.__studio.valid && !document.querySelector('[data-testid="step-frame"]').disabled, undefined, { what: "stepping enabled" });
+    await page.locator('[data-testid="step-frame"]').click();
+  }
+  await waitInPage(page, () => window.__studio.firstFrameMs !== null, undefined, { timeoutMs, what: "frame 0 drawn" });
+  return early;
+}
+
+test("fabric_tearing: graph and frame 0 within 2 s", { timeout: 120000 }, async () => {
+  const dir = copyExample("fabric_tearing");
+  await withStudio(path.join(dir, "model.json"), async ({ studio, page, check, pageErrors }) => {
+    await page.goto(studio.url);
+    const sentByServer = await firstFrame(page, 20000);
+    await waitInPage(page, () => window.__studio.graphReady && window.__studio.graphReadyMs !== null, undefined, { what: "the graph" });
+    const t = await page.evaluate(() => ({ graph: window.__studio.graphReadyMs, frame0: window.__studio.firstFrameMs }));
+    console.log(`studio perf: fabric_tearing graph shown ${t.graph.toFixed(0)} ms, frame 0 drawn ${t.frame0.toFixed(0)} ms after navigation${sentByServer ? "" : " (frame 0 asked for with one step)"}`);
+    assert.ok(Math.max(t.graph, t.frame0) <= 2000, `graph and frame 0 within 2 s: ${JSON.stringify(t)}`);
+    assert.deepEqual(pageErrors, []);
+    assert.deepEqual(check.violations, []);
+  });
+});
+
+test("1000 x 1000 quad cloth: the 3D view keeps up with the run", { timeout: 900000 }, async () => {
+  const src = path.join(repoRoot, "examples/fine_tear");
+  const model = JSON.parse(fs.readFileSync(path.join(src, "model.json"), "utf8"));
+  const n = 1000;
+  const grid = model.components.grid;
+  assert.equal(grid.type, "core.QuadGrid");
+  const side = grid.params.width * grid.params.cell_size;
+  grid.params.width = n;
+  grid.params.height = n;
+  grid.params.cell_size = side / n; // the same square
+  // no files per frame: the export line's components removed
+  for (const name of JSON.stringify(model.lines.export).match(/"[^"]+"/g)?.map((s) => JSON.parse(s)) ?? []) delete model.components[name];
+  model.lines.export = [];
+  for (const [k, v] of Object.entries(model.inputs ?? {})) model.inputs[k] = path.join(src, v);
+  const dir = tempDir("morphomap-perf-");
+  const file = path.join(dir, "cloth1000.model.json");
+  fs.writeFileSync(file, JSON.stringify(model, null, 2));
+
+  await withStudio(file, async ({ studio, page, check, pageErrors }) => {
+    await page.goto(studio.url);
+    await waitInPage(page, () => window.__studio && window.__studio.valid && !document.querySelector('[data-testid="run"]').disabled, undefined, { timeoutMs: 120000, what: "the model valid" });
+    const t0 = Date.now();
+    await page.locator('[data-testid="run"]').click();
+    // sample in the page: frames received and drawn over the run
+    const r = await page.evaluate(async (lastFrame) => {
+      const s = window.__studio;
+      const samples = [];
+      const start = performance.now();
+      let firstAt = null;
+      let firstReceived = 0, firstDrawn = 0;
+      for (;;) {
+        await new Promise((res) => setTimeout(res, 50));
+        const now = performance.now();
+        if (firstAt === null && s.framesReceived > 0) { firstAt = now; firstReceived = s.framesReceived; firstDrawn = s.framesDrawn; }
+        samples.push([now - start, s.framesReceived, s.framesDrawn]);
+        if ((s.status === "done" || s.status === "failed") && s.framesDrawn > 0 && s.lastFrame >= lastFrame) break;
+        if (now - start > 800000) break;
+      }
+      await new Promise((res) => setTimeout(res, 300));
+      const end = performance.now();
+      return { firstAt: firstAt - start, end: end - start, received: s.framesReceived, drawn: s.framesDrawn, firstReceived, firstDrawn, status: s.status, stats: s.stats };
+    }, model.frames.last);
+    const span = (r.end - r.firstAt) / 1000;
+    const recvFps = (r.received - r.firstReceived) / span;
+    const drawFps = (r.drawn - r.firstDrawn) / span;
+    const st = r.stats;
+    console.log(`studio perf: 1000 x 1000 quads: ${r.received} frames received, ${r.drawn} drawn; after the first frame ${recvFps.toFixed(2)} fps received, ${drawFps.toFixed(2)} fps drawn over ${span.toFixed(1)} s (run clicked to end ${(Date.now() - t0) / 1000} s, first frame after ${(r.firstAt / 1000).toFixed(1)} s)`);
+    console.log(`studio perf: page time per drawn frame: upload ${(st.uploadMs / Math.max(1, r.drawn)).toFixed(1)} ms, draw ${(st.drawMs / Math.max(1, st.renders)).toFixed(1)} ms; ${(st.bytesReceived / Math.max(1, r.received) / 1e6).toFixed(1)} MB a frame`);
+    assert.equal(r.status, "done");
+    assert.ok(r.drawn >= 2, "frames drawn");
+    if (recvFps >= 10) assert.ok(drawFps >= 10, `the view keeps up: ${drawFps.toFixed(2)} fps drawn of ${recvFps.toFixed(2)} received`);
+    else console.log(`studio perf: the server sends fewer than 10 frames a second (${recvFps.toFixed(2)}); the view draws ${drawFps.toFixed(2)}`);
+    assert.deepEqual(pageErrors, []);
+    assert.deepEqual(check.violations, []);
+  });
+});
