@@ -1,9 +1,8 @@
 // The pane's React tree: React Flow with the lanes, boxes, wires and jumps, the palette, the
 // legend, the connection hint and the context menu. Edits go to GraphHost.applyEdit only.
-import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore, type DragEvent, type KeyboardEvent } from "react";
+import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore, type DragEvent, type KeyboardEvent, type MouseEvent as ReactMouseEvent } from "react";
 import {
   ReactFlow,
-  Background,
   Controls,
   applyEdgeChanges,
   applyNodeChanges,
@@ -27,6 +26,7 @@ import { LOW_ZOOM, nodeTypes } from "./nodes";
 import { edgeTypes } from "./edges";
 import { Palette, PALETTE_MIME } from "./palette";
 import { Legend } from "./legend";
+import { CANVAS_ZOOM, Overview } from "./overview";
 import { Menu, type MenuItem } from "./menu";
 import { ActionsContext, type AnyEdge, type AnyNode, type GraphActions } from "./types";
 import * as edits from "./edits";
@@ -63,14 +63,15 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
   const [hint, setHint] = useState<string | null>(null);
   const [menu, setMenu] = useState<{ x: number; y: number; items: MenuItem[] } | null>(null);
   const [showPalette, setShowPalette] = useState(true);
+  const [canvasMode, setCanvasMode] = useState(false);
   const cache = useRef(new GraphCache());
   const [nodes, setNodes] = useState<AnyNode[]>([]);
   const [edges, setEdges] = useState<AnyEdge[]>([]);
   const container = useRef<HTMLDivElement>(null);
 
   // the latest values, for callbacks that stay the same objects
-  const live = useRef({ doc, model, lay, selected, selectedEdges, selectedLine, runIdx, host });
-  live.current = { doc, model, lay, selected, selectedEdges, selectedLine, runIdx, host };
+  const live = useRef({ doc, model, lay, selected, selectedEdges, selectedLine, runIdx, host, canvasMode });
+  live.current = { doc, model, lay, selected, selectedEdges, selectedLine, runIdx, host, canvasMode };
 
   // React Flow's nodes own the selection (a click, a rubber band); selRef mirrors it, and a
   // selection made here (a paste, a rename, reveal) is written into the nodes, never fed back
@@ -82,7 +83,7 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
 
   const rebuild = useCallback(() => {
     const l = live.current;
-    setNodes(cache.current.buildNodes(l.model, l.lay, l.runIdx, selRef.current, l.selectedLine));
+    setNodes(cache.current.buildNodes(l.model, l.lay, l.runIdx, selRef.current, l.selectedLine, l.canvasMode));
   }, []);
 
   useEffect(() => {
@@ -91,8 +92,8 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
       pendingSelect.current = null;
       selRef.current = new Set(p);
     }
-    setNodes(cache.current.buildNodes(model, lay, runIdx, selRef.current, selectedLine));
-  }, [model, lay, runIdx, selectedLine]);
+    setNodes(cache.current.buildNodes(model, lay, runIdx, selRef.current, selectedLine, canvasMode));
+  }, [model, lay, runIdx, selectedLine, canvasMode]);
   useEffect(() => {
     setEdges(cache.current.buildEdges(model, lay, runIdx, selEdgesRef.current));
   }, [model, lay, runIdx]);
@@ -370,7 +371,7 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
 
   // ---- the context menu ----
   const onNodeContextMenu = useCallback(
-    (e: React.MouseEvent, node: AnyNode) => {
+    (e: ReactMouseEvent, node: AnyNode) => {
       if (node.type !== "box") return;
       e.preventDefault();
       const l = live.current;
@@ -445,13 +446,33 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
   );
 
   const low = useRef<boolean | null>(null);
+  const far = useRef(false);
   const onMove = useCallback((_e: unknown, vp: Viewport) => {
     const isLow = vp.zoom < LOW_ZOOM;
     if (isLow !== low.current) {
       low.current = isLow;
       container.current?.classList.toggle("mm-low", isLow);
     }
+    const isFar = vp.zoom < CANVAS_ZOOM;
+    if (isFar !== far.current) {
+      far.current = isFar;
+      setCanvasMode(isFar);
+    }
   }, []);
+  // on the overview canvas, a click on a box brings it close and selects it
+  const onPaneClick = useCallback(
+    (e: ReactMouseEvent) => {
+      if (!far.current) return;
+      const p = rf.screenToFlowPosition({ x: e.clientX, y: e.clientY });
+      for (const [name, r] of live.current.lay.boxes)
+        if (p.x >= r.x && p.x <= r.x + r.w && p.y >= r.y && p.y <= r.y + r.h) {
+          selectBoxes([name]);
+          void rf.setCenter(r.x + r.w / 2, r.y + r.h / 2, { zoom: 0.9, duration: 250 });
+          return;
+        }
+    },
+    [rf, selectBoxes],
+  );
 
   const line = targetLine();
   return (
@@ -474,6 +495,7 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
             onNodeDragStop={onNodeDragStop}
             onNodeContextMenu={onNodeContextMenu}
             onMove={onMove}
+            onPaneClick={onPaneClick}
             onInit={(inst) => onMove(null, inst.getViewport())}
             onlyRenderVisibleElements
             minZoom={0.05}
@@ -488,9 +510,9 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
             multiSelectionKeyCode={["Meta", "Control"]}
             proOptions={{ hideAttribution: true }}
           >
-            <Background gap={24} size={1} />
             <Controls showInteractive={false} />
           </ReactFlow>
+          <Overview model={model} lay={lay} run={runIdx} selected={selected} active={canvasMode} />
           {hint && (
             <div className="mm-toast" data-testid="graph-hint">
               {hint}

@@ -74,10 +74,12 @@ export class GraphCache {
     for (const e of es) this.edges.set(e.id, e);
   }
 
-  buildNodes(m: GraphModel, lay: Layout, r: RunIndex, selected: ReadonlySet<string>, selectedLine: string | null): AnyNode[] {
+  buildNodes(m: GraphModel, lay: Layout, r: RunIndex, selected: ReadonlySet<string>, selectedLine: string | null, hidden = false): AnyNode[] {
     const out: AnyNode[] = [];
     const seen = new Map<string, AnyNode>();
+    // drawn by the overview canvas instead (low zoom): hidden nodes are not rendered at all
     const put = (n: AnyNode) => {
+      if (!!n.hidden !== hidden) n = { ...n, hidden } as AnyNode;
       out.push(n);
       seen.set(n.id, n);
     };
