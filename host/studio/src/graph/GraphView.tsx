@@ -509,8 +509,9 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
             selectionKeyCode="Shift"
             multiSelectionKeyCode={["Meta", "Control"]}
             proOptions={{ hideAttribution: true }}
+            colorMode="dark"
           >
-            <Controls showInteractive={false} />
+            <Controls showInteractive={false} position="bottom-right" />
           </ReactFlow>
           <Overview model={model} lay={lay} run={runIdx} selected={selected} active={canvasMode} />
           {hint && (

@@ -15,9 +15,10 @@ export const SIZE = {
   row: 18,
   footer: 18,
   lanePadTop: 38,
+  lanePadTopNoJumps: 16,
   lanePadBottom: 18,
   laneGap: 10,
-  emptyLane: 58,
+  emptyLane: 66,
   rowGap: 40,
   wrap: 12,
 } as const;
@@ -95,6 +96,7 @@ export function layout(m: GraphModel, collapsed: ReadonlySet<string>): Layout {
       return;
     }
     const wrap = steps.length > SIZE.wrap;
+    const padTop = m.jumps.some((j) => j.line === line.name) ? SIZE.lanePadTop : SIZE.lanePadTopNoJumps;
     const cols: number[] = [];
     let prev = -1;
     for (const s of steps) {
@@ -117,7 +119,7 @@ export function layout(m: GraphModel, collapsed: ReadonlySet<string>): Layout {
       col.set(s, c);
       maxCols = Math.max(maxCols, c + 1);
     });
-    let rowY = y + SIZE.lanePadTop;
+    let rowY = y + padTop;
     for (const row of rows) {
       let rowH = 0;
       for (const s of row) {

@@ -155,7 +155,7 @@ function FullBox({ data, selected }: NodeProps<BoxNodeT>) {
       data-testid={box.synthetic ? `step-${box.name}` : `box-${box.name}`}
       style={{ borderLeftColor: fam }}
     >
-      <div className="mm-head" style={{ background: `linear-gradient(90deg, ${fam}33, transparent)` }}>
+      <div className="mm-head" style={{ background: `linear-gradient(90deg, ${fam}40, transparent)` }}>
         <span
           className={`mm-bp mm-bp-${run.bp} nodrag`}
           data-testid={`bp-${box.name}`}

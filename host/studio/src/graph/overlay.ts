@@ -196,7 +196,7 @@ export class GraphCache {
           selectable: false,
           focusable: false,
           zIndex: 1,
-          markerEnd: { type: MarkerType.ArrowClosed, width: 14, height: 14, color: j.backward ? "#b0519b" : "#555" },
+          markerEnd: { type: MarkerType.ArrowClosed, width: 14, height: 14, color: j.backward ? "#d77cc4" : "#9aa1ad" },
         };
       out.push(e);
       seen.set(e.id, e);

@@ -54,11 +54,11 @@ export const Overview = memo(function Overview({ model, lay, run, selected, acti
       ctx.lineWidth = 1 / k;
       for (const l of p.lay.lanes) {
         if (!visible(l.x, l.y, l.w, l.h)) continue;
-        ctx.fillStyle = "rgba(255,255,255,0.7)";
+        ctx.fillStyle = "rgba(255,255,255,0.025)";
         ctx.fillRect(l.x, l.y, l.w, l.h);
-        ctx.fillStyle = "#eceff3";
+        ctx.fillStyle = "#1d2026";
         ctx.fillRect(l.x, l.y, SIZE.laneHead, l.h);
-        ctx.strokeStyle = "#c9ced5";
+        ctx.strokeStyle = "#30343c";
         ctx.strokeRect(l.x, l.y, l.w, l.h);
       }
       // wires
@@ -82,7 +82,7 @@ export const Overview = memo(function Overview({ model, lay, run, selected, acti
         ctx.stroke();
       }
       // jumps
-      ctx.strokeStyle = "#666";
+      ctx.strokeStyle = "#9aa1ad";
       for (const j of p.model.jumps) {
         const s = p.lay.boxes.get(j.from);
         if (!s) continue;
@@ -101,33 +101,33 @@ export const Overview = memo(function Overview({ model, lay, run, selected, acti
       for (const [name, r] of p.lay.boxes) {
         if (!visible(r.x, r.y, r.w, r.h)) continue;
         const b = p.model.boxes.get(name)!;
-        ctx.fillStyle = p.run.error === name ? "#ffe0e0" : b.synthetic ? "#f3f3f3" : "#ffffff";
+        ctx.fillStyle = p.run.error === name ? "#3a2024" : b.synthetic ? "#1f2228" : "#252830";
         ctx.fillRect(r.x, r.y, r.w, r.h);
         ctx.fillStyle = familyColour(b.family);
         ctx.fillRect(r.x, r.y, 8, r.h);
         ctx.globalAlpha = 0.35;
         ctx.fillRect(r.x, r.y, r.w, SIZE.header - 18);
         ctx.globalAlpha = 1;
-        const hot = p.run.next === name ? "#f5b301" : p.run.error === name ? "#d03030" : p.selected.has(name) ? "#2f7de0" : null;
-        ctx.strokeStyle = hot ?? "#aab2bb";
+        const hot = p.run.next === name ? "#f5b301" : p.run.error === name ? "#ff6b6b" : p.selected.has(name) ? "#5fb3ff" : null;
+        ctx.strokeStyle = hot ?? "#3d424d";
         ctx.lineWidth = (hot ? 5 : 1.5) / k;
         ctx.strokeRect(r.x, r.y, r.w, r.h);
         ctx.lineWidth = 1.5 / k;
         if (p.run.bypassed.has(name)) {
-          ctx.fillStyle = "rgba(200,200,200,0.6)";
+          ctx.fillStyle = "rgba(23,25,30,0.6)";
           ctx.fillRect(r.x, r.y, r.w, r.h);
         }
       }
       for (const c0 of p.lay.collapsed.values()) {
         const r = c0.rect;
-        ctx.fillStyle = "#f3f4f8";
+        ctx.fillStyle = "#2b2f38";
         ctx.fillRect(r.x, r.y, r.w, r.h);
-        ctx.strokeStyle = "#445";
+        ctx.strokeStyle = "#7a8190";
         ctx.strokeRect(r.x, r.y, r.w, r.h);
       }
       // lane names, in screen space so they stay readable
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      ctx.fillStyle = "#334";
+      ctx.fillStyle = "#d9dce3";
       ctx.font = "600 12px system-ui, sans-serif";
       for (const l of p.lay.lanes) {
         const sy = l.y * k + ty;
