@@ -241,10 +241,17 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
     const wires = new Set(es.filter((e) => e.type === "wire").map((e) => e.id));
     selEdgesRef.current = wires;
     setSelectedEdges((s) => (sameSet(s, wires) ? s : wires));
-    const one = boxes.size === 1 ? [...boxes][0]! : boxes.size === 0 ? null : [...boxes][0]!;
+    // the shell shows the first selected component; a control-flow step has no parameters
+    const first = [...boxes].find((b) => !live.current.model.boxes.get(b)?.synthetic) ?? null;
+    const one = first;
     if (one !== reported.current) {
       reported.current = one;
+      // the shell may move the editor to the component and focus it: the keys (Delete, Ctrl+C,
+      // Alt+Up...) are the graph's while the user works in it, so the focus comes back
+      const el = container.current;
+      const had = el !== null && el.contains(document.activeElement) ? (document.activeElement as HTMLElement) : null;
       live.current.host.select(one);
+      if (had && el && !el.contains(document.activeElement)) (had.isConnected ? had : el).focus({ preventScroll: true });
     }
   }, []);
 

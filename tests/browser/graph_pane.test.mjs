@@ -1,0 +1,119 @@
+// The process-line graph in the studio (host/studio/src/graph/), on a copy of
+// examples/fabric_tearing: lanes and boxes with their test ids, the live type check of a
+// connection (a wrong one says why and changes nothing), a connection, a rename, copy and paste,
+// a move by keyboard, a delete, an addition from the palette, a line collapsed and expanded.
+// Every edit goes through the editor (the model text the page holds), as an undoable change.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import fs from "node:fs";
+import path from "node:path";
+import { copyExample, waitInPage, withStudio } from "./studio_harness.mjs";
+
+const modelOf = (page) => page.evaluate(() => JSON.parse(window.__studio.text));
+
+async function centre(page, selector) {
+  const b = await page.locator(selector).boundingBox();
+  assert.ok(b, `${selector} is on the page`);
+  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+}
+
+/** Drags from one port handle to another; returns the hint shown while over the target. */
+async function dragPort(page, from, to) {
+  const a = await centre(page, from);
+  const b = await centre(page, to);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move((a.x + b.x) / 2, (a.y + b.y) / 2, { steps: 4 });
+  await page.mouse.move(b.x, b.y, { steps: 4 });
+  const hint = await page.locator('#graph [data-testid="graph-hint"]').textContent({ timeout: 500 }).catch(() => null);
+  await page.mouse.up();
+  return hint;
+}
+
+/** Waits until the model text satisfies fn (the edit went through the editor and the server). */
+async function waitModel(page, fn, what) {
+  for (let i = 0; i < 100; i++) {
+    const m = await modelOf(page).catch(() => null);
+    if (m && fn(m)) return m;
+    await page.waitForTimeout(100);
+  }
+  assert.fail(`timed out waiting for the model: ${what}`);
+}
+
+test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connections and edits", { timeout: 240000 }, async () => {
+  const dir = copyExample("fabric_tearing");
+  const model = JSON.parse(fs.readFileSync(path.join(dir, "model.json"), "utf8"));
+  await withStudio(path.join(dir, "model.json"), async ({ studio, page, pageErrors }) => {
+    await page.goto(studio.url);
+    await waitInPage(page, () => window.__studio && window.__studio.graphReady, undefined, { what: "the graph" });
+    const g = "#graph ";
+
+    // one lane per line in execution order, one box per component, a handle per port
+    const lanes = await page.locator(`${g}[data-testid^="lane-"]`).evaluateAll((els) => els.map((e) => [e.dataset.testid, e.getBoundingClientRect().top]));
+    const order = lanes.sort((a, b) => a[1] - b[1]).map((l) => l[0]);
+    assert.deepEqual(order, ["initial_geometry", "initial_clustering", "frame_updaters", "modification", "modification_update", "animation", "export"].map((l) => `lane-${l}`));
+    assert.equal(await page.locator(`${g}[data-testid^="box-"]`).count(), Object.keys(model.components).length);
+    assert.equal(await page.evaluate(() => window.__studio.graphNodeCount), Object.keys(model.components).length);
+    for (const id of ["port-sense-out-pairs", "port-select-in-pairs", "port-select-out-cells", "port-tear-in-cells", "port-regroup-in-created", "port-cluster-out-neighbour_pairs"])
+      assert.equal(await page.locator(`${g}[data-testid="${id}"]`).count(), 1, id);
+    assert.equal(await page.locator(`${g}.react-flow__edge`).count(), 3, "three wires");
+    assert.equal(await page.locator(`${g}[data-testid="palette"]`).count(), 1);
+
+    // a wrong type cannot be connected and says why
+    const hint = await dragPort(page, `${g}[data-testid="port-sense-out-pairs"]`, `${g}[data-testid="port-tear-in-cells"]`);
+    assert.match(hint ?? "", /point_pairs cannot feed cells/);
+    await page.waitForTimeout(300);
+    assert.equal((await modelOf(page)).components.tear.inputs.cells, "select.cells", "the wrong connection changed nothing");
+
+    // a right one is made (the inlet had no wire)
+    await dragPort(page, `${g}[data-testid="port-cluster-out-neighbour_pairs"]`, `${g}[data-testid="port-sense-in-candidates"]`);
+    await waitModel(page, (m) => m.components.sense.inputs?.candidates === "cluster.neighbour_pairs", "sense.candidates wired");
+
+    // rename: double-click the title; every reference follows
+    await page.locator(`${g}[data-testid="box-select"] .mm-title`).dblclick();
+    const input = page.locator(`${g}[data-testid="rename-select"]`);
+    await input.fill("pick");
+    await input.press("Enter");
+    let m = await waitModel(page, (x) => !!x.components.pick, "select renamed to pick");
+    assert.equal(m.components.select, undefined);
+    assert.equal(m.components.tear.inputs.cells, "pick.cells");
+    assert.deepEqual(m.lines.modification, ["sense", "pick", "tear"]);
+    await page.locator(`${g}[data-testid="box-pick"]`).waitFor();
+
+    // copy and paste: parameters and the wiring kept
+    await page.locator(`${g}[data-testid="box-tear"] .mm-title`).click();
+    await page.keyboard.press("Control+c");
+    await page.keyboard.press("Control+v");
+    m = await waitModel(page, (x) => !!x.components.tear2, "tear pasted as tear2");
+    assert.deepEqual(m.components.tear2, m.components.tear);
+    assert.deepEqual(m.lines.modification, ["sense", "pick", "tear", "tear2"]);
+
+    // the pasted box is selected: one place earlier, then deleted
+    await page.locator(`${g}[data-testid="box-tear2"]`).waitFor();
+    await page.keyboard.press("Alt+ArrowUp");
+    m = await waitModel(page, (x) => x.lines.modification.join() === "sense,pick,tear2,tear", "tear2 moved before tear");
+    await page.keyboard.press("Delete");
+    m = await waitModel(page, (x) => !x.components.tear2, "tear2 deleted");
+    assert.deepEqual(m.lines.modification, ["sense", "pick", "tear"]);
+
+    // palette: search and add (at the end of the selected box's line)
+    await page.locator(`${g}[data-testid="box-animate"] .mm-title`).click();
+    await page.locator(`${g}[data-testid="palette-search"]`).fill("wave");
+    await page.locator(`${g}[data-testid="palette-add-core.Wave"]`).click();
+    m = await waitModel(page, (x) => !!x.components.wave, "a Wave added");
+    assert.deepEqual(m.components.wave, { type: "core.Wave" });
+    assert.deepEqual(m.lines.animation, ["animate", "wave"]);
+    await page.locator(`${g}[data-testid="box-wave"]`).waitFor();
+
+    // collapse a line to one box with its outer ports, then expand it
+    await page.locator(`${g}[data-testid="collapse-modification"]`).click();
+    await page.locator(`${g}[data-testid="collapsed-modification"]`).waitFor();
+    assert.equal(await page.locator(`${g}[data-testid="box-sense"]`).count(), 0);
+    const outer = await page.locator(`${g}[data-testid="collapsed-modification"] .mm-port-label`).allTextContents();
+    assert.deepEqual(outer.sort(), ["sense.candidates", "tear.created"]);
+    await page.locator(`${g}[data-testid="collapse-modification"]`).click();
+    await page.locator(`${g}[data-testid="box-sense"]`).waitFor();
+
+    assert.deepEqual(pageErrors, [], "no page errors");
+  });
+});
