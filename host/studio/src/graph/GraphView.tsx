@@ -35,7 +35,7 @@ let clipboard: edits.Clip | null = null;
 
 const EMPTY_DOC: ModelDoc = {};
 
-type Studio = { graphReady?: boolean; graphNodeCount?: number; graphStepCount?: number };
+type Studio = { graphReady?: boolean; graphNodeCount?: number; graphStepCount?: number; graphFlow?: unknown };
 function studio(): Studio {
   const w = window as unknown as { __studio?: Studio };
   w.__studio = w.__studio || {};
@@ -120,6 +120,7 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
   useEffect(() => {
     if (!givenDoc || nodes.length === 0) return;
     studio().graphNodeCount = model.componentCount;
+    studio().graphFlow = rf; // for tests and debugging: React Flow's instance
     studio().graphStepCount = model.boxes.size;
     if (fitted.current) return;
     fitted.current = true;

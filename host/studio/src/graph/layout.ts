@@ -34,6 +34,10 @@ export interface LaneLayout extends Rect {
   name: string;
   count: number;
   collapsed: boolean;
+  /** Where a jump to the end of the line arrives, relative to the lane. */
+  end: { x: number; y: number };
+  /** A jump goes to the end of this line (a mark is drawn there). */
+  jumpsToEnd?: boolean;
 }
 
 export interface Layout {
@@ -86,12 +90,12 @@ export function layout(m: GraphModel, collapsed: ReadonlySet<string>): Layout {
       const laneH = Math.max(SIZE.emptyLane, SIZE.lanePadTop + h + SIZE.lanePadBottom);
       coll.set(line.name, { rect: { x: SIZE.laneHead + 20, y: y + SIZE.lanePadTop, w: SIZE.boxW + 40, h }, ports });
       for (const s of steps) col.set(s, 0);
-      lanes.push({ name: line.name, x: 0, y, w: 0, h: laneH, count: steps.length, collapsed: true });
+      lanes.push({ name: line.name, x: 0, y, w: 0, h: laneH, count: steps.length, collapsed: true, end: { x: SIZE.laneHead + SIZE.boxW + 80, y: SIZE.lanePadTop } });
       y += laneH + SIZE.laneGap;
       return;
     }
     if (steps.length === 0) {
-      lanes.push({ name: line.name, x: 0, y, w: 0, h: SIZE.emptyLane, count: 0, collapsed: false });
+      lanes.push({ name: line.name, x: 0, y, w: 0, h: SIZE.emptyLane, count: 0, collapsed: false, end: { x: SIZE.laneHead + 40, y: SIZE.lanePadTopNoJumps } });
       y += SIZE.emptyLane + SIZE.laneGap;
       return;
     }
@@ -131,11 +135,16 @@ export function layout(m: GraphModel, collapsed: ReadonlySet<string>): Layout {
       rowY += rowH + SIZE.rowGap;
     }
     const laneH = rowY - SIZE.rowGap - y + SIZE.lanePadBottom;
-    lanes.push({ name: line.name, x: 0, y, w: 0, h: laneH, count: steps.length, collapsed: false });
+    const lastRow = rows[rows.length - 1]!;
+    const last = boxes.get(lastRow[lastRow.length - 1]!)!;
+    lanes.push({ name: line.name, x: 0, y, w: 0, h: laneH, count: steps.length, collapsed: false, end: { x: last.x + last.w + SIZE.gapX / 2, y: last.y - y } });
     y += laneH + SIZE.laneGap;
   });
   const width = SIZE.laneHead + 20 + maxCols * colW;
-  for (const l of lanes) l.w = width;
+  for (const l of lanes) {
+    l.w = width;
+    l.jumpsToEnd = m.jumps.some((j) => j.line === l.name && j.to === null);
+  }
   return { lanes, boxes, collapsed: coll, width, height: y };
 }
 
@@ -182,6 +191,6 @@ export function collapsedHandles(p: OuterPorts, w: number): NodeHandle[] {
   return hs;
 }
 
-export function laneHandles(w: number): NodeHandle[] {
-  return [{ id: "__end", type: "target", position: Position.Top, x: w - 10, y: 24, width: 4, height: 4 }];
+export function laneHandles(lane: LaneLayout): NodeHandle[] {
+  return [{ id: "__end", type: "target", position: Position.Top, x: lane.end.x - 2, y: lane.end.y, width: 4, height: 4 }];
 }

@@ -4,7 +4,7 @@ import { memo, useContext, useState, type KeyboardEvent, type MouseEvent } from 
 import { Handle, Position, useStore, type NodeProps, type ReactFlowState } from "@xyflow/react";
 import { ActionsContext, type BoxNode as BoxNodeT, type CollapsedNode as CollapsedNodeT, type LaneNode as LaneNodeT, type BoxRun } from "./types";
 import { familyColour, familyLabel, portColour } from "./specs";
-import { badgesHeight, portTop, SIZE } from "./layout";
+import { badgesHeight, boxHandles, portTop, SIZE } from "./layout";
 import type { PortView } from "./model";
 
 function fmtMs(ms: number): string {
@@ -131,15 +131,37 @@ export const BoxNode = memo(function BoxNode(props: NodeProps<BoxNodeT>) {
   return low ? <LowBox {...props} /> : <FullBox {...props} />;
 });
 
-function LowBox({ data, selected }: NodeProps<BoxNodeT>) {
+function LowBox({ data, selected, width }: NodeProps<BoxNodeT>) {
   const { box, run } = data;
   return (
     <div className={boxClass(run, !!selected, box.synthetic) + " mm-lowbox"} data-testid={box.synthetic ? `step-${box.name}` : `box-${box.name}`} style={{ borderLeftColor: familyColour(box.family) }}>
       <div className="mm-low-title">{box.name}</div>
       {run.bp !== "none" && <span className={`mm-bp mm-bp-${run.bp} mm-low-bp`} />}
+      <StaticHandles box={box} width={width ?? SIZE.boxW} />
     </div>
   );
 }
+
+/**
+ * Where the handles are, as plain elements React Flow measures (class, data-handleid,
+ * data-handlepos) when it observes a box mounted simplified: the wires stay where they are
+ * without a full Handle per port.
+ */
+const StaticHandles = memo(function StaticHandles({ box, width }: { box: BoxNodeT["data"]["box"]; width: number }) {
+  return (
+    <>
+      {boxHandles(box, width).map((h) => (
+        <div
+          key={h.type + h.id}
+          className={`react-flow__handle mm-static-handle ${h.type}`}
+          data-handleid={h.id ?? undefined}
+          data-handlepos={h.position}
+          style={{ left: h.x, top: h.y, width: h.width, height: h.height }}
+        />
+      ))}
+    </>
+  );
+});
 
 function FullBox({ data, selected }: NodeProps<BoxNodeT>) {
   const actions = useContext(ActionsContext);
@@ -221,7 +243,8 @@ export const LaneNode = memo(function LaneNode({ data }: NodeProps<LaneNodeT>) {
           {lane.collapsed ? "▸ expand" : "▾ collapse"}
         </button>
       </div>
-      <Handle type="target" position={Position.Top} id="__end" className="mm-jh mm-end" isConnectable={false} />
+      {lane.jumpsToEnd && <div className="mm-lane-end" style={{ left: lane.end.x, top: lane.end.y }} title="the end of the line" />}
+      <Handle type="target" position={Position.Top} id="__end" className="mm-jh mm-end" isConnectable={false} style={{ left: lane.end.x, top: lane.end.y + 2 }} />
     </div>
   );
 });

@@ -88,7 +88,7 @@ export class GraphCache {
       const old = this.nodes.get(id) as (AnyNode & { type: "lane" }) | undefined;
       const sel = selectedLine === lane.name;
       const od = old?.data as LaneData | undefined;
-      if (old && od && od.lane.y === lane.y && od.lane.h === lane.h && od.lane.w === lane.w && od.lane.count === lane.count && od.lane.collapsed === lane.collapsed && od.selected === sel) put(old);
+      if (old && od && od.lane.y === lane.y && od.lane.h === lane.h && od.lane.w === lane.w && od.lane.count === lane.count && od.lane.collapsed === lane.collapsed && od.lane.end.x === lane.end.x && od.selected === sel) put(old);
       else
         put({
           id,
@@ -97,7 +97,7 @@ export class GraphCache {
           width: lane.w,
           height: lane.h,
           data: { lane, selected: sel },
-          handles: laneHandles(lane.w),
+          handles: laneHandles(lane),
           measured: { width: lane.w, height: lane.h },
           draggable: false,
           selectable: false,

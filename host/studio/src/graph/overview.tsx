@@ -88,8 +88,8 @@ export const Overview = memo(function Overview({ model, lay, run, selected, acti
         if (!s) continue;
         const t = j.to ? p.lay.boxes.get(j.to) : undefined;
         const lane = p.lay.lanes.find((l) => l.name === j.line);
-        const ex = t ? t.x + t.w * 0.3 : lane ? lane.x + lane.w - 8 : s.x;
-        const ey = t ? t.y : lane ? lane.y + 26 : s.y;
+        const ex = t ? t.x + t.w * 0.3 : lane ? lane.x + lane.end.x : s.x;
+        const ey = t ? t.y : lane ? lane.y + lane.end.y : s.y;
         const sx = s.x + s.w * 0.7;
         ctx.beginPath();
         ctx.moveTo(sx, s.y);
