@@ -1,7 +1,8 @@
 // The process-line graph in the studio (host/studio/src/graph/), on a copy of
 // examples/fabric_tearing: lanes and boxes with their test ids, the live type check of a
 // connection (a wrong one says why and changes nothing), a connection, a rename, copy and paste,
-// a move by keyboard, a delete, an addition from the palette, a line collapsed and expanded.
+// a move by keyboard, a delete, an addition from the palette, a line collapsed and expanded,
+// breakpoints and bypass toggled on a box through the server, and the run shown while stepping.
 // Every edit goes through the editor (the model text the page holds), as an undoable change.
 import { test } from "node:test";
 import assert from "node:assert/strict";
@@ -113,6 +114,32 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     assert.deepEqual(outer.sort(), ["sense.candidates", "tear.created"]);
     await page.locator(`${g}[data-testid="collapse-modification"]`).click();
     await page.locator(`${g}[data-testid="box-sense"]`).waitFor();
+
+    // breakpoints: click sets, click disables (kept, hollow), shift-click removes
+    const bp = page.locator(`${g}[data-testid="bp-sense"]`);
+    const bpState = () => bp.getAttribute("class");
+    await bp.click();
+    await waitInPage(page, () => document.querySelector('#graph [data-testid="bp-sense"]').classList.contains("mm-bp-on"), undefined, { what: "breakpoint on" });
+    await bp.click();
+    await waitInPage(page, () => document.querySelector('#graph [data-testid="bp-sense"]').classList.contains("mm-bp-off"), undefined, { what: "breakpoint disabled" });
+    await bp.click({ modifiers: ["Shift"] });
+    await waitInPage(page, () => document.querySelector('#graph [data-testid="bp-sense"]').classList.contains("mm-bp-none"), undefined, { what: "breakpoint removed" });
+    assert.match(await bpState(), /mm-bp-none/);
+
+    // bypass: the box is drawn bypassed, and again not
+    await page.locator(`${g}[data-testid="bypass-animate"]`).click();
+    await waitInPage(page, () => document.querySelector('#graph [data-testid="box-animate"]').classList.contains("mm-bypassed"), undefined, { what: "animate bypassed" });
+    await page.locator(`${g}[data-testid="bypass-animate"]`).click();
+    await waitInPage(page, () => !document.querySelector('#graph [data-testid="box-animate"]').classList.contains("mm-bypassed"), undefined, { what: "animate not bypassed" });
+
+    // stepping: the component that runs next is highlighted, the one that ran is marked, with its time
+    await page.locator(`${g}[data-testid="box-sense"] .mm-title`).click();
+    await page.keyboard.press("F10");
+    await waitInPage(page, () => document.querySelector("#graph .mm-box.mm-last") !== null, undefined, { what: "a box marked as the last that ran" });
+    await page.keyboard.press("F10");
+    await waitInPage(page, () => document.querySelectorAll("#graph .mm-box.mm-next").length === 1, undefined, { what: "the next box highlighted" });
+    const last = await page.locator(`${g}.mm-box.mm-last`).getAttribute("data-testid");
+    assert.match(await page.locator(`${g}[data-testid="${last}"] .mm-foot`).textContent(), /\d+× [0-9.]+ ms · Σ 1× [0-9.]+ ms/);
 
     assert.deepEqual(pageErrors, [], "no page errors");
   });
