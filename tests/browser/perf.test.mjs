@@ -7,25 +7,20 @@ import fs from "node:fs";
 import path from "node:path";
 import { copyExample, repoRoot, tempDir, waitInPage, withStudio } from "./studio_harness.mjs";
 
-/** Frame 0 drawn: sent by the server on opening, or asked for with one step. */
+/** Frame 0 drawn: the page asks for it on opening (one step). */
 async function firstFrame(page, timeoutMs) {
-  const early = await page.waitForFunction(() => window.__studio && window.__studio.firstFrameMs !== null, undefined, { timeout: 1000, polling: 20 }).then(() => true, () => false);
-  if (!early) {
-    await waitInPage(page, () => window.__studio.valid && !document.querySelector('[data-testid="step-frame"]').disabled, undefined, { what: "stepping enabled" });
-    await page.locator('[data-testid="step-frame"]').click();
-  }
-  await waitInPage(page, () => window.__studio.firstFrameMs !== null, undefined, { timeoutMs, what: "frame 0 drawn" });
-  return early;
+  await waitInPage(page, () => window.__studio && window.__studio.firstFrameMs !== null, undefined, { timeoutMs, what: "frame 0 drawn" });
 }
 
 test("fabric_tearing: graph and frame 0 within 2 s", { timeout: 120000 }, async () => {
   const dir = copyExample("fabric_tearing");
   await withStudio(path.join(dir, "model.json"), async ({ studio, page, check, pageErrors }) => {
     await page.goto(studio.url);
-    const sentByServer = await firstFrame(page, 20000);
+    await firstFrame(page, 20000);
     await waitInPage(page, () => window.__studio.graphReady && window.__studio.graphReadyMs !== null, undefined, { what: "the graph" });
-    const t = await page.evaluate(() => ({ graph: window.__studio.graphReadyMs, frame0: window.__studio.firstFrameMs }));
-    console.log(`studio perf: fabric_tearing graph shown ${t.graph.toFixed(0)} ms, frame 0 drawn ${t.frame0.toFixed(0)} ms after navigation${sentByServer ? "" : " (frame 0 asked for with one step)"}`);
+    const t = await page.evaluate(() => ({ graph: window.__studio.graphReadyMs, frame0: window.__studio.firstFrameMs, timing: window.__studio.timing }));
+    console.log(`studio perf: page timing (ms after navigation): ${JSON.stringify(Object.fromEntries(Object.entries(t.timing).map(([k, v]) => [k, Math.round(v)])))}`);
+    console.log(`studio perf: fabric_tearing graph shown ${t.graph.toFixed(0)} ms, frame 0 drawn ${t.frame0.toFixed(0)} ms after navigation`);
     assert.ok(Math.max(t.graph, t.frame0) <= 2000, `graph and frame 0 within 2 s: ${JSON.stringify(t)}`);
     assert.deepEqual(pageErrors, []);
     assert.deepEqual(check.violations, []);
@@ -62,17 +57,27 @@ test("1000 x 1000 quad cloth: the 3D view keeps up with the run", { timeout: 900
       const start = performance.now();
       let firstAt = null;
       let firstReceived = 0, firstDrawn = 0;
+      let lastChange = start, lastCounts = "";
+      let lastReceivedAt = start, lastDrawnAt = start;
       for (;;) {
         await new Promise((res) => setTimeout(res, 50));
         const now = performance.now();
         if (firstAt === null && s.framesReceived > 0) { firstAt = now; firstReceived = s.framesReceived; firstDrawn = s.framesDrawn; }
+        const counts = `${s.framesReceived}/${s.framesDrawn}`;
+        if (counts !== lastCounts) {
+          const [r0, d0] = lastCounts.split("/").map(Number);
+          if (s.framesReceived !== r0) lastReceivedAt = now;
+          if (s.framesDrawn !== d0) lastDrawnAt = now;
+          lastCounts = counts;
+          lastChange = now;
+        }
         samples.push([now - start, s.framesReceived, s.framesDrawn]);
-        if ((s.status === "done" || s.status === "failed") && s.framesDrawn > 0 && s.lastFrame >= lastFrame) break;
+        // the run's end: done (or failed), its last frame in, nothing new for a while
+        if ((s.status === "done" || s.status === "failed") && s.framesDrawn > 0 && now - lastChange > 2000) break;
         if (now - start > 800000) break;
       }
-      await new Promise((res) => setTimeout(res, 300));
-      const end = performance.now();
-      return { firstAt: firstAt - start, end: end - start, received: s.framesReceived, drawn: s.framesDrawn, firstReceived, firstDrawn, status: s.status, stats: s.stats };
+      const end = Math.max(lastReceivedAt, lastDrawnAt);
+      return { firstAt: firstAt - start, end: end - start, lastFrameSeen: s.lastFrame, lastFrame, received: s.framesReceived, drawn: s.framesDrawn, firstReceived, firstDrawn, status: s.status, stats: s.stats };
     }, model.frames.last);
     const span = (r.end - r.firstAt) / 1000;
     const recvFps = (r.received - r.firstReceived) / span;

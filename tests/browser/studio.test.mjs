@@ -130,6 +130,19 @@ test("studio on fabric_tearing: boxes, parameters, stepping, 3D view, diagnostic
     await page.reload();
     await waitInPage(page, (t) => window.__studio && window.__studio.text === t, onDisk, { what: "the saved text after a reload" });
 
+    // another editor changes the file: no unsaved edits, so the editor follows it
+    const theirs = onDisk.replace(/"last":\s*47/, '"last": 46');
+    assert.notEqual(theirs, onDisk);
+    fs.writeFileSync(modelFile, theirs);
+    await waitInPage(page, (t) => window.__studio.text === t && !window.__studio.dirty, theirs, { timeoutMs: 20000, what: "the file changed on disk, reloaded" });
+    // with unsaved edits: a conflict banner, the edits kept
+    await selectInEditor(page, '"last":\\s*(46)');
+    await page.keyboard.type("45");
+    const mine = await page.evaluate(() => window.__studio.text);
+    fs.writeFileSync(modelFile, theirs.replace(/"rate":\s*24/, '"rate": 25'));
+    await page.locator('[data-testid="conflict"]').waitFor({ timeout: 20000 });
+    assert.equal(await page.evaluate(() => window.__studio.text), mine, "unsaved edits kept");
+
     console.log(`studio protocol: ${JSON.stringify({ sent: check.sent, received: check.received, binary: check.binary, errors: check.errors })}`);
     assert.deepEqual(pageErrors, [], "no errors in the page");
     assert.deepEqual(check.violations, [], "every WebSocket frame fits the protocol");

@@ -40,6 +40,10 @@ export function copyExample(name) {
 export async function startStudio(model, { out = tempDir("morphomap-studio-out-"), extraArgs = [], timeoutMs = 60000 } = {}) {
   const args = ["studio", ...(model ? [model] : []), "--port", "0", "--no-open", "--out", out, ...extraArgs];
   const proc = spawn(morphomapBin, args, { stdio: ["ignore", "pipe", "pipe"] });
+  // killed with the test (a ctest timeout, Ctrl+C): the server goes too
+  const killChild = () => { try { proc.kill("SIGKILL"); } catch { /* gone */ } };
+  process.once("exit", killChild);
+  for (const sig of ["SIGTERM", "SIGINT"]) process.once(sig, () => { killChild(); process.exit(128 + (sig === "SIGTERM" ? 15 : 2)); });
   let stderr = "";
   let stdout = "";
   proc.stderr.on("data", (d) => { stderr += d; });

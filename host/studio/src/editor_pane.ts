@@ -117,7 +117,10 @@ export class EditorPane {
   revealPointer(pointer: string): void {
     const loc = locatePointer(this.view.state, pointer);
     if (!loc) return;
-    this.view.dispatch({ selection: { anchor: loc.from, head: loc.to }, scrollIntoView: true });
+    this.view.dispatch({
+      selection: { anchor: loc.from, head: loc.to },
+      effects: EditorView.scrollIntoView(loc.from, { y: "start", yMargin: 48 }),
+    });
     this.view.focus();
   }
 

@@ -22,13 +22,15 @@ export interface Lod {
 export function buildLod(V: number, positions: Float32Array, faceOffsets: Uint32Array, corners: Uint32Array, triangles: Uint32Array, targetClusters: number): Lod {
   // the cell size from the surface's area: area / h^2 cells are about targetClusters
   let area = 0;
-  for (let t = 0; t + 2 < triangles.length; t += 3) {
+  const stride = triangles.length > 300_000 ? 3 * 16 : 3; // a sample of the triangles is enough
+  for (let t = 0; t + 2 < triangles.length; t += stride) {
     const a = 3 * triangles[t]!, b = 3 * triangles[t + 1]!, c = 3 * triangles[t + 2]!;
     const ux = positions[b]! - positions[a]!, uy = positions[b + 1]! - positions[a + 1]!, uz = positions[b + 2]! - positions[a + 2]!;
     const vx = positions[c]! - positions[a]!, vy = positions[c + 1]! - positions[a + 1]!, vz = positions[c + 2]! - positions[a + 2]!;
     const cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
     area += 0.5 * Math.sqrt(cx * cx + cy * cy + cz * cz);
   }
+  area *= stride / 3;
   let minX = Infinity, minY = Infinity, minZ = Infinity;
   for (let v = 0; v < V; ++v) {
     minX = Math.min(minX, positions[3 * v]!);
@@ -75,13 +77,14 @@ export function buildLod(V: number, positions: Float32Array, faceOffsets: Uint32
     }
     clusterOf[v] = clusterOfRoot[r]!;
   }
-  const seen = new Set<string>();
+  const seen = new Set<number>();
   const out: number[] = [];
+  const K = reps.length;
   for (let t = 0; t + 2 < triangles.length; t += 3) {
     const a = clusterOf[triangles[t]!]!, b = clusterOf[triangles[t + 1]!]!, c = clusterOf[triangles[t + 2]!]!;
     if (a === b || b === c || a === c) continue;
     const lo = Math.min(a, b, c), hi = Math.max(a, b, c), mid = a + b + c - lo - hi;
-    const key = `${lo},${mid},${hi}`;
+    const key = K < 200_000 ? (lo * K + mid) * K + hi : lo * 1e10 + mid * 1e5 + (hi % 1e5); // exact below 2^53
     if (seen.has(key)) continue;
     seen.add(key);
     out.push(a, b, c);

@@ -24,6 +24,12 @@ function byId(id: string): HTMLElement {
   return e;
 }
 
+/** When the page got where (ms since navigation), for the perf test's breakdown. */
+const timing: Record<string, number> = { script: performance.now() };
+function mark(name: string): void {
+  if (timing[name] === undefined) timing[name] = performance.now();
+}
+
 class Studio {
   private readonly specs = new SpecIndex();
   private readonly toolbar: Toolbar;
@@ -49,6 +55,7 @@ class Studio {
   private pendingReloads = new Set<number>();
   private pendingInspect = new Map<number, string>();
   private firstModel = true;
+  private openedFrame0 = false;
   private watchList: string[] = [];
   private watchSent = "";
   private graphReadyAt: number | null = null;
@@ -104,6 +111,7 @@ class Studio {
       message: (m) => this.onMessage(m),
       frame: (f) => this.onFrame(f),
       status: (s, detail) => {
+        if (s === "open") mark("socket");
         this.toolbar.setConnection(s === "open", detail);
         if (s === "closed") this.log.add({ level: "warning", text: `connection ${detail}; reconnecting` });
       },
@@ -224,6 +232,7 @@ class Studio {
   }
 
   private onHello(m: HelloMessage): void {
+    mark("hello");
     const reconnect = this.hello !== null;
     this.hello = m;
     this.watchSent = ""; // a new connection watches nothing yet
@@ -260,7 +269,9 @@ class Studio {
       },
     };
     try {
+      mark("graph_create");
       this.graph = createGraphPane(byId("graph"), specs, host);
+      mark("graph_created");
     } catch (e) {
       byId("graph").appendChild(el("div", { class: "view3d-error" }, `the graph could not start: ${String(e)}`));
       console.error(e);
@@ -268,6 +279,7 @@ class Studio {
   }
 
   private onModel(m: ModelMessage): void {
+    mark("model");
     const isReload = m.id !== undefined && this.pendingReloads.delete(m.id);
     if (m.text !== undefined) {
       if (this.firstModel && !this.editor.dirty && this.editor.text !== "" && this.editor.text !== m.text) {
@@ -308,6 +320,11 @@ class Studio {
 
   private onState(s: StateMessage): void {
     const prev = this.state;
+    if (!this.openedFrame0 && this.valid && s.status === "idle" && s.frames_done === 0 && !s.position.initialised) {
+      // opening the studio shows frame 0: the initial lines and the first frame, then paused
+      this.openedFrame0 = true;
+      this.send({ type: "step", granularity: "frame" });
+    }
     this.state = s;
     this.toolbar.setState(s);
     if (s.status !== "failed") this.errorInstance = null;
@@ -317,7 +334,7 @@ class Studio {
       const p = s.position;
       this.log.add({
         level: "step", frame: p.initialised ? p.frame : undefined, line: p.line || undefined,
-        text: `${s.reason === "breakpoint" ? "breakpoint" : "paused"}${s.last_instance ? ` after ${s.last_instance}` : ""}; next: ${p.done ? "end" : p.instance || "frame start"}`,
+        text: `${s.reason === "breakpoint" ? "breakpoint" : "paused"}${s.last_instance ? ` · last ran: ${s.last_instance}` : ""} · next: ${p.done ? "end" : p.instance || "frame start"}`,
         instance: p.instance || undefined,
       });
     }
@@ -347,6 +364,7 @@ class Studio {
   }
 
   private onFrame(f: GeometryFrame): void {
+    mark("frame");
     this.view3d.receive(f);
   }
 
@@ -416,6 +434,7 @@ class Studio {
       diagnostics: () => self.editor.diagnostics.map((d) => ({ from: d.from, to: d.to, message: d.message, line: self.editor.view.state.doc.lineAt(d.from).number })),
       text: () => self.editor.text,
       logErrors: () => self.log.errors,
+      timing: () => ({ ...timing, graph: self.graphReadyAt, drawn: v.stats.firstFrameMs }),
     };
     for (const [k, get] of Object.entries(getters)) Object.defineProperty(api, k, { get, enumerable: true, configurable: true });
     api["reload"] = () => self.reload();

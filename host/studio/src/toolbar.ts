@@ -49,7 +49,7 @@ export class Toolbar {
       return b;
     };
     this.runButton = button("▶ Run", "run until the end, a breakpoint or an error (F5 or Ctrl+Enter)", "run", () => actions.runPause());
-    this.stepButtons.push(button("⏭ Frame", "step one frame (F6)", "step-frame", () => actions.step("frame")));
+    this.stepButtons.push(button("⇥ Frame", "step one frame (F6)", "step-frame", () => actions.step("frame")));
     this.stepButtons.push(button("↧ Line", "step to the end of the current line (F11)", "step-line", () => actions.step("line")));
     this.stepButtons.push(button("↓ Component", "step one component (F10)", "step-component", () => actions.step("component")));
     this.restartButton = button("⟲ Restart", "back to before frame 0 (Ctrl+Shift+R)", "restart", () => actions.restart());

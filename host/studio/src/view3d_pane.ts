@@ -8,6 +8,7 @@ import type { GeometryFrame } from "./geometry_frame";
 import { triangleFaces, triangulateFans } from "./geometry_frame";
 import { FrameStore, type StoredFrame, type Topology } from "./frame_store";
 import { paletteColour } from "./palette";
+import { flatMaterial } from "./mesh_material";
 import { el } from "./dom";
 import { buildLod, gatherPositions, type Lod } from "./lod";
 
@@ -42,8 +43,8 @@ export class View3dPane {
   private camera = new THREE.PerspectiveCamera(40, 1, 0.001, 1000);
   private controls: OrbitControls | null = null;
   private geometry = new THREE.BufferGeometry();
-  private colourMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, flatShading: true, side: THREE.DoubleSide, roughness: 0.8, metalness: 0 });
-  private plainMaterial = new THREE.MeshStandardMaterial({ color: 0xc9b8a0, flatShading: true, side: THREE.DoubleSide, roughness: 0.8, metalness: 0 });
+  private colourMaterial = flatMaterial(true);
+  private plainMaterial = flatMaterial(false);
   private mesh = new THREE.Mesh(this.geometry, this.colourMaterial);
   private pointsGeometry = new THREE.BufferGeometry();
   private points = new THREE.Points(this.pointsGeometry, new THREE.PointsMaterial({ color: 0x7fd4ff, size: 4, sizeAttenuation: false }));
@@ -111,10 +112,6 @@ export class View3dPane {
     this.canvasHost.appendChild(r.domElement);
     this.controls = new OrbitControls(this.camera, r.domElement);
     this.controls.addEventListener("change", () => this.requestRender());
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 1.6));
-    const key = new THREE.DirectionalLight(0xffffff, 1.6);
-    key.position.set(1, 2, 3);
-    this.camera.add(key);
     this.scene.add(this.camera);
     this.mesh.frustumCulled = false;
     this.points.frustumCulled = false;
@@ -305,9 +302,11 @@ export class View3dPane {
       drawn = new Float32Array(9 * tf.length);
       for (let t = 0; t < tf.length; ++t) {
         const c = paletteColour(ids[tf[t]!] ?? 0xffffffff);
-        drawn.set(c, 9 * t);
-        drawn.set(c, 9 * t + 3);
-        drawn.set(c, 9 * t + 6);
+        for (let k = 9 * t; k < 9 * t + 9; k += 3) {
+          drawn[k] = c[0];
+          drawn[k + 1] = c[1];
+          drawn[k + 2] = c[2];
+        }
       }
     } else {
       // shared vertices: a vertex takes the colour of one of its faces
@@ -316,9 +315,14 @@ export class View3dPane {
       const F = faceOffsets.length - 1;
       for (let f = 0; f < F; ++f) {
         const c = paletteColour(ids[f]!);
-        for (let i = faceOffsets[f]!; i < faceOffsets[f + 1]!; ++i) {
+        const r = c[0], gg = c[1], b = c[2];
+        for (let i = faceOffsets[f]!, e = faceOffsets[f + 1]!; i < e; ++i) {
           const v = corners[i]!;
-          if (v < V) colours.set(c, 3 * v);
+          if (v < V) {
+            colours[3 * v] = r;
+            colours[3 * v + 1] = gg;
+            colours[3 * v + 2] = b;
+          }
         }
       }
       drawn = colours;
