@@ -93,6 +93,14 @@ test("move within and between lines keeps the other lines and the blocks intact"
   // a shift past a block moves over the block as one step, the block untouched
   const b = E.shiftStep(withBlocks(), "sense", 1);
   assert.deepEqual(b.lines.modification, [{ if: "sense.any", then: ["select", "tear"], else: [] }, "sense"]);
+  // before a control-flow step: before the block it was compiled from
+  const pre = E.moveStep(withBlocks(), "sense", "export", "export#1:if");
+  assert.deepEqual(pre.lines.export, ["every", "sense", { if: "every.now", then: ["save"] }]);
+  const nested = { components: { a: {}, b: {}, c: {}, x: {} }, lines: { modification: ["a", { while: "a.more", test: ["b"], do: [{ if: "b.ok", then: ["c"] }] }], export: ["x"] } };
+  const n2 = E.moveStep(nested, "x", "modification", "modification#2:if");
+  assert.deepEqual(n2.lines.modification[1].do, ["x", { if: "b.ok", then: ["c"] }]);
+  const n3 = E.moveStep(nested, "x", "modification", "modification#3:loop");
+  assert.deepEqual(n3.lines.modification, ["a", "x", { while: "a.more", test: ["b"], do: [{ if: "b.ok", then: ["c"] }] }]);
   // into a block's body, before one of its steps
   const into = E.moveStep(withBlocks(), "every", "modification", "tear");
   assert.deepEqual(into.lines.modification[1].then, ["select", "every", "tear"]);

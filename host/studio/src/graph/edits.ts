@@ -52,6 +52,57 @@ function forEachBlock(steps: Step[], fn: (block: Record<string, unknown>) => voi
   });
 }
 
+/**
+ * The block a control-flow step was compiled from: "<line>#<n>:<kind>" is the n-th step the
+ * compiler made in that line (host/src/line_compiler.cpp counts them in this order), a foreach's
+ * Popper is named by its "as".
+ */
+function locateBlock(doc: ModelDoc, step: string): { line: string; arr: Step[]; index: number } | null {
+  const m = /^(.+)#(\d+):\w+$/.exec(step);
+  const lines = lineArrays(doc);
+  const search = (line: string, want: number | null): { line: string; arr: Step[]; index: number } | null => {
+    let counter = 0;
+    let found: { line: string; arr: Step[]; index: number } | null = null;
+    const walk = (arr: unknown): void => {
+      if (!Array.isArray(arr)) return;
+      arr.forEach((st, index) => {
+        if (found || !st || typeof st !== "object") return;
+        const b = st as Record<string, unknown>;
+        const hit = (n: number) => {
+          if (!found && want !== null && n === want) found = { line, arr, index };
+        };
+        if ("if" in b) {
+          hit(++counter);
+          walk(b.then);
+          if ("else" in b) hit(++counter);
+          walk(b.else);
+        } else if ("do_while" in b) {
+          walk(b.do);
+          hit(++counter);
+        } else if ("while" in b) {
+          walk(b.test);
+          hit(++counter);
+          walk(b.do);
+          hit(++counter);
+        } else if ("foreach" in b) {
+          if (want === null && b.as === step) found = { line, arr, index };
+          hit(++counter);
+          walk(b.do);
+          hit(++counter);
+        }
+      });
+    };
+    walk(lines[line]);
+    return found;
+  };
+  if (m) return search(m[1]!, Number(m[2]));
+  for (const line of Object.keys(lines)) {
+    const f = search(line, null);
+    if (f) return f;
+  }
+  return null;
+}
+
 /** The array holding `name` (first occurrence, lines in document order) and its index. */
 function locate(doc: ModelDoc, name: string): { line: string; arr: Step[]; index: number } | null {
   for (const [line, steps] of Object.entries(lineArrays(doc))) {
@@ -97,14 +148,15 @@ export function disconnect(doc: ModelDoc, target: string, inlet: string): ModelD
 
 /**
  * Moves a step to another place: before `before` (in the array that holds it, which may be a
- * block's body), or at the end of `toLine` when `before` is null.
+ * block's body; before a control-flow step: before the block it was compiled from), or at the
+ * end of `toLine` when `before` is null.
  */
 export function moveStep(doc: ModelDoc, name: string, toLine: string, before: string | null): ModelDoc {
   if (before === name) return cloneDoc(doc);
   const next = cloneDoc(doc);
   const from = locate(next, name);
   if (from) from.arr.splice(from.index, 1);
-  const at = before !== null ? locate(next, before) : null;
+  const at = before !== null ? (locate(next, before) ?? locateBlock(next, before)) : null;
   if (at) at.arr.splice(at.index, 0, name);
   else {
     const lines = lineArrays(next);

@@ -34,6 +34,10 @@ export const Legend = memo(function Legend({ model }: { model: GraphModel }) {
       <div className="mm-legend-row">
         <span className="mm-badge mm-r">reads</span> <span className="mm-badge mm-w">writes</span>
       </div>
+      <div className="mm-legend-title">keys</div>
+      <div className="mm-legend-keys">
+        drag a port: connect · Del: delete · Ctrl+C / Ctrl+V: copy, paste · Alt+↑ / Alt+↓: move in the line · double-click a title: rename · right-click: more · click an outlet: its value · ● breakpoint (shift-click: remove) · ⊘ bypass
+      </div>
     </div>
   );
 });
