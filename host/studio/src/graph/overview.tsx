@@ -125,14 +125,27 @@ export const Overview = memo(function Overview({ model, lay, run, selected, acti
         ctx.strokeStyle = "#7a8190";
         ctx.strokeRect(r.x, r.y, r.w, r.h);
       }
-      // lane names, in screen space so they stay readable
+      // lane names and, while they fit, box names: in screen space so they stay readable
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      if (k >= 0.14) {
+        const names: [string, number, number, number][] = [];
+        for (const [name, r] of p.lay.boxes) if (visible(r.x, r.y, r.w, r.h)) names.push([name, r.x * k + tx + 10 * k + 2, r.y * k + ty, r.w * k - 12 * k - 4]);
+        if (names.length <= 600) {
+          ctx.fillStyle = "#c9cdd6";
+          ctx.font = `${Math.round(Math.min(12, Math.max(8, 60 * k)))}px system-ui, sans-serif`;
+          ctx.textBaseline = "top";
+          for (const [name, x, y, wmax] of names) ctx.fillText(name, x, y + 3, Math.max(8, wmax));
+          ctx.textBaseline = "alphabetic";
+        }
+      }
       ctx.fillStyle = "#d9dce3";
-      ctx.font = "600 12px system-ui, sans-serif";
+      ctx.font = `600 ${Math.round(Math.min(12, Math.max(9, 50 * k)))}px system-ui, sans-serif`;
       for (const l of p.lay.lanes) {
         const sy = l.y * k + ty;
         if (sy + l.h * k < 0 || sy > h || l.h * k < 14) continue;
-        ctx.fillText(l.name, Math.max(4, l.x * k + tx + 4), Math.max(14, sy + 14));
+        const room = SIZE.laneHead * k - 6;
+        if (room < 24) continue;
+        ctx.fillText(l.name, Math.max(4, l.x * k + tx + 4), Math.max(14, sy + 14), room);
       }
     };
     drawRef.current = draw;
