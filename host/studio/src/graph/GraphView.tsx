@@ -30,8 +30,7 @@ import { CANVAS_ZOOM, Overview } from "./overview";
 import { Menu, type MenuItem } from "./menu";
 import { ActionsContext, type AnyEdge, type AnyNode, type GraphActions } from "./types";
 import * as edits from "./edits";
-
-let clipboard: edits.Clip | null = null;
+import * as commands from "./commands";
 
 const EMPTY_DOC: ModelDoc = {};
 
@@ -327,110 +326,52 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
     [edit, rebuild],
   );
 
-  // ---- keys: Delete, Ctrl+C / Ctrl+V, Alt+Up / Alt+Down, F2 ----
+  // ---- keys and the context menu (commands.ts) ----
+  const commandContext = useCallback(
+    (): commands.CommandContext => ({ doc: live.current.doc, model: live.current.model, run: live.current.runIdx, host: live.current.host, edit }),
+    [edit],
+  );
   const onKeyDown = useCallback(
     (e: KeyboardEvent<HTMLDivElement>) => {
       const t = e.target as HTMLElement;
       if (t.tagName === "INPUT" || t.tagName === "TEXTAREA" || t.isContentEditable) return;
       const l = live.current;
-      // the store's selection, not the state's: a key pressed right after a click sees it
-      const selectedNow = rf.getNodes().filter((n) => n.selected && n.type === "box").map((n) => n.id);
-      const boxes = selectedNow.filter((n) => !l.model.boxes.get(n)?.synthetic && l.doc.components?.[n]);
-      const mod = e.ctrlKey || e.metaKey;
-      if (e.key === "Delete" || e.key === "Backspace") {
-        if (boxes.length > 0) {
-          edit(edits.deleteInstances(l.doc, boxes), `delete ${boxes.join(", ")}`);
-        } else if (rf.getEdges().some((x) => x.selected)) {
-          let next = l.doc;
-          for (const id of rf.getEdges().filter((x) => x.selected).map((x) => x.id)) {
-            const w = l.model.wires.find((x) => x.id === id);
-            if (w) next = edits.disconnect(next, w.target, w.inlet);
-          }
-          if (next !== l.doc) edit(next, "disconnect");
-        } else return;
-        e.preventDefault();
-      } else if (mod && e.key.toLowerCase() === "c") {
-        if (boxes.length === 0) return;
-        clipboard = edits.copyComponents(l.doc, boxes, (n) => l.model.boxes.get(n)?.line);
-        try {
-          void navigator.clipboard?.writeText(JSON.stringify(clipboard.components, null, 2)).catch(() => {});
-        } catch {
-          /* the system clipboard is optional */
-        }
-        e.preventDefault();
-      } else if (mod && e.key.toLowerCase() === "v") {
-        if (!clipboard) return;
-        const line = l.selectedLine && l.selectedLine !== UNPLACED_LINE ? l.selectedLine : null;
-        const { doc: next, names } = edits.pasteComponents(l.doc, clipboard, line);
-        edit(next, `paste ${names.join(", ")}`, names);
-        e.preventDefault();
-      } else if (e.altKey && (e.key === "ArrowUp" || e.key === "ArrowDown" || e.key === "ArrowLeft" || e.key === "ArrowRight")) {
-        if (boxes.length !== 1) return;
-        const next = edits.shiftStep(l.doc, boxes[0]!, e.key === "ArrowUp" || e.key === "ArrowLeft" ? -1 : 1);
-        if (next) edit(next, `move ${boxes[0]} ${e.key === "ArrowUp" || e.key === "ArrowLeft" ? "earlier" : "later"}`, [boxes[0]!]);
-        e.preventDefault();
-      } else if (e.key === "Escape") {
+      if (e.key === "Escape") {
         selectBoxes([]);
         setMenu(null);
+        return;
       }
+      // the store's selection, not the state's: a key pressed right after a click sees it
+      const boxes = rf
+        .getNodes()
+        .filter((n) => n.selected && n.type === "box" && !l.model.boxes.get(n.id)?.synthetic && l.doc.components?.[n.id])
+        .map((n) => n.id);
+      const wires = rf
+        .getEdges()
+        .filter((x) => x.selected && x.type === "wire")
+        .map((x) => x.id);
+      if (commands.onKey(commandContext(), e, boxes, wires, l.selectedLine)) e.preventDefault();
     },
-    [edit, selectBoxes, rf],
+    [commandContext, selectBoxes, rf],
   );
 
-  // ---- the context menu ----
   const onNodeContextMenu = useCallback(
     (e: ReactMouseEvent, node: AnyNode) => {
       if (node.type !== "box") return;
       e.preventDefault();
-      const l = live.current;
       const name = node.id;
-      const box = l.model.boxes.get(name);
-      if (!box) return;
+      const rename = () => {
+        const to = window.prompt(`Rename ${name} to`, name);
+        if (to !== null && to.trim() !== name) {
+          const why = actions.rename(name, to.trim());
+          if (why) setHint(why);
+        }
+      };
+      const items = commands.boxMenu(commandContext(), name, rename);
       const rect = container.current!.getBoundingClientRect();
-      const editable = !box.synthetic && !!l.doc.components?.[name];
-      const items: MenuItem[] = [
-        {
-          label: "Rename…",
-          testid: "menu-rename",
-          disabled: !editable,
-          run: () => {
-            const to = window.prompt(`Rename ${name} to`, name);
-            if (to !== null && to.trim() !== name) {
-              const why = actions.rename(name, to.trim());
-              if (why) setHint(why);
-            }
-          },
-        },
-        { label: "Copy (Ctrl+C)", disabled: !editable, run: () => (clipboard = edits.copyComponents(l.doc, [name], (n) => l.model.boxes.get(n)?.line)) },
-        { label: "Delete (Del)", testid: "menu-delete", disabled: !editable, run: () => edit(edits.deleteInstances(l.doc, [name]), `delete ${name}`) },
-        {
-          label: "Move earlier (Alt+Up)",
-          disabled: !editable,
-          run: () => {
-            const n = edits.shiftStep(l.doc, name, -1);
-            if (n) edit(n, `move ${name} earlier`, [name]);
-          },
-        },
-        {
-          label: "Move later (Alt+Down)",
-          disabled: !editable,
-          run: () => {
-            const n = edits.shiftStep(l.doc, name, 1);
-            if (n) edit(n, `move ${name} later`, [name]);
-          },
-        },
-        {
-          label: "Move to line",
-          children: l.model.lines
-            .filter((x) => x.name !== UNPLACED_LINE && x.name !== box.line)
-            .map((x) => ({ label: x.name, testid: `menu-move-${x.name}`, disabled: !editable, run: () => edit(edits.moveStep(l.doc, name, x.name, null), `move ${name} to ${x.name}`, [name]) })),
-        },
-        { label: l.runIdx.bp.has(name) ? "Remove breakpoint" : "Add breakpoint", run: () => (l.runIdx.bp.has(name) ? l.host.setBreakpoint(name, false, true) : l.host.setBreakpoint(name, true)) },
-        { label: l.runIdx.bypassed.has(name) ? "Stop bypassing" : "Bypass", disabled: box.synthetic, run: () => l.host.setBypass(name, !l.runIdx.bypassed.has(name)) },
-      ];
-      setMenu({ x: e.clientX - rect.left, y: e.clientY - rect.top, items });
+      if (items.length > 0) setMenu({ x: e.clientX - rect.left, y: e.clientY - rect.top, items });
     },
-    [actions, edit],
+    [actions, commandContext],
   );
 
   // ---- palette drops ----
