@@ -2,7 +2,8 @@
 // examples/fabric_tearing: lanes and boxes with their test ids, the live type check of a
 // connection (a wrong one says why and changes nothing), a connection, a rename, copy and paste,
 // a move by keyboard, a delete, an addition from the palette, a line collapsed and expanded,
-// breakpoints and bypass toggled on a box through the server, and the run shown while stepping.
+// breakpoints and bypass toggled on a box through the server, the run shown while stepping, the
+// watched values on the wires and an outlet inspected.
 // Every edit goes through the editor (the model text the page holds), as an undoable change.
 import { test } from "node:test";
 import assert from "node:assert/strict";
@@ -44,7 +45,7 @@ async function waitModel(page, fn, what) {
 test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connections and edits", { timeout: 240000 }, async () => {
   const dir = copyExample("fabric_tearing");
   const model = JSON.parse(fs.readFileSync(path.join(dir, "model.json"), "utf8"));
-  await withStudio(path.join(dir, "model.json"), async ({ studio, page, pageErrors }) => {
+  await withStudio(path.join(dir, "model.json"), async ({ studio, page, pageErrors, check }) => {
     await page.goto(studio.url);
     await waitInPage(page, () => window.__studio && window.__studio.graphReady, undefined, { what: "the graph" });
     const g = "#graph ";
@@ -140,6 +141,15 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     await waitInPage(page, () => document.querySelectorAll("#graph .mm-box.mm-next").length === 1, undefined, { what: "the next box highlighted" });
     const last = await page.locator(`${g}.mm-box.mm-last`).getAttribute("data-testid");
     assert.match(await page.locator(`${g}[data-testid="${last}"] .mm-foot`).textContent(), /\d+× [0-9.]+ ms · Σ 1× [0-9.]+ ms/);
+
+    // a frame: the watched outlets' values on their wires; an outlet clicked is inspected
+    await page.keyboard.press("F6");
+    await waitInPage(page, () => /^point_pairs\[\d+\]$/.test(document.querySelector('#graph [data-testid="watch-sense.pairs"] text')?.textContent ?? ""), undefined, { what: "the value of sense.pairs on its wire" });
+    await page.locator(`${g}[data-testid="box-sense"] .mm-port.mm-out`, { hasText: "pairs" }).first().click();
+    for (let i = 0; i < 50 && !check.sent.inspect; i++) await page.waitForTimeout(100);
+    assert.ok(check.sent.inspect >= 1, "an inspect request for the outlet clicked");
+    assert.ok(check.sent.watch >= 1 && check.sent.breakpoint >= 3 && check.sent.bypass >= 2, JSON.stringify(check.sent));
+    assert.deepEqual(check.violations, [], "every frame fits the protocol");
 
     assert.deepEqual(pageErrors, [], "no page errors");
   });
