@@ -84,23 +84,7 @@ export function layout(m: GraphModel, collapsed: ReadonlySet<string>): Layout {
   let maxCols = 1;
   m.lines.forEach((line, li) => {
     const steps = line.steps.filter((s) => laneOf.get(s) === li);
-    if (collapsed.has(line.name)) {
-      const ports = outerPorts(m, line.name);
-      const h = collapsedHeight(ports);
-      const laneH = Math.max(SIZE.emptyLane, SIZE.lanePadTop + h + SIZE.lanePadBottom);
-      coll.set(line.name, { rect: { x: SIZE.laneHead + 20, y: y + SIZE.lanePadTop, w: SIZE.boxW + 40, h }, ports });
-      for (const s of steps) col.set(s, 0);
-      lanes.push({ name: line.name, x: 0, y, w: 0, h: laneH, count: steps.length, collapsed: true, end: { x: SIZE.laneHead + SIZE.boxW + 80, y: SIZE.lanePadTop } });
-      y += laneH + SIZE.laneGap;
-      return;
-    }
-    if (steps.length === 0) {
-      lanes.push({ name: line.name, x: 0, y, w: 0, h: SIZE.emptyLane, count: 0, collapsed: false, end: { x: SIZE.laneHead + 40, y: SIZE.lanePadTopNoJumps } });
-      y += SIZE.emptyLane + SIZE.laneGap;
-      return;
-    }
     const wrap = steps.length > SIZE.wrap;
-    const padTop = m.jumps.some((j) => j.line === line.name) ? SIZE.lanePadTop : SIZE.lanePadTopNoJumps;
     const cols: number[] = [];
     let prev = -1;
     for (const s of steps) {
@@ -115,6 +99,26 @@ export function layout(m: GraphModel, collapsed: ReadonlySet<string>): Layout {
       cols.push(c);
       prev = c;
     }
+    if (collapsed.has(line.name)) {
+      // one box where its first step would be, the steps all in its column
+      const ports = outerPorts(m, line.name);
+      const h = collapsedHeight(ports);
+      const c0 = wrap || cols.length === 0 ? 0 : cols[0]!;
+      const laneH = Math.max(SIZE.emptyLane, SIZE.lanePadTopNoJumps + h + SIZE.lanePadBottom);
+      const x = SIZE.laneHead + 20 + c0 * colW;
+      coll.set(line.name, { rect: { x, y: y + SIZE.lanePadTopNoJumps, w: SIZE.boxW + 40, h }, ports });
+      for (const st of steps) col.set(st, c0);
+      maxCols = Math.max(maxCols, c0 + 1);
+      lanes.push({ name: line.name, x: 0, y, w: 0, h: laneH, count: steps.length, collapsed: true, end: { x: x + SIZE.boxW + 80, y: SIZE.lanePadTopNoJumps } });
+      y += laneH + SIZE.laneGap;
+      return;
+    }
+    if (steps.length === 0) {
+      lanes.push({ name: line.name, x: 0, y, w: 0, h: SIZE.emptyLane, count: 0, collapsed: false, end: { x: SIZE.laneHead + 40, y: SIZE.lanePadTopNoJumps } });
+      y += SIZE.emptyLane + SIZE.laneGap;
+      return;
+    }
+    const padTop = m.jumps.some((j) => j.line === line.name) ? SIZE.lanePadTop : SIZE.lanePadTopNoJumps;
     const rows: string[][] = [];
     steps.forEach((s, i) => {
       const r = wrap ? Math.floor(i / SIZE.wrap) : 0;
