@@ -341,6 +341,11 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
         setMenu(null);
         return;
       }
+      if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === "a") {
+        selectBoxes([...l.model.boxes.values()].filter((b) => !b.synthetic).map((b) => b.name));
+        e.preventDefault();
+        return;
+      }
       // the store's selection, not the state's: a key pressed right after a click sees it
       const boxes = rf
         .getNodes()

@@ -56,8 +56,8 @@ export function shift(ctx: CommandContext, box: string, delta: -1 | 1): void {
 
 /**
  * The graph's keys: Delete / Backspace (the selected boxes, else the selected wires), Ctrl+C,
- * Ctrl+V, Alt+Up / Alt+Down (Left / Right too) to move the selected step in its line. Returns
- * whether the key was one of them.
+ * Ctrl+X, Ctrl+V, Alt+Up / Alt+Down (Left / Right too) to move the selected step in its line.
+ * Returns whether the key was one of them.
  */
 export function onKey(
   ctx: CommandContext,
@@ -77,6 +77,12 @@ export function onKey(
   if (mod && k === "c") {
     if (boxes.length === 0) return false;
     copy(ctx, boxes);
+    return true;
+  }
+  if (mod && k === "x") {
+    if (boxes.length === 0) return false;
+    copy(ctx, boxes);
+    ctx.edit(edits.deleteInstances(ctx.doc, boxes), `cut ${boxes.join(", ")}`);
     return true;
   }
   if (mod && k === "v") {

@@ -17,7 +17,7 @@ export function cloneDoc(doc: ModelDoc): ModelDoc {
 /** Why a name cannot be an instance name, or null when it can. */
 export function nameProblem(doc: ModelDoc, name: string, except?: string): string | null {
   if (name.length === 0) return "a name cannot be empty";
-  if (!/^[A-Za-z_][A-Za-z0-9_]*$/.test(name)) return `'${name}': use letters, digits and _ (not starting with a digit)`;
+  if (!/^[A-Za-z_][A-Za-z0-9_-]*$/.test(name)) return `'${name}': use letters, digits, _ and - (not starting with a digit; no "." or "#", which name outlets and control-flow steps)`;
   if (name !== except && doc.components && Object.prototype.hasOwnProperty.call(doc.components, name))
     return `'${name}' is already the name of a component instance`;
   return null;

@@ -41,7 +41,7 @@ export const Legend = memo(function Legend({ model }: { model: GraphModel }) {
           </span>
           <div className="mm-legend-title">keys</div>
           <div className="mm-legend-keys">
-            drag a port: connect · Del: delete · Ctrl+C / Ctrl+V: copy, paste · Alt+↑ / Alt+↓: move in the line · double-click a title: rename · right-click: more · click an outlet: its value · ● breakpoint (shift-click: remove) · ⊘ bypass
+            drag a port: connect · Del: delete · Ctrl+C / Ctrl+X / Ctrl+V: copy, cut, paste · Ctrl+A: all · Alt+↑ / Alt+↓: move in the line · double-click a title: rename · right-click: more · click an outlet: its value · ● breakpoint (shift-click: remove) · ⊘ bypass
           </div>
         </>
       )}
