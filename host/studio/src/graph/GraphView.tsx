@@ -132,9 +132,10 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
     });
   }, [nodes, givenDoc, model, rf]);
 
-  // reveal: expand its line if collapsed, select it and centre on it
+  // reveal: expand its line if collapsed, select it and centre on it (once per request)
+  const revealed = useRef(0);
   useEffect(() => {
-    if (!reveal) return;
+    if (!reveal || reveal.seq === revealed.current) return;
     const box = model.boxes.get(reveal.instance);
     if (!box) return;
     if (collapsed.has(box.line)) {
@@ -145,12 +146,12 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
       });
       return; // runs again with the new layout
     }
+    revealed.current = reveal.seq;
     const r = lay.boxes.get(reveal.instance);
     reported.current = reveal.instance;
     selectBoxes([reveal.instance]);
     if (r) void rf.setCenter(r.x + r.w / 2, r.y + r.h / 2, { zoom: Math.max(rf.getZoom(), 0.9), duration: 250 });
-    // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [reveal, lay]);
+  }, [reveal, lay, model, collapsed, rf, selectBoxes]);
 
   const edit = useCallback((next: ModelDoc, label: string, select?: string[]) => {
     if (select) pendingSelect.current = select;
