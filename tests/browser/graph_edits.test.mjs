@@ -133,6 +133,15 @@ test("paste keeps the parameters and the inner wiring renamed, and outside wires
   assert.equal(frozen(d), frozen(fabric()));
 });
 
+test("paste into a given line: every copy goes there, names made unique against the model", () => {
+  const d = fabric();
+  const clip = { components: { sense: { type: "core.PairDistance", params: { threshold: 2 } }, probe: { type: "core.Wave" } }, order: ["sense", "probe"], lines: {} };
+  const { doc: n, names } = E.pasteComponents(d, clip, "animation");
+  assert.deepEqual(names, ["sense2", "probe"]);
+  assert.deepEqual(n.lines.animation, ["animate", "sense2", "probe"]);
+  assert.deepEqual(n.components.sense2.params, { threshold: 2 });
+});
+
 test("edits leave control-flow blocks they do not touch exactly as they were", () => {
   const d = withBlocks();
   const exportBlock = frozen(d.lines.export[1]);

@@ -1,6 +1,6 @@
 // The pane's React tree: React Flow with the lanes, boxes, wires and jumps, the palette, the
 // legend, the connection hint and the context menu. Edits go to GraphHost.applyEdit only.
-import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore, type DragEvent, type KeyboardEvent, type MouseEvent as ReactMouseEvent } from "react";
+import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore, type DragEvent, type KeyboardEvent, type MouseEvent as ReactMouseEvent, type ClipboardEvent as ReactClipboardEvent } from "react";
 import {
   ReactFlow,
   Controls,
@@ -361,6 +361,19 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
     [commandContext, selectBoxes, rf],
   );
 
+  // the system clipboard's text when the graph's own clipboard is empty (copied in another tab)
+  const onPaste = useCallback(
+    (e: ReactClipboardEvent<HTMLDivElement>) => {
+      const t = e.target as HTMLElement;
+      if (t.tagName === "INPUT" || t.tagName === "TEXTAREA" || t.isContentEditable) return;
+      const clip = commands.clipFromText(e.clipboardData.getData("text/plain"));
+      if (!clip) return;
+      e.preventDefault();
+      commands.paste(commandContext(), targetLine(), clip);
+    },
+    [commandContext, targetLine],
+  );
+
   const onNodeContextMenu = useCallback(
     (e: ReactMouseEvent, node: AnyNode) => {
       if (node.type !== "box") return;
@@ -432,7 +445,7 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
   const line = targetLine();
   return (
     <ActionsContext.Provider value={actions}>
-      <div className={"mm-graph" + (showPalette ? "" : " mm-nopalette")} ref={container} tabIndex={0} onKeyDown={onKeyDown} data-testid="graph">
+      <div className={"mm-graph" + (showPalette ? "" : " mm-nopalette")} ref={container} tabIndex={0} onKeyDown={onKeyDown} onPaste={onPaste} data-testid="graph">
         {showPalette && <Palette specs={specs} targetLine={line} onAdd={addType} />}
         <div className="mm-flow" onDragOver={onDragOver} onDrop={onDrop}>
           <ReactFlow<AnyNode, AnyEdge>

@@ -30,10 +30,33 @@ export function copy(ctx: CommandContext, boxes: readonly string[]): void {
   }
 }
 
-export function paste(ctx: CommandContext, line: string | null): void {
-  if (!clipboard) return;
-  const { doc, names } = edits.pasteComponents(ctx.doc, clipboard, line && line !== UNPLACED_LINE ? line : null);
+export function paste(ctx: CommandContext, line: string | null, clip: edits.Clip | null = clipboard): void {
+  if (!clip) return;
+  const { doc, names } = edits.pasteComponents(ctx.doc, clip, line && line !== UNPLACED_LINE ? line : null);
   ctx.edit(doc, `paste ${names.join(", ")}`, names);
+}
+
+/**
+ * Components pasted as text (what Ctrl+C put on the system clipboard, from this model or
+ * another): {"name": {"type": "pack.Component", ...}, ...}. Null when the text is not that.
+ */
+export function clipFromText(text: string): edits.Clip | null {
+  let v: unknown;
+  try {
+    v = JSON.parse(text);
+  } catch {
+    return null;
+  }
+  if (!v || typeof v !== "object" || Array.isArray(v)) return null;
+  const entries = Object.entries(v as Record<string, unknown>);
+  if (entries.length === 0) return null;
+  const clip: edits.Clip = { components: {}, order: [], lines: {} };
+  for (const [name, c] of entries) {
+    if (!c || typeof c !== "object" || typeof (c as { type?: unknown }).type !== "string") return null;
+    clip.components[name] = c as edits.Clip["components"][string];
+    clip.order.push(name);
+  }
+  return clip;
 }
 
 export function remove(ctx: CommandContext, boxes: readonly string[]): void {
