@@ -2,7 +2,7 @@
 # can drive it step by step) and the `morphomap` command line.
 add_library(morphomap_engine STATIC
   src/pack_registry.cpp src/flow_pack.cpp src/model.cpp src/line_compiler.cpp src/model_graph.cpp src/engine.cpp
-  src/checkpoint.cpp src/port_archive.cpp)
+  src/checkpoint.cpp src/port_archive.cpp src/spec_json.cpp)
 target_include_directories(morphomap_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_compile_definitions(morphomap_engine PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(morphomap_engine
@@ -11,7 +11,7 @@ target_link_libraries(morphomap_engine
 morphomap_target_warnings(morphomap_engine)
 
 add_executable(morphomap src/main.cpp src/scaffold.cpp src/motion_cli.cpp)
-target_link_libraries(morphomap PRIVATE morphomap_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(morphomap PRIVATE morphomap_engine morphomap_studio CLI11::CLI11 nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap)
 install(TARGETS morphomap EXPORT MorphoMapTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
@@ -48,3 +48,28 @@ install(FILES "${morphomap_model_schema}" DESTINATION "${CMAKE_INSTALL_DATADIR}/
 
 # The studio's front end (TypeScript, bundled when node and npm are found).
 add_subdirectory(studio)
+
+# `morphomap studio` (docs/design/0016-studio.md): the server side, Boost.Beast on one thread. A
+# library, so the tests drive the session without sockets and the server on a real one. The
+# protocol's schema (host/studio/protocol.schema.json) is compiled in, like the model's.
+find_package(Threads REQUIRED)
+set(morphomap_protocol_schema "${CMAKE_CURRENT_SOURCE_DIR}/studio/protocol.schema.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${morphomap_protocol_schema}")
+file(READ "${morphomap_protocol_schema}" MORPHOMAP_PROTOCOL_SCHEMA_TEXT)
+configure_file(src/studio/protocol_schema_text.cpp.in
+  "${CMAKE_CURRENT_BINARY_DIR}/protocol_schema_text.cpp" @ONLY)
+add_library(morphomap_studio STATIC
+  src/studio/studio_protocol.cpp src/studio/outlet_summary.cpp src/studio/frame_geometry.cpp
+  src/studio/model_structure.cpp src/studio/studio_files.cpp src/studio/studio_session.cpp
+  src/studio/studio_session_commands.cpp src/studio/studio_session_run.cpp
+  src/studio/studio_http.cpp src/studio/studio_server.cpp src/studio/studio_command.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/protocol_schema_text.cpp")
+target_include_directories(morphomap_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_include_directories(morphomap_studio SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")
+target_link_libraries(morphomap_studio
+  PUBLIC morphomap_engine nlohmann_json::nlohmann_json Boost::headers Threads::Threads CLI11::CLI11)
+morphomap_target_warnings(morphomap_studio)
+# Asio's scheduler, inlined into our code, trips GCC 12's -Wnull-dereference (a false positive in
+# Boost 1.74's headers: the thread_info pointer is checked by the caller).
+set_source_files_properties(src/studio/studio_server.cpp src/studio/studio_command.cpp
+  PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")

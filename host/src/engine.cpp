@@ -103,6 +103,11 @@ void Engine::run_component() {
             " steps without reaching its end, a loop that never ends? The last jump was made by '" +
             (last_jump_ ? last_jump_->instance->name : std::string("none")) +
             "'. Check its condition, or raise the bound with --max-steps");
+  last_run_ = &s;
+  if (s.bypassed) {
+    ++pc_;
+    return;
+  }
   const auto start = std::chrono::steady_clock::now();
   Context context(name, s.instance->component.entry->spec, s.instance->params, state_, s.inlets,
                   s.outlets, s.outlets_required);
@@ -135,8 +140,13 @@ void Engine::run_component() {
   } else {
     ++pc_;
   }
-  line_ms_ +=
+  const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  line_ms_ += ms;
+  ++s.runs_open;
+  s.ms_open += ms;
+  ++s.stats.runs_total;
+  s.stats.ms_total += ms;
 }
 
 Engine::Settled Engine::settle() {
@@ -146,7 +156,10 @@ Engine::Settled Engine::settle() {
     if (phase_ == Phase::frames && !frame_open_) return settled;
     if (line_index_ < lines.size() && pc_ < current_line().size()) return settled;
     if (line_index_ < lines.size()) {  // the line has ended
-      if (!current_line().empty()) settled = Settled::line;
+      if (!current_line().empty()) {
+        settled = Settled::line;
+        ++lines_ended_;
+      }
       if (phase_ == Phase::frames) record_.line_ms.emplace_back(lines[line_index_], line_ms_);
       ++line_index_;
       pc_ = 0;
@@ -171,6 +184,10 @@ void Engine::open_frame() {
   record_.frame = next_frame_;
   before_ = state_.gmap ? state_.gmap->events() : TopologyEvents{};
   frame_open_ = true;
+  for (auto& s : steps_) {  // what the initial lines ran counts in the totals only
+    s->runs_open = 0;
+    s->ms_open = 0.0;
+  }
 }
 
 void Engine::close_frame() {
@@ -186,6 +203,10 @@ void Engine::close_frame() {
     if (!record_.cells.empty())
       *options_.log << ", " << record_.cells.back() << " connected components";
     *options_.log << "\n";
+  }
+  for (auto& s : steps_) {
+    s->stats.runs_frame = s->runs_open;
+    s->stats.ms_frame = s->ms_open;
   }
   records_.push_back(std::move(record_));
   record_ = FrameRecord{};
@@ -271,6 +292,14 @@ bool Engine::step_component() {
   return advance(Granularity::component);
 }
 
+bool Engine::begin_frame() {
+  if (phase_ != Phase::frames || frame_open_ || next_frame_ > last_frame_) return false;
+  stepped_ = true;
+  open_frame();
+  settle();  // the cursor on the first component; a frame with no component closes at once
+  return true;
+}
+
 EnginePosition Engine::position() const {
   EnginePosition p;
   p.initialised = phase_ == Phase::frames;
@@ -282,6 +311,43 @@ EnginePosition Engine::position() const {
     p.instance = current_line()[pc_]->instance->name;
   }
   return p;
+}
+
+std::map<std::string, InstanceStats> Engine::instance_stats() const {
+  std::map<std::string, InstanceStats> out;
+  for (const auto& s : steps_) out[s->instance->name] = s->stats;
+  return out;
+}
+
+void Engine::set_bypassed(const std::string& instance, bool bypassed) {
+  for (auto& s : steps_) {
+    if (s->instance->name != instance) continue;
+    const ComponentEntry& entry = *s->instance->component.entry;
+    if (entry.spec.family == Family::control_flow)
+      throw std::invalid_argument("'" + instance + "' (" + s->instance->type +
+                                  ") is a control-flow step: bypassing it would change where its "
+                                  "line goes; bypass the components it guards instead");
+    if (bypassed && !s->bypassed) {
+      // assigned one by one: inlets point into the vector, which must not be reallocated
+      std::vector<PortSlot> empty = entry.make_outlets();
+      for (std::size_t i = 0; i < s->outlets.size() && i < empty.size(); ++i)
+        s->outlets[i] = std::move(empty[i]);
+    }
+    s->bypassed = bypassed;
+    return;
+  }
+  throw std::out_of_range("no component instance '" + instance + "'");
+}
+
+bool Engine::bypassed(const std::string& instance) const {
+  for (const auto& s : steps_)
+    if (s->instance->name == instance) return s->bypassed;
+  return false;
+}
+
+const std::string& Engine::last_instance() const {
+  static const std::string kNone;
+  return last_run_ ? last_run_->instance->name : kNone;
 }
 
 MapStatistics Engine::map_statistics() const {

@@ -17,6 +17,10 @@ struct Engine::Step {
   std::vector<PortSlot> inlet_defaults;  // what an unwired optional inlet reads
   std::vector<std::uint8_t> outlets_required;  // per outlet, or empty: every outlet is
   std::vector<const PortSlot*> inlets;
+  InstanceStats stats;          // runs_frame / ms_frame: of the last completed frame
+  std::uint64_t runs_open = 0;  // in the frame in progress
+  double ms_open = 0.0;
+  bool bypassed = false;
 };
 
 }  // namespace morphomap::host

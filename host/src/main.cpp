@@ -18,6 +18,8 @@
 #include "render/render_command.hpp"
 #include "render/run_render_flags.hpp"
 #include "scaffold.hpp"
+#include "spec_json.hpp"
+#include "studio/studio_command.hpp"
 #include "subcommand.hpp"
 
 namespace {
@@ -54,35 +56,6 @@ bool parse_frames(const std::string& text, RunOptions& options) {
   options.last = b;
   options.frame_step = step;
   return true;
-}
-
-nlohmann::ordered_json spec_json(const std::string& pack, const ComponentSpec& spec) {
-  nlohmann::ordered_json j;
-  j["name"] = pack + "." + spec.name;
-  j["family"] = to_string(spec.family);
-  j["doc"] = spec.doc;
-  j["params"] = nlohmann::ordered_json::array();
-  for (const auto& p : spec.params) {
-    nlohmann::ordered_json pj;
-    pj["name"] = p.name;
-    pj["type"] = to_string(p.type);
-    pj["default"] = nlohmann::ordered_json::parse(to_string(p.default_value));
-    pj["min"] = p.min ? nlohmann::ordered_json(*p.min) : nlohmann::ordered_json();
-    pj["max"] = p.max ? nlohmann::ordered_json(*p.max) : nlohmann::ordered_json();
-    pj["doc"] = p.doc;
-    j["params"].push_back(pj);
-  }
-  for (const auto* ports : {&spec.inlets, &spec.outlets}) {
-    auto& arr = j[ports == &spec.inlets ? "inlets" : "outlets"];
-    arr = nlohmann::ordered_json::array();
-    for (const auto& port : *ports) {
-      nlohmann::ordered_json pj{{"name", port.name}, {"type", port.type}, {"doc", port.doc}};
-      if (ports == &spec.inlets) pj["optional"] = port.optional;
-      arr.push_back(pj);
-    }
-  }
-  j["state"] = {{"reads", state_names(spec.reads)}, {"writes", state_names(spec.writes)}};
-  return j;
 }
 
 }  // namespace
@@ -165,6 +138,7 @@ int main(int argc, char** argv) {
   subcommands.push_back(add_render_command(app));
   subcommands.push_back(add_motion_command(app));
   subcommands.push_back(add_simulate_command(app));
+  subcommands.push_back(add_studio_command(app, plugin_dirs));
 
   CLI11_PARSE(app, argc, argv);
   for (const auto& s : subcommands)
@@ -205,16 +179,14 @@ int main(int argc, char** argv) {
   const PackRegistry packs = load_packs(plugin_dirs, quiet);
   try {
     if (*components) {
-      nlohmann::ordered_json all = nlohmann::ordered_json::array();
+      if (as_json) {
+        std::cout << all_specs_json(packs).dump(2) << "\n";
+        return kOk;
+      }
       for (const auto& [name, pack] : packs.packs())
-        for (const auto& entry : pack->body->components) {
-          if (as_json)
-            all.push_back(spec_json(name, entry.spec));
-          else
-            std::cout << name << "." << entry.spec.name << "  (" << to_string(entry.spec.family)
-                      << ")  " << entry.spec.doc << "\n";
-        }
-      if (as_json) std::cout << all.dump(2) << "\n";
+        for (const auto& entry : pack->body->components)
+          std::cout << name << "." << entry.spec.name << "  (" << to_string(entry.spec.family)
+                    << ")  " << entry.spec.doc << "\n";
       return kOk;
     }
     if (*describe) {

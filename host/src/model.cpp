@@ -1,8 +1,8 @@
 #include "morphomap/host/model.hpp"
-#include "morphomap/host/model_graph.hpp"
 #include "line_compiler.hpp"
 #include "model_migration.hpp"
 #include "model_schema.hpp"
+#include "morphomap/host/model_graph.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -22,41 +22,56 @@ using nlohmann::json;
 std::string join_diagnostics(const std::string& file, const std::vector<Diagnostic>& diagnostics) {
   std::ostringstream out;
   out << file << ": " << diagnostics.size() << (diagnostics.size() == 1 ? " problem" : " problems");
-  for (const auto& d : diagnostics) out << "\n  " << (d.pointer.empty() ? "/" : d.pointer) << ": " << d.message;
+  for (const auto& d : diagnostics)
+    out << "\n  " << (d.pointer.empty() ? "/" : d.pointer) << ": " << d.message;
   return out.str();
 }
 
 std::string escape_pointer(const std::string& token) {
   std::string out;
   for (char c : token) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
 
 const char* json_kind(const json& v) {
   switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
     case json::value_t::number_integer:
-    case json::value_t::number_unsigned: return "an integer";
-    case json::value_t::number_float: return "a number";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    default: return "a value";
+    case json::value_t::number_unsigned:
+      return "an integer";
+    case json::value_t::number_float:
+      return "a number";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    default:
+      return "a value";
   }
 }
 
 class Checker {
  public:
   explicit Checker(std::vector<Diagnostic>& out) : out_(out) {}
-  void fail(const std::string& pointer, std::string message) { out_.push_back({pointer, std::move(message)}); }
+  void fail(const std::string& pointer, std::string message) {
+    out_.push_back({pointer, std::move(message)});
+  }
 
   /// Converts a JSON value to a parameter of the spec's type, or records why not.
-  std::optional<ParamValue> param(const std::string& pointer, const ParamSpec& spec, const json& v) {
+  std::optional<ParamValue> param(const std::string& pointer, const ParamSpec& spec,
+                                  const json& v) {
     std::optional<ParamValue> value;
     switch (spec.type) {
       case ParamType::boolean:
@@ -72,23 +87,26 @@ class Checker {
         if (v.is_string()) value = v.get<std::string>();
         break;
       case ParamType::vec3:
-        if (v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
+        if (v.is_array() && v.size() == 3 &&
+            std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
           value = glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
         break;
     }
     if (!value) {
-      fail(pointer, "parameter '" + spec.name + "' expects " + to_string(spec.type) + ", got " + json_kind(v) + " " +
-                        v.dump());
+      fail(pointer, "parameter '" + spec.name + "' expects " + to_string(spec.type) + ", got " +
+                        json_kind(v) + " " + v.dump());
       return std::nullopt;
     }
     if (spec.type == ParamType::integer || spec.type == ParamType::real) {
-      const double x = spec.type == ParamType::integer ? static_cast<double>(std::get<std::int64_t>(*value))
-                                                        : std::get<double>(*value);
+      const double x = spec.type == ParamType::integer
+                           ? static_cast<double>(std::get<std::int64_t>(*value))
+                           : std::get<double>(*value);
       if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
         std::ostringstream range;
         range << "[" << (spec.min ? format_number(*spec.min) : "-inf") << ", "
               << (spec.max ? format_number(*spec.max) : "+inf") << "]";
-        fail(pointer, "parameter '" + spec.name + "' = " + v.dump() + " is outside its range " + range.str());
+        fail(pointer, "parameter '" + spec.name + "' = " + v.dump() + " is outside its range " +
+                          range.str());
         return std::nullopt;
       }
     }
@@ -123,302 +141,411 @@ std::string fingerprint(const std::string& text, const ParamOverrides& overrides
 }  // namespace
 
 ModelError::ModelError(std::string file, std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(join_diagnostics(file, diagnostics)), diagnostics_(std::move(diagnostics)) {}
+    : std::runtime_error(join_diagnostics(file, diagnostics)),
+      diagnostics_(std::move(diagnostics)) {}
 
-Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides,
-                 const InputOverrides& input_overrides) {
-  // The schema's problems come first; the checks below need the packs and specs (types, ports,
-  // ranges) and skip what the schema already rejected, so nothing is reported twice.
-  std::vector<Diagnostic> problems;
-  Checker check(problems);
-  Model model;
-  model.file = file;
+namespace {
 
-  std::ifstream in(file);
-  if (!in) throw ModelError(file.string(), {{"", "cannot open the model file"}});
+/// The model text parsed, migrated to the current schema version; throws ModelError when it is
+/// not a JSON object or cannot be migrated (nothing else can be checked then).
+json read_document(const std::string& text, const std::string& where) {
   json doc;
   try {
-    doc = json::parse(in);
+    doc = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw ModelError(file.string(), {{"", std::string("not valid JSON: ") + e.what()}});
+    throw ModelError(where, {{"", std::string("not valid JSON: ") + e.what()}});
   }
-  if (!doc.is_object()) throw ModelError(file.string(), {{"", "a model is a JSON object"}});
-
+  if (!doc.is_object()) throw ModelError(where, {{"", "a model is a JSON object"}});
   // schema version: another version's keys mean other things, so it is migrated or refused alone
   if (const auto version = doc.find("morphomap");
       version != doc.end() && version->is_number_integer() &&
       version->get<long long>() != kModelSchemaVersion) {
     if (const std::string why = migrate_model(doc, version->get<long long>()); !why.empty())
-      throw ModelError(file.string(), {{"/morphomap", why}});
+      throw ModelError(where, {{"/morphomap", why}});
   }
-  std::vector<std::string> rejected_by_schema;
-  const std::vector<Diagnostic> structural = check_model_schema(doc, &rejected_by_schema);
+  return doc;
+}
 
-  // packs
-  if (const auto it = doc.find("packs"); it == doc.end() || !it->is_array()) {
-    check.fail("/packs", "expected an array of pack names, e.g. [\"core\"]");
-  } else {
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const auto& p = (*it)[i];
-      const std::string ptr = "/packs/" + std::to_string(i);
-      if (!p.is_string()) {
-        check.fail(ptr, "expected a pack name, got " + p.dump());
-      } else if (!packs.find_pack(p.get<std::string>())) {
-        check.fail(ptr, "pack '" + p.get<std::string>() + "' is not on the plugin path (--plugins DIR or MORPHOMAP_PLUGIN_PATH)");
-      } else {
-        model.packs.push_back(p.get<std::string>());
-      }
+std::string names_of(const std::vector<std::string>& names) {
+  std::string known;
+  for (const auto& n : names) {
+    if (!known.empty()) known += ", ";
+    known += n;
+  }
+  return known.empty() ? "none" : known;
+}
+
+template <class Specs>
+std::string port_names(const Specs& specs) {
+  std::vector<std::string> names;
+  for (const auto& p : specs) names.push_back(p.name);
+  return names_of(names);
+}
+
+/// One load: the semantic checks by concept, each recording its problems and going on, so that
+/// every problem is reported at once.
+class Loader {
+ public:
+  Loader(const json& doc, const std::filesystem::path& file, std::string where,
+         const PackRegistry& packs, const ParamOverrides& overrides, const InputOverrides& inputs)
+      : doc_(doc),
+        file_(file),
+        where_(std::move(where)),
+        packs_(packs),
+        overrides_(overrides),
+        input_overrides_(inputs) {
+    model_.file = file;
+  }
+
+  Model load() {
+    // The schema's problems come first; the checks below need the packs and specs (types, ports,
+    // ranges) and skip what the schema already rejected, so nothing is reported twice.
+    std::vector<std::string> rejected_by_schema;
+    const std::vector<Diagnostic> structural = check_model_schema(doc_, &rejected_by_schema);
+    read_packs();
+    read_inputs();
+    read_frames();
+    read_components();
+    read_lines();
+    connect();
+    apply_overrides();
+    if (problems_.empty() && structural.empty()) {
+      // wiring against the order of execution needs a model whose parts all resolved
+      auto order = check_execution_order(model_, build_model_graph(model_));
+      problems_.insert(problems_.end(), order.begin(), order.end());
     }
-  }
-
-  // inputs: the motion (a point cache) and files for builders, relative to the model's folder
-  bool frames_given = doc.contains("frames");
-  json inputs_doc = doc.value("inputs", json::object());
-  for (const auto& [key, path] : input_overrides) inputs_doc[key] = "--input " + key;  // placeholder, replaced below
-  if (!inputs_doc.is_object()) {
-    check.fail("/inputs", "expected an object of input files, {\"motion\": \"cloth.pc2\"}");
-  } else {
-    {
-      for (const auto& [key, value] : inputs_doc.items()) {
-        const auto given = input_overrides.find(key);
-        const std::string ptr = given != input_overrides.end() ? "--input " + key : "/inputs/" + escape_pointer(key);
-        if (!value.is_string()) {
-          check.fail(ptr, "expected a file name, got " + value.dump());
-          continue;
-        }
-        // a file named in the model is relative to the model's folder; one given with --input, to here
-        std::filesystem::path path =
-            given != input_overrides.end() ? given->second : std::filesystem::path(value.get<std::string>());
-        if (path.is_relative() && given == input_overrides.end()) path = file.parent_path() / path;
-        if (!std::filesystem::exists(path)) {
-          check.fail(ptr, "no such file: " + path.string());
-          continue;
-        }
-        model.inputs[key] = path;
-        if (key == "motion") {
-          try {
-            model.motion = open_motion(path);
-          } catch (const std::exception& e) {
-            check.fail(ptr, std::string("cannot read the motion: ") + e.what());
-          }
-        }
-      }
-    }
-  }
-
-  // frames
-  if (const auto it = doc.find("frames"); it != doc.end()) {
-    if (!it->is_object()) {
-      check.fail("/frames", "expected {\"first\": 0, \"last\": N, \"rate\": 24}");
-    } else {
-      for (const auto& [key, value] : it->items()) {
-        const std::string ptr = "/frames/" + escape_pointer(key);
-        if (key == "first" || key == "last") {
-          if (!value.is_number_integer()) check.fail(ptr, "expected an integer frame number, got " + value.dump());
-          else (key == "first" ? model.first_frame : model.last_frame) = value.get<long long>();
-        } else if (key == "rate") {
-          if (!value.is_number() || value.get<double>() <= 0) check.fail(ptr, "expected a positive frame rate, got " + value.dump());
-          else model.frame_rate = value.get<double>();
-        } else {
-          check.fail(ptr, "unknown key (expected first, last, rate)");
-        }
-      }
-      if (model.motion && model.last_frame >= static_cast<long long>(model.motion->frames()))
-        check.fail("/frames/last", "frame " + std::to_string(model.last_frame) + " is past the motion's last frame, " +
-                                       std::to_string(static_cast<long long>(model.motion->frames()) - 1));
-      const auto valid_frame = [&](const char* key) {
-        return !it->contains(key) || (*it)[key].is_number_integer();
+    if (!structural.empty()) {
+      const auto rejected = [&](const Diagnostic& d) {
+        return std::any_of(
+            rejected_by_schema.begin(), rejected_by_schema.end(),
+            [&](const std::string& r) { return !r.empty() && pointer_within(d.pointer, r); });
       };
-      if (valid_frame("first") && valid_frame("last") && model.last_frame < model.first_frame)
-        check.fail("/frames", "last frame " + std::to_string(model.last_frame) + " is before first frame " +
-                                  std::to_string(model.first_frame));
+      problems_.erase(std::remove_if(problems_.begin(), problems_.end(), rejected),
+                      problems_.end());
+      problems_.insert(problems_.begin(), structural.begin(), structural.end());
     }
+    if (!problems_.empty()) throw ModelError(where_, std::move(problems_));
+    model_.hash = fingerprint(doc_.dump(), overrides_);
+    return std::move(model_);
   }
 
-  if (!frames_given && model.motion) {
-    // without "frames", a model runs over its whole motion, at the motion's rate
-    model.first_frame = 0;
-    model.last_frame = static_cast<long long>(model.motion->frames()) - 1;
-    model.frame_rate = model.motion->info().frame_rate;
-  }
-
-  // components (a declared instance whose type is wrong is reported once, not again by each use)
-  std::set<std::string> declared;
-  if (const auto it = doc.find("components"); it == doc.end() || !it->is_object()) {
-    check.fail("/components", "expected an object of component instances, {\"name\": {\"type\": \"pack.Component\"}}");
-  } else {
-    for (const auto& [name, decl] : it->items()) {
-      declared.insert(name);
-      const std::string ptr = "/components/" + escape_pointer(name);
-      if (!decl.is_object() || !decl.contains("type") || !decl["type"].is_string())
-        continue;  // the schema said why
-      Instance inst;
-      inst.name = name;
-      inst.type = decl["type"].get<std::string>();
-      std::string why;
-      inst.component = packs.resolve(inst.type, &why);
-      if (!inst.component.entry) {
-        check.fail(ptr + "/type", why);
-        continue;
-      }
-      const ComponentSpec& spec = inst.component.entry->spec;
-      for (const auto& p : spec.params) inst.params[p.name] = p.default_value;
-      if (const auto params = decl.find("params"); params != decl.end()) {
-        if (!params->is_object()) {
-          check.fail(ptr + "/params", "expected an object of parameters");
-        } else {
-          for (const auto& [pname, pvalue] : params->items()) {
-            const std::string pptr = ptr + "/params/" + escape_pointer(pname);
-            const ParamSpec* ps = spec.param(pname);
-            if (!ps) {
-              std::string known;
-              for (const auto& p : spec.params) {
-                if (!known.empty()) known += ", ";
-                known += p.name;
-              }
-              check.fail(pptr, inst.type + " has no parameter '" + pname + "' (it has: " + (known.empty() ? "none" : known) + ")");
-            } else if (auto v = check.param(pptr, *ps, pvalue)) {
-              inst.params[pname] = *v;
-            }
-          }
-        }
-      }
-      model.instances.emplace(name, std::move(inst));
-    }
-  }
-
-  // lines (structured blocks compile to flow.* steps, which join the instances)
-  std::vector<SyntheticInstance> synthetic;
-  if (const auto it = doc.find("lines"); it == doc.end() || !it->is_object()) {
-    check.fail("/lines", "expected an object of process lines, {\"initial_geometry\": [\"grid\"], ...}");
-  } else {
-    for (const auto& [line, steps] : it->items())
-      compile_line(steps, "/lines/" + escape_pointer(line), line, declared, model.lines[line], synthetic, problems);
-  }
+ private:
   struct Wiring {
     std::string instance;
     json inputs;
     std::string pointer;
     bool exact;  // a block's step: every problem points at the block's condition, not at an inlet
   };
-  std::vector<Wiring> wiring;
+
+  void read_packs();
+  void read_inputs();
+  void read_input(const std::string& key, const json& value);
+  void read_frames();
+  void read_components();
+  void read_component(const std::string& name, const json& decl);
+  void read_lines();
+  void connect();
+  void connect_inlet(Instance& inst, const Wiring& w, const std::string& inlet, const json& source,
+                     std::vector<bool>& mentioned);
+  void apply_overrides();
+
+  const json& doc_;
+  const std::filesystem::path& file_;
+  const std::string where_;  // the file's name in messages
+  const PackRegistry& packs_;
+  const ParamOverrides& overrides_;
+  const InputOverrides& input_overrides_;
+  std::vector<Diagnostic> problems_;
+  Checker check_{problems_};
+  Model model_;
+  std::set<std::string> declared_;  // a declared instance whose type is wrong is reported once
+  std::vector<Wiring> wiring_;
+};
+
+void Loader::read_packs() {
+  const auto it = doc_.find("packs");
+  if (it == doc_.end() || !it->is_array()) {
+    check_.fail("/packs", "expected an array of pack names, e.g. [\"core\"]");
+    return;
+  }
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const auto& p = (*it)[i];
+    const std::string ptr = "/packs/" + std::to_string(i);
+    if (!p.is_string())
+      check_.fail(ptr, "expected a pack name, got " + p.dump());
+    else if (!packs_.find_pack(p.get<std::string>()))
+      check_.fail(ptr, "pack '" + p.get<std::string>() +
+                           "' is not on the plugin path (--plugins DIR or MORPHOMAP_PLUGIN_PATH)");
+    else
+      model_.packs.push_back(p.get<std::string>());
+  }
+}
+
+// inputs: the motion (a point cache) and files for builders, relative to the model's folder
+void Loader::read_inputs() {
+  json inputs_doc = doc_.value("inputs", json::object());
+  for (const auto& [key, path] : input_overrides_)
+    inputs_doc[key] = "--input " + key;  // placeholder, replaced in read_input
+  if (!inputs_doc.is_object()) {
+    check_.fail("/inputs", "expected an object of input files, {\"motion\": \"cloth.pc2\"}");
+    return;
+  }
+  for (const auto& [key, value] : inputs_doc.items()) read_input(key, value);
+}
+
+void Loader::read_input(const std::string& key, const json& value) {
+  const auto given = input_overrides_.find(key);
+  const std::string ptr =
+      given != input_overrides_.end() ? "--input " + key : "/inputs/" + escape_pointer(key);
+  if (!value.is_string()) {
+    check_.fail(ptr, "expected a file name, got " + value.dump());
+    return;
+  }
+  // a file named in the model is relative to the model's folder; one given with --input, to here
+  std::filesystem::path path = given != input_overrides_.end()
+                                   ? given->second
+                                   : std::filesystem::path(value.get<std::string>());
+  if (path.is_relative() && given == input_overrides_.end()) path = file_.parent_path() / path;
+  if (!std::filesystem::exists(path)) {
+    check_.fail(ptr, "no such file: " + path.string());
+    return;
+  }
+  model_.inputs[key] = path;
+  if (key != "motion") return;
+  try {
+    model_.motion = open_motion(path);
+  } catch (const std::exception& e) {
+    check_.fail(ptr, std::string("cannot read the motion: ") + e.what());
+  }
+}
+
+void Loader::read_frames() {
+  const auto it = doc_.find("frames");
+  if (it == doc_.end()) {
+    if (model_.motion) {
+      // without "frames", a model runs over its whole motion, at the motion's rate
+      model_.first_frame = 0;
+      model_.last_frame = static_cast<long long>(model_.motion->frames()) - 1;
+      model_.frame_rate = model_.motion->info().frame_rate;
+    }
+    return;
+  }
+  if (!it->is_object()) {
+    check_.fail("/frames", "expected {\"first\": 0, \"last\": N, \"rate\": 24}");
+    return;
+  }
+  for (const auto& [key, value] : it->items()) {
+    const std::string ptr = "/frames/" + escape_pointer(key);
+    if (key == "first" || key == "last") {
+      if (!value.is_number_integer())
+        check_.fail(ptr, "expected an integer frame number, got " + value.dump());
+      else
+        (key == "first" ? model_.first_frame : model_.last_frame) = value.get<long long>();
+    } else if (key == "rate") {
+      if (!value.is_number() || value.get<double>() <= 0)
+        check_.fail(ptr, "expected a positive frame rate, got " + value.dump());
+      else
+        model_.frame_rate = value.get<double>();
+    } else {
+      check_.fail(ptr, "unknown key (expected first, last, rate)");
+    }
+  }
+  if (model_.motion && model_.last_frame >= static_cast<long long>(model_.motion->frames()))
+    check_.fail("/frames/last",
+                "frame " + std::to_string(model_.last_frame) +
+                    " is past the motion's last frame, " +
+                    std::to_string(static_cast<long long>(model_.motion->frames()) - 1));
+  const auto valid_frame = [&](const char* key) {
+    return !it->contains(key) || (*it)[key].is_number_integer();
+  };
+  if (valid_frame("first") && valid_frame("last") && model_.last_frame < model_.first_frame)
+    check_.fail("/frames", "last frame " + std::to_string(model_.last_frame) +
+                               " is before first frame " + std::to_string(model_.first_frame));
+}
+
+void Loader::read_components() {
+  const auto it = doc_.find("components");
+  if (it == doc_.end() || !it->is_object()) {
+    check_.fail("/components",
+                "expected an object of component instances, {\"name\": {\"type\": "
+                "\"pack.Component\"}}");
+    return;
+  }
+  for (const auto& [name, decl] : it->items()) read_component(name, decl);
+}
+
+void Loader::read_component(const std::string& name, const json& decl) {
+  declared_.insert(name);
+  const std::string ptr = "/components/" + escape_pointer(name);
+  if (!decl.is_object() || !decl.contains("type") || !decl["type"].is_string())
+    return;  // the schema said why
+  Instance inst;
+  inst.name = name;
+  inst.type = decl["type"].get<std::string>();
+  std::string why;
+  inst.component = packs_.resolve(inst.type, &why);
+  if (!inst.component.entry) {
+    check_.fail(ptr + "/type", why);
+    return;
+  }
+  const ComponentSpec& spec = inst.component.entry->spec;
+  for (const auto& p : spec.params) inst.params[p.name] = p.default_value;
+  if (const auto params = decl.find("params"); params != decl.end()) {
+    if (!params->is_object()) {
+      check_.fail(ptr + "/params", "expected an object of parameters");
+    } else {
+      for (const auto& [pname, pvalue] : params->items()) {
+        const std::string pptr = ptr + "/params/" + escape_pointer(pname);
+        const ParamSpec* ps = spec.param(pname);
+        if (!ps)
+          check_.fail(pptr, inst.type + " has no parameter '" + pname +
+                                "' (it has: " + port_names(spec.params) + ")");
+        else if (auto v = check_.param(pptr, *ps, pvalue))
+          inst.params[pname] = *v;
+      }
+    }
+  }
+  model_.instances.emplace(name, std::move(inst));
+}
+
+// lines (structured blocks compile to flow.* steps, which join the instances)
+void Loader::read_lines() {
+  std::vector<SyntheticInstance> synthetic;
+  if (const auto it = doc_.find("lines"); it == doc_.end() || !it->is_object()) {
+    check_.fail("/lines",
+                "expected an object of process lines, {\"initial_geometry\": [\"grid\"], ...}");
+  } else {
+    for (const auto& [line, steps] : it->items())
+      compile_line(steps, "/lines/" + escape_pointer(line), line, declared_, model_.lines[line],
+                   synthetic, problems_);
+  }
   for (auto& syn : synthetic) {
     Instance inst;
     inst.name = syn.name;
     inst.type = syn.type;
     std::string why;
-    inst.component = packs.resolve(syn.type, &why);
+    inst.component = packs_.resolve(syn.type, &why);
     if (!inst.component.entry) {
-      check.fail(syn.pointer, why);
+      check_.fail(syn.pointer, why);
       continue;
     }
     for (const auto& p : inst.component.entry->spec.params) inst.params[p.name] = p.default_value;
     for (const auto& [k, v] : syn.params) inst.params[k] = v;
-    wiring.push_back({syn.name, syn.inputs, syn.pointer, true});
-    model.instances.emplace(syn.name, std::move(inst));
+    wiring_.push_back({syn.name, syn.inputs, syn.pointer, true});
+    model_.instances.emplace(syn.name, std::move(inst));
   }
-  if (const auto it = doc.find("components"); it != doc.end() && it->is_object())
+  if (const auto it = doc_.find("components"); it != doc_.end() && it->is_object())
     for (const auto& [name, decl] : it->items())
-      if (model.instances.count(name) && decl.is_object())
-        wiring.push_back({name, decl.value("inputs", json()), "/components/" + escape_pointer(name) + "/inputs", false});
+      if (model_.instances.count(name) && decl.is_object())
+        wiring_.push_back({name, decl.value("inputs", json()),
+                           "/components/" + escape_pointer(name) + "/inputs", false});
+}
 
-  // connections: "inputs": {"inlet": "instance.outlet"}, checked once every instance is known
-  {
-    for (const auto& w : wiring) {
-      Instance& inst = model.instances.at(w.instance);
-      const ComponentSpec& spec = inst.component.entry->spec;
-      const std::string& ptr = w.pointer;
-      inst.inputs.assign(spec.inlets.size(), std::nullopt);
-      std::vector<bool> mentioned(spec.inlets.size(), false);  // wired, rightly or not: reported once
-      if (const json* inputs = &w.inputs; !inputs->is_null()) {
-        if (!inputs->is_object()) {
-          check.fail(ptr, "expected an object {\"inlet\": \"instance.outlet\"}");
-        } else {
-          for (const auto& [inlet, source] : inputs->items()) {
-            const std::string iptr = w.exact ? ptr : ptr + "/" + escape_pointer(inlet);
-            const auto inlet_spec = std::find_if(spec.inlets.begin(), spec.inlets.end(), [&](const PortSpec& p) { return p.name == inlet; });
-            if (inlet_spec == spec.inlets.end()) {
-              std::string known;
-              for (const auto& p : spec.inlets) {
-                if (!known.empty()) known += ", ";
-                known += p.name;
-              }
-              check.fail(iptr, inst.type + " has no inlet '" + inlet + "' (it has: " + (known.empty() ? "none" : known) + ")");
-              continue;
-            }
-            mentioned[static_cast<std::size_t>(inlet_spec - spec.inlets.begin())] = true;
-            const std::string text = source.is_string() ? source.get<std::string>() : "";
-            const auto dot = text.find('.');
-            if (dot == std::string::npos) {
-              check.fail(iptr, "expected \"instance.outlet\", got " + source.dump());
-              continue;
-            }
-            const auto from = model.instances.find(text.substr(0, dot));
-            if (from == model.instances.end() && declared.count(text.substr(0, dot))) continue;
-            if (from == model.instances.end()) {
-              check.fail(iptr, "no component instance '" + text.substr(0, dot) + "' in /components");
-              continue;
-            }
-            const auto& outlets = from->second.component.entry->spec.outlets;
-            const auto outlet_spec = std::find_if(outlets.begin(), outlets.end(), [&](const PortSpec& p) { return p.name == text.substr(dot + 1); });
-            if (outlet_spec == outlets.end()) {
-              check.fail(iptr, from->second.type + " has no outlet '" + text.substr(dot + 1) + "'");
-              continue;
-            }
-            if (outlet_spec->type != inlet_spec->type) {
-              check.fail(iptr, "type mismatch: inlet '" + inlet + "' of " + inst.type + " takes " + inlet_spec->type + ", outlet '" +
-                                   outlet_spec->name + "' of " + from->second.type + " gives " + outlet_spec->type);
-              continue;
-            }
-            inst.inputs[static_cast<std::size_t>(inlet_spec - spec.inlets.begin())] =
-                Instance::Source{from->first, static_cast<std::size_t>(outlet_spec - outlets.begin())};
-          }
-        }
-      }
-      for (std::size_t i = 0; i < spec.inlets.size(); ++i)
-        if (!mentioned[i] && !spec.inlets[i].optional)
-          check.fail(ptr + "/" + escape_pointer(spec.inlets[i].name),
-                     "inlet '" + spec.inlets[i].name + "' (" + spec.inlets[i].type + ") of " + inst.type +
-                         " is not wired and has no default: wire it to an outlet, \"instance.outlet\"");
+// connections: "inputs": {"inlet": "instance.outlet"}, checked once every instance is known
+void Loader::connect() {
+  for (const auto& w : wiring_) {
+    Instance& inst = model_.instances.at(w.instance);
+    const ComponentSpec& spec = inst.component.entry->spec;
+    inst.inputs.assign(spec.inlets.size(), std::nullopt);
+    std::vector<bool> mentioned(spec.inlets.size(), false);  // wired, rightly or not: reported once
+    if (!w.inputs.is_null()) {
+      if (!w.inputs.is_object())
+        check_.fail(w.pointer, "expected an object {\"inlet\": \"instance.outlet\"}");
+      else
+        for (const auto& [inlet, source] : w.inputs.items())
+          connect_inlet(inst, w, inlet, source, mentioned);
     }
+    for (std::size_t i = 0; i < spec.inlets.size(); ++i)
+      if (!mentioned[i] && !spec.inlets[i].optional)
+        check_.fail(w.pointer + "/" + escape_pointer(spec.inlets[i].name),
+                    "inlet '" + spec.inlets[i].name + "' (" + spec.inlets[i].type + ") of " +
+                        inst.type +
+                        " is not wired and has no default: wire it to an outlet, "
+                        "\"instance.outlet\"");
   }
+}
 
-  // --set instance.param=value
-  for (const auto& [key, text] : overrides) {
+void Loader::connect_inlet(Instance& inst, const Wiring& w, const std::string& inlet,
+                           const json& source, std::vector<bool>& mentioned) {
+  const ComponentSpec& spec = inst.component.entry->spec;
+  const std::string iptr = w.exact ? w.pointer : w.pointer + "/" + escape_pointer(inlet);
+  const auto inlet_spec = std::find_if(spec.inlets.begin(), spec.inlets.end(),
+                                       [&](const PortSpec& p) { return p.name == inlet; });
+  if (inlet_spec == spec.inlets.end()) {
+    check_.fail(iptr, inst.type + " has no inlet '" + inlet +
+                          "' (it has: " + port_names(spec.inlets) + ")");
+    return;
+  }
+  mentioned[static_cast<std::size_t>(inlet_spec - spec.inlets.begin())] = true;
+  const std::string text = source.is_string() ? source.get<std::string>() : "";
+  const auto dot = text.find('.');
+  if (dot == std::string::npos) {
+    check_.fail(iptr, "expected \"instance.outlet\", got " + source.dump());
+    return;
+  }
+  const auto from = model_.instances.find(text.substr(0, dot));
+  if (from == model_.instances.end() && declared_.count(text.substr(0, dot))) return;
+  if (from == model_.instances.end()) {
+    check_.fail(iptr, "no component instance '" + text.substr(0, dot) + "' in /components");
+    return;
+  }
+  const auto& outlets = from->second.component.entry->spec.outlets;
+  const auto outlet_spec = std::find_if(outlets.begin(), outlets.end(), [&](const PortSpec& p) {
+    return p.name == text.substr(dot + 1);
+  });
+  if (outlet_spec == outlets.end()) {
+    check_.fail(iptr, from->second.type + " has no outlet '" + text.substr(dot + 1) + "'");
+    return;
+  }
+  if (outlet_spec->type != inlet_spec->type) {
+    check_.fail(iptr, "type mismatch: inlet '" + inlet + "' of " + inst.type + " takes " +
+                          inlet_spec->type + ", outlet '" + outlet_spec->name + "' of " +
+                          from->second.type + " gives " + outlet_spec->type);
+    return;
+  }
+  inst.inputs[static_cast<std::size_t>(inlet_spec - spec.inlets.begin())] =
+      Instance::Source{from->first, static_cast<std::size_t>(outlet_spec - outlets.begin())};
+}
+
+// --set instance.param=value
+void Loader::apply_overrides() {
+  for (const auto& [key, text] : overrides_) {
     const std::string ptr = "--set " + key;
     const auto dot = key.find('.');
-    const auto inst = dot == std::string::npos ? model.instances.end() : model.instances.find(key.substr(0, dot));
-    if (inst == model.instances.end()) {
-      check.fail(ptr, "expected instance.param naming a component instance of the model");
+    const auto inst = dot == std::string::npos ? model_.instances.end()
+                                               : model_.instances.find(key.substr(0, dot));
+    if (inst == model_.instances.end()) {
+      check_.fail(ptr, "expected instance.param naming a component instance of the model");
       continue;
     }
     const ParamSpec* ps = inst->second.component.entry->spec.param(key.substr(dot + 1));
     if (!ps) {
-      check.fail(ptr, inst->second.type + " has no parameter '" + key.substr(dot + 1) + "'");
+      check_.fail(ptr, inst->second.type + " has no parameter '" + key.substr(dot + 1) + "'");
       continue;
     }
     json v = json::parse(text, nullptr, false);
     if (v.is_discarded()) v = text;  // a bare word is a string
-    if (auto value = check.param(ptr, *ps, v)) inst->second.params[ps->name] = *value;
+    if (auto value = check_.param(ptr, *ps, v)) inst->second.params[ps->name] = *value;
   }
+}
 
-  if (problems.empty() && structural.empty()) {
-    // wiring against the order of execution needs a model whose parts all resolved
-    auto order = check_execution_order(model, build_model_graph(model));
-    problems.insert(problems.end(), order.begin(), order.end());
-  }
-  if (!structural.empty()) {
-    const auto rejected = [&](const Diagnostic& d) {
-      return std::any_of(
-          rejected_by_schema.begin(), rejected_by_schema.end(),
-          [&](const std::string& r) { return !r.empty() && pointer_within(d.pointer, r); });
-    };
-    problems.erase(std::remove_if(problems.begin(), problems.end(), rejected), problems.end());
-    problems.insert(problems.begin(), structural.begin(), structural.end());
-  }
-  if (!problems.empty()) throw ModelError(file.string(), std::move(problems));
-  model.hash = fingerprint(doc.dump(), overrides);
-  return model;
+}  // namespace
+
+Model load_model_text(const std::string& text, const std::filesystem::path& file,
+                      const PackRegistry& packs, const ParamOverrides& overrides,
+                      const InputOverrides& inputs) {
+  const std::string where = file.empty() ? std::string("(new model)") : file.string();
+  const json doc = read_document(text, where);
+  return Loader(doc, file, where, packs, overrides, inputs).load();
+}
+
+Model load_model(const std::filesystem::path& file, const PackRegistry& packs,
+                 const ParamOverrides& overrides, const InputOverrides& inputs) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ModelError(file.string(), {{"", "cannot open the model file"}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_model_text(text.str(), file, packs, overrides, inputs);
 }
 
 }  // namespace morphomap::host

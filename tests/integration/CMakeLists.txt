@@ -88,3 +88,17 @@ target_compile_definitions(model_schema_tests PRIVATE
   MORPHOMAP_TEST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   MORPHOMAP_TEST_SCHEMA_FILE="${PROJECT_SOURCE_DIR}/host/schema/model.schema.json"
   MORPHOMAP_TEST_BUILD_SCHEMA_FILE="${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/morphomap/model.schema.json")
+
+# The studio's server (issue 25): the session driven without sockets, the server over a real one
+# on 127.0.0.1; every message the server sends is checked against the protocol's schema.
+morphomap_add_test(studio_server_tests SOURCES studio_session_test.cpp studio_server_test.cpp
+  LINK morphomap_studio nlohmann_json::nlohmann_json)
+add_dependencies(studio_server_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack)
+target_include_directories(studio_server_tests SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")
+# Asio's scheduler inlined into the test's client trips GCC 12's -Wnull-dereference (see host/).
+target_compile_options(studio_server_tests PRIVATE -Wno-null-dereference)
+target_compile_definitions(studio_server_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
+  MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing"
+  MORPHOMAP_TEST_PROTOCOL_SCHEMA="${PROJECT_SOURCE_DIR}/host/studio/protocol.schema.json")

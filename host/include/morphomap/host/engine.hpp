@@ -95,6 +95,14 @@ struct FrameRecord {
   TopologyEvents events;  // applied during this frame
 };
 
+/// One instance's runs and time: in the last completed frame, and since the engine was made.
+struct InstanceStats {
+  std::uint64_t runs_frame = 0;
+  double ms_frame = 0.0;
+  std::uint64_t runs_total = 0;
+  double ms_total = 0.0;
+};
+
 class Engine {
  public:
   Engine(const Model& model, RunOptions options);
@@ -111,6 +119,10 @@ class Engine {
   /// that it ends is closed before returning (the frame's record is in records()). A frame with
   /// no component at all is one step by itself. False once the last frame has run.
   bool step_component();
+  /// Between frames: opens the next frame without running anything, so that position() names
+  /// the component that runs first (a debugger checks its breakpoint before it runs). False when
+  /// not between frames or when done.
+  bool begin_frame();
   EnginePosition position() const;
   MapStatistics map_statistics() const;
   /// initialise() then step() until done, then writes run.json (also when a frame fails, with
@@ -123,6 +135,18 @@ class Engine {
   /// The current value of an outlet, for inspection between steps (a debugger, a test).
   const PortSlot& outlet(const std::string& instance, const std::string& outlet) const;
   const std::vector<FrameRecord>& records() const { return records_; }
+  /// Per instance (by name): runs and milliseconds; a bypassed instance does not run.
+  std::map<std::string, InstanceStats> instance_stats() const;
+  /// A bypassed instance is skipped where its line would run it, its outlets reset to empty
+  /// values (what reads them sees nothing). Throws std::out_of_range for an unknown instance and
+  /// std::invalid_argument for a control-flow step (skipping a jump would change the line).
+  void set_bypassed(const std::string& instance, bool bypassed);
+  bool bypassed(const std::string& instance) const;
+  /// The instance that ran (or was skipped) last; empty before the first.
+  const std::string& last_instance() const;
+  /// Lines (with at least one component) ended so far: step_line()'s unit, for callers that
+  /// step by component and need to know where a line ends.
+  std::uint64_t lines_ended() const { return lines_ended_; }
   /// Writes <output>/run.json (atomically): model, packs and versions, one record per frame.
   /// A failed run names the failing frame and component under "failure".
   void write_run_report(const std::string& status, const RunError* failure = nullptr) const;
@@ -167,6 +191,8 @@ class Engine {
   std::size_t line_index_ = 0, pc_ = 0;
   std::uint64_t executed_ = 0;       // steps run by the current line in this frame
   const Step* last_jump_ = nullptr;  // for the loop-bound message
+  const Step* last_run_ = nullptr;
+  std::uint64_t lines_ended_ = 0;
   double line_ms_ = 0.0;
   bool frame_open_ = false;
   bool stepped_ = false;  // resume() only before the first step

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "morphomap/component/spec.hpp"
-#include "morphomap/motion/afs.hpp"
 #include "morphomap/host/pack_registry.hpp"
+#include "morphomap/motion/afs.hpp"
 
 namespace morphomap::host {
 
@@ -21,8 +21,8 @@ inline constexpr int kModelSchemaVersion = 1;
 
 /// The paper's seven lines: the first two run once, the others once per frame, in this order.
 inline const std::vector<std::string> kInitialLines = {"initial_geometry", "initial_clustering"};
-inline const std::vector<std::string> kFrameLines = {"frame_updaters", "modification", "modification_update",
-                                                     "animation", "export"};
+inline const std::vector<std::string> kFrameLines = {"frame_updaters", "modification",
+                                                     "modification_update", "animation", "export"};
 
 struct Diagnostic {
   std::string pointer;  // JSON pointer into the model ("/components/grid/params/width")
@@ -66,8 +66,9 @@ struct Model {
   long long last_frame = 0;
   double frame_rate = 24.0;
   std::string hash;  // of the model's content and the --set overrides
-  std::map<std::string, std::filesystem::path> inputs;  // "inputs", resolved against the model's folder
-  std::shared_ptr<const MotionSource> motion;            // inputs["motion"], opened (mapped) at load
+  std::map<std::string, std::filesystem::path>
+      inputs;                                  // "inputs", resolved against the model's folder
+  std::shared_ptr<const MotionSource> motion;  // inputs["motion"], opened (mapped) at load
 };
 
 /// Parameter overrides from the command line: "instance.param" -> text of a JSON value.
@@ -76,8 +77,15 @@ using ParamOverrides = std::vector<std::pair<std::string, std::string>>;
 /// Input files from the command line: "motion" -> a file, replacing the model's "inputs" entry.
 using InputOverrides = std::map<std::string, std::filesystem::path>;
 
-/// Reads and checks a model; throws ModelError listing every problem.
-Model load_model(const std::filesystem::path& file, const PackRegistry& packs, const ParamOverrides& overrides = {},
-                 const InputOverrides& inputs = {});
+/// Checks a model given as text (an editor's buffer); `file` is where it is or will be saved:
+/// the inputs it names are relative to its folder, and messages name it ("(new model)" when
+/// empty). Throws ModelError listing every problem.
+Model load_model_text(const std::string& text, const std::filesystem::path& file,
+                      const PackRegistry& packs, const ParamOverrides& overrides = {},
+                      const InputOverrides& inputs = {});
+
+/// Reads and checks a model file; throws ModelError listing every problem.
+Model load_model(const std::filesystem::path& file, const PackRegistry& packs,
+                 const ParamOverrides& overrides = {}, const InputOverrides& inputs = {});
 
 }  // namespace morphomap::host

@@ -1,0 +1,14 @@
+#pragma once
+// `morphomap studio [MODEL]`: the studio's server (docs/studio.md, "Server and protocol").
+
+#include <filesystem>
+#include <vector>
+
+#include "subcommand.hpp"
+
+namespace morphomap::host {
+
+/// `plugin_dirs`: the main app's --plugins, read when the command runs.
+Subcommand add_studio_command(CLI::App& app, const std::vector<std::filesystem::path>& plugin_dirs);
+
+}  // namespace morphomap::host

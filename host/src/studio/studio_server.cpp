@@ -1,0 +1,248 @@
+#include "studio/studio_server.hpp"
+
+#include <chrono>
+#include <deque>
+
+#include <boost/asio/post.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include "studio/studio_http.hpp"
+
+namespace morphomap::host::studio {
+namespace {
+
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+
+constexpr std::size_t kMaxClientMessage = 64u << 20;  // a model text is far smaller
+
+// One page's WebSocket. Text goes out in order; of the binary frames, only the newest unsent one
+// is kept (a slow page skips frames rather than queueing them without bound), except that one
+// carrying faces is never dropped for one without.
+class WsSession : public std::enable_shared_from_this<WsSession>, public StudioOutput {
+ public:
+  // the session, not the server: the session outlives the io_context, which may destroy this
+  WsSession(tcp::socket socket, StudioSession& session)
+      : ws_(std::move(socket)), session_(session) {}
+  ~WsSession() override { detach(); }
+
+  void run(HttpRequest request) {
+    request_ = std::move(request);
+    beast::get_lowest_layer(ws_).expires_never();
+    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    ws_.read_message_max(kMaxClientMessage);
+    ws_.async_accept(request_,
+                     beast::bind_front_handler(&WsSession::on_accept, shared_from_this()));
+  }
+
+  void text(std::string json) override {
+    if (!attached_) return;
+    queue_.push_back({false, std::move(json), nullptr, false});
+    write_next();
+  }
+
+  void binary(std::shared_ptr<const std::string> bytes, bool connectivity) override {
+    if (!attached_) return;
+    const auto first_unsent = queue_.begin() + (writing_ ? 1 : 0);
+    for (auto it = first_unsent; it != queue_.end(); ++it) {
+      if (!it->binary) continue;
+      if (it->connectivity && !connectivity) return;  // keep the faces; the next frame follows
+      queue_.erase(it);
+      break;
+    }
+    queue_.push_back({true, {}, std::move(bytes), connectivity});
+    write_next();
+  }
+
+ private:
+  struct Outgoing {
+    bool binary;
+    std::string text;
+    std::shared_ptr<const std::string> bytes;
+    bool connectivity;
+  };
+
+  void on_accept(beast::error_code ec) {
+    if (ec) return;
+    attached_ = true;
+    session_.attach(*this);
+    read();
+  }
+
+  void read() {
+    ws_.async_read(buffer_, beast::bind_front_handler(&WsSession::on_read, shared_from_this()));
+  }
+
+  void on_read(beast::error_code ec, std::size_t) {
+    if (ec) {  // closed by the page, or broken
+      detach();
+      return;
+    }
+    if (ws_.got_text()) {
+      const std::string message = beast::buffers_to_string(buffer_.data());
+      buffer_.consume(buffer_.size());
+      session_.handle(*this, message);
+    } else {
+      buffer_.consume(buffer_.size());
+      session_.handle_binary(*this);
+    }
+    read();
+  }
+
+  void write_next() {
+    if (writing_ || queue_.empty()) return;
+    writing_ = true;
+    const Outgoing& o = queue_.front();
+    ws_.text(!o.binary);
+    const net::const_buffer data =
+        o.binary ? net::buffer(o.bytes->data(), o.bytes->size()) : net::buffer(o.text);
+    ws_.async_write(data, beast::bind_front_handler(&WsSession::on_write, shared_from_this()));
+  }
+
+  void on_write(beast::error_code ec, std::size_t) {
+    writing_ = false;
+    queue_.pop_front();
+    if (ec) {
+      detach();
+      queue_.clear();
+      return;
+    }
+    write_next();
+  }
+
+  void detach() {
+    if (!attached_) return;
+    attached_ = false;
+    session_.detach(*this);
+  }
+
+  websocket::stream<beast::tcp_stream> ws_;
+  StudioSession& session_;
+  HttpRequest request_;
+  beast::flat_buffer buffer_;
+  std::deque<Outgoing> queue_;
+  bool writing_ = false;
+  bool attached_ = false;
+};
+
+// One TCP connection's HTTP requests, in turn, until it upgrades to a WebSocket or closes.
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(tcp::socket socket, StudioServer& server)
+      : stream_(std::move(socket)), server_(server) {}
+
+  void read() {
+    request_ = {};
+    stream_.expires_after(std::chrono::seconds(60));
+    http::async_read(stream_, buffer_, request_,
+                     beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+  }
+
+ private:
+  void on_read(beast::error_code ec, std::size_t) {
+    if (ec) {
+      stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+      return;
+    }
+    if (websocket::is_upgrade(request_) && authorised(request_, server_.options().token) &&
+        request_path(request_) == "/ws") {
+      stream_.expires_never();
+      std::make_shared<WsSession>(stream_.release_socket(), server_.session())
+          ->run(std::move(request_));
+      return;
+    }
+    const HttpRoutes routes{server_.session(), server_.options().token, server_.options().assets};
+    auto response = std::make_shared<HttpResponse>(
+        websocket::is_upgrade(request_) && !authorised(request_, server_.options().token)
+            ? forbidden(request_)
+            : answer(routes, request_));
+    if (websocket::is_upgrade(request_)) response->keep_alive(false);
+    http::async_write(stream_, *response,
+                      [self = shared_from_this(), response](beast::error_code e, std::size_t) {
+                        self->on_write(e, response->need_eof());
+                      });
+  }
+
+  void on_write(beast::error_code ec, bool close) {
+    if (ec) return;
+    if (close) {
+      stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+      return;
+    }
+    read();
+  }
+
+  beast::tcp_stream stream_;
+  StudioServer& server_;
+  beast::flat_buffer buffer_;
+  HttpRequest request_;
+};
+
+}  // namespace
+
+StudioServer::StudioServer(net::io_context& io, StudioSession& session, ServerOptions options)
+    : io_(io),
+      session_(session),
+      options_(std::move(options)),
+      acceptor_(io),
+      poll_timer_(io),
+      alive_(std::make_shared<bool>(true)) {
+  const tcp::endpoint endpoint(net::ip::make_address(options_.address), options_.port);
+  acceptor_.open(endpoint.protocol());
+  acceptor_.set_option(net::socket_base::reuse_address(true));
+  acceptor_.bind(endpoint);
+  acceptor_.listen(net::socket_base::max_listen_connections);
+  port_ = acceptor_.local_endpoint().port();
+}
+
+StudioServer::~StudioServer() {
+  *alive_ = false;
+  session_.set_wake({});
+}
+
+void StudioServer::start() {
+  session_.set_wake([this] { wake(); });
+  accept();
+  poll();
+  wake();
+}
+
+void StudioServer::stop() {
+  stopped_ = true;
+  beast::error_code ec;
+  acceptor_.close(ec);
+  poll_timer_.cancel();
+}
+
+void StudioServer::wake() {
+  if (tick_posted_ || stopped_) return;
+  tick_posted_ = true;
+  net::post(io_, [this, alive = alive_] {
+    if (!*alive) return;
+    tick_posted_ = false;
+    if (session_.tick()) wake();
+  });
+}
+
+void StudioServer::accept() {
+  acceptor_.async_accept([this, alive = alive_](beast::error_code ec, tcp::socket socket) {
+    if (!*alive || stopped_) return;
+    if (!ec) std::make_shared<HttpSession>(std::move(socket), *this)->read();
+    accept();
+  });
+}
+
+void StudioServer::poll() {
+  poll_timer_.expires_after(std::chrono::milliseconds(500));
+  poll_timer_.async_wait([this, alive = alive_](beast::error_code ec) {
+    if (ec || !*alive || stopped_) return;
+    session_.poll_file();
+    poll();
+  });
+}
+
+}  // namespace morphomap::host::studio

@@ -1,0 +1,174 @@
+#pragma once
+// The studio's logic, apart from any socket (docs/design/0016-studio.md): the model text, the
+// loaded Model and its Engine, run control, breakpoints, bypasses, watches and the model file.
+// The network part (studio_server.hpp) feeds it text messages and runs its slices; a test or a
+// fuzzer can drive it with nothing but handle() and tick().
+//
+// Everything happens on one thread. A command that makes the engine run (run, step, restart
+// with run) only sets what to do; each tick() then runs one slice: one frame normally, one
+// component when stepping by component or line or when a breakpoint is enabled, so a message
+// arriving during a run is handled between two slices.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "morphomap/host/engine.hpp"
+#include "morphomap/host/model.hpp"
+#include "morphomap/host/pack_registry.hpp"
+#include "studio/frame_geometry.hpp"
+
+namespace morphomap::host::studio {
+
+/// Where a session's messages go: one page's connection.
+struct StudioOutput {
+  virtual ~StudioOutput() = default;
+  /// A JSON text message.
+  virtual void text(std::string json) = 0;
+  /// A binary geometry message; `connectivity`: it carries faces (a receiver that cannot send it
+  /// must not drop it in favour of one without, or its faces would be stale).
+  virtual void binary(std::shared_ptr<const std::string> bytes, bool connectivity) = 0;
+};
+
+struct StudioOptions {
+  std::filesystem::path model_file;  // empty: a new model, not saved yet
+  std::filesystem::path output_dir;  // of the runs
+};
+
+class StudioSession {
+ public:
+  StudioSession(const PackRegistry& packs, StudioOptions options);
+  ~StudioSession();
+  StudioSession(const StudioSession&) = delete;
+  StudioSession& operator=(const StudioSession&) = delete;
+
+  /// Called when the session has slices to run (after a command); the server posts tick().
+  void set_wake(std::function<void()> wake) { wake_ = std::move(wake); }
+
+  /// A new connection: hello, model, state. detach() before the output dies.
+  void attach(StudioOutput& out);
+  void detach(StudioOutput& out);
+  /// One text message from `from`: parsed, checked against the protocol, done. Never throws.
+  void handle(StudioOutput& from, std::string_view text);
+  /// A binary message from a client: the protocol has none; answered with an error.
+  void handle_binary(StudioOutput& from);
+  /// Runs one slice; true when there is more to run (call again, after other messages).
+  bool tick();
+  bool busy() const;
+  /// Compares the model file with what was last read or written; sends file_changed when it
+  /// differs. The server calls it every 500 ms.
+  void poll_file();
+  /// Output of the connection whose binary message carrying faces was not sent: the next frame
+  /// to it carries them again.
+  void resend_connectivity(StudioOutput& out);
+
+  /// GET /api/session: {model_file, output_dir, text, problems, valid}.
+  nlohmann::json session_json() const;
+  const PackRegistry& packs() const { return packs_; }
+
+ private:
+  enum class Status { idle, running, paused, done, failed, invalid };
+  enum class Unit { frame, line, component };
+  struct Breakpoint {
+    bool enabled = true;
+    nlohmann::json condition;  // null: always
+  };
+  struct Peer {
+    std::uint32_t revision_sent = ~std::uint32_t{0};  // topology revision it has
+  };
+
+  // commands (studio_session_commands.cpp)
+  void dispatch(StudioOutput& from, const nlohmann::json& m);
+  void on_edit(StudioOutput& from, const nlohmann::json& m);
+  void on_run(StudioOutput& from, const nlohmann::json& m);
+  void on_pause(StudioOutput& from, const nlohmann::json& m);
+  void on_step(StudioOutput& from, const nlohmann::json& m);
+  void on_restart(StudioOutput& from, const nlohmann::json& m);
+  void on_set_param(StudioOutput& from, const nlohmann::json& m);
+  void on_save(StudioOutput& from, const nlohmann::json& m);
+  void on_reload(StudioOutput& from, const nlohmann::json& m);
+  void on_breakpoint(StudioOutput& from, const nlohmann::json& m);
+  void on_bypass(StudioOutput& from, const nlohmann::json& m);
+  void on_inspect(StudioOutput& from, const nlohmann::json& m);
+  void on_watch(StudioOutput& from, const nlohmann::json& m);
+
+  // the model and the engine (studio_session.cpp)
+  /// A new model text: loaded, then a model message to every page (with the text to all but
+  /// `from`, and to `from` too when `echo`), then the state.
+  void set_text(std::string text, StudioOutput* from, bool echo, const nlohmann::json& id);
+  void load();
+  void reset_engine();
+  nlohmann::json model_message(bool with_text) const;
+  nlohmann::json state_message() const;
+  nlohmann::json stats_json() const;
+  nlohmann::json breakpoints_json() const;
+  void check_outlet(const std::string& outlet) const;
+
+  // running (studio_session_run.cpp)
+  /// Runs `count` units (-1: to the end) in slices; `requester` gets a reply with `id` when done.
+  void start(Unit unit, long long count, StudioOutput* requester, const nlohmann::json& id);
+  void run_slice();
+  bool fine_slices() const;
+  bool at_breakpoint() const;
+  bool condition_holds(const nlohmann::json& condition) const;
+  void stop(Status status, const std::string& reason);
+  void finish_request();
+  void fail(const std::string& message, long long frame, const std::string& instance,
+            const std::string& line, const RunError* error);
+  void frame_completed();
+  bool collect_frame_darts();
+  nlohmann::json watches_json();
+  void send_geometry();
+
+  // messages
+  void send(StudioOutput& to, const nlohmann::json& m);
+  void broadcast(const nlohmann::json& m);
+  void reply(StudioOutput& to, const nlohmann::json& id);
+  void error(StudioOutput& to, const nlohmann::json& id, const std::string& message,
+             const std::string& pointer = {});
+  void log(const std::string& level, const std::string& message, long long frame = -1,
+           const std::string& instance = {});
+  void broadcast_state();
+
+  const PackRegistry& packs_;
+  StudioOptions options_;
+  std::function<void()> wake_;
+  std::map<StudioOutput*, Peer> peers_;
+
+  std::string text_;
+  std::uint64_t revision_ = 0;
+  std::optional<std::string> disk_text_;  // what was last read from or written to the file
+  std::uint64_t disk_revision_ = 0;
+  std::unique_ptr<Model> model_;
+  std::vector<Diagnostic> problems_;
+  std::set<std::string> declared_;  // the text's /components names
+  std::unique_ptr<Engine> engine_;  // dies before model_, which it refers to
+
+  Status status_ = Status::invalid;
+  std::string reason_;
+  bool running_ = false;          // slices to run
+  Unit unit_ = Unit::frame;       // of the request in progress
+  long long remaining_ = 0;       // units left; -1: to the end
+  bool past_breakpoint_ = false;  // the next component runs even if it has a breakpoint
+  StudioOutput* requester_ = nullptr;
+  nlohmann::json request_id_;  // replied when the request ends
+  std::map<std::string, Breakpoint> breakpoints_;
+  std::set<std::string> bypassed_;
+  std::vector<std::string> watches_;
+  std::map<std::string, std::uint64_t> watch_fingerprints_;
+
+  FrameGeometry geometry_;
+  std::vector<Dart> created_, highlight_;                    // scratch, per frame
+  std::shared_ptr<std::string> with_faces_, without_faces_;  // reused when no one holds them
+};
+
+}  // namespace morphomap::host::studio

@@ -1,0 +1,261 @@
+// Running a session's engine in slices, and what every completed frame sends: frame_done, then
+// its geometry as one binary message per page.
+#include <cmath>
+
+#include "studio/outlet_summary.hpp"
+#include "studio/studio_session.hpp"
+
+namespace morphomap::host::studio {
+
+using nlohmann::json;
+
+void StudioSession::start(Unit unit, long long count, StudioOutput* requester, const json& id) {
+  finish_request();
+  past_breakpoint_ = reason_ == "breakpoint";  // moving on from where a breakpoint stopped
+  unit_ = unit;
+  remaining_ = count;
+  requester_ = requester;
+  request_id_ = id;
+  running_ = true;
+  status_ = Status::running;
+  reason_.clear();
+  broadcast_state();
+  if (wake_) wake_();
+}
+
+bool StudioSession::tick() {
+  if (!running_) return false;
+  run_slice();
+  return running_;
+}
+
+bool StudioSession::fine_slices() const {
+  if (unit_ != Unit::frame) return true;
+  for (const auto& [name, b] : breakpoints_)
+    if (b.enabled) return true;
+  return false;
+}
+
+bool StudioSession::condition_holds(const json& condition) const {
+  if (!condition.is_object()) return true;
+  try {
+    const std::string outlet = condition["outlet"].get<std::string>();
+    const auto dot = outlet.find('.');
+    const PortSlot& slot = engine_->outlet(outlet.substr(0, dot), outlet.substr(dot + 1));
+    const std::optional<double> x = measure(slot, condition["measure"].get<std::string>());
+    if (!x) return false;
+    const double v = condition["value"].get<double>();
+    const std::string op = condition["op"].get<std::string>();
+    if (op == ">") return *x > v;
+    if (op == ">=") return *x >= v;
+    if (op == "<") return *x < v;
+    if (op == "<=") return *x <= v;
+    if (op == "==") return *x == v;
+    return *x != v;
+  } catch (const std::exception&) {
+    return false;  // an outlet that cannot be read now: the condition does not hold
+  }
+}
+
+bool StudioSession::at_breakpoint() const {
+  const EnginePosition p = engine_->position();
+  const auto it = breakpoints_.find(p.instance);
+  return !p.instance.empty() && it != breakpoints_.end() && it->second.enabled &&
+         condition_holds(it->second.condition);
+}
+
+void StudioSession::run_slice() {
+  Engine& engine = *engine_;
+  const std::size_t frames_before = engine.records().size();
+  bool unit_done = true;
+  try {
+    if (engine.position().done) {
+      stop(Status::done, "end");
+      return;
+    }
+    if (fine_slices()) {
+      // between frames the next component is not known until the frame opens
+      if (engine.position().instance.empty()) engine.begin_frame();
+      if (engine.records().size() == frames_before) {
+        if (!past_breakpoint_ && at_breakpoint()) {
+          stop(Status::paused, "breakpoint");
+          return;
+        }
+        past_breakpoint_ = false;
+        const std::uint64_t lines_before = engine.lines_ended();
+        engine.step_component();
+        const bool frame_closed = engine.records().size() != frames_before;
+        unit_done =
+            unit_ == Unit::component ||
+            (unit_ == Unit::line && (engine.lines_ended() != lines_before || frame_closed)) ||
+            (unit_ == Unit::frame && frame_closed);
+      }
+    } else {
+      engine.step();
+    }
+  } catch (const RunError& e) {
+    const EnginePosition p = engine.position();
+    fail(e.what(), e.frame(), e.instance(), p.line, &e);
+    return;
+  } catch (const std::exception& e) {
+    const EnginePosition p = engine.position();
+    fail(e.what(), p.frame, p.instance, p.line, nullptr);
+    return;
+  }
+  const bool frame_closed = engine.records().size() != frames_before;
+  if (frame_closed) frame_completed();
+  if (unit_done && remaining_ > 0) --remaining_;
+  if (engine.position().done)
+    stop(Status::done, "end");
+  else if (remaining_ == 0)
+    stop(Status::paused, "step");
+  else if (frame_closed)
+    broadcast_state();  // while running, one state per frame
+}
+
+void StudioSession::stop(Status status, const std::string& reason) {
+  running_ = false;
+  status_ = status;
+  reason_ = reason;
+  if (status == Status::done && engine_) {
+    try {
+      engine_->write_run_report("ok");
+    } catch (const std::exception& e) {
+      log("warning", std::string("run.json not written: ") + e.what());
+    }
+  }
+  finish_request();
+  broadcast_state();
+}
+
+void StudioSession::finish_request() {
+  if (requester_) reply(*requester_, request_id_);
+  requester_ = nullptr;
+  request_id_ = json();
+}
+
+void StudioSession::fail(const std::string& message, long long frame, const std::string& instance,
+                         const std::string& line, const RunError* run_error) {
+  running_ = false;
+  status_ = Status::failed;
+  reason_ = "error";
+  broadcast({{"type", "run_error"},
+             {"frame", frame},
+             {"line", line},
+             {"instance", instance},
+             {"message", message},
+             {"pointer", "/components/" + instance}});
+  log("error", message, frame, instance);
+  try {
+    engine_->write_run_report("failed", run_error);
+  } catch (const std::exception&) {  // the run_error said what matters
+  }
+  if (requester_) error(*requester_, request_id_, message, "/components/" + instance);
+  requester_ = nullptr;
+  request_id_ = json();
+  broadcast_state();
+}
+
+// The darts the frame's selectors and modifiers output (highlighted), and the vertex cells its
+// unsews created. True when those are all the frame's topological changes came from, so the
+// flat mesh may be patched rather than rebuilt.
+bool StudioSession::collect_frame_darts() {
+  created_.clear();
+  highlight_.clear();
+  bool patchable = true;
+  const auto stats = engine_->instance_stats();
+  for (const auto& [name, inst] : model_->instances) {
+    const ComponentSpec& spec = inst.component.entry->spec;
+    const bool modifier = spec.family == Family::topological_modifier;
+    if (!modifier && spec.family != Family::cell_selector) continue;
+    const auto s = stats.find(name);
+    if (s == stats.end() || s->second.runs_frame == 0) continue;
+    bool gave_created = false;
+    for (const auto& port : spec.outlets) {
+      if (port.type != "cells" && port.type != "darts") continue;
+      const PortSlot& slot = engine_->outlet(name, port.name);
+      const Darts* darts = std::any_cast<Darts>(&slot.value);
+      const Cells* cells = std::any_cast<Cells>(&slot.value);
+      if (cells) darts = &cells->darts;
+      if (!darts) continue;
+      highlight_.insert(highlight_.end(), darts->begin(), darts->end());
+      if (modifier && port.name == "created" && cells && cells->dimension == kVertex) {
+        created_.insert(created_.end(), darts->begin(), darts->end());
+        gave_created = true;
+      }
+    }
+    // a modifier without its created vertices, or run more than once (its outlet holds only the
+    // last batch): the mesh is rebuilt
+    if (modifier && (!gave_created || s->second.runs_frame != 1)) patchable = false;
+  }
+  return patchable;
+}
+
+json StudioSession::watches_json() {
+  json out = json::array();
+  for (const auto& name : watches_) {
+    const auto dot = name.find('.');
+    try {
+      const PortSlot& slot = engine_->outlet(name.substr(0, dot), name.substr(dot + 1));
+      json summary = summarize(name, slot);
+      const std::uint64_t fingerprint = value_fingerprint(slot);
+      if (const auto it = watch_fingerprints_.find(name); it != watch_fingerprints_.end())
+        summary["changed"] = it->second != fingerprint;
+      watch_fingerprints_[name] = fingerprint;
+      out.push_back(std::move(summary));
+    } catch (const std::exception&) {  // checked when watched; a reload may have removed it
+    }
+  }
+  return out;
+}
+
+void StudioSession::frame_completed() {
+  const FrameRecord& r = engine_->records().back();
+  const bool patchable = collect_frame_darts();
+  try {
+    geometry_.update(engine_->state(), r.frame, patchable, created_, highlight_);
+  } catch (const std::exception& e) {
+    log("warning", std::string("no geometry for this frame: ") + e.what(), r.frame);
+    geometry_.reset();
+  }
+  json ms = json::object();
+  for (const auto& [line, t] : r.line_ms) ms[line] = t;
+  json done{{"type", "frame_done"},
+            {"frame", r.frame},
+            {"darts", r.darts},
+            {"cells", r.cells},
+            {"events",
+             {{"sews", r.events.sews},
+              {"unsews", r.events.unsews},
+              {"removed_darts", r.events.removed_darts}}},
+            {"ms", std::move(ms)},
+            {"stats", stats_json()}};
+  if (!watches_.empty()) done["watches"] = watches_json();
+  broadcast(done);
+  send_geometry();
+  if (r.events.sews || r.events.unsews || r.events.removed_darts)
+    log("info",
+        "frame " + std::to_string(r.frame) + ": " + std::to_string(r.events.sews) + " sews, " +
+            std::to_string(r.events.unsews) + " unsews, " + std::to_string(r.events.removed_darts) +
+            " removed darts, " + std::to_string(geometry_.piece_count()) + " pieces",
+        r.frame);
+}
+
+void StudioSession::send_geometry() {
+  // One encoding per variant and frame, shared by the pages that need it; a buffer no page
+  // still holds is written over, so its capacity is reused.
+  bool encoded[2] = {false, false};
+  for (auto& [out, peer] : peers_) {
+    const bool faces = peer.revision_sent != geometry_.topology_revision();
+    std::shared_ptr<std::string>& buffer = faces ? with_faces_ : without_faces_;
+    if (!encoded[faces]) {
+      if (!buffer || buffer.use_count() > 1) buffer = std::make_shared<std::string>();
+      geometry_.encode(faces, *buffer);
+      encoded[faces] = true;
+    }
+    peer.revision_sent = geometry_.topology_revision();
+    out->binary(buffer, faces);
+  }
+}
+
+}  // namespace morphomap::host::studio
