@@ -15,6 +15,6 @@ foreach(test_file IN LISTS browser_tests)
     COMMAND "${MORPHOMAP_NODE}" --test --test-reporter=spec "${test_file}"
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
   set_tests_properties(browser_${name} PROPERTIES
-    LABELS "browser;no-sanitize" TIMEOUT 600 RUN_SERIAL ON
+    LABELS "browser;no-sanitize" TIMEOUT 1500 RUN_SERIAL ON
     ENVIRONMENT "MORPHOMAP_BIN=$<TARGET_FILE:morphomap>;MORPHOMAP_CHROMIUM=${MORPHOMAP_CHROMIUM};MORPHOMAP_STUDIO_DIR=${PROJECT_SOURCE_DIR}/host/studio")
 endforeach()

@@ -47,7 +47,8 @@ test("1000 x 1000 quad cloth: the 3D view keeps up with the run", { timeout: 900
 
   await withStudio(file, async ({ studio, page, check, pageErrors }) => {
     await page.goto(studio.url);
-    await waitInPage(page, () => window.__studio && window.__studio.valid && !document.querySelector('[data-testid="run"]').disabled, undefined, { timeoutMs: 120000, what: "the model valid" });
+    // opening computes frame 0 (the initial lines on a million quads take a while): then run
+    await waitInPage(page, () => window.__studio && window.__studio.valid && window.__studio.firstFrameMs !== null && window.__studio.status === "paused", undefined, { timeoutMs: 300000, what: "frame 0 shown, paused" });
     const t0 = Date.now();
     await page.locator('[data-testid="run"]').click();
     // sample in the page: frames received and drawn over the run
@@ -85,6 +86,8 @@ test("1000 x 1000 quad cloth: the 3D view keeps up with the run", { timeout: 900
     const st = r.stats;
     console.log(`studio perf: 1000 x 1000 quads: ${r.received} frames received, ${r.drawn} drawn; after the first frame ${recvFps.toFixed(2)} fps received, ${drawFps.toFixed(2)} fps drawn over ${span.toFixed(1)} s (run clicked to end ${(Date.now() - t0) / 1000} s, first frame after ${(r.firstAt / 1000).toFixed(1)} s)`);
     console.log(`studio perf: page time per drawn frame: upload ${(st.uploadMs / Math.max(1, r.drawn)).toFixed(1)} ms, draw ${(st.drawMs / Math.max(1, st.renders)).toFixed(1)} ms; ${(st.bytesReceived / Math.max(1, r.received) / 1e6).toFixed(1)} MB a frame`);
+    console.log(`studio perf: the server sent ${check.received.frame_done ?? 0} frame_done and ${check.binary} binary frames (${(check.binaryBytes / 1e6).toFixed(0)} MB) in all`);
+    if (process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT) await page.screenshot({ path: process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT });
     assert.equal(r.status, "done");
     assert.ok(r.drawn >= 2, "frames drawn");
     if (recvFps >= 10) assert.ok(drawFps >= 10, `the view keeps up: ${drawFps.toFixed(2)} fps drawn of ${recvFps.toFixed(2)} received`);

@@ -89,6 +89,12 @@ test("studio on fabric_tearing: boxes, parameters, stepping, 3D view, diagnostic
       console.log(`studio screenshot: ${process.env.MORPHOMAP_STUDIO_SCREENSHOT}`);
     }
 
+    // an outlet's value: click the outlet in the graph, read it in the inspector
+    await page.locator('[data-testid="port-sense-out-pairs"]').click();
+    const value = page.locator('[data-testid="outlet-value"]');
+    await value.waitFor({ timeout: 10000 });
+    assert.match(await value.innerText(), /sense\.pairs[\s\S]*point_pairs/);
+
     // an error typed in the editor: a parameter of the wrong type
     const sel = await selectInEditor(page, '"threshold":\\s*(1\\.05)');
     assert.ok(sel, "threshold in the editor");

@@ -62,6 +62,19 @@ class Studio {
   private sideTab: (name: "params" | "inspector") => void;
 
   constructor() {
+    // the socket first: the server's hello is on its way while the panes are built (its
+    // messages are handled once the constructor is done, JavaScript being one thread)
+    this.conn = Connection.forPage({
+      message: (m) => this.onMessage(m),
+      frame: (f) => this.onFrame(f),
+      status: (s, detail) => {
+        if (s === "open") mark("socket");
+        if (!this.toolbar) return; // "connecting", from open() below, before the panes exist
+        this.toolbar.setConnection(s === "open", detail);
+        if (s === "closed") this.log.add({ level: "warning", text: `connection ${detail}; reconnecting` });
+      },
+    });
+    this.conn.open();
     this.toolbar = new Toolbar(byId("toolbar"), {
       runPause: () => this.runPause(),
       step: (g) => this.step(g),
@@ -107,17 +120,7 @@ class Studio {
     makeSplitter("bottom", byId("split-bottom"), byId("view3d"), byId("bottom"), "row", 62);
     makeSplitter("side", byId("split-side"), byId("side-top"), byId("side"), "column", 55);
 
-    this.conn = Connection.forPage({
-      message: (m) => this.onMessage(m),
-      frame: (f) => this.onFrame(f),
-      status: (s, detail) => {
-        if (s === "open") mark("socket");
-        this.toolbar.setConnection(s === "open", detail);
-        if (s === "closed") this.log.add({ level: "warning", text: `connection ${detail}; reconnecting` });
-      },
-    });
     this.toolbar.setRunBlocked("waiting for the server");
-    this.conn.open();
     this.exposeForTests();
   }
 
