@@ -32,6 +32,23 @@ async function dragPort(page, from, to) {
   return hint;
 }
 
+/** A box in the middle of the view at zoom 1 (boxes out of view are not in the page). */
+async function show(page, name) {
+  await page.evaluate((n) => {
+    const rf = window.__studio.graphFlow;
+    const node = rf.getNode(n);
+    return rf.setCenter(node.position.x + node.width / 2, node.position.y + node.height / 2, { zoom: 1, duration: 0 });
+  }, name);
+  await page.locator(`#graph [data-testid="box-${name}"] .mm-title`).waitFor();
+}
+
+/** The whole graph in view (an added box brings itself into view, which may move others out). */
+async function fit(page) {
+  await page.evaluate(() => window.__studio.graphFlow.fitView({ duration: 0 }));
+  await page.waitForTimeout(150);
+  if (process.env.GRAPH_DEBUG) console.log("fit:", await page.evaluate(() => document.querySelector("#graph .react-flow__viewport").style.transform + " " + document.querySelectorAll('#graph [data-testid^="box-"]').length));
+}
+
 /** Waits until the model text satisfies fn (the edit went through the editor and the server). */
 async function waitModel(page, fn, what) {
   for (let i = 0; i < 100; i++) {
@@ -72,6 +89,7 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     await waitModel(page, (m) => m.components.sense.inputs?.candidates === "cluster.neighbour_pairs", "sense.candidates wired");
 
     // rename: double-click the title; every reference follows
+    await show(page, "select");
     await page.locator(`${g}[data-testid="box-select"] .mm-title`).dblclick();
     const input = page.locator(`${g}[data-testid="rename-select"]`);
     await input.fill("pick");
@@ -83,6 +101,7 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     await page.locator(`${g}[data-testid="box-pick"]`).waitFor();
 
     // copy and paste: parameters and the wiring kept
+    await show(page, "tear");
     await page.locator(`${g}[data-testid="box-tear"] .mm-title`).click();
     await page.keyboard.press("Control+c");
     await page.keyboard.press("Control+v");
@@ -98,7 +117,9 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     m = await waitModel(page, (x) => !x.components.tear2, "tear2 deleted");
     assert.deepEqual(m.lines.modification, ["sense", "pick", "tear"]);
 
+    await fit(page);
     // palette: search and add (at the end of the selected box's line)
+    await show(page, "animate");
     await page.locator(`${g}[data-testid="box-animate"] .mm-title`).click();
     await page.locator(`${g}[data-testid="palette-search"]`).fill("wave");
     await page.locator(`${g}[data-testid="palette-add-core.Wave"]`).click();
@@ -107,6 +128,7 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     assert.deepEqual(m.lines.animation, ["animate", "wave"]);
     await page.locator(`${g}[data-testid="box-wave"]`).waitFor();
 
+    await fit(page);
     // collapse a line to one box with its outer ports, then expand it
     await page.locator(`${g}[data-testid="collapse-modification"]`).click();
     await page.locator(`${g}[data-testid="collapsed-modification"]`).waitFor();
@@ -116,7 +138,9 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     await page.locator(`${g}[data-testid="collapse-modification"]`).click();
     await page.locator(`${g}[data-testid="box-sense"]`).waitFor();
 
+    await fit(page);
     // breakpoints: click sets, click disables (kept, hollow), shift-click removes
+    await show(page, "sense");
     const bp = page.locator(`${g}[data-testid="bp-sense"]`);
     const bpState = () => bp.getAttribute("class");
     await bp.click();
@@ -127,24 +151,33 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     await waitInPage(page, () => document.querySelector('#graph [data-testid="bp-sense"]').classList.contains("mm-bp-none"), undefined, { what: "breakpoint removed" });
     assert.match(await bpState(), /mm-bp-none/);
 
+    await fit(page);
     // bypass: the box is drawn bypassed, and again not
+    await show(page, "animate");
     await page.locator(`${g}[data-testid="bypass-animate"]`).click();
     await waitInPage(page, () => document.querySelector('#graph [data-testid="box-animate"]').classList.contains("mm-bypassed"), undefined, { what: "animate bypassed" });
     await page.locator(`${g}[data-testid="bypass-animate"]`).click();
     await waitInPage(page, () => !document.querySelector('#graph [data-testid="box-animate"]').classList.contains("mm-bypassed"), undefined, { what: "animate not bypassed" });
 
+    await fit(page);
     // stepping: the component that runs next is highlighted, the one that ran is marked, with its time
+    await show(page, "sense");
     await page.locator(`${g}[data-testid="box-sense"] .mm-title`).click();
     await page.keyboard.press("F10");
+    await fit(page);
     await waitInPage(page, () => document.querySelector("#graph .mm-box.mm-last") !== null, undefined, { what: "a box marked as the last that ran" });
     await page.keyboard.press("F10");
     await waitInPage(page, () => document.querySelectorAll("#graph .mm-box.mm-next").length === 1, undefined, { what: "the next box highlighted" });
-    const last = await page.locator(`${g}.mm-box.mm-last`).getAttribute("data-testid");
-    assert.match(await page.locator(`${g}[data-testid="${last}"] .mm-foot`).textContent(), /\d+× [0-9.]+ ms · Σ 1× [0-9.]+ ms/);
+    await fit(page);
+    const last = (await page.locator(`${g}.mm-box.mm-last`).getAttribute("data-testid")).replace(/^box-/, "");
+    await show(page, last);
+    assert.match(await page.locator(`${g}[data-testid="box-${last}"] .mm-foot`).textContent(), /\d+× [0-9.]+ ms · Σ 1× [0-9.]+ ms/);
 
+    await fit(page);
     // a frame: the watched outlets' values on their wires; an outlet clicked is inspected
     await page.keyboard.press("F6");
     await waitInPage(page, () => /^point_pairs\[\d+\]$/.test(document.querySelector('#graph [data-testid="watch-sense.pairs"] text')?.textContent ?? ""), undefined, { what: "the value of sense.pairs on its wire" });
+    await show(page, "sense");
     await page.locator(`${g}[data-testid="box-sense"] .mm-port.mm-out`, { hasText: "pairs" }).first().click();
     for (let i = 0; i < 50 && !check.sent.inspect; i++) await page.waitForTimeout(100);
     assert.ok(check.sent.inspect >= 1, "an inspect request for the outlet clicked");

@@ -90,9 +90,19 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
     if (p && p.every((n) => model.boxes.has(n))) {
       pendingSelect.current = null;
       selRef.current = new Set(p);
+      // a box added, pasted or moved out of sight: bring it into view
+      const r = p.length > 0 ? lay.boxes.get(p[p.length - 1]!) : undefined;
+      const el = container.current?.querySelector(".react-flow");
+      if (r && el) {
+        const { x, y, zoom } = rf.getViewport();
+        const sx = r.x * zoom + x;
+        const sy = r.y * zoom + y;
+        if (sx < 0 || sy < 0 || sx + r.w * zoom > el.clientWidth || sy + r.h * zoom > el.clientHeight)
+          void rf.setCenter(r.x + r.w / 2, r.y + r.h / 2, { zoom, duration: 200 });
+      }
     }
     setNodes(cache.current.buildNodes(model, lay, runIdx, selRef.current, selectedLine, canvasMode));
-  }, [model, lay, runIdx, selectedLine, canvasMode]);
+  }, [model, lay, runIdx, selectedLine, canvasMode, rf]);
   useEffect(() => {
     setEdges(cache.current.buildEdges(model, lay, runIdx, selEdgesRef.current));
   }, [model, lay, runIdx]);

@@ -156,6 +156,7 @@ const StaticHandles = memo(function StaticHandles({ box, width }: { box: BoxNode
           className={`react-flow__handle mm-static-handle ${h.type}`}
           data-handleid={h.id ?? undefined}
           data-handlepos={h.position}
+          data-testid={h.id && !h.id.startsWith("__") ? `port-${box.name}-${h.type === "target" ? "in" : "out"}-${h.id}` : undefined}
           style={{ left: h.x, top: h.y, width: h.width, height: h.height }}
         />
       ))}
