@@ -2,6 +2,8 @@
 // driven by protocol messages, every message it sends checked against the protocol's schema.
 
 #include <algorithm>
+#include <chrono>
+#include <iostream>
 #include <set>
 
 #include "morphomap/host/engine.hpp"
@@ -427,6 +429,85 @@ TEST(StudioNewModel, StartsEmptyAndNeedsAPathToSave) {
   session.handle(page, json({{"type", "save"}, {"id", 1}, {"text", "{}"}}).dump());
   EXPECT_EQ(page.last("error")["id"], 1);
   EXPECT_NE(page.last("error")["message"].get<std::string>().find("path"), std::string::npos);
+  session.detach(page);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace morphomap::host::studio
+
+namespace morphomap::host::studio {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A page that only counts: a 1000 x 1000 grid's frames are not copied.
+class CountingPage : public StudioOutput {
+ public:
+  void text(std::string) override { ++texts; }
+  void binary(std::shared_ptr<const std::string> bytes, bool connectivity) override {
+    ++frames;
+    bytes_last = bytes->size();
+    faces += connectivity;
+  }
+  int texts = 0, frames = 0, faces = 0;
+  std::size_t bytes_last = 0;
+};
+
+bool optimised_build() {
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
+  return true;
+#else
+  return false;
+#endif
+}
+
+// Issue 25: a 1000 x 1000 quad cloth (about a million vertices) streams at 10 frames a second or
+// more: what the studio adds to a frame (mesh refresh, encoding) stays well under 100 ms.
+TEST(StudioBigGrid, GeometryOfAMillionVerticesPerFrameIsCheap) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("morphomap_studio_big_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "model.json") << R"({"morphomap": 1, "packs": ["core"],
+    "frames": {"first": 0, "last": 10},
+    "components": {"grid": {"type": "core.QuadGrid",
+                            "params": {"width": 1000, "height": 1000, "cell_size": 0.01}},
+                   "wave": {"type": "core.Wave"}},
+    "lines": {"initial_geometry": ["grid"], "animation": ["wave"]}})";
+  CountingPage page;
+  StudioSession session(test::studio_packs(), StudioOptions{dir / "model.json", dir / "out"});
+  session.attach(page);
+  session.handle(page, R"({"type": "step", "granularity": "frame"})");  // builds the map
+  while (session.tick()) {
+  }
+  ASSERT_EQ(page.frames, 1);
+  EXPECT_EQ(page.faces, 1);
+  EXPECT_GT(page.bytes_last, 1'000'000u * 12);
+
+  // the engine's time alone, for the same frames, by a reference engine
+  const Model model = load_model(dir / "model.json", test::studio_packs());
+  Engine reference(model, RunOptions(dir / "reference"));
+  reference.step();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int f = 1; f <= 10; ++f) reference.step();
+  const double engine_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 10;
+
+  session.handle(page, R"({"type": "run"})");
+  const auto t1 = std::chrono::steady_clock::now();
+  while (session.tick()) {
+  }
+  const double studio_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count() / 10;
+  ASSERT_EQ(page.frames, 11);
+  EXPECT_EQ(page.faces, 1) << "positions only, once the faces travelled";
+  std::cout << "1000 x 1000 grid: " << studio_ms << " ms a frame in the studio, " << engine_ms
+            << " ms of them the engine's; " << page.bytes_last << " bytes a frame\n";
+  if (optimised_build()) {
+    EXPECT_LT(studio_ms - engine_ms, 50.0);
+  }
   session.detach(page);
   fs::remove_all(dir);
 }

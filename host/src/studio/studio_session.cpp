@@ -74,10 +74,6 @@ void StudioSession::detach(StudioOutput& out) {
   if (requester_ == &out) requester_ = nullptr;
 }
 
-void StudioSession::resend_connectivity(StudioOutput& out) {
-  if (const auto it = peers_.find(&out); it != peers_.end()) it->second.revision_sent = ~0u;
-}
-
 void StudioSession::handle(StudioOutput& from, std::string_view text) {
   json m;
   try {
@@ -106,10 +102,6 @@ void StudioSession::handle_binary(StudioOutput& from) {
         "binary messages are not part of the protocol from a page: send JSON text messages");
 }
 
-bool StudioSession::busy() const {
-  return running_;
-}
-
 void StudioSession::poll_file() {
   if (options_.model_file.empty()) return;
   std::optional<std::string> now = read_text(options_.model_file);
@@ -130,6 +122,7 @@ json StudioSession::session_json() const {
 // --- the model and the engine
 
 void StudioSession::set_text(std::string text, StudioOutput* from, bool echo, const json& id) {
+  finish_request();  // a step in progress ends with the engine it stepped
   text_ = std::move(text);
   ++revision_;
   load();

@@ -63,13 +63,9 @@ class StudioSession {
   void handle_binary(StudioOutput& from);
   /// Runs one slice; true when there is more to run (call again, after other messages).
   bool tick();
-  bool busy() const;
   /// Compares the model file with what was last read or written; sends file_changed when it
   /// differs. The server calls it every 500 ms.
   void poll_file();
-  /// Output of the connection whose binary message carrying faces was not sent: the next frame
-  /// to it carries them again.
-  void resend_connectivity(StudioOutput& out);
 
   /// GET /api/session: {model_file, output_dir, text, problems, valid}.
   nlohmann::json session_json() const;
