@@ -33,6 +33,8 @@ import * as edits from "./edits";
 import * as commands from "./commands";
 
 const EMPTY_DOC: ModelDoc = {};
+/** Boxes beyond which only those in view are in the page (fewer are all there, always). */
+const CULL_ABOVE = 150;
 
 type Studio = { graphReady?: boolean; graphNodeCount?: number; graphStepCount?: number; graphFlow?: unknown };
 function studio(): Studio {
@@ -475,7 +477,7 @@ export function GraphView({ store, specs, host }: { store: PaneStore; specs: rea
             onMove={onMove}
             onPaneClick={onPaneClick}
             onInit={(inst) => onMove(null, inst.getViewport())}
-            onlyRenderVisibleElements
+            onlyRenderVisibleElements={model.boxes.size > CULL_ABOVE}
             minZoom={0.05}
             maxZoom={2.5}
             deleteKeyCode={null}

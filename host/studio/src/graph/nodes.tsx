@@ -123,7 +123,7 @@ function Ports({ instance, inlets, outlets, top }: { instance: string; inlets: P
 }
 
 /** Below this zoom boxes are drawn simplified: the title and the run state, no ports or labels. */
-export const LOW_ZOOM = 0.45;
+export const LOW_ZOOM = 0.4;
 const isLow = (s: ReactFlowState) => s.transform[2] < LOW_ZOOM;
 
 export const BoxNode = memo(function BoxNode(props: NodeProps<BoxNodeT>) {
@@ -232,9 +232,9 @@ export const LaneNode = memo(function LaneNode({ data }: NodeProps<LaneNodeT>) {
     <div className={"mm-lane" + (selected ? " mm-lane-selected" : "") + (lane.collapsed ? " mm-lane-collapsed" : "")} data-testid={`lane-${lane.name}`}>
       <div className="mm-lane-head" onClick={() => actions.selectLine(lane.name)} title="click: new components go at the end of this line">
         <div className="mm-lane-name">{lane.name}</div>
-        <div className="mm-lane-count">
+        <span className="mm-lane-count">
           {lane.count} step{lane.count === 1 ? "" : "s"}
-        </div>
+        </span>
         <button
           className="mm-collapse nodrag"
           data-testid={`collapse-${lane.name}`}
