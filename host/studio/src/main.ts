@@ -82,6 +82,7 @@ class Studio {
       save: () => this.save(false),
     });
     this.banner = new ConflictBanner(byId("banner"));
+    mark("toolbar");
     this.editor = new EditorPane(byId("editor"), this.specs, {
       edited: (text) => this.send({ type: "edit", text }),
       dirtyChanged: (dirty) => this.toolbar.setFile(this.fileName(), dirty),
@@ -89,7 +90,9 @@ class Studio {
         if (inst && this.lastDoc?.components?.[inst]) this.select(inst, false);
       },
     });
+    mark("editor");
     this.view3d = new View3dPane(byId("view3d"));
+    mark("view3d");
     this.log = new LogPane(byId("log"), {
       revealBox: (i) => this.graph?.reveal(i),
       revealPointer: (p) => this.editor.revealPointer(p),
@@ -122,6 +125,7 @@ class Studio {
 
     this.toolbar.setRunBlocked("waiting for the server");
     this.exposeForTests();
+    mark("panes");
   }
 
   private send(msg: Parameters<Connection["send"]>[0]): number {
@@ -327,6 +331,7 @@ class Studio {
       // opening the studio shows frame 0: the initial lines and the first frame, then paused
       this.openedFrame0 = true;
       this.send({ type: "step", granularity: "frame" });
+      window.setTimeout(() => this.view3d.warmUp(), 0);
     }
     this.state = s;
     this.toolbar.setState(s);

@@ -398,8 +398,20 @@ export class View3dPane {
     r.setSize(w, h, true);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
-    this.requestRender();
+    if (this.shown) this.requestRender(); // nothing to draw before the first frame
   }
+
+  /**
+   * Compiles the mesh's shader without waiting for it (KHR_parallel_shader_compile when there),
+   * so a software renderer compiles while the server computes the first frame instead of after.
+   */
+  warmUp(): void {
+    const r = this.renderer;
+    if (!r || this.warmed) return;
+    this.warmed = true;
+    r.compileAsync(this.mesh, this.camera).catch(() => {});
+  }
+  private warmed = false;
 }
 
 function checkbox(parent: HTMLElement, label: string, title: string, checked: boolean, onChange: () => void): HTMLInputElement {
