@@ -69,8 +69,10 @@ test("graph: 1,000 components pan and zoom at 30 frames/s or more", { timeout: 2
     const page = context.pages()[0] ?? (await context.newPage());
     const pageErrors = [];
     page.on("pageerror", (e) => pageErrors.push(e.message));
+    const opened = Date.now();
     await page.goto(studio.url);
     await waitInPage(page, () => window.__studio && window.__studio.graphReady && window.__studio.graphNodeCount > 0, undefined, { timeoutMs: 60000, what: "the graph of 1,000 components" });
+    const readyMs = Date.now() - opened;
     assert.equal(await page.evaluate(() => window.__studio.graphNodeCount), N, "boxes in the graph");
     const flow = await page.locator("#graph .react-flow").boundingBox();
     assert.ok(flow && flow.width > 100 && flow.height > 100, "the graph pane has a size");
@@ -108,7 +110,7 @@ test("graph: 1,000 components pan and zoom at 30 frames/s or more", { timeout: 2
     });
     const fps = frames / seconds;
     const drawn = await page.locator('#graph [data-testid^="box-"]').count();
-    console.log(`graph perf: ${N} components, ${fps.toFixed(1)} fps pan/zoom (${frames} frames in ${seconds.toFixed(2)} s, ${actions} wheel or drag actions, ${drawn} boxes drawn at the end)`);
+    console.log(`graph perf: ${N} components, ${fps.toFixed(1)} fps pan/zoom (${frames} frames in ${seconds.toFixed(2)} s, ${actions} wheel or drag actions, ${drawn} boxes drawn at the end; the graph drawn ${readyMs} ms after the page was asked for)`);
     assert.deepEqual(pageErrors, [], "no page errors");
     assert.ok(fps >= 30, `pan/zoom at ${fps.toFixed(1)} fps, below 30`);
   } catch (e) {
