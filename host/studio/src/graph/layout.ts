@@ -174,9 +174,10 @@ export function dropTarget(m: GraphModel, lay: Layout, x: number, y: number, mov
 }
 
 /**
- * Where a box's handles are, for React Flow's `handles`: edges are drawn from these without
- * measuring the DOM, so a box drawn simplified (no handles, at low zoom) or not yet drawn
- * still has its wires. Must match the CSS (.mm-handle 10 px, centred on the box's border).
+ * Where a box's handles are, for React Flow's `handles`: the wires of a box not in the page
+ * (out of view, or hidden under the overview canvas) are drawn from these; a box in the page is
+ * measured from its elements (full handles, or the simplified box's StaticHandles at these same
+ * places). Must match the CSS (.mm-handle 10 px, centred on the box's border).
  */
 export function boxHandles(b: BoxModel, w: number): NodeHandle[] {
   const hs: NodeHandle[] = [];

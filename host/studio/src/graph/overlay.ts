@@ -144,8 +144,8 @@ export class GraphCache {
           draggable: !box.synthetic,
           connectable: !box.synthetic,
           deletable: !box.synthetic,
-          // measured as laid out: React Flow then never measures the DOM for these boxes and
-          // keeps `handles` as the handle bounds (a simplified box has no handle elements)
+          // the size as laid out (the box's CSS matches it), so the graph counts as measured
+          // before React Flow has observed every box
           measured: { width: rect.w, height: rect.h },
         });
     }
