@@ -376,13 +376,18 @@ export class View3dPane {
   fitCamera(): void {
     const pos = this.geometry.getAttribute("position");
     if (!pos || !this.controls) return;
-    this.geometry.computeBoundingSphere();
-    const s = this.geometry.boundingSphere;
-    if (!s || !Number.isFinite(s.radius)) return;
-    const radius = Math.max(s.radius, 1e-3);
-    const dist = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.1;
-    this.controls.target.copy(s.center);
-    this.camera.position.copy(s.center).add(new THREE.Vector3(0.25, -0.35, 1).normalize().multiplyScalar(dist));
+    this.geometry.computeBoundingBox();
+    const box = this.geometry.boundingBox;
+    if (!box || box.isEmpty()) return;
+    const size = box.getSize(new THREE.Vector3());
+    const centre = box.getCenter(new THREE.Vector3());
+    const vfov = THREE.MathUtils.degToRad(this.camera.fov);
+    const hfov = 2 * Math.atan(Math.tan(vfov / 2) * this.camera.aspect);
+    const extent = Math.max(size.x, size.y, size.z, 1e-3);
+    // far enough for the box's width and height at this aspect, seen a little from below
+    const dist = Math.max(size.y / 2 / Math.tan(vfov / 2), size.x / 2 / Math.tan(hfov / 2), extent * 0.3) * 1.25 + size.z / 2;
+    this.controls.target.copy(centre);
+    this.camera.position.copy(centre).add(new THREE.Vector3(0.2, -0.3, 1).normalize().multiplyScalar(dist));
     this.camera.near = dist / 1000;
     this.camera.far = dist * 100;
     this.camera.updateProjectionMatrix();
