@@ -35,7 +35,15 @@ class Studio {
   private readonly toolbar: Toolbar;
   private readonly banner: ConflictBanner;
   private readonly editor: EditorPane;
-  private readonly view3d: View3dPane;
+  private view3dPane: View3dPane | null = null;
+  /** The 3D view is built after the socket's first messages are handled (its WebGL context takes a while). */
+  private get view3d(): View3dPane {
+    if (!this.view3dPane) {
+      this.view3dPane = new View3dPane(byId("view3d"));
+      mark("view3d");
+    }
+    return this.view3dPane;
+  }
   private readonly log: LogPane;
   private readonly inspector: InspectorPane;
   private readonly params: ParamsPane;
@@ -91,8 +99,7 @@ class Studio {
       },
     });
     mark("editor");
-    this.view3d = new View3dPane(byId("view3d"));
-    mark("view3d");
+    window.setTimeout(() => this.view3d, 1000); // else built once frame 0 is asked for (onState)
     this.log = new LogPane(byId("log"), {
       revealBox: (i) => this.graph?.reveal(i),
       revealPointer: (p) => this.editor.revealPointer(p),
@@ -326,11 +333,13 @@ class Studio {
   }
 
   private onState(s: StateMessage): void {
+    mark("state");
     const prev = this.state;
     if (!this.openedFrame0 && this.valid && s.status === "idle" && s.frames_done === 0 && !s.position.initialised) {
       // opening the studio shows frame 0: the initial lines and the first frame, then paused
       this.openedFrame0 = true;
       this.send({ type: "step", granularity: "frame" });
+      mark("step_sent");
       window.setTimeout(() => this.view3d.warmUp(), 0);
     }
     this.state = s;
@@ -421,19 +430,18 @@ class Studio {
 
   private exposeForTests(): void {
     const self = this;
-    const v = this.view3d;
     const w = window as unknown as { __studio?: Record<string, unknown> };
     // the graph pane writes its own fields here too (graphReady, graphNodeCount, ...)
     const api: Record<string, unknown> = w.__studio ?? {};
     w.__studio = api;
     api["graphReady"] = api["graphReady"] ?? false;
     const getters: Record<string, () => unknown> = {
-      framesReceived: () => v.stats.framesReceived,
-      framesDrawn: () => v.stats.framesDrawn,
-      lastFrame: () => v.stats.lastFrame,
-      firstFrameMs: () => v.stats.firstFrameMs,
+      framesReceived: () => self.view3d.stats.framesReceived,
+      framesDrawn: () => self.view3d.stats.framesDrawn,
+      lastFrame: () => self.view3d.stats.lastFrame,
+      firstFrameMs: () => self.view3d.stats.firstFrameMs,
       graphReadyMs: () => self.graphReadyAt,
-      stats: () => ({ ...v.stats, storedFrames: v.store.count, storedBytes: v.store.usedBytes }),
+      stats: () => ({ ...self.view3d.stats, storedFrames: self.view3d.store.count, storedBytes: self.view3d.store.usedBytes }),
       status: () => self.state?.status ?? null,
       framesDone: () => self.state?.frames_done ?? 0,
       revision: () => self.revision,
@@ -442,12 +450,12 @@ class Studio {
       diagnostics: () => self.editor.diagnostics.map((d) => ({ from: d.from, to: d.to, message: d.message, line: self.editor.view.state.doc.lineAt(d.from).number })),
       text: () => self.editor.text,
       logErrors: () => self.log.errors,
-      timing: () => ({ ...timing, graph: self.graphReadyAt, drawn: v.stats.firstFrameMs }),
+      timing: () => ({ ...timing, graph: self.graphReadyAt, drawn: self.view3d.stats.firstFrameMs }),
     };
     for (const [k, get] of Object.entries(getters)) Object.defineProperty(api, k, { get, enumerable: true, configurable: true });
     api["reload"] = () => self.reload();
     api["editor"] = this.editor;
-    api["view3d"] = this.view3d;
+    Object.defineProperty(api, "view3d", { get: () => self.view3d, enumerable: false, configurable: true });
     this.markGraphReady = () => {
       api["graphReady"] = true;
     };
