@@ -67,7 +67,7 @@ export class LogPane {
   private render(e: LogEntry): HTMLElement {
     const row = el("div", { class: `log-row log-${e.level}` });
     const where: string[] = [];
-    if (e.frame !== undefined) where.push(`frame ${e.frame}`);
+    if (e.frame !== undefined && !e.text.startsWith(`frame ${e.frame}`)) where.push(`frame ${e.frame}`);
     if (e.line) where.push(e.line);
     if (where.length) row.appendChild(el("span", { class: "log-where" }, where.join(" · ")));
     row.appendChild(el("span", { class: "log-text" }, e.text));
