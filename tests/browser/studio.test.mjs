@@ -95,6 +95,16 @@ test("studio on fabric_tearing: boxes, parameters, stepping, 3D view, diagnostic
     await value.waitFor({ timeout: 10000 });
     assert.match(await value.innerText(), /sense\.pairs[\s\S]*point_pairs/);
 
+    // completion from the packs' specs: component types, and the parameters of sense's type
+    const at = await selectInEditor(page, '"type":\\s*"core\\.Pair(Distance)');
+    assert.ok(at);
+    await page.keyboard.press("ArrowLeft"); // the cursor after "core.Pair
+    await page.keyboard.press("Control+Space");
+    const list = page.locator(".cm-tooltip-autocomplete");
+    await list.waitFor({ timeout: 5000 });
+    assert.match(await list.innerText(), /core\.PairDistance/);
+    await page.keyboard.press("Escape");
+
     // an error typed in the editor: a parameter of the wrong type
     const sel = await selectInEditor(page, '"threshold":\\s*(1\\.05)');
     assert.ok(sel, "threshold in the editor");
