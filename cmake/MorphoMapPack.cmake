@@ -4,8 +4,12 @@
 # (only the pack's entry point is exported), linked to the SDK only.
 #
 # SPECS are component specs (Foo.xml or Foo.json) each beside its snippet (Foo.cpp).
-# morphomap-codegen turns each into Foo.generated.hpp/.cpp in the build tree — regenerated whenever
-# the spec, the snippet or the generator changes, never edited — and writes the pack's registration.
+# morphomap-codegen turns each spec into Foo.generated.hpp/.cpp in the build tree (the base class
+# FooBase: typed parameters, inlets, outlets and the declared state) — regenerated whenever the spec
+# or the generator changes, never edited — and writes the pack's registration. The snippet is an
+# ordinary C++ file compiled as written (so it is in compile_commands.json): it includes
+# Foo.generated.hpp, derives `class Foo final : public FooBase` and ends with MORPHOMAP_COMPONENT
+# (docs/components/writing-a-component.md). The generated directory is on its include path.
 # SOURCES are extra hand-written sources (helpers shared by several snippets, or a hand-written
 # pack that defines MORPHOMAP_DEFINE_PACK itself when there are no SPECS).
 #
@@ -37,13 +41,24 @@ function(morphomap_add_component_pack name)
     if(NOT EXISTS "${snippet}")
       message(FATAL_ERROR "morphomap_add_component_pack(${name}): the spec ${spec} has no snippet ${snippet} beside it")
     endif()
+    # The base class FooBase comes from the spec alone: editing the snippet never regenerates it.
     add_custom_command(
       OUTPUT "${gen_dir}/${stem}.generated.hpp" "${gen_dir}/${stem}.generated.cpp"
-      COMMAND "${codegen}" component "${spec}" --snippet "${snippet}" --pack ${name} --out-dir "${gen_dir}"
-      DEPENDS "${spec}" "${snippet}" "${codegen}"
+      COMMAND "${codegen}" component "${spec}" --pack ${name} --out-dir "${gen_dir}"
+      DEPENDS "${spec}" "${codegen}"
       COMMENT "morphomap-codegen: ${name}.${stem}"
       VERBATIM)
-    list(APPEND generated "${gen_dir}/${stem}.generated.cpp")
+    # The snippet is compiled as written; the generator only checks its form first (an old-form
+    # snippet is refused with file:line and how to convert it).
+    add_custom_command(
+      OUTPUT "${gen_dir}/${stem}.snippet-checked"
+      COMMAND "${codegen}" snippet "${snippet}" --component ${stem} --stamp "${gen_dir}/${stem}.snippet-checked"
+      DEPENDS "${snippet}" "${codegen}"
+      COMMENT "morphomap-codegen: checking the snippet ${stem}.cpp"
+      VERBATIM)
+    set_source_files_properties("${snippet}" PROPERTIES OBJECT_DEPENDS "${gen_dir}/${stem}.snippet-checked"
+      SKIP_UNITY_BUILD_INCLUSION ON)
+    list(APPEND generated "${gen_dir}/${stem}.generated.cpp" "${snippet}")
     list(APPEND abs_specs "${spec}")
     list(APPEND spec_dirs "${dir}")  # a pack's own port types are declared in headers beside its specs
   endforeach()
@@ -58,6 +73,12 @@ function(morphomap_add_component_pack name)
   endif()
 
   add_library(${target} MODULE ${ARG_SOURCES} ${generated})
+  if(ARG_SOURCES)
+    set_source_files_properties(${ARG_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
+  # The generated units (the bases' spec(), ports and process()) are small and all parse the same
+  # SDK headers: they are compiled in batches; snippets and SOURCES are compiled one by one.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   set_target_properties(${target} PROPERTIES
     PREFIX ""
     OUTPUT_NAME morphomap_pack_${name}

@@ -1,31 +1,43 @@
-// @helpers
+#include "ClusterColors.generated.hpp"
+
 #include <algorithm>
 
 #include "morphomap/geometry/palette.hpp"
 #include "morphomap/geometry/polygon_soup.hpp"
 
-// @process
-if (gmap.dimension() < 2)
-  throw ComponentError("a " + std::to_string(gmap.dimension()) +
-                       "-map has no faces to colour (2-maps and 3-maps only)");
-if (param.by != "cluster" && param.by != "component")
-  throw ComponentError("by '" + param.by + "': expected cluster or component");
-auto color = gmap.has_attribute(2, kColorAttribute)
-                 ? gmap.attribute<glm::vec3>(2, kColorAttribute)
-                 : gmap.add_attribute<glm::vec3>(2, kColorAttribute);
-const unsigned dim = clusters.cell_dimension();
-const bool by_cluster = param.by == "cluster" && !clusters.empty() && dim >= 1 &&
-                        dim <= gmap.dimension() && gmap.has_cell_ids(dim);
-if (by_cluster) {
-  const auto unclustered = static_cast<std::uint32_t>(clusters.size());
-  foreach_cell(gmap, 2, [&](Dart d) {
-    const auto of = clusters.clusters_of_cell(gmap.cell_id(dim, d));
-    color[d] = palette_color(of.empty() ? unclustered : *std::min_element(of.begin(), of.end()));
-  });
-} else {
-  std::uint32_t component = 0;
-  foreach_cell(gmap, gmap.dimension() + 1, [&](Dart root) {
-    const glm::vec3 c = palette_color(component++);
-    foreach_dart_of_cell(gmap, gmap.dimension() + 1, root, [&](Dart d) { color[d] = c; });
-  });
+namespace morphomap_pack_core {
+
+class ClusterColors final : public ClusterColorsBase {
+  void execute(const Params& param, const Inlets& in, Outlets& out) override;
+};
+
+void ClusterColors::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
+  if (gmap().dimension() < 2)
+    throw ComponentError("a " + std::to_string(gmap().dimension()) +
+                         "-map has no faces to colour (2-maps and 3-maps only)");
+  if (param.by != "cluster" && param.by != "component")
+    throw ComponentError("by '" + param.by + "': expected cluster or component");
+  auto color = gmap().has_attribute(2, kColorAttribute)
+                   ? gmap().attribute<glm::vec3>(2, kColorAttribute)
+                   : gmap().add_attribute<glm::vec3>(2, kColorAttribute);
+  const unsigned dim = clusters().cell_dimension();
+  const bool by_cluster = param.by == "cluster" && !clusters().empty() && dim >= 1 &&
+                          dim <= gmap().dimension() && gmap().has_cell_ids(dim);
+  if (by_cluster) {
+    const auto unclustered = static_cast<std::uint32_t>(clusters().size());
+    foreach_cell(gmap(), 2, [&](Dart d) {
+      const auto of = clusters().clusters_of_cell(gmap().cell_id(dim, d));
+      color[d] = palette_color(of.empty() ? unclustered : *std::min_element(of.begin(), of.end()));
+    });
+  } else {
+    std::uint32_t component = 0;
+    foreach_cell(gmap(), gmap().dimension() + 1, [&](Dart root) {
+      const glm::vec3 c = palette_color(component++);
+      foreach_dart_of_cell(gmap(), gmap().dimension() + 1, root, [&](Dart d) { color[d] = c; });
+    });
+  }
 }
+
+}  // namespace morphomap_pack_core
+
+MORPHOMAP_COMPONENT(morphomap_pack_core::ClusterColors)

@@ -1,42 +1,54 @@
-// @helpers
+#include "VoxelizedMesh.generated.hpp"
+
 #include "morphomap/geometry/mesh_import.hpp"
 #include "morphomap/geometry/soup_voxelizer.hpp"
 #include "morphomap/geometry/voxelizer.hpp"
 
-// @process
-const auto& inputs = context.state().input_files;
-const auto file = inputs.find(param.input);
-if (file == inputs.end())
-  throw ComponentError("the model has no input '" + param.input + "': add \"inputs\": {\"" +
-                       param.input + "\": \"closed_mesh.obj\"} (OBJ, PLY, OFF or STL)");
-VoxelizeOptions options;
-options.resolution = static_cast<unsigned>(param.resolution);
-options.voxel_size = static_cast<float>(param.voxel_size);
-options.largest_component_only = param.largest_component_only;
-if (param.inside_test == "ray_parity")
-  options.test = InsideTest::ray_parity;
-else if (param.inside_test == "winding_number")
-  options.test = InsideTest::winding_number;
-else
-  throw ComponentError("inside_test '" + param.inside_test +
-                       "': expected ray_parity or winding_number");
-if (param.method != "surface" && param.method != "soup")
-  throw ComponentError("method '" + param.method +
-                       "': expected surface (a closed manifold mesh) or soup (any closed "
-                       "triangle soup, e.g. a scanned mesh with non-manifold edges)");
-SurfaceBuildOptions build;
-build.weld_equal_positions = param.weld_equal_positions;
-try {
-  if (param.method == "soup")
-    context.set_gmap(voxelize_soup_file(file->second, options));
+namespace morphomap_pack_core {
+
+class VoxelizedMesh final : public VoxelizedMeshBase {
+  void execute(const Params& param, const Inlets& in, Outlets& out) override;
+};
+
+void VoxelizedMesh::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
+  const auto& inputs = context().state().input_files;
+  const auto file = inputs.find(param.input);
+  if (file == inputs.end())
+    throw ComponentError("the model has no input '" + param.input + "': add \"inputs\": {\"" +
+                         param.input + "\": \"closed_mesh.obj\"} (OBJ, PLY, OFF or STL)");
+  VoxelizeOptions options;
+  options.resolution = static_cast<unsigned>(param.resolution);
+  options.voxel_size = static_cast<float>(param.voxel_size);
+  options.largest_component_only = param.largest_component_only;
+  if (param.inside_test == "ray_parity")
+    options.test = InsideTest::ray_parity;
+  else if (param.inside_test == "winding_number")
+    options.test = InsideTest::winding_number;
   else
-    context.set_gmap(voxelize_mesh_file(file->second, options, build));
-} catch (const VoxelizeError& e) {
-  throw ComponentError(e.what());
-} catch (const MeshImportError& e) {
-  throw ComponentError(e.what());
-} catch (const std::invalid_argument& e) {
-  throw ComponentError(std::string(e.what()) + " (lower resolution or raise voxel_size)");
-} catch (const std::length_error& e) {
-  throw ComponentError(std::string(e.what()) + " (lower resolution or raise voxel_size)");
+    throw ComponentError("inside_test '" + param.inside_test +
+                         "': expected ray_parity or winding_number");
+  if (param.method != "surface" && param.method != "soup")
+    throw ComponentError("method '" + param.method +
+                         "': expected surface (a closed manifold mesh) or soup (any closed "
+                         "triangle soup, e.g. a scanned mesh with non-manifold edges)");
+  SurfaceBuildOptions build;
+  build.weld_equal_positions = param.weld_equal_positions;
+  try {
+    if (param.method == "soup")
+      context().set_gmap(voxelize_soup_file(file->second, options));
+    else
+      context().set_gmap(voxelize_mesh_file(file->second, options, build));
+  } catch (const VoxelizeError& e) {
+    throw ComponentError(e.what());
+  } catch (const MeshImportError& e) {
+    throw ComponentError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw ComponentError(std::string(e.what()) + " (lower resolution or raise voxel_size)");
+  } catch (const std::length_error& e) {
+    throw ComponentError(std::string(e.what()) + " (lower resolution or raise voxel_size)");
+  }
 }
+
+}  // namespace morphomap_pack_core
+
+MORPHOMAP_COMPONENT(morphomap_pack_core::VoxelizedMesh)

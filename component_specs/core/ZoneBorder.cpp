@@ -1,97 +1,110 @@
-// @helpers
+#include "ZoneBorder.generated.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "morphomap/clusters/zones.hpp"
 
-// @members
-std::vector<std::uint32_t> owner_;  // per cell id of the clusters' dimension
-std::uint64_t owners_revision_ = ~std::uint64_t{0};
-std::vector<glm::vec3> rest_centre_;  // per cell id
-std::vector<std::uint32_t> corners_;
-std::vector<morphomap::ClusterPair> wanted_;  // zone pairs of the sensed point pairs, sorted
-std::vector<std::uint32_t> stamp_;            // per (d-1)-cell id: the run that selected it
-std::uint32_t run_ = 0;
+namespace morphomap_pack_core {
 
-// @process
-out.cells.dimension = static_cast<unsigned>(param.dimension);
-out.cells.darts.clear();
-if (in.pairs.empty() || clusters.empty()) return;
-const unsigned d = clusters.cell_dimension();
-if (d == 0 || static_cast<unsigned>(param.dimension) + 1 != d)
-  throw ComponentError("dimension " + std::to_string(param.dimension) + ": the clusters hold " +
-                       std::to_string(d) + "-cells, so the border cells are of dimension " +
-                       std::to_string(d == 0 ? 0 : d - 1));
-const unsigned k = d - 1;
-const std::size_t darts = gmap.capacity();
-if (clusters.revision() != owners_revision_) {
-  // rest centres: the noise must stay where the cloth was, not follow the motion
-  const std::string& name = gmap.has_attribute(kVertex, "rest_position")
-                                ? std::string("rest_position")
-                                : kPositionAttribute;
-  auto corner = gmap.attribute<glm::vec3>(kVertex, name);
-  rest_centre_.assign(gmap.cell_id_capacity(d), glm::vec3(0.0f));
-  corners_.assign(rest_centre_.size(), 0);
-  for (Dart x = 0; x < darts; ++x) {
-    if (!gmap.is_alive(x)) continue;
-    rest_centre_[gmap.cell_id(d, x)] += corner[x];
-    ++corners_[gmap.cell_id(d, x)];
-  }
-  double spacing = 0.0;
-  std::size_t links = 0;
-  for (std::size_t c = 0; c < rest_centre_.size(); ++c)
-    if (corners_[c]) rest_centre_[c] /= static_cast<float>(corners_[c]);
-  if (param.irregularity > 0.0 && param.scale <= 0.0)
-    for (Dart x = 0; x < darts; ++x) {
-      if (!gmap.is_alive(x) || gmap.is_free(d, x)) continue;
-      const glm::vec3 e =
-          rest_centre_[gmap.cell_id(d, x)] - rest_centre_[gmap.cell_id(d, gmap.alpha(d, x))];
-      spacing += std::sqrt(static_cast<double>(e.x * e.x + e.y * e.y + e.z * e.z));
-      ++links;
-    }
-  ZoneIrregularity irregularity;
-  irregularity.amplitude = param.irregularity;
-  irregularity.seed = static_cast<std::uint64_t>(param.seed);
-  irregularity.scale = param.scale > 0.0 ? param.scale
-                       : links           ? 4.0 * spacing / static_cast<double>(links)
-                                         : 1.0;
-  if (!(irregularity.scale > 0.0)) irregularity.scale = 1.0;
-  zone_owners(clusters, rest_centre_, irregularity, owner_);
-  owners_revision_ = clusters.revision();
-}
-wanted_.clear();
-for (const PointPair& p : in.pairs)
-  for (const std::uint32_t a : clusters.clusters_of_point(p.a))
-    for (const std::uint32_t b : clusters.clusters_of_point(p.b))
-      if (a != b) wanted_.push_back(a < b ? ClusterPair{a, b} : ClusterPair{b, a});
-if (wanted_.empty()) return;
-std::sort(wanted_.begin(), wanted_.end());
-wanted_.erase(std::unique(wanted_.begin(), wanted_.end()), wanted_.end());
-gmap.enable_cell_ids(k);
-stamp_.resize(gmap.cell_id_capacity(k), 0);
-if (++run_ == 0) {
-  std::fill(stamp_.begin(), stamp_.end(), 0);
-  run_ = 1;
-}
-const auto owner_of = [&](Dart x) {
-  const std::uint32_t c = gmap.cell_id(d, x);
-  return c < owner_.size() ? owner_[c] : kNoCell;
+class ZoneBorder final : public ZoneBorderBase {
+ public:
+  // The owners are a cache of the clusters (rebuilt when their revision changes) and the stamps
+  // scratch: a fresh instance selects the same cells.
+  static constexpr Persistence persistence_kind = Persistence::stateless;
+
+ private:
+  void execute(const Params& param, const Inlets& in, Outlets& out) override;
+
+  std::vector<std::uint32_t> owner_;  // per cell id of the clusters' dimension
+  std::uint64_t owners_revision_ = ~std::uint64_t{0};
+  std::vector<glm::vec3> rest_centre_;  // per cell id
+  std::vector<std::uint32_t> corners_;
+  std::vector<morphomap::ClusterPair> wanted_;  // zone pairs of the sensed point pairs, sorted
+  std::vector<std::uint32_t> stamp_;            // per (d-1)-cell id: the run that selected it
+  std::uint32_t run_ = 0;
 };
-for (Dart x = 0; x < darts; ++x) {
-  if (!gmap.is_alive(x)) continue;
-  const Dart y = gmap.alpha(d, x);
-  if (y == x) continue;
-  const std::uint32_t a = owner_of(x), b = owner_of(y);
-  if (a == b || a == kNoCell || b == kNoCell) continue;
-  if (!std::binary_search(wanted_.begin(), wanted_.end(),
-                          a < b ? ClusterPair{a, b} : ClusterPair{b, a}))
-    continue;
-  const std::uint32_t cell = gmap.cell_id(k, x);
-  if (stamp_[cell] == run_) continue;
-  stamp_[cell] = run_;
-  out.cells.darts.push_back(x);  // the smallest dart of its cell sewn along alpha_d
+
+void ZoneBorder::execute(const Params& param, const Inlets& in, Outlets& out) {
+  out.cells.dimension = static_cast<unsigned>(param.dimension);
+  out.cells.darts.clear();
+  if (in.pairs.empty() || clusters().empty()) return;
+  const unsigned d = clusters().cell_dimension();
+  if (d == 0 || static_cast<unsigned>(param.dimension) + 1 != d)
+    throw ComponentError("dimension " + std::to_string(param.dimension) + ": the clusters hold " +
+                         std::to_string(d) + "-cells, so the border cells are of dimension " +
+                         std::to_string(d == 0 ? 0 : d - 1));
+  const unsigned k = d - 1;
+  const std::size_t darts = gmap().capacity();
+  if (clusters().revision() != owners_revision_) {
+    // rest centres: the noise must stay where the cloth was, not follow the motion
+    const std::string& name = gmap().has_attribute(kVertex, "rest_position")
+                                  ? std::string("rest_position")
+                                  : kPositionAttribute;
+    auto corner = gmap().attribute<glm::vec3>(kVertex, name);
+    rest_centre_.assign(gmap().cell_id_capacity(d), glm::vec3(0.0f));
+    corners_.assign(rest_centre_.size(), 0);
+    for (Dart x = 0; x < darts; ++x) {
+      if (!gmap().is_alive(x)) continue;
+      rest_centre_[gmap().cell_id(d, x)] += corner[x];
+      ++corners_[gmap().cell_id(d, x)];
+    }
+    double spacing = 0.0;
+    std::size_t links = 0;
+    for (std::size_t c = 0; c < rest_centre_.size(); ++c)
+      if (corners_[c]) rest_centre_[c] /= static_cast<float>(corners_[c]);
+    if (param.irregularity > 0.0 && param.scale <= 0.0)
+      for (Dart x = 0; x < darts; ++x) {
+        if (!gmap().is_alive(x) || gmap().is_free(d, x)) continue;
+        const glm::vec3 e = rest_centre_[gmap().cell_id(d, x)] -
+                            rest_centre_[gmap().cell_id(d, gmap().alpha(d, x))];
+        spacing += std::sqrt(static_cast<double>(e.x * e.x + e.y * e.y + e.z * e.z));
+        ++links;
+      }
+    ZoneIrregularity irregularity;
+    irregularity.amplitude = param.irregularity;
+    irregularity.seed = static_cast<std::uint64_t>(param.seed);
+    irregularity.scale = param.scale > 0.0 ? param.scale
+                         : links           ? 4.0 * spacing / static_cast<double>(links)
+                                           : 1.0;
+    if (!(irregularity.scale > 0.0)) irregularity.scale = 1.0;
+    zone_owners(clusters(), rest_centre_, irregularity, owner_);
+    owners_revision_ = clusters().revision();
+  }
+  wanted_.clear();
+  for (const PointPair& p : in.pairs)
+    for (const std::uint32_t a : clusters().clusters_of_point(p.a))
+      for (const std::uint32_t b : clusters().clusters_of_point(p.b))
+        if (a != b) wanted_.push_back(a < b ? ClusterPair{a, b} : ClusterPair{b, a});
+  if (wanted_.empty()) return;
+  std::sort(wanted_.begin(), wanted_.end());
+  wanted_.erase(std::unique(wanted_.begin(), wanted_.end()), wanted_.end());
+  gmap().enable_cell_ids(k);
+  stamp_.resize(gmap().cell_id_capacity(k), 0);
+  if (++run_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    run_ = 1;
+  }
+  const auto owner_of = [&](Dart x) {
+    const std::uint32_t c = gmap().cell_id(d, x);
+    return c < owner_.size() ? owner_[c] : kNoCell;
+  };
+  for (Dart x = 0; x < darts; ++x) {
+    if (!gmap().is_alive(x)) continue;
+    const Dart y = gmap().alpha(d, x);
+    if (y == x) continue;
+    const std::uint32_t a = owner_of(x), b = owner_of(y);
+    if (a == b || a == kNoCell || b == kNoCell) continue;
+    if (!std::binary_search(wanted_.begin(), wanted_.end(),
+                            a < b ? ClusterPair{a, b} : ClusterPair{b, a}))
+      continue;
+    const std::uint32_t cell = gmap().cell_id(k, x);
+    if (stamp_[cell] == run_) continue;
+    stamp_[cell] = run_;
+    out.cells.darts.push_back(x);  // the smallest dart of its cell sewn along alpha_d
+  }
 }
 
-// @stateless
-// The owners are a cache of the clusters (rebuilt when their revision changes) and the stamps
-// scratch: a fresh instance selects the same cells.
+}  // namespace morphomap_pack_core
+
+MORPHOMAP_COMPONENT(morphomap_pack_core::ZoneBorder)

@@ -1,8 +1,10 @@
 // morphomap-codegen: component specs (XML or JSON) + snippets -> C++.
 //
-//   morphomap-codegen component SPEC --snippet FILE --pack NAME --out-dir DIR
+//   morphomap-codegen component SPEC --pack NAME --out-dir DIR
+//   morphomap-codegen snippet FILE --component NAME [--stamp FILE]
 //   morphomap-codegen pack --name NAME --version V --out FILE SPEC...
 //   morphomap-codegen check SPEC...
+#include <fstream>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -21,11 +23,24 @@ int main(int argc, char** argv) {
   std::string pack, version = "0.0.0";
   std::vector<std::filesystem::path> specs;
 
-  auto* component = app.add_subcommand("component", "generate <Name>.generated.hpp/.cpp for one spec");
-  component->add_option("spec", spec_file, "the spec (.xml or .json)")->required()->check(CLI::ExistingFile);
-  component->add_option("--snippet", snippet_file, "the snippet (default: the spec's name with .cpp)");
+  auto* component = app.add_subcommand(
+      "component", "generate <Name>.generated.hpp/.cpp (the base class) for one spec");
+  component->add_option("spec", spec_file, "the spec (.xml or .json)")
+      ->required()
+      ->check(CLI::ExistingFile);
   component->add_option("--pack", pack, "the pack the component belongs to")->required();
   component->add_option("--out-dir", out_dir, "where to write the generated files")->required();
+
+  std::string component_name;
+  std::filesystem::path stamp;
+  auto* snippet_cmd = app.add_subcommand(
+      "snippet", "check that a snippet is in the current form (refuses the old one)");
+  snippet_cmd->add_option("file", snippet_file, "the snippet (.cpp)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  snippet_cmd->add_option("--component", component_name,
+                          "the component it defines (default: the file's stem)");
+  snippet_cmd->add_option("--stamp", stamp, "a file to write once the snippet is checked");
 
   auto* pack_cmd = app.add_subcommand("pack", "generate the registration unit of a pack");
   pack_cmd->add_option("--name", pack, "the pack name")->required();
@@ -41,14 +56,20 @@ int main(int argc, char** argv) {
     if (*component) {
       const SpecFile spec = read_spec_file(spec_file);
       if (spec.spec.name != spec_file.stem().string())
-        throw SpecError(spec_file.string(), "1", "the component is named '" + spec.spec.name + "' but its file '" +
-                                                     spec_file.filename().string() + "': name the file " + spec.spec.name +
-                                                     spec_file.extension().string());
-      if (snippet_file.empty()) snippet_file = std::filesystem::path(spec_file).replace_extension(".cpp");
-      const Snippet snippet = read_snippet(snippet_file);
-      const GeneratedComponent g = generate_component(spec, snippet, pack);
+        throw SpecError(spec_file.string(), "1",
+                        "the component is named '" + spec.spec.name + "' but its file '" +
+                            spec_file.filename().string() + "': name the file " + spec.spec.name +
+                            spec_file.extension().string());
+      const GeneratedComponent g = generate_component(spec, pack);
       write_if_changed(out_dir / (spec.spec.name + ".generated.hpp"), g.header);
       write_if_changed(out_dir / (spec.spec.name + ".generated.cpp"), g.source);
+    } else if (*snippet_cmd) {
+      check_snippet(snippet_file,
+                    component_name.empty() ? snippet_file.stem().string() : component_name);
+      if (!stamp.empty()) {
+        std::filesystem::create_directories(stamp.parent_path());
+        std::ofstream(stamp) << "checked\n";  // always rewritten: its time says when
+      }
     } else if (*pack_cmd) {
       std::vector<SpecFile> all;
       for (const auto& s : specs) all.push_back(read_spec_file(s));
@@ -56,7 +77,8 @@ int main(int argc, char** argv) {
     } else {
       for (const auto& s : specs) {
         const SpecFile spec = read_spec_file(s);
-        std::cout << s.string() << ": " << spec.spec.name << " (" << morphomap::to_string(spec.spec.family) << ") ok\n";
+        std::cout << s.string() << ": " << spec.spec.name << " ("
+                  << morphomap::to_string(spec.spec.family) << ") ok\n";
       }
     }
   } catch (const std::exception& e) {

@@ -1,5 +1,8 @@
 // Spec reading and code generation: the XML and JSON forms mean the same thing, malformed specs
-// name the place, and the snippet's sections land where they belong.
+// name the place, the generated base class has exactly the declared state, and an old-form snippet
+// is refused with how to convert it (docs/design/0018-snippets-as-cpp.md).
+#include <unistd.h>
+
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -57,7 +60,8 @@ void expect_same(const ComponentSpec& a, const ComponentSpec& b) {
     EXPECT_EQ(a.params[i].max, b.params[i].max);
     EXPECT_EQ(a.params[i].doc, b.params[i].doc);
   }
-  for (const auto& [pa, pb] : {std::pair{&a.inlets, &b.inlets}, std::pair{&a.outlets, &b.outlets}}) {
+  for (const auto& [pa, pb] :
+       {std::pair{&a.inlets, &b.inlets}, std::pair{&a.outlets, &b.outlets}}) {
     ASSERT_EQ(pa->size(), pb->size());
     for (std::size_t i = 0; i < pa->size(); ++i) {
       EXPECT_EQ((*pa)[i].name, (*pb)[i].name);
@@ -80,19 +84,121 @@ TEST(SpecReader, XmlAndJsonFormsAreEquivalent) {
 }
 
 TEST(SpecReader, BothFormsGenerateTheSameCode) {
-  Snippet snippet;
-  snippet.body = "out.pairs = in.candidates;\n";
-  snippet.file = "/x/PairDistance.cpp";
   SpecFile x = read_spec_xml(kXml, "PairDistance.xml");
   SpecFile j = read_spec_json(kJson, "PairDistance.json");
   x.file = j.file = "PairDistance.spec";  // the header comment names the file
-  const auto gx = generate_component(x, snippet, "core");
-  const auto gj = generate_component(j, snippet, "core");
+  const auto gx = generate_component(x, "core");
+  const auto gj = generate_component(j, "core");
   EXPECT_EQ(gx.header, gj.header);
   EXPECT_EQ(gx.source, gj.source);
   EXPECT_THAT(gx.header, HasSubstr("const morphomap::PointPairs& candidates;"));
   EXPECT_THAT(gx.header, HasSubstr("double threshold;"));
-  EXPECT_THAT(gx.source, HasSubstr("#line 1 \"/x/PairDistance.cpp\""));
+}
+
+TEST(Generator, TheBaseClassHasTheDeclaredStateOnly) {
+  const SpecFile x =
+      read_spec_xml(kXml, "PairDistance.xml");  // reads motion frame, writes clusters
+  const auto g = generate_component(x, "core");
+  EXPECT_THAT(g.header, HasSubstr("class PairDistanceBase : public morphomap::Component {"));
+  EXPECT_THAT(g.header, HasSubstr("using namespace morphomap;"));
+  EXPECT_THAT(
+      g.header,
+      HasSubstr("virtual void execute(const Params& param, const Inlets& in, Outlets& out) = 0;"));
+  EXPECT_THAT(g.header, HasSubstr("static std::unique_ptr<morphomap::Component> create();"));
+  EXPECT_THAT(g.header, HasSubstr("const morphomap::MotionSource& motion() const"));
+  EXPECT_THAT(g.header, HasSubstr("const morphomap::FrameClock& frame() const"));
+  EXPECT_THAT(g.header, HasSubstr("morphomap::Clusters& clusters() const"));  // written counts too
+  EXPECT_THAT(g.header, HasSubstr("morphomap::Context& context() const"));
+  EXPECT_EQ(g.header.find("gmap()"),
+            std::string::npos);  // not declared: no accessor, a compile error
+  EXPECT_THAT(g.source, HasSubstr("void PairDistanceBase::process(morphomap::Context& context) {"));
+  EXPECT_THAT(g.source, HasSubstr("  execute(param, in, out);\n"));
+  EXPECT_EQ(g.source.find("execute("), g.source.rfind("execute("));  // one call per step
+
+  const SpecFile bare = read_spec_json(R"({"component": "A", "family": "io"})", "A.json");
+  const auto b = generate_component(bare, "p");
+  for (const char* absent : {"gmap()", "motion()", "clusters()", "frame()"})
+    EXPECT_EQ(b.header.find(absent), std::string::npos) << absent;
+}
+
+TEST(Generator, ThePackRegistersEachComponentThroughItsCreate) {
+  const SpecFile a = read_spec_json(R"({"component": "A", "family": "io"})", "A.json");
+  const std::string pack = generate_pack("p", "1.0.0", {a});
+  EXPECT_THAT(pack, HasSubstr("#include \"A.generated.hpp\""));
+  EXPECT_THAT(pack, HasSubstr("morphomap_pack_p::ABase::spec(), &morphomap_pack_p::ABase::create"));
+  EXPECT_EQ(pack.find("A.cpp"), std::string::npos);  // only generated headers
+}
+
+// Writes `text` to a snippet file named `name` and checks it.
+void check_text(const std::string& name, const std::string& text) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("snippet_check_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / (name + ".cpp");
+  std::ofstream(file) << text;
+  try {
+    check_snippet(file, name);
+  } catch (...) {
+    std::filesystem::remove_all(dir);
+    throw;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+const char* kNewForm = R"(#include "Probe.generated.hpp"
+
+#include <cmath>
+
+namespace morphomap_pack_p {
+class Probe final : public ProbeBase {
+  void execute(const Params& param, const Inlets& in, Outlets& out) override;
+};
+void Probe::execute(const Params&, const Inlets&, Outlets&) {}
+}  // namespace morphomap_pack_p
+
+MORPHOMAP_COMPONENT(morphomap_pack_p::Probe)
+)";
+
+TEST(Snippet, TheCurrentFormIsAccepted) {
+  EXPECT_NO_THROW(check_text("Probe", kNewForm));
+}
+
+TEST(Snippet, TheOldFormIsRefusedWithHowToConvertIt) {
+  for (const char* marker : {"members", "helpers", "process", "save", "load", "stateless"}) {
+    try {
+      check_text("Probe", std::string("// a comment\nint x = 0;\n  // @") + marker + "\n++x;\n");
+      ADD_FAILURE() << "accepted // @" << marker;
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.where(), "3") << e.what();  // file:line of the marker
+      EXPECT_THAT(e.what(), HasSubstr("Probe.cpp:3: '// @" + std::string(marker) +
+                                      "' marks a section of the old snippet form"));
+      EXPECT_THAT(e.what(), HasSubstr("#include \"Probe.generated.hpp\""));
+      EXPECT_THAT(e.what(), HasSubstr("class Probe final : public ProbeBase"));
+      EXPECT_THAT(e.what(), HasSubstr("MORPHOMAP_COMPONENT(morphomap_pack_<pack>::Probe)"));
+      EXPECT_THAT(e.what(), HasSubstr("docs/components/writing-a-component.md"));
+      EXPECT_THAT(e.what(), HasSubstr("gmap()"));
+      EXPECT_THAT(e.what(), HasSubstr("Persistence::stateless"));
+    }
+  }
+  // a body without sections (the old form's shortest snippet) does not include its header
+  try {
+    check_text("Probe", "out.count = 1;\n");
+    ADD_FAILURE() << "accepted a bare body";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.where(), "1");
+    EXPECT_THAT(e.what(), HasSubstr("does not include \"Probe.generated.hpp\""));
+    EXPECT_THAT(e.what(), HasSubstr("docs/components/writing-a-component.md"));
+  }
+  // a file for another component, or one without its registration line
+  EXPECT_THROW(check_text("Other", kNewForm), SpecError);
+  std::string unregistered = kNewForm;
+  unregistered.erase(unregistered.find("MORPHOMAP_COMPONENT"));
+  try {
+    check_text("Probe", unregistered);
+    ADD_FAILURE();
+  } catch (const SpecError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no MORPHOMAP_COMPONENT(morphomap_pack_<pack>::Probe) line"));
+  }
 }
 
 struct Bad {
@@ -103,15 +209,29 @@ struct Bad {
 
 TEST(SpecReader, MalformedXmlNamesTheLine) {
   const Bad cases[] = {
-      {"<component name=\"A\" family=\"sensor\">\n  <param name=\"x\" type=\"real\"/>\n</component>", "2", "needs the attribute default"},
-      {"<component name=\"A\" family=\"sensor\">\n\n  <param name=\"x\" type=\"float\" default=\"1\"/>\n</component>", "3", "unknown parameter type 'float'"},
-      {"<component name=\"A\" family=\"sensor\">\n  <param name=\"x\" type=\"int\" default=\"1.5\"/>\n</component>", "2", "is not a int"},
-      {"<component name=\"A\" family=\"sensor\">\n  <inlet name=\"p\" type=\"pairs\"/>\n</component>", "2", "unknown port type 'pairs'"},
+      {"<component name=\"A\" family=\"sensor\">\n  <param name=\"x\" "
+       "type=\"real\"/>\n</component>",
+       "2", "needs the attribute default"},
+      {"<component name=\"A\" family=\"sensor\">\n\n  <param name=\"x\" type=\"float\" "
+       "default=\"1\"/>\n</component>",
+       "3", "unknown parameter type 'float'"},
+      {"<component name=\"A\" family=\"sensor\">\n  <param name=\"x\" type=\"int\" "
+       "default=\"1.5\"/>\n</component>",
+       "2", "is not a int"},
+      {"<component name=\"A\" family=\"sensor\">\n  <inlet name=\"p\" "
+       "type=\"pairs\"/>\n</component>",
+       "2", "unknown port type 'pairs'"},
       {"<component name=\"A\" family=\"sensors\">\n</component>", "1", "unknown family 'sensors'"},
-      {"<component name=\"A\" family=\"io\">\n  <state reads=\"mesh\"/>\n</component>", "2", "unknown state variable 'mesh'"},
-      {"<component name=\"A\" family=\"io\">\n  <param name=\"x\" type=\"real\" default=\"5\" max=\"1\"/>\n</component>", "2", "outside [min, max]"},
-      {"<component name=\"A\" family=\"io\">\n  <param name=\"x\" type=\"real\" default=\"5\"/>\n  <param name=\"x\" type=\"int\" default=\"5\"/>\n</component>", "3", "used twice"},
-      {"<component name=\"A\" family=\"io\">\n  <param name=\"x\"\n</component>", "3", "not well-formed XML"},
+      {"<component name=\"A\" family=\"io\">\n  <state reads=\"mesh\"/>\n</component>", "2",
+       "unknown state variable 'mesh'"},
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"x\" type=\"real\" default=\"5\" "
+       "max=\"1\"/>\n</component>",
+       "2", "outside [min, max]"},
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"x\" type=\"real\" default=\"5\"/>\n  "
+       "<param name=\"x\" type=\"int\" default=\"5\"/>\n</component>",
+       "3", "used twice"},
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"x\"\n</component>", "3",
+       "not well-formed XML"},
   };
   for (const auto& c : cases) {
     try {
@@ -128,10 +248,14 @@ TEST(SpecReader, MalformedXmlNamesTheLine) {
 TEST(SpecReader, MalformedJsonNamesThePointer) {
   const Bad cases[] = {
       {R"({"family": "io"})", "/component", "missing"},
-      {R"({"component": "A", "family": "io", "params": [{"name": "x", "type": "real", "default": "one"}]})", "/params/0/default", "expected a real"},
-      {R"({"component": "A", "family": "io", "inlets": [{"name": "p", "type": "blob"}]})", "/inlets/0/type", "unknown port type 'blob'"},
-      {R"({"component": "A", "family": "io", "outlets": [{"name": "p", "type": "int", "optional": true}]})", "/outlets/0/optional", "only inlets"},
-      {R"({"component": "A", "family": "io", "state": {"reads": ["gmap", "mesh"]}})", "/state/reads/1", "unknown state variable"},
+      {R"({"component": "A", "family": "io", "params": [{"name": "x", "type": "real", "default": "one"}]})",
+       "/params/0/default", "expected a real"},
+      {R"({"component": "A", "family": "io", "inlets": [{"name": "p", "type": "blob"}]})",
+       "/inlets/0/type", "unknown port type 'blob'"},
+      {R"({"component": "A", "family": "io", "outlets": [{"name": "p", "type": "int", "optional": true}]})",
+       "/outlets/0/optional", "only inlets"},
+      {R"({"component": "A", "family": "io", "state": {"reads": ["gmap", "mesh"]}})",
+       "/state/reads/1", "unknown state variable"},
       {R"({"component": "A", "family": "io", "colour": 1})", "/colour", "unknown key"},
   };
   for (const auto& c : cases) {
@@ -143,72 +267,6 @@ TEST(SpecReader, MalformedJsonNamesThePointer) {
       EXPECT_THAT(e.what(), HasSubstr(c.what));
     }
   }
-}
-
-TEST(Snippet, SectionsKeepTheirLineNumbers) {
-  const auto file = std::filesystem::temp_directory_path() / ("snippet_" + std::to_string(::getpid()) + ".cpp");
-  std::ofstream(file) << "// @members\nint count_ = 0;\n\n// @helpers\n#include <cmath>\nint twice(int x) { return 2 * x; }\n"
-                         "// @process\ncount_ = twice(count_);\n";
-  const Snippet s = read_snippet(file);
-  std::filesystem::remove(file);
-  EXPECT_EQ(s.members, "int count_ = 0;\n\n");
-  EXPECT_EQ(s.members_line, 2);
-  EXPECT_EQ(s.helpers_line, 5);
-  EXPECT_EQ(s.body, "count_ = twice(count_);\n");
-  EXPECT_EQ(s.body_line, 8);
-  SpecFile spec = read_spec_json(R"({"component": "A", "family": "io"})", "A.json");
-  const auto g = generate_component(spec, s, "p");
-  // the include is hoisted out of the pack's namespace, the helper stays inside it
-  EXPECT_LT(g.source.find("#include <cmath>"), g.source.find("namespace morphomap_pack_p"));
-  EXPECT_GT(g.source.find("int twice(int x)"), g.source.find("namespace morphomap_pack_p"));
-  EXPECT_THAT(g.header, HasSubstr("int count_ = 0;"));
-}
-
-// Checkpoints (docs/design/0007-checkpoint-and-resume.md): what each snippet form generates.
-Snippet snippet_of(const std::string& text) {
-  const auto file = std::filesystem::temp_directory_path() / ("snippet_ck_" + std::to_string(::getpid()) + ".cpp");
-  std::ofstream(file) << text;
-  try {
-    Snippet s = read_snippet(file);
-    std::filesystem::remove(file);
-    return s;
-  } catch (...) {
-    std::filesystem::remove(file);
-    throw;
-  }
-}
-
-TEST(Snippet, CheckpointSectionsBecomeSaveAndLoadOrAStatelessDeclaration) {
-  const SpecFile spec = read_spec_json(R"({"component": "A", "family": "io"})", "A.json");
-  const auto saved = generate_component(
-      spec, snippet_of("// @members\nint n_ = 0;\n// @process\n++n_;\n// @save\narchive.write(n_);\n// @load\narchive.read(n_);\n"),
-      "p");
-  EXPECT_THAT(saved.header, HasSubstr("Persistence::saved"));
-  EXPECT_THAT(saved.source, HasSubstr("save_state([[maybe_unused]] morphomap::StateWriter& archive) const {"));
-  EXPECT_THAT(saved.source, HasSubstr("archive.read(n_);"));
-  EXPECT_EQ(saved.source.find("archive.write(n_);"), saved.source.rfind("archive.write(n_);"));  // only in save
-
-  const auto declared = generate_component(
-      spec, snippet_of("// @members\nint n_ = 0;\n// @process\n++n_;\n// @stateless\n// n_ is scratch\n"), "p");
-  EXPECT_THAT(declared.header, HasSubstr("Persistence::stateless"));
-  EXPECT_EQ(declared.source.find("n_ is scratch"), std::string::npos);  // a comment, not code
-
-  const auto no_members = generate_component(spec, snippet_of("// @process\nint x = 1; (void)x;\n"), "p");
-  EXPECT_THAT(no_members.header, HasSubstr("Persistence::stateless"));
-
-  const auto undeclared = generate_component(spec, snippet_of("// @members\nint n_ = 0;\n// @process\n++n_;\n"), "p");
-  EXPECT_EQ(undeclared.header.find("persistence()"), std::string::npos);  // the base's: undeclared
-}
-
-TEST(Snippet, SaveWithoutLoadOrWithStatelessIsRefused) {
-  try {
-    snippet_of("// @members\nint n_ = 0;\n// @save\narchive.write(n_);\n");
-    FAIL();
-  } catch (const SpecError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("// @save section but no // @load"));
-  }
-  EXPECT_THROW(snippet_of("// @load\nint n_ = 0;\n"), SpecError);
-  EXPECT_THROW(snippet_of("// @save\n// @load\n// @stateless\n"), SpecError);
 }
 
 }  // namespace

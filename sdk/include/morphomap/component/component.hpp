@@ -163,8 +163,10 @@ class Component {
  public:
   virtual ~Component() = default;
   virtual void process(Context& context) = 0;
-  /// Generated from the snippet: no @members or a @stateless section = stateless; @save and
-  /// @load = saved; @members alone = undeclared.
+  /// For a snippet's class, derived at compile time by MORPHOMAP_COMPONENT
+  /// (component_registration.hpp): no members of its own or `persistence_kind = stateless` =
+  /// stateless; save_state and load_state defined = saved; `persistence_kind = undeclared` = a
+  /// checkpoint is refused.
   virtual Persistence persistence() const { return Persistence::undeclared; }
   /// Called between frames only; load_state on a freshly created instance, with what save_state
   /// wrote, must make it behave as the saved one would have.

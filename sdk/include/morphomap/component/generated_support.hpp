@@ -1,5 +1,6 @@
 #pragma once
-// Everything a generated component (spec + snippet) sees: the SDK types its snippet uses by name.
+// Included by every generated base class (Foo.generated.hpp), so every snippet sees these SDK
+// names and std types without including them (docs/components/writing-a-component.md).
 
 #include <algorithm>
 #include <any>
@@ -12,9 +13,9 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "morphomap/clusters/candidate_pairs.hpp"  // members of pair sensors
-#include "morphomap/clusters/local_rbf.hpp"        // members of zone animators
-#include "morphomap/clusters/vertex_zones.hpp"     // members of zone animators
+#include "morphomap/clusters/candidate_pairs.hpp"  // pair sensors
+#include "morphomap/clusters/local_rbf.hpp"        // zone animators
+#include "morphomap/clusters/vertex_zones.hpp"     // zone animators
 #include "morphomap/component/animation_frames.hpp"
 #include "morphomap/component/component.hpp"
 #include "morphomap/component/ports.hpp"

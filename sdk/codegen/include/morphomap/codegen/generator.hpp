@@ -1,6 +1,7 @@
 #pragma once
-// Spec + snippet -> C++ (the generation gap): the generated files are rewritten on every build and
-// never edited; the snippet is the author's and is only ever read.
+// Spec -> C++ (the generation gap, docs/design/0018-snippets-as-cpp.md): the generated base class
+// is rewritten on every build and never edited; the snippet, an ordinary C++ file deriving from it,
+// is the author's, compiled as written and only ever read (to check its form) by the generator.
 
 #include <filesystem>
 #include <string>
@@ -10,36 +11,31 @@
 
 namespace morphomap::codegen {
 
-/// The parts of a snippet. Without section markers the whole file is the body of process.
-///   // @members   state kept across frames (inside the class)
-///   // @helpers   functions and types at namespace scope, before process
-///   // @process   the body of process
-struct Snippet {
-  std::string members, helpers, body;
-  int members_line = 1, helpers_line = 1, body_line = 1;  // where each part starts in the file
-  // Checkpoints (docs/design/0007-checkpoint-and-resume.md): @save / @load write and read what the
-  // members keep between frames; @stateless says a fresh instance behaves the same (its text is
-  // a comment saying why).
-  std::string save, load;
-  int save_line = 1, load_line = 1;
-  bool has_save = false, has_load = false, has_stateless = false;
-  std::filesystem::path file;
-};
-Snippet read_snippet(const std::filesystem::path& file);
+/// Checks that the snippet `file` of `component` is in the current form (a C++ file that includes
+/// "<component>.generated.hpp" and ends with MORPHOMAP_COMPONENT): a SpecError at the line of an
+/// old-form section marker (// @process, @members, @helpers, @save, @load, @stateless), saying how
+/// to convert it. The snippet's text never reaches the generated code.
+void check_snippet(const std::filesystem::path& file, const std::string& component);
 
+/// What a spec generates: the base class the snippet derives from, and its out-of-line parts. Both
+/// depend on the spec only, so editing a snippet recompiles the snippet alone.
 struct GeneratedComponent {
-  std::string header;  // <Name>.generated.hpp
-  std::string source;  // <Name>.generated.cpp
+  std::string
+      header;  // <Name>.generated.hpp: class <Name>Base (Params, Inlets, Outlets, state accessors)
+  std::string
+      source;  // <Name>.generated.cpp: spec(), make_outlets(), make_inlet_defaults(), process()
 };
-GeneratedComponent generate_component(const SpecFile& spec, const Snippet& snippet, const std::string& pack);
+GeneratedComponent generate_component(const SpecFile& spec, const std::string& pack);
 
 /// The pack's registration unit: includes every component header and defines the pack.
-std::string generate_pack(const std::string& pack, const std::string& version, const std::vector<SpecFile>& specs);
+std::string generate_pack(const std::string& pack, const std::string& version,
+                          const std::vector<SpecFile>& specs);
 
 /// The namespace generated classes of `pack` live in.
 std::string pack_namespace(const std::string& pack);
 
-/// Writes `text` to `file` unless it already holds exactly that (keeps timestamps, avoids rebuilds).
+/// Writes `text` to `file` unless it already holds exactly that (keeps timestamps, avoids
+/// rebuilds).
 void write_if_changed(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace morphomap::codegen
