@@ -13,6 +13,7 @@ packages=(
   libosmesa6-dev libgl-dev libpng-dev libgif-dev             # morphomap render (offscreen OpenGL, PNG, GIF)
   libvalijson-dev                                            # the model file's JSON Schema (header-only)
   nodejs chromium                                            # the studio: its front end's build, the browser tests
+  clang                                                      # the snippets' syntax check (clang++ -fsyntax-only, as clangd)
 )
 # npm: Debian's package, unless the nodejs installed already brings its own (NodeSource's nodejs
 # provides npm and conflicts with Debian's npm package, so asking for both would fail).

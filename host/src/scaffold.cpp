@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 namespace {
 
 void write_new(const fs::path& file, const std::string& text, std::vector<fs::path>& written) {
-  if (fs::exists(file)) throw std::runtime_error(file.string() + " exists already; nothing was written over it");
+  if (fs::exists(file))
+    throw std::runtime_error(file.string() + " exists already; nothing was written over it");
   fs::create_directories(file.parent_path());
   std::ofstream out(file);
   out << text;
@@ -25,61 +26,107 @@ void write_new(const fs::path& file, const std::string& text, std::vector<fs::pa
 
 std::vector<fs::path> scaffold_component(const ScaffoldRequest& r) {
   if (!std::regex_match(r.pack, std::regex("[a-z][a-z0-9_]*")))
-    throw std::runtime_error("pack name '" + r.pack + "': lower case letters, digits and _, starting with a letter");
+    throw std::runtime_error("pack name '" + r.pack +
+                             "': lower case letters, digits and _, starting with a letter");
   if (!std::regex_match(r.name, std::regex("[A-Z][A-Za-z0-9]*")))
     throw std::runtime_error("component name '" + r.name + "': an UpperCamelCase identifier");
   if (!family_from_string(r.family))
-    throw std::runtime_error("family '" + r.family +
-                             "': one of sensor, global_clusterer, local_clusterer, cell_selector, topological_modifier, "
-                             "animator, control_flow, io");
-  if (r.format != "xml" && r.format != "json") throw std::runtime_error("format '" + r.format + "': xml or json");
+    throw std::runtime_error(
+        "family '" + r.family +
+        "': one of sensor, global_clusterer, local_clusterer, cell_selector, topological_modifier, "
+        "animator, control_flow, io");
+  if (r.format != "xml" && r.format != "json")
+    throw std::runtime_error("format '" + r.format + "': xml or json");
 
   const fs::path specs = r.root / "component_specs" / r.pack;
-  // The first checks above are all done before anything is written: a refused request writes nothing.
+  // The first checks above are all done before anything is written: a refused request writes
+  // nothing.
   for (const auto& f : {specs / (r.name + "." + r.format), specs / (r.name + ".cpp")})
-    if (fs::exists(f)) throw std::runtime_error(f.string() + " exists already; nothing was written");
+    if (fs::exists(f))
+      throw std::runtime_error(f.string() + " exists already; nothing was written");
 
   const std::string doc = "TODO: one sentence on what " + r.name + " does.";
   std::string spec;
   if (r.format == "xml") {
     spec = "<component name=\"" + r.name + "\" family=\"" + r.family + "\">\n  <doc>" + doc +
-           "</doc>\n  <param name=\"gain\" type=\"real\" default=\"1\" min=\"0\" doc=\"an example parameter\"/>\n"
+           "</doc>\n  <param name=\"gain\" type=\"real\" default=\"1\" min=\"0\" doc=\"an example "
+           "parameter\"/>\n"
            "  <outlet name=\"count\" type=\"int\" doc=\"an example outlet: darts in the map\"/>\n"
            "  <state reads=\"gmap frame\"/>\n</component>\n";
   } else {
-    spec = "{\n  \"component\": \"" + r.name + "\",\n  \"family\": \"" + r.family + "\",\n  \"doc\": \"" + doc +
-           "\",\n  \"params\": [\n    { \"name\": \"gain\", \"type\": \"real\", \"default\": 1.0, \"min\": 0, \"doc\": "
-           "\"an example parameter\" }\n  ],\n  \"outlets\": [\n    { \"name\": \"count\", \"type\": \"int\", \"doc\": "
-           "\"an example outlet: darts in the map\" }\n  ],\n  \"state\": { \"reads\": [\"gmap\", \"frame\"] }\n}\n";
+    spec = "{\n  \"component\": \"" + r.name + "\",\n  \"family\": \"" + r.family +
+           "\",\n  \"doc\": \"" + doc +
+           "\",\n  \"params\": [\n    { \"name\": \"gain\", \"type\": \"real\", \"default\": 1.0, "
+           "\"min\": 0, \"doc\": "
+           "\"an example parameter\" }\n  ],\n  \"outlets\": [\n    { \"name\": \"count\", "
+           "\"type\": \"int\", \"doc\": "
+           "\"an example outlet: darts in the map\" }\n  ],\n  \"state\": { \"reads\": [\"gmap\", "
+           "\"frame\"] }\n}\n";
   }
-  const std::string snippet =
-      "// The body of " + r.name + "::process, called once per step. `param`, `in`, `out`, `gmap` and `frame`\n"
-      "// come from the spec; the generated code around this file is rebuilt from the spec every build.\n"
-      "// Optional sections: `// @members` (state kept across frames), `// @helpers` (functions, #includes),\n"
-      "// then `// @process` before the body; with @members, `// @save` + `// @load` or `// @stateless` for\n"
-      "// --checkpoint-every (docs/components/writing-a-component.md).\n"
-      "out.count = static_cast<std::int64_t>(static_cast<double>(gmap.dart_count()) * param.gain);\n";
+  // The snippet is an ordinary C++ file (docs/components/writing-a-component.md); @Name@ and @ns@
+  // are replaced below.
+  std::string snippet =
+      R"(// @Name@: compiled as written. @Name@.generated.hpp, rebuilt from the spec on every build,
+// gives @Name@Base: Params, Inlets and Outlets typed from the spec, and accessors for the state
+// the spec declares (here gmap() and frame()), plus context() for everything else.
+#include "@Name@.generated.hpp"
+
+namespace @ns@ {
+
+class @Name@ final : public @Name@Base {
+  // Members go here, as in any class. A class with members either declares
+  //   static constexpr Persistence persistence_kind = Persistence::stateless;  // and says why
+  // or defines save_state(StateWriter&) const and load_state(StateReader&), for checkpoints.
+  void execute(const Params& param, const Inlets& in, Outlets& out) override;
+};
+
+// Called once per step.
+void @Name@::execute(const Params& param, const Inlets& /*in*/, Outlets& out) {
+  out.count = static_cast<std::int64_t>(static_cast<double>(gmap().dart_count()) * param.gain);
+}
+
+}  // namespace @ns@
+
+MORPHOMAP_COMPONENT(@ns@::@Name@)
+)";
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"@Name@", r.name},
+        std::pair<std::string, std::string>{"@ns@", "morphomap_pack_" + r.pack}})
+    for (auto at = snippet.find(key); at != std::string::npos;
+         at = snippet.find(key, at + value.size()))
+      snippet.replace(at, key.size(), value);
 
   std::vector<fs::path> written;
   write_new(specs / (r.name + "." + r.format), spec, written);
   write_new(specs / (r.name + ".cpp"), snippet, written);
 
-  const std::string glob = "file(GLOB specs CONFIGURE_DEPENDS\n  \"${SPECS_DIR}/*.xml\" \"${SPECS_DIR}/*.json\")\n"
-                           "morphomap_add_component_pack(" + r.pack + " VERSION 0.1.0 SPECS ${specs})\n";
+  const std::string glob =
+      "file(GLOB specs CONFIGURE_DEPENDS\n  \"${SPECS_DIR}/*.xml\" \"${SPECS_DIR}/*.json\")\n"
+      "morphomap_add_component_pack(" +
+      r.pack + " VERSION 0.1.0 SPECS ${specs})\n";
   if (fs::is_directory(r.root / "plugins") && fs::is_directory(r.root / "sdk")) {
     const fs::path cmake = r.root / "plugins" / r.pack / "CMakeLists.txt";
     if (!fs::exists(cmake))
-      write_new(cmake, "# The " + r.pack + " pack: its components are specs + snippets in component_specs/" + r.pack +
-                           "/.\nset(SPECS_DIR \"${PROJECT_SOURCE_DIR}/component_specs/" + r.pack + "\")\n" + glob,
+      write_new(cmake,
+                "# The " + r.pack +
+                    " pack: its components are specs + snippets in component_specs/" + r.pack +
+                    "/.\nset(SPECS_DIR \"${PROJECT_SOURCE_DIR}/component_specs/" + r.pack +
+                    "\")\n" + glob,
                 written);
   } else {
     const fs::path cmake = r.root / "CMakeLists.txt";
     if (!fs::exists(cmake))
-      write_new(cmake, "# The " + r.pack + " pack, built against an installed MorphoMap.\ncmake_minimum_required(VERSION 3.25)\n"
-                       "project(" + r.pack + "_pack LANGUAGES CXX)\nset(CMAKE_CXX_STANDARD 20)\n"
-                       "set(CMAKE_CXX_STANDARD_REQUIRED ON)\nfind_package(MorphoMap REQUIRED)\n"
-                       "set(SPECS_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/component_specs/" + r.pack + "\")\n" + glob,
-                written);
+      write_new(
+          cmake,
+          "# The " + r.pack +
+              " pack, built against an installed MorphoMap.\ncmake_minimum_required(VERSION 3.25)\n"
+              "project(" +
+              r.pack +
+              "_pack LANGUAGES CXX)\nset(CMAKE_CXX_STANDARD 20)\n"
+              "set(CMAKE_CXX_STANDARD_REQUIRED ON)\nfind_package(MorphoMap REQUIRED)\n"
+              "set(SPECS_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/component_specs/" +
+              r.pack + "\")\n" + glob,
+          written);
   }
   return written;
 }
