@@ -5,6 +5,8 @@
 #include <sys/socket.h>
 #include <sys/time.h>
 
+#include <chrono>
+#include <iostream>
 #include <thread>
 
 #include <boost/asio/connect.hpp>
@@ -150,6 +152,7 @@ class WsClient {
   explicit WsClient(unsigned short port) : ws_(io_) {
     ws_.next_layer().connect({net::ip::make_address("127.0.0.1"), port});
     give_up_after(ws_.next_layer(), 60);
+    ws_.read_message_max(std::size_t{1} << 30);  // a million vertices' faces: ~40 MB
   }
   /// 101 when the upgrade was accepted, 0 when refused.
   unsigned handshake(const std::string& target) {
@@ -244,6 +247,77 @@ TEST_F(StudioServerTest, APageSession) {
   EXPECT_EQ(g0.V, g1.V);
   EXPECT_GT(g0.F, 0u);
   page.close();
+}
+
+// A server of its own, stopped when it goes out of scope (also when a test fails).
+struct RunningServer {
+  RunningServer(const fs::path& model, const fs::path& out)
+      : session(std::make_unique<StudioSession>(test::studio_packs(), StudioOptions{model, out})),
+        server(std::make_unique<StudioServer>(io, *session,
+                                              ServerOptions{"127.0.0.1", 0, kToken, out})) {
+    server->start();
+    thread = std::thread([this] { io.run(); });
+  }
+  ~RunningServer() {
+    net::post(io, [this] {
+      server->stop();
+      io.stop();
+    });
+    thread.join();
+    server.reset();
+  }
+  std::unique_ptr<StudioSession> session;
+  net::io_context io;
+  std::unique_ptr<StudioServer> server;
+  std::thread thread;
+};
+
+// Issue 25: a 1000 x 1000 quad cloth streams at 10 frames a second or more, end to end over the
+// socket; a page that reads slower than frames are made skips frames, never the newest one.
+TEST(StudioServerBigGrid, StreamsAMillionVerticesOverTheSocket) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("morphomap_studio_socket_big_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "model.json") << R"({"morphomap": 1, "packs": ["core"],
+    "frames": {"first": 0, "last": 20},
+    "components": {"grid": {"type": "core.QuadGrid",
+                            "params": {"width": 1000, "height": 1000, "cell_size": 0.01}},
+                   "wave": {"type": "core.Wave"}},
+    "lines": {"initial_geometry": ["grid"], "animation": ["wave"]}})";
+  {
+    RunningServer running(dir / "model.json", dir / "out");
+    WsClient page(running.server->port());
+    ASSERT_EQ(page.handshake(std::string("/ws?token=") + kToken), 101u);
+    page.until("state");
+    page.send_text(R"({"type": "step", "granularity": "frame", "id": 1})");  // builds the map
+    page.until("reply");
+    ASSERT_EQ(page.frames.size(), 1u);
+    page.send_text(R"({"type": "run", "id": 2})");
+    const auto start = std::chrono::steady_clock::now();
+    int done = 0;
+    for (json m = page.next(); !(m["type"] == "state" && m["status"] == "done"); m = page.next())
+      done += m["type"] == "frame_done";
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    page.send_text(R"({"type": "ping", "id": 3})");
+    page.until("reply");  // the last frame's geometry, if still on its way, is before this
+    EXPECT_EQ(done, 20);
+    ASSERT_GE(page.frames.size(), 2u);
+    EXPECT_LE(page.frames.size(), 21u);
+    const auto last = decode_frame(page.frames.back());
+    EXPECT_EQ(last.frame, 20) << "the newest frame is never the one skipped";
+    EXPECT_TRUE(last.length_matches);
+    EXPECT_EQ(last.V, 1001u * 1001u);
+    const double fps = done / seconds;
+    std::cout << "1000 x 1000 grid over the socket: " << fps << " frames/s, "
+              << page.frames.size() - 1 << " of " << done << " geometry frames received\n";
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
+    EXPECT_GE(fps, 10.0);
+#endif
+    page.close();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

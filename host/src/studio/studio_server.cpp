@@ -26,8 +26,8 @@ constexpr std::size_t kMaxClientMessage = 64u << 20;  // a model text is far sma
 class WsSession : public std::enable_shared_from_this<WsSession>, public StudioOutput {
  public:
   // the session, not the server: the session outlives the io_context, which may destroy this
-  WsSession(tcp::socket socket, StudioSession& session)
-      : ws_(std::move(socket)), session_(session) {}
+  WsSession(tcp::socket socket, StudioSession& session, std::shared_ptr<WriteGauge> gauge)
+      : ws_(std::move(socket)), session_(session), gauge_(std::move(gauge)) {}
   ~WsSession() override { detach(); }
 
   void run(HttpRequest request) {
@@ -35,6 +35,9 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
     beast::get_lowest_layer(ws_).expires_never();
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.read_message_max(kMaxClientMessage);
+    // one frame per message: fragments of 4 KB (Beast's default) would each be a handler of
+    // their own, a 12 MB frame thousands of them between the engine's slices
+    ws_.auto_fragment(false);
     ws_.async_accept(request_,
                      beast::bind_front_handler(&WsSession::on_accept, shared_from_this()));
   }
@@ -52,9 +55,11 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
       if (!it->binary) continue;
       if (it->connectivity && !connectivity) return;  // keep the faces; the next frame follows
       queue_.erase(it);
+      --gauge_->binaries_pending;
       break;
     }
     queue_.push_back({true, {}, std::move(bytes), connectivity});
+    ++gauge_->binaries_pending;
     write_next();
   }
 
@@ -105,9 +110,11 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
 
   void on_write(beast::error_code ec, std::size_t) {
     writing_ = false;
+    if (queue_.front().binary) --gauge_->binaries_pending;
     queue_.pop_front();
     if (ec) {
       detach();
+      for (const auto& o : queue_) gauge_->binaries_pending -= o.binary;
       queue_.clear();
       return;
     }
@@ -122,6 +129,7 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
 
   websocket::stream<beast::tcp_stream> ws_;
   StudioSession& session_;
+  std::shared_ptr<WriteGauge> gauge_;
   HttpRequest request_;
   beast::flat_buffer buffer_;
   std::deque<Outgoing> queue_;
@@ -151,7 +159,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (websocket::is_upgrade(request_) && authorised(request_, server_.options().token) &&
         request_path(request_) == "/ws") {
       stream_.expires_never();
-      std::make_shared<WsSession>(stream_.release_socket(), server_.session())
+      std::make_shared<WsSession>(stream_.release_socket(), server_.session(), server_.gauge())
           ->run(std::move(request_));
       return;
     }
@@ -190,6 +198,7 @@ StudioServer::StudioServer(net::io_context& io, StudioSession& session, ServerOp
       options_(std::move(options)),
       acceptor_(io),
       poll_timer_(io),
+      pace_timer_(io),
       alive_(std::make_shared<bool>(true)) {
   const tcp::endpoint endpoint(net::ip::make_address(options_.address), options_.port);
   acceptor_.open(endpoint.protocol());
@@ -216,11 +225,35 @@ void StudioServer::stop() {
   beast::error_code ec;
   acceptor_.close(ec);
   poll_timer_.cancel();
+  pace_timer_.cancel();
 }
 
 void StudioServer::wake() {
   if (tick_posted_ || stopped_) return;
   tick_posted_ = true;
+  pace_start_ = std::chrono::steady_clock::now();
+  schedule_tick();
+}
+
+// A frame's geometry (megabytes) is written in many partial writes, each waiting for the reactor,
+// which a chain of posted slices would starve: the next slice waits, a little, for the geometry
+// still queued or being written. A page slower than that gets the newest frame in place of those it
+// missed.
+void StudioServer::schedule_tick() {
+  constexpr auto kPaceBudget = std::chrono::milliseconds(100);
+  if (gauge_->binaries_pending > 0 &&
+      std::chrono::steady_clock::now() - pace_start_ < kPaceBudget) {
+    pace_timer_.expires_after(std::chrono::milliseconds(1));
+    pace_timer_.async_wait([this, alive = alive_](beast::error_code ec) {
+      if (!*alive) return;
+      if (ec || stopped_) {
+        tick_posted_ = false;
+        return;
+      }
+      schedule_tick();
+    });
+    return;
+  }
   net::post(io_, [this, alive = alive_] {
     if (!*alive) return;
     tick_posted_ = false;

@@ -7,6 +7,7 @@
 // The StudioSession must outlive the io_context: connections detach from it when they end,
 // also when the io_context is destroyed with them still pending.
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -18,6 +19,11 @@
 #include "studio/studio_session.hpp"
 
 namespace morphomap::host::studio {
+
+/// Binary messages queued for pages or being written (the server paces slices by it).
+struct WriteGauge {
+  int binaries_pending = 0;
+};
 
 struct ServerOptions {
   std::string address = "127.0.0.1";
@@ -45,16 +51,21 @@ class StudioServer {
   const ServerOptions& options() const { return options_; }
   /// Posts the session's next slice unless one is already posted.
   void wake();
+  const std::shared_ptr<WriteGauge>& gauge() const { return gauge_; }
 
  private:
   void accept();
   void poll();
+  void schedule_tick();
 
   boost::asio::io_context& io_;
   StudioSession& session_;
   ServerOptions options_;
   boost::asio::ip::tcp::acceptor acceptor_;
   boost::asio::steady_timer poll_timer_;
+  boost::asio::steady_timer pace_timer_;
+  std::shared_ptr<WriteGauge> gauge_ = std::make_shared<WriteGauge>();
+  std::chrono::steady_clock::time_point pace_start_;
   unsigned short port_ = 0;
   bool tick_posted_ = false;
   bool stopped_ = false;
