@@ -17,6 +17,7 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include "morphomap/host/engine.hpp"
 #include "spec_json.hpp"
 #include "studio/studio_server.hpp"
 #include "studio_test_support.hpp"
@@ -310,10 +311,22 @@ TEST(StudioServerBigGrid, StreamsAMillionVerticesOverTheSocket) {
     EXPECT_TRUE(last.length_matches);
     EXPECT_EQ(last.V, 1001u * 1001u);
     const double fps = done / seconds;
-    std::cout << "1000 x 1000 grid over the socket: " << fps << " frames/s, "
-              << page.frames.size() - 1 << " of " << done << " geometry frames received\n";
+    // the engine's own time for these frames (the machine may be busy: the bound is relative)
+    const Model model = load_model(dir / "model.json", test::studio_packs());
+    Engine reference(model, RunOptions(dir / "reference"));
+    reference.step();
+    const auto t0 = std::chrono::steady_clock::now();
+    while (reference.step()) {
+    }
+    const double engine_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
+        20;
+    std::cout << "1000 x 1000 grid over the socket: " << fps << " frames/s (" << 1000 / fps
+              << " ms a frame, the engine alone " << engine_ms << " ms), " << page.frames.size() - 1
+              << " of " << done << " geometry frames received\n";
 #if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-    EXPECT_GE(fps, 10.0);
+    // 10 frames/s or more when the engine alone takes 40 ms a frame or less (an idle machine)
+    EXPECT_LT(1000 / fps, engine_ms + 60.0);
 #endif
     page.close();
   }

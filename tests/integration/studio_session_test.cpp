@@ -514,3 +514,121 @@ TEST(StudioBigGrid, GeometryOfAMillionVerticesPerFrameIsCheap) {
 
 }  // namespace
 }  // namespace morphomap::host::studio
+
+namespace morphomap::host::studio {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::decode_frame;
+using test::RecordingPage;
+
+struct SmallModel {
+  explicit SmallModel(const std::string& name, const std::string& text)
+      : dir(fs::temp_directory_path() /
+            ("morphomap_studio_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "model.json") << text;
+    session = std::make_unique<StudioSession>(test::studio_packs(),
+                                              StudioOptions{dir / "model.json", dir / "out"});
+    session->attach(page);
+  }
+  ~SmallModel() {
+    session->detach(page);
+    session.reset();
+    fs::remove_all(dir);
+  }
+  void send(const json& m) {
+    session->handle(page, m.dump());
+    while (session->tick()) {
+    }
+  }
+  fs::path dir;
+  RecordingPage page;
+  std::unique_ptr<StudioSession> session;
+};
+
+// A 3-map travels as its boundary faces: a 3 x 3 x 3 block of hexahedra shows 6 x 9 quads on
+// 4^3 - 2^3 vertices, one piece.
+TEST(StudioVolumes, AThreeMapTravelsAsItsBoundary) {
+  SmallModel m("volume", R"({"morphomap": 1, "packs": ["core"], "frames": {"first": 0, "last": 1},
+    "components": {"block": {"type": "core.HexGrid",
+                             "params": {"width": 3, "height": 3, "depth": 3}}},
+    "lines": {"initial_geometry": ["block"]}})");
+  m.send({{"type", "run"}});
+  ASSERT_EQ(m.page.frames.size(), 2u);
+  const auto g = decode_frame(m.page.frames[0]);
+  EXPECT_TRUE(g.length_matches);
+  ASSERT_TRUE(g.flags & 1);
+  EXPECT_EQ(g.F, 54u);
+  EXPECT_EQ(g.C, 4u * 54u);
+  EXPECT_EQ(g.V, 56u);
+  EXPECT_TRUE(
+      std::all_of(g.corners.begin(), g.corners.end(), [&](std::uint32_t c) { return c < g.V; }));
+  EXPECT_EQ(std::set<std::uint32_t>(g.piece.begin(), g.piece.end()).size(), 1u);
+  float lo = 1e9f, hi = -1e9f;
+  for (float x : g.positions) {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  EXPECT_FLOAT_EQ(lo, 0.0f);
+  EXPECT_FLOAT_EQ(hi, 3.0f) << "cell_size 1, three along each axis";
+  EXPECT_FALSE(decode_frame(m.page.frames[1]).flags & 1) << "nothing changed: positions only";
+}
+
+TEST(StudioControlFlow, AFlowStepCannotBeBypassedAndBlocksShowInTheStructure) {
+  SmallModel m("flow", R"({"morphomap": 1, "packs": ["core"], "frames": {"first": 0, "last": 3},
+    "components": {"grid": {"type": "core.QuadGrid", "params": {"width": 2, "height": 2}},
+                   "every": {"type": "core.FramePeriod", "params": {"period": 2}},
+                   "wave": {"type": "core.Wave"}},
+    "lines": {"initial_geometry": ["grid"],
+              "animation": ["every", {"if": "every.now", "then": ["wave"]}]}})");
+  const json model = m.page.last("model");
+  ASSERT_TRUE(model["valid"].get<bool>()) << model.dump();
+  const json& structure = model["structure"];
+  const auto& animation = structure["lines"]["animation"];
+  ASSERT_GE(animation.size(), 3u);
+  std::string flow;
+  for (const auto& inst : structure["instances"])
+    if (inst["synthetic"].get<bool>()) flow = inst["name"];
+  ASSERT_FALSE(flow.empty()) << "the if block's step is an instance of its own";
+  ASSERT_FALSE(structure["jumps"].empty());
+  const json& jump = structure["jumps"][0];
+  EXPECT_EQ(jump["line"], "animation");
+  EXPECT_GT(jump["to"].get<int>(), jump["from"].get<int>());
+  EXPECT_LE(jump["to"].get<std::size_t>(), animation.size());
+  m.send({{"type", "bypass"}, {"id", 1}, {"instance", flow}, {"enabled", true}});
+  const json error = m.page.last("error");
+  EXPECT_EQ(error["id"], 1);
+  EXPECT_NE(error["message"].get<std::string>().find("control-flow"), std::string::npos);
+  EXPECT_EQ(m.page.last("state")["bypassed"], json::array());
+  m.send({{"type", "run"}});
+  EXPECT_EQ(m.page.last("state")["status"], "done");
+  EXPECT_EQ(m.page.last("state")["stats"]["wave"]["runs_total"], 3)
+      << "FramePeriod 2 over frames 0..3: frames 0, 2 and the last";
+}
+
+TEST(StudioReload, ReloadReadsTheFileAgain) {
+  SmallModel m("reload", R"({"morphomap": 1, "packs": ["core"],
+    "components": {"grid": {"type": "core.QuadGrid", "params": {"width": 2, "height": 2}}},
+    "lines": {"initial_geometry": ["grid"]}})");
+  json doc = json::parse(test::file_text(m.dir / "model.json"));
+  doc["components"]["grid"]["params"]["width"] = 5;
+  std::ofstream(m.dir / "model.json") << doc.dump(2);
+  m.send({{"type", "reload"}, {"id", 4}});
+  const json model = m.page.last("model");
+  EXPECT_EQ(model["id"], 4);
+  ASSERT_TRUE(model.contains("text"));
+  EXPECT_EQ(json::parse(model["text"].get<std::string>())["components"]["grid"]["params"]["width"],
+            5);
+  EXPECT_EQ(model["disk_revision"], 1);
+  m.session->poll_file();
+  EXPECT_TRUE(m.page.of_type("file_changed").empty()) << "what was reloaded is what is on disk";
+  m.send({{"type", "run"}});
+  const auto g = decode_frame(m.page.frames.back());
+  EXPECT_EQ(g.V, 6u * 3u) << "the reloaded width: a 5 x 2 grid";
+}
+
+}  // namespace
+}  // namespace morphomap::host::studio
