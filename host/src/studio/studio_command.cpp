@@ -113,7 +113,8 @@ int run(const StudioArgs& a, const std::vector<fs::path>& plugin_dirs) {
   } catch (const std::exception& e) {
     std::cerr << "morphomap studio: cannot listen on " << server_options.address << ":"
               << server_options.port << ": " << e.what()
-              << " (another --port, or --port 0 for a free one)\n";
+              << " (--listen takes an IP address such as 127.0.0.1; a port in use: another "
+                 "--port, or --port 0 for a free one)\n";
     return kUsage;
   }
   if (server_options.address != "127.0.0.1")
