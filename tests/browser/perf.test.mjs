@@ -86,8 +86,31 @@ test("1000 x 1000 quad cloth: the 3D view keeps up with the run", { timeout: 900
     const st = r.stats;
     console.log(`studio perf: 1000 x 1000 quads: ${r.received} frames received, ${r.drawn} drawn; after the first frame ${recvFps.toFixed(2)} fps received, ${drawFps.toFixed(2)} fps drawn over ${span.toFixed(1)} s (run clicked to end ${(Date.now() - t0) / 1000} s, first frame after ${(r.firstAt / 1000).toFixed(1)} s)`);
     console.log(`studio perf: page time per drawn frame: upload ${(st.uploadMs / Math.max(1, r.drawn)).toFixed(1)} ms, draw ${(st.drawMs / Math.max(1, st.renders)).toFixed(1)} ms; ${(st.bytesReceived / Math.max(1, r.received) / 1e6).toFixed(1)} MB a frame`);
+    // the view alone: the live frame's positions fed again as positions-only frames at 20 a
+    // second (in the page, no server): how many it draws, and the time each takes
+    const fed = await page.evaluate(async () => {
+      const s = window.__studio, v = s.view3d;
+      const live = v.store.get(s.lastFrame);
+      if (!live) return null;
+      const drawn0 = s.framesDrawn, up0 = v.stats.uploadMs, t0 = performance.now();
+      const n = 60;
+      // two position sets, alternated (the feeding is not what is measured)
+      const sets = [new Float32Array(live.positions), new Float32Array(live.positions)];
+      for (let i = 2; i < sets[1].length; i += 3) sets[1][i] += 0.002;
+      for (let k = 1; k <= n; ++k) {
+        const positions = sets[k % 2];
+        v.receive({ frame: live.frame + k, flags: 0, topologyRevision: 0, vertexCount: live.vertexCount, positions,
+          faceOffsets: null, corners: null, faceCluster: null, facePiece: null, points: null, highlight: null, byteLength: positions.byteLength + 40 });
+        await new Promise((r) => setTimeout(r, 50));
+      }
+      await new Promise((r) => setTimeout(r, 500));
+      const secs = (performance.now() - t0) / 1000;
+      const drawn = s.framesDrawn - drawn0;
+      return { fed: n, drawn, secs, fps: drawn / secs, msPerFrame: (v.stats.uploadMs - up0) / Math.max(1, drawn) };
+    });
+    if (fed) console.log(`studio perf: the view alone at 1000 x 1000: ${fed.drawn} of ${fed.fed} positions-only frames drawn, ${fed.fps.toFixed(1)} fps (fed at 20 fps), ${fed.msPerFrame.toFixed(1)} ms each to update`);
+    if (process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT) await page.locator('[data-testid="view3d-canvas"]').screenshot({ path: process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT });
     console.log(`studio perf: the server sent ${check.received.frame_done ?? 0} frame_done and ${check.binary} binary frames (${(check.binaryBytes / 1e6).toFixed(0)} MB) in all`);
-    if (process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT) await page.screenshot({ path: process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT });
     assert.equal(r.status, "done");
     assert.ok(r.drawn >= 2, "frames drawn");
     if (recvFps >= 10) assert.ok(drawFps >= 10, `the view keeps up: ${drawFps.toFixed(2)} fps drawn of ${recvFps.toFixed(2)} received`);

@@ -14,7 +14,7 @@ import { buildLod, gatherPositions, type Lod } from "./lod";
 
 /** Above this many triangles the view draws a level of detail (unless "full detail" is asked). */
 const LOD_TRIANGLES = 200_000;
-const LOD_TARGET_TRIANGLES = 40_000;
+const LOD_TARGET_TRIANGLES = 24_000;
 
 export type ColourMode = "cluster" | "piece" | "plain";
 
@@ -99,7 +99,7 @@ export class View3dPane {
     this.canvasHost = container.appendChild(el("div", { class: "view3d-canvas" }));
 
     try {
-      this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, powerPreference: "high-performance" });
+      this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: false, powerPreference: "high-performance" });
     } catch (e) {
       this.webglError = `no WebGL: ${String(e)}`;
       this.canvasHost.appendChild(el("div", { class: "view3d-error" }, this.webglError));
