@@ -6,6 +6,7 @@
 #include <iostream>
 #include <set>
 
+#include "morphomap/geometry/flat_mesh.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 #include "studio_test_support.hpp"
@@ -136,6 +137,18 @@ std::vector<glm::vec3> vertex_positions(GMap& map) {
   return out;
 }
 
+// Faces as sorted corner lists, in no particular order: equal meshes, equal sets.
+std::multiset<std::vector<std::uint32_t>> face_set(std::span<const std::uint32_t> offsets,
+                                                   std::span<const std::uint32_t> corners) {
+  std::multiset<std::vector<std::uint32_t>> faces;
+  for (std::size_t f = 0; f + 1 < offsets.size(); ++f) {
+    std::vector<std::uint32_t> face(corners.begin() + offsets[f], corners.begin() + offsets[f + 1]);
+    std::sort(face.begin(), face.end());
+    faces.insert(std::move(face));
+  }
+  return faces;
+}
+
 TEST_F(StudioSessionTest, RunToTheEndStreamsEveryFrame) {
   page_.clear();
   send({{"type", "run"}, {"id", 1}});
@@ -192,6 +205,14 @@ TEST_F(StudioSessionTest, RunToTheEndStreamsEveryFrame) {
   EXPECT_LT(with_faces, kFabricFrames) << "faces travel only when they changed";
   EXPECT_EQ(done.back()["cells"].back(), 2) << "the cloth ends in two pieces";
   EXPECT_TRUE(fs::exists(dir_ / "out" / "run.json"));
+
+  // the faces patched after each tear are the faces of the final map, flattened afresh
+  GeometryFrame last;
+  for (const auto& bytes : page_.frames)
+    if (decode_frame(bytes).flags & 1) last = decode_frame(bytes);
+  FlatMesh fresh;
+  fresh.rebuild(*reference.state().gmap);
+  EXPECT_EQ(face_set(last.offsets, last.corners), face_set(fresh.face_offsets(), fresh.corners()));
 }
 
 TEST_F(StudioSessionTest, SetParamRerunsFromFrameZeroWithTheNewText) {
