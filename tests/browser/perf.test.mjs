@@ -85,6 +85,7 @@ test("1000 x 1000 quad cloth: the 3D view keeps up with the run", { timeout: 900
     const drawFps = (r.drawn - r.firstDrawn) / span;
     const st = r.stats;
     console.log(`studio perf: 1000 x 1000 quads: ${r.received} frames received, ${r.drawn} drawn; after the first frame ${recvFps.toFixed(2)} fps received, ${drawFps.toFixed(2)} fps drawn over ${span.toFixed(1)} s (run clicked to end ${(Date.now() - t0) / 1000} s, first frame after ${(r.firstAt / 1000).toFixed(1)} s)`);
+    console.log(`studio perf: the last frame received: ${r.lastFrameSeen} (the run's last: ${r.lastFrame})${r.lastFrameSeen === r.lastFrame ? "" : " — the server dropped the final frames' geometry"}`);
     console.log(`studio perf: page time per drawn frame: upload ${(st.uploadMs / Math.max(1, r.drawn)).toFixed(1)} ms, draw ${(st.drawMs / Math.max(1, st.renders)).toFixed(1)} ms; ${(st.bytesReceived / Math.max(1, r.received) / 1e6).toFixed(1)} MB a frame`);
     // the view alone: the live frame's positions fed again as positions-only frames at 20 a
     // second (in the page, no server): how many it draws, and the time each takes
