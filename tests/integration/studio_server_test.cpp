@@ -19,6 +19,7 @@
 
 #include "morphomap/host/engine.hpp"
 #include "spec_json.hpp"
+#include "studio/outgoing_queue.hpp"
 #include "studio/studio_server.hpp"
 #include "studio_test_support.hpp"
 
@@ -338,3 +339,34 @@ TEST(StudioServerBigGrid, StreamsAMillionVerticesOverTheSocket) {
 
 }  // namespace
 }  // namespace morphomap::host::studio
+
+// A slow page: frames pile up while one is being written. The newest frame always stays queued,
+// and a frame without faces keeps the frame with faces it needs before it.
+TEST(StudioOutgoingQueue, KeepsTheNewestFrameAndTheFacesItNeeds) {
+  using morphomap::host::studio::OutgoingQueue;
+  const auto frame = [](const char* name) { return std::make_shared<const std::string>(name); };
+  const auto binaries = [](const OutgoingQueue& q) {
+    std::string out;
+    for (const auto& m : q.messages()) out += m.binary ? *m.bytes + " " : "text ";
+    return out;
+  };
+  OutgoingQueue q;
+  q.push_binary(frame("f0+faces"), true);
+  ASSERT_NE(q.start_sending(), nullptr);  // f0 is on the wire: never replaced
+  EXPECT_EQ(q.push_binary(frame("f1"), false), 0u);
+  q.push_text("frame_done 2");
+  EXPECT_EQ(q.push_binary(frame("f2"), false), 1u);  // f1 skipped
+  EXPECT_EQ(binaries(q), "f0+faces text f2 ");
+  EXPECT_EQ(q.push_binary(frame("f3+faces"), true), 1u);  // faces stand alone
+  EXPECT_EQ(q.push_binary(frame("f4"), false), 0u);       // needs f3's faces
+  EXPECT_EQ(q.push_binary(frame("f5"), false), 1u);
+  EXPECT_EQ(binaries(q), "f0+faces text f3+faces f5 ");
+  EXPECT_TRUE(q.sent());
+  const auto* next = q.start_sending();
+  ASSERT_NE(next, nullptr);
+  EXPECT_FALSE(next->binary);
+  EXPECT_EQ(q.start_sending(), nullptr) << "one message at a time";
+  EXPECT_FALSE(q.sent());
+  EXPECT_EQ(q.clear(), 2u);
+  EXPECT_TRUE(q.empty());
+}

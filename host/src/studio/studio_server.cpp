@@ -1,13 +1,13 @@
 #include "studio/studio_server.hpp"
 
 #include <chrono>
-#include <deque>
 
 #include <boost/asio/post.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include "studio/outgoing_queue.hpp"
 #include "studio/studio_http.hpp"
 
 namespace morphomap::host::studio {
@@ -20,9 +20,7 @@ using tcp = net::ip::tcp;
 
 constexpr std::size_t kMaxClientMessage = 64u << 20;  // a model text is far smaller
 
-// One page's WebSocket. Text goes out in order; of the binary frames, only the newest unsent one
-// is kept (a slow page skips frames rather than queueing them without bound), except that one
-// carrying faces is never dropped for one without.
+// One page's WebSocket; what it sends waits in an OutgoingQueue (outgoing_queue.hpp).
 class WsSession : public std::enable_shared_from_this<WsSession>, public StudioOutput {
  public:
   // the session, not the server: the session outlives the io_context, which may destroy this
@@ -44,33 +42,19 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
 
   void text(std::string json) override {
     if (!attached_) return;
-    queue_.push_back({false, std::move(json), nullptr, false});
+    queue_.push_text(std::move(json));
     write_next();
   }
 
   void binary(std::shared_ptr<const std::string> bytes, bool connectivity) override {
     if (!attached_) return;
-    const auto first_unsent = queue_.begin() + (writing_ ? 1 : 0);
-    for (auto it = first_unsent; it != queue_.end(); ++it) {
-      if (!it->binary) continue;
-      if (it->connectivity && !connectivity) return;  // keep the faces; the next frame follows
-      queue_.erase(it);
-      --gauge_->binaries_pending;
-      break;
-    }
-    queue_.push_back({true, {}, std::move(bytes), connectivity});
+    gauge_->binaries_pending -=
+        static_cast<int>(queue_.push_binary(std::move(bytes), connectivity));
     ++gauge_->binaries_pending;
     write_next();
   }
 
  private:
-  struct Outgoing {
-    bool binary;
-    std::string text;
-    std::shared_ptr<const std::string> bytes;
-    bool connectivity;
-  };
-
   void on_accept(beast::error_code ec) {
     if (ec) return;
     attached_ = true;
@@ -99,23 +83,20 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
   }
 
   void write_next() {
-    if (writing_ || queue_.empty()) return;
-    writing_ = true;
-    const Outgoing& o = queue_.front();
-    ws_.text(!o.binary);
-    const net::const_buffer data =
-        o.binary ? net::buffer(o.bytes->data(), o.bytes->size()) : net::buffer(o.text);
+    const OutgoingQueue::Message* next = queue_.start_sending();
+    if (!next) return;
+    ws_.text(!next->binary);
+    const net::const_buffer data = next->binary
+                                       ? net::buffer(next->bytes->data(), next->bytes->size())
+                                       : net::buffer(next->text);
     ws_.async_write(data, beast::bind_front_handler(&WsSession::on_write, shared_from_this()));
   }
 
   void on_write(beast::error_code ec, std::size_t) {
-    writing_ = false;
-    if (queue_.front().binary) --gauge_->binaries_pending;
-    queue_.pop_front();
+    if (queue_.sent()) --gauge_->binaries_pending;
     if (ec) {
       detach();
-      for (const auto& o : queue_) gauge_->binaries_pending -= o.binary;
-      queue_.clear();
+      gauge_->binaries_pending -= static_cast<int>(queue_.clear());
       return;
     }
     write_next();
@@ -132,8 +113,7 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
   std::shared_ptr<WriteGauge> gauge_;
   HttpRequest request_;
   beast::flat_buffer buffer_;
-  std::deque<Outgoing> queue_;
-  bool writing_ = false;
+  OutgoingQueue queue_;
   bool attached_ = false;
 };
 
