@@ -23,11 +23,14 @@ find_program(MORPHOMAP_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
 add_test(NAME snippet_syntax_check
   COMMAND ${CMAKE_COMMAND} -DMODE=syntax -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DCLANG=${MORPHOMAP_CLANGXX} -P ${CMAKE_CURRENT_SOURCE_DIR}/snippet_check.cmake)
-set_tests_properties(snippet_syntax_check PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: clang")
+# compile-time checks: the sanitizer pass (same sources, other flags) does not repeat them
+set_tests_properties(snippet_syntax_check PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: clang"
+  LABELS no-sanitize)
 add_test(NAME snippet_persistence_rule
   COMMAND ${CMAKE_COMMAND} -DMODE=persistence -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DCODEGEN=$<TARGET_FILE:morphomap-codegen> -DCXX=${CMAKE_CXX_COMPILER}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/snippet_persistence_rule -P ${CMAKE_CURRENT_SOURCE_DIR}/snippet_check.cmake)
+set_tests_properties(snippet_persistence_rule PROPERTIES LABELS no-sanitize)
 find_package(ZLIB REQUIRED)  # the render tests read PNGs back with a decoder of their own
 morphomap_add_test(render_tests SOURCES render_test.cpp run_render_test.cpp LINK morphomap_render GIF::GIF ZLIB::ZLIB)
 morphomap_add_test(motion_tests SOURCES motion_test.cpp simulator_test.cpp LINK TBB::tbb)
