@@ -116,6 +116,24 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     await page.keyboard.press("Delete");
     m = await waitModel(page, (x) => !x.components.tear2, "tear2 deleted");
     assert.deepEqual(m.lines.modification, ["sense", "pick", "tear"]);
+    // undo and redo from the graph: the editor's one history
+    await page.keyboard.press("Control+z");
+    m = await waitModel(page, (x) => !!x.components.tear2, "the delete undone from the graph");
+    assert.deepEqual(m.lines.modification, ["sense", "pick", "tear2", "tear"]);
+    await page.keyboard.press("Control+Shift+z");
+    m = await waitModel(page, (x) => !x.components.tear2, "the delete redone from the graph");
+    assert.deepEqual(m.lines.modification, ["sense", "pick", "tear"]);
+
+    // a conditional breakpoint from the box's menu
+    await show(page, "tear");
+    page.once("dialog", (d) => d.accept("sense.pairs size > 0"));
+    await page.locator(`${g}[data-testid="box-tear"] .mm-title`).click({ button: "right" });
+    await page.locator('[data-testid="menu-break-when"]').click();
+    const deadline = Date.now() + 10000;
+    const conditional = () => (check.last.state?.breakpoints ?? []).find((b) => b.instance === "tear");
+    while (!conditional()?.condition && Date.now() < deadline) await new Promise((r) => setTimeout(r, 100));
+    assert.deepEqual(conditional(), { instance: "tear", enabled: true, condition: { outlet: "sense.pairs", measure: "size", op: ">", value: 0 } });
+    await page.locator(`${g}[data-testid="bp-tear"]`).click({ modifiers: ["Shift"] });
 
     await fit(page);
     // palette: search and add (at the end of the selected box's line)

@@ -104,7 +104,8 @@ export function expectedFrameBytes(buf) {
 /**
  * Validates every WebSocket frame of the page: JSON ones against the protocol schema's
  * client_message (sent) or server_message (received); binary ones for the magic and the size
- * the header implies. `violations` lists what did not fit; `received` counts by type.
+ * the header implies. `violations` lists what did not fit; `received` counts by type, `last`
+ * keeps the last message received of each type.
  */
 export function checkProtocol(page) {
   const schema = JSON.parse(fs.readFileSync(path.join(studioDir, "protocol.schema.json"), "utf8"));
@@ -112,7 +113,7 @@ export function checkProtocol(page) {
   ajv.addSchema(schema, "protocol");
   const client = ajv.getSchema("protocol#/definitions/client_message");
   const server = ajv.getSchema("protocol#/definitions/server_message");
-  const check = { violations: [], errors: [], sent: {}, received: {}, binary: 0, binaryBytes: 0, sockets: 0 };
+  const check = { violations: [], errors: [], sent: {}, received: {}, last: {}, binary: 0, binaryBytes: 0, sockets: 0 };
   const one = (payload, way) => {
     if (typeof payload === "string") {
       let msg;
@@ -122,6 +123,7 @@ export function checkProtocol(page) {
       if (way === "received" && msg?.type === "error") check.errors.push(msg);
       const counts = way === "sent" ? check.sent : check.received;
       counts[msg?.type] = (counts[msg?.type] ?? 0) + 1;
+      if (way === "received") check.last[msg?.type] = msg;
     } else {
       const buf = Buffer.from(payload);
       check.binary++;

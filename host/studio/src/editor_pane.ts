@@ -8,7 +8,7 @@ import {
   EditorView, keymap, lineNumbers, highlightActiveLine, highlightActiveLineGutter, drawSelection,
   dropCursor, rectangularSelection, crosshairCursor, highlightSpecialChars,
 } from "@codemirror/view";
-import { defaultKeymap, history, historyKeymap, indentWithTab } from "@codemirror/commands";
+import { defaultKeymap, history, historyKeymap, indentWithTab, undo, redo } from "@codemirror/commands";
 import { json } from "@codemirror/lang-json";
 import {
   bracketMatching, foldGutter, foldKeymap, indentOnInput, syntaxHighlighting, defaultHighlightStyle,
@@ -91,6 +91,14 @@ export class EditorPane {
   }
 
   /** The text as it is on disk now (a load, a save, a reload): the dirty mark goes. */
+  /** One step back or forward in the history that holds text and graph edits alike. */
+  undo(): void {
+    undo(this.view);
+  }
+  redo(): void {
+    redo(this.view);
+  }
+
   markSaved(text: string): void {
     this.savedText = text;
     this.emitDirty();

@@ -2,7 +2,7 @@
 // The graph never talks to the server: it reads the model and the run state it is given and
 // reports edits as new model documents; the shell turns them into one undoable editor change.
 
-import type { ComponentSpec, ComponentStats, Structure, ValueSummary, Breakpoint, Position } from "./protocol";
+import type { ComponentSpec, ComponentStats, Structure, ValueSummary, Breakpoint, Position, Condition } from "./protocol";
 
 /** The model file as parsed JSON (the shell keeps the text; the graph edits a copy). */
 export type ModelDoc = {
@@ -18,9 +18,12 @@ export interface GraphHost {
   select(instance: string | null): void;
   /** The user clicked an outlet: the shell asks the server for its value and shows it. */
   inspectOutlet(instance: string, outlet: string): void;
-  /** Breakpoint and bypass toggles on a box. */
-  setBreakpoint(instance: string, enabled: boolean, remove?: boolean): void;
+  /** Breakpoint and bypass toggles on a box; a condition: pause only when it holds. */
+  setBreakpoint(instance: string, enabled: boolean, remove?: boolean, condition?: Condition | null): void;
   setBypass(instance: string, enabled: boolean): void;
+  /** Ctrl+Z / Ctrl+Shift+Z pressed in the graph: the editor's one history (text and graph). */
+  undo(): void;
+  redo(): void;
   /** Outlets wired to something, so the shell can watch their values for the wires. */
   watchOutlets(outlets: string[]): void;
 }

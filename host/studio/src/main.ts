@@ -271,9 +271,13 @@ class Studio {
         const id = this.send({ type: "inspect", instance, outlet });
         this.pendingInspect.set(id, `${instance}.${outlet}`);
       },
-      setBreakpoint: (instance, enabled, remove) => {
-        this.send(remove ? { type: "breakpoint", instance, enabled, remove } : { type: "breakpoint", instance, enabled });
+      setBreakpoint: (instance, enabled, remove, condition) => {
+        if (remove) this.send({ type: "breakpoint", instance, enabled, remove });
+        else if (condition !== undefined) this.send({ type: "breakpoint", instance, enabled, condition });
+        else this.send({ type: "breakpoint", instance, enabled });
       },
+      undo: () => this.editor.undo(),
+      redo: () => this.editor.redo(),
       setBypass: (instance, enabled) => {
         this.send({ type: "bypass", instance, enabled });
       },

@@ -2,6 +2,7 @@
 // `edit`, which becomes GraphHost.applyEdit) or calls the host. The clipboard of copied
 // components lives here, shared by the keys and the menu.
 import type { GraphHost, ModelDoc } from "../graph_api";
+import type { Condition } from "../protocol";
 import type { GraphModel } from "./model";
 import { UNPLACED_LINE } from "./model";
 import type { RunIndex } from "./overlay";
@@ -84,13 +85,19 @@ export function shift(ctx: CommandContext, box: string, delta: -1 | 1): void {
  */
 export function onKey(
   ctx: CommandContext,
-  e: { key: string; ctrlKey: boolean; metaKey: boolean; altKey: boolean },
+  e: { key: string; ctrlKey: boolean; metaKey: boolean; altKey: boolean; shiftKey?: boolean },
   boxes: readonly string[],
   wires: readonly string[],
   line: string | null,
 ): boolean {
   const mod = e.ctrlKey || e.metaKey;
   const k = e.key.toLowerCase();
+  if (mod && (k === "z" || k === "y")) {
+    // the editor holds the one history of text and graph edits
+    if (k === "y" || e.shiftKey) ctx.host.redo();
+    else ctx.host.undo();
+    return true;
+  }
   if (e.key === "Delete" || e.key === "Backspace") {
     if (boxes.length > 0) remove(ctx, boxes);
     else if (wires.length > 0) disconnect(ctx, wires);
@@ -141,6 +148,32 @@ export function boxMenu(ctx: CommandContext, name: string, rename: () => void): 
         .map((x) => ({ label: x.name, testid: `menu-move-${x.name}`, disabled: !editable, run: () => ctx.edit(edits.moveStep(ctx.doc, name, x.name, null), `move ${name} to ${x.name}`, [name]) })),
     },
     { label: hasBp ? "Remove breakpoint" : "Add breakpoint", testid: "menu-breakpoint", run: () => (hasBp ? ctx.host.setBreakpoint(name, false, true) : ctx.host.setBreakpoint(name, true)) },
+    { label: "Break when…", testid: "menu-break-when", run: () => askCondition(ctx, name) },
     { label: bypassed ? "Stop bypassing" : "Bypass", testid: "menu-bypass", disabled: box.synthetic, run: () => ctx.host.setBypass(name, !bypassed) },
   ];
+}
+
+const CONDITION = /^\s*([^\s.]+\.\S+)\s+(size|value|min|max)\s*(>=|<=|==|!=|>|<)\s*(-?[0-9.eE+-]+)\s*$/;
+
+/**
+ * A conditional breakpoint: pause before `name` runs only when an outlet's value meets a
+ * condition, written "instance.outlet measure op number" (e.g. "sense.pairs size > 0").
+ */
+export function askCondition(ctx: CommandContext, name: string): void {
+  const answer = window.prompt(
+    `Pause before ${name} only when (instance.outlet size|value|min|max op number), e.g. "sense.pairs size > 0"; empty: always`,
+    "",
+  );
+  if (answer === null) return;
+  if (answer.trim() === "") {
+    ctx.host.setBreakpoint(name, true, false, null);
+    return;
+  }
+  const m = CONDITION.exec(answer);
+  if (!m) {
+    window.alert(`"${answer}" is not a condition: write instance.outlet, one of size value min max, one of > >= < <= == !=, then a number`);
+    return;
+  }
+  const condition: Condition = { outlet: m[1]!, measure: m[2] as Condition["measure"], op: m[3] as Condition["op"], value: Number(m[4]) };
+  ctx.host.setBreakpoint(name, true, false, condition);
 }

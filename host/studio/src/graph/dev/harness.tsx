@@ -25,6 +25,8 @@ const host: GraphHost = {
   },
   select: (i) => w.__calls.push(["select", i]),
   inspectOutlet: (i, o) => w.__calls.push(["inspectOutlet", i, o]),
+  undo: () => w.__calls.push(["undo"]),
+  redo: () => w.__calls.push(["redo"]),
   setBreakpoint: (i, e, r) => {
     w.__calls.push(["setBreakpoint", i, e, r]);
     const bps = run.breakpoints.filter((b) => b.instance !== i);
