@@ -1,12 +1,7 @@
 // Checkpoints: the whole state of a run between two frames, in one file written atomically, and
 // the resume that continues from it. Format and decisions:
 // docs/design/0007-checkpoint-and-resume.md.
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -14,6 +9,7 @@
 #include "engine_step.hpp"
 #include "morphomap/clusters/clusters_archive.hpp"
 #include "morphomap/host/checkpoint.hpp"
+#include "morphomap/io/write_atomically.hpp"
 #include "morphomap/topology/serialize.hpp"
 #include "port_archive.hpp"
 
@@ -141,33 +137,6 @@ std::vector<std::string> output_files(const fs::path& dir) {
   return files;
 }
 
-/// write, fsync, rename, fsync the directory: after a crash the file is the old one or the new one.
-void write_atomically(const fs::path& file, const std::string& bytes) {
-  const fs::path tmp = file.string() + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw CheckpointError("cannot write " + tmp.string() + ": " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      throw CheckpointError("cannot write " + tmp.string() + ": " + why);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw CheckpointError("cannot flush " + tmp.string() + " to disk: " + std::strerror(errno));
-  fs::rename(tmp, file);
-  const int dir = ::open(file.parent_path().empty() ? "." : file.parent_path().c_str(),
-                         O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);  // the rename itself; a file system that cannot do it still has the data
-    ::close(dir);
-  }
-}
-
 }  // namespace
 
 CheckpointHeader read_checkpoint_header(const fs::path& run_dir) {
@@ -275,7 +244,11 @@ void Engine::write_checkpoint() {
     w.write_block(state.bytes());
   }
   w.write(output_files(options_.output_dir));
-  write_atomically(options_.output_dir / kCheckpointFile, w.bytes());
+  try {
+    write_atomically(options_.output_dir / kCheckpointFile, w.bytes());
+  } catch (const WriteError& e) {
+    throw CheckpointError(e.what());
+  }
 }
 
 void Engine::resume() {

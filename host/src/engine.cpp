@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine_step.hpp"
+#include "morphomap/io/write_atomically.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap::host {
@@ -406,14 +407,7 @@ void Engine::write_run_report(const std::string& status, const RunError* failure
     for (const auto& [line, ms] : r.line_ms) f["ms"][line] = ms;
     frames.push_back(std::move(f));
   }
-  const auto path = options_.output_dir / "run.json";
-  const auto tmp = options_.output_dir / "run.json.tmp";
-  {
-    std::ofstream out(tmp);
-    out << report.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
+  write_atomically(options_.output_dir / "run.json", report.dump(2) + "\n");
 }
 
 }  // namespace morphomap::host

@@ -331,7 +331,7 @@ TEST(Failure, EveryFrameBeforeTheFailureIsWholeAndTheReportNamesIt) {
   // Thrower ran in the same line, whole too; nothing half-written is left
   for (const auto& e : fs::directory_iterator(dir / "out")) {
     const auto name = e.path().filename().string();
-    EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
+    EXPECT_EQ(name.find(".partial"), std::string::npos) << name;
     if (name == "run.json") continue;
     EXPECT_EQ(read_bytes(e.path()), read_bytes(dir / "ok" / "out" / name)) << name;
   }

@@ -253,7 +253,8 @@ TEST_F(StudioSessionTest, SaveIsAtomicAndKeepsTheOldVersion) {
   EXPECT_EQ(saved["disk_revision"], 1);
   EXPECT_EQ(file_text(file), text);
   EXPECT_EQ(file_text(dir_ / "model.json.bak"), before);
-  EXPECT_FALSE(fs::exists(dir_ / "model.json.tmp"));
+  for (const auto& e : fs::directory_iterator(dir_))  // no temporary left beside the model
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
   session_->poll_file();
   EXPECT_TRUE(page_.of_type("file_changed").empty()) << "our own save is not a change on disk";
 

@@ -1,13 +1,9 @@
 #include "studio/studio_files.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 
-#include <fcntl.h>
-#include <unistd.h>
+#include "morphomap/io/write_atomically.hpp"
 
 namespace morphomap::host::studio {
 
@@ -36,52 +32,19 @@ std::optional<std::string> read_text(const fs::path& file) {
   return text.str();
 }
 
-namespace {
-
-[[noreturn]] void fail(const std::string& what, const fs::path& path) {
-  throw std::runtime_error("cannot " + what + " " + path.string() + ": " + std::strerror(errno));
-}
-
-void write_synced(const fs::path& tmp, const std::string& text) {
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("create", tmp);
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      ::close(fd);
-      fail("write", tmp);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    fail("flush to disk", tmp);
-  }
-  if (::close(fd) != 0) fail("close", tmp);
-}
-
-}  // namespace
-
 fs::path save_atomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  write_synced(tmp, text);
+  // the previous version first, whole, as FILE.bak; then the new one: after a crash between the
+  // two, both files are whole
   fs::path backup;
   std::error_code ec;
   if (fs::exists(file, ec)) {
     backup = file.string() + ".bak";
-    if (std::rename(file.c_str(), backup.c_str()) != 0)
-      fail("keep the previous version as", backup);
+    const auto previous = read_text(file);
+    if (!previous)
+      throw WriteError("cannot read " + file.string() + " to keep it as " + backup.string());
+    write_atomically(backup, *previous);
   }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) fail("rename the saved text to", file);
-  // the renames themselves reach the disk with the folder's entry
-  if (const int dir = ::open(file.parent_path().empty() ? "." : file.parent_path().c_str(),
-                             O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-      dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  write_atomically(file, text);
   return backup;
 }
 

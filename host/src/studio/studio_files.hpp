@@ -15,9 +15,9 @@ bool path_within(const std::filesystem::path& path, const std::filesystem::path&
 /// The file's bytes, or nothing when it cannot be read.
 std::optional<std::string> read_text(const std::filesystem::path& file);
 
-/// Writes FILE.tmp, flushes it to the disk (fsync), renames a previous FILE to FILE.bak, then
-/// FILE.tmp to FILE. Returns the backup's path (empty when there was no previous file). Throws
-/// std::runtime_error saying which step failed.
+/// Keeps a previous FILE as FILE.bak, then writes FILE, each with write_atomically (whole or not
+/// at all). Returns the backup's path (empty when there was no previous file). Throws WriteError
+/// saying which file could not be written.
 std::filesystem::path save_atomically(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace morphomap::host::studio

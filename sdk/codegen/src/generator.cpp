@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "morphomap/io/write_atomically.hpp"
+
 namespace morphomap::codegen {
 
 namespace {
@@ -367,13 +369,7 @@ void write_if_changed(const std::filesystem::path& file, const std::string& text
     }
   }
   std::filesystem::create_directories(file.parent_path());
-  const auto tmp = std::filesystem::path(file.string() + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);
+  write_atomically(file, text);
 }
 
 }  // namespace morphomap::codegen
