@@ -27,41 +27,6 @@ std::string join_diagnostics(const std::string& file, const std::vector<Diagnost
   return out.str();
 }
 
-std::string escape_pointer(const std::string& token) {
-  std::string out;
-  for (char c : token) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
-
-const char* json_kind(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-      return "an integer";
-    case json::value_t::number_float:
-      return "a number";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::object:
-      return "an object";
-    default:
-      return "a value";
-  }
-}
-
 class Checker {
  public:
   explicit Checker(std::vector<Diagnostic>& out) : out_(out) {}
@@ -296,7 +261,7 @@ void Loader::read_inputs() {
 void Loader::read_input(const std::string& key, const json& value) {
   const auto given = input_overrides_.find(key);
   const std::string ptr =
-      given != input_overrides_.end() ? "--input " + key : "/inputs/" + escape_pointer(key);
+      given != input_overrides_.end() ? "--input " + key : pointer_below("/inputs", key);
   if (!value.is_string()) {
     check_.fail(ptr, "expected a file name, got " + value.dump());
     return;
@@ -335,7 +300,7 @@ void Loader::read_frames() {
     return;
   }
   for (const auto& [key, value] : it->items()) {
-    const std::string ptr = "/frames/" + escape_pointer(key);
+    const std::string ptr = pointer_below("/frames", key);
     if (key == "first" || key == "last") {
       if (!value.is_number_integer())
         check_.fail(ptr, "expected an integer frame number, got " + value.dump());
@@ -376,7 +341,7 @@ void Loader::read_components() {
 
 void Loader::read_component(const std::string& name, const json& decl) {
   declared_.insert(name);
-  const std::string ptr = "/components/" + escape_pointer(name);
+  const std::string ptr = pointer_below("/components", name);
   if (!decl.is_object() || !decl.contains("type") || !decl["type"].is_string())
     return;  // the schema said why
   Instance inst;
@@ -395,7 +360,7 @@ void Loader::read_component(const std::string& name, const json& decl) {
       check_.fail(ptr + "/params", "expected an object of parameters");
     } else {
       for (const auto& [pname, pvalue] : params->items()) {
-        const std::string pptr = ptr + "/params/" + escape_pointer(pname);
+        const std::string pptr = pointer_below(ptr + "/params", pname);
         const ParamSpec* ps = spec.param(pname);
         if (!ps)
           check_.fail(pptr, inst.type + " has no parameter '" + pname +
@@ -416,7 +381,7 @@ void Loader::read_lines() {
                 "expected an object of process lines, {\"initial_geometry\": [\"grid\"], ...}");
   } else {
     for (const auto& [line, steps] : it->items())
-      compile_line(steps, "/lines/" + escape_pointer(line), line, declared_, model_.lines[line],
+      compile_line(steps, pointer_below("/lines", line), line, declared_, model_.lines[line],
                    synthetic, problems_);
   }
   for (auto& syn : synthetic) {
@@ -438,7 +403,7 @@ void Loader::read_lines() {
     for (const auto& [name, decl] : it->items())
       if (model_.instances.count(name) && decl.is_object())
         wiring_.push_back({name, decl.value("inputs", json()),
-                           "/components/" + escape_pointer(name) + "/inputs", false});
+                           pointer_below("/components", name) + "/inputs", false});
 }
 
 // connections: "inputs": {"inlet": "instance.outlet"}, checked once every instance is known
@@ -457,7 +422,7 @@ void Loader::connect() {
     }
     for (std::size_t i = 0; i < spec.inlets.size(); ++i)
       if (!mentioned[i] && !spec.inlets[i].optional)
-        check_.fail(w.pointer + "/" + escape_pointer(spec.inlets[i].name),
+        check_.fail(pointer_below(w.pointer, spec.inlets[i].name),
                     "inlet '" + spec.inlets[i].name + "' (" + spec.inlets[i].type + ") of " +
                         inst.type +
                         " is not wired and has no default: wire it to an outlet, "
@@ -468,7 +433,7 @@ void Loader::connect() {
 void Loader::connect_inlet(Instance& inst, const Wiring& w, const std::string& inlet,
                            const json& source, std::vector<bool>& mentioned) {
   const ComponentSpec& spec = inst.component.entry->spec;
-  const std::string iptr = w.exact ? w.pointer : w.pointer + "/" + escape_pointer(inlet);
+  const std::string iptr = w.exact ? w.pointer : pointer_below(w.pointer, inlet);
   const auto inlet_spec = std::find_if(spec.inlets.begin(), spec.inlets.end(),
                                        [&](const PortSpec& p) { return p.name == inlet; });
   if (inlet_spec == spec.inlets.end()) {

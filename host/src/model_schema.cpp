@@ -33,45 +33,10 @@ const ParsedSchema& parsed_schema() {
   return parsed;
 }
 
-std::string escape_token(const std::string& token) {
-  std::string out;
-  for (char c : token) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
-
 std::string to_pointer(const std::vector<std::string>& tokens) {
   std::string out;
-  for (const auto& t : tokens) out += "/" + escape_token(t);
+  for (const auto& t : tokens) out = pointer_below(out, t);
   return out;
-}
-
-std::string kind_of(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-      return "an integer";
-    case json::value_t::number_float:
-      return "a number";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::object:
-      return "an object";
-    default:
-      return "a value";
-  }
 }
 
 std::string kind_name(const std::string& schema_type) {
@@ -88,7 +53,7 @@ std::string kind_name(const std::string& schema_type) {
 std::string shown(const json& v) {
   std::string text = v.dump();
   if (text.size() > 40) text = text.substr(0, 37) + "...";
-  return kind_of(v) + " " + text;
+  return json_kind(v) + (" " + text);
 }
 
 bool matches_type(const json& schema_type, const json& v) {
@@ -283,7 +248,7 @@ class Translator {
       const std::string what = walker_.property_description(nodes, key);
       // the object lacking a key is what the schema rejected, not just the key's place
       rejected_.push_back(pointer);
-      leaf(pointer + "/" + escape_token(key),
+      leaf(pointer_below(pointer, key),
            "missing required key '" + key + "'" + (what.empty() ? "" : ": expected " + what));
     } else if (starts_with(raw, "Object contains a property that could not be validated")) {
       // valijson names only the first stray key of an object: name them all
@@ -291,7 +256,7 @@ class Translator {
       if (value && value->is_object())
         for (const auto& [key, v] : value->items())
           if (std::find(known.begin(), known.end(), key) == known.end())
-            leaf(pointer + "/" + escape_token(key), unknown_key_message(key, known, title(nodes)));
+            leaf(pointer_below(pointer, key), unknown_key_message(key, known, title(nodes)));
     } else if (starts_with(raw, "Value type not permitted")) {
       std::string expected;
       if (const json* t = SchemaWalker::first(nodes, "type")) {
@@ -388,6 +353,32 @@ class Translator {
 };
 
 }  // namespace
+
+std::string pointer_below(const std::string& at, const std::string& key) {
+  return (json::json_pointer(at) / key).to_string();
+}
+
+const char* json_kind(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+      return "an integer";
+    case json::value_t::number_float:
+      return "a number";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    default:
+      return "a value";
+  }
+}
 
 bool pointer_within(const std::string& pointer, const std::string& ancestor) {
   return pointer.compare(0, ancestor.size(), ancestor) == 0 &&

@@ -22,6 +22,12 @@ std::string_view model_schema_text();
 std::vector<Diagnostic> check_model_schema(const nlohmann::json& doc,
                                            std::vector<std::string>* rejected = nullptr);
 
+/// `at` (a JSON pointer) with `key` appended as one token, escaped as RFC 6901 says.
+std::string pointer_below(const std::string& at, const std::string& key);
+
+/// What a JSON value is, for messages: "null", "a boolean", "an integer", "a string", ...
+const char* json_kind(const nlohmann::json& value);
+
 /// True when `pointer` is `ancestor` or lies inside it ("/a/b" is inside "/a", not inside "/ab").
 bool pointer_within(const std::string& pointer, const std::string& ancestor);
 

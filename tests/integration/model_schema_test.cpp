@@ -231,5 +231,20 @@ TEST(ModelSchema, AnotherVersionIsRefusedAloneWithItsNumber) {
   EXPECT_THAT(problems[0].message, HasSubstr("expected an integer"));
 }
 
+TEST(ModelSchema, PointersEscapeSlashAndTildeInNames) {
+  // RFC 6901: '~' is written ~0 and '/' ~1 inside a token, by the schema check and the loader alike
+  const auto problems = problems_of("escaped", R"({
+    "morphomap": 1, "packs": ["core"],
+    "components": {
+      "grid/a": { "type": "core.QuadGrid", "params": { "wid~th": 3 } },
+      "tear": { "type": "core.Unsew", "colour~/": 1 }
+    },
+    "lines": { "initial_geometry": ["grid/a"], "modification": ["tear"] }
+  })");
+  EXPECT_FALSE(messages_at(problems, "/components/grid~1a/params/wid~0th").empty())
+      << listed(problems);
+  EXPECT_FALSE(messages_at(problems, "/components/tear/colour~0~1").empty()) << listed(problems);
+}
+
 }  // namespace
 }  // namespace morphomap::host
