@@ -6,6 +6,7 @@
 
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/io/write_atomically.hpp"
+#include "morphomap/topology/topology_stamp.hpp"
 
 namespace morphomap_pack_core {
 
@@ -19,20 +20,14 @@ class MeshSequence final : public MeshSequenceBase {
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
 
   std::optional<MeshExtraction> extraction_;  // made by the first run, with the run's options
-  morphomap::TopologyEvents seen_{};
-  std::size_t seen_darts_ = 0;
-  const morphomap::GMap* seen_map_ = nullptr;
+  TopologyStamp built_from_;                  // the topology the extraction holds
 };
 
 void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
   const std::string& ext = param.format;
   if (ext != "obj" && ext != "ply" && ext != "off" && ext != "stl")
     throw ComponentError("format '" + ext + "': expected obj, ply, off or stl");
-  const TopologyEvents& events = gmap().events();
-  const bool same_topology = extraction_ && seen_map_ == &gmap() &&
-                             seen_darts_ == gmap().capacity() && events.sews == seen_.sews &&
-                             events.unsews == seen_.unsews &&
-                             events.removed_darts == seen_.removed_darts;
+  const bool same_topology = extraction_ && built_from_.matches(gmap());
   if (!extraction_) {
     MeshExportOptions options;
     options.all_faces = param.all_faces;
@@ -44,9 +39,7 @@ void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /
       extraction.refresh_positions(gmap());
     } else {
       extraction.rebuild(gmap());
-      seen_ = events;
-      seen_darts_ = gmap().capacity();
-      seen_map_ = &gmap();
+      built_from_ = TopologyStamp(gmap());
     }
     char number[32];
     std::snprintf(number, sizeof number, "_%04lld", frame().current);

@@ -6,6 +6,7 @@
 
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/vtk_export.hpp"
+#include "morphomap/topology/topology_stamp.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap_pack_core {
@@ -18,10 +19,8 @@ class VtkSeries final : public VtkSeriesBase {
  private:
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
 
-  std::optional<MeshExtraction> extraction_;  // made by the first run, with the run's options
-  morphomap::TopologyEvents seen_{};
-  std::size_t seen_darts_ = 0;
-  const morphomap::GMap* seen_map_ = nullptr;
+  std::optional<MeshExtraction> extraction_;     // made by the first run, with the run's options
+  TopologyStamp built_from_;                     // the topology the extraction holds
   std::vector<std::int64_t> component_of_dart_;  // per dart: its connected component, by topology
   std::vector<std::pair<long long, double>> written_;  // (frame, time) of every file of this run
   // the arrays of the file being written, reused from frame to frame
@@ -31,11 +30,7 @@ class VtkSeries final : public VtkSeriesBase {
 };
 
 void VtkSeries::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
-  const TopologyEvents& events = gmap().events();
-  const bool same_topology = extraction_ && seen_map_ == &gmap() &&
-                             seen_darts_ == gmap().capacity() && events.sews == seen_.sews &&
-                             events.unsews == seen_.unsews &&
-                             events.removed_darts == seen_.removed_darts;
+  const bool same_topology = extraction_ && built_from_.matches(gmap());
   if (!extraction_) {
     MeshExportOptions options;
     options.all_faces = param.all_faces;
@@ -55,9 +50,7 @@ void VtkSeries::execute(const Params& param, const Inlets& /*in*/, Outlets& /*ou
                              [&](Dart x) { component_of_dart_[x] = component; });
         ++component;
       });
-      seen_ = events;
-      seen_darts_ = gmap().capacity();
-      seen_map_ = &gmap();
+      built_from_ = TopologyStamp(gmap());
     }
   } catch (const MeshExportError& e) {
     throw ComponentError(e.what());
