@@ -10,7 +10,8 @@ target_link_libraries(morphomap_engine
   PRIVATE nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_engine)
 
-add_executable(morphomap src/main.cpp src/scaffold.cpp src/motion_cli.cpp)
+add_executable(morphomap src/main.cpp src/cli_common.cpp src/run_command.cpp src/model_commands.cpp
+  src/scaffold.cpp src/motion_cli.cpp)
 target_link_libraries(morphomap PRIVATE morphomap_engine morphomap_studio CLI11::CLI11 nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap)
 install(TARGETS morphomap EXPORT MorphoMapTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,8 @@
 #include "scaffold.hpp"
 
 #include <fstream>
+#include <iostream>
+#include <memory>
 #include <regex>
 #include <stdexcept>
 
@@ -129,6 +131,29 @@ MORPHOMAP_COMPONENT(@ns@::@Name@)
           written);
   }
   return written;
+}
+
+Subcommand add_new_component_command(CLI::App& app) {
+  auto request = std::make_shared<ScaffoldRequest>();
+  auto* cmd =
+      app.add_subcommand("new-component", "write a spec and a snippet that build and load at once");
+  cmd->add_option("--pack", request->pack, "the pack (lower case)")->required();
+  cmd->add_option("--family", request->family, "sensor, global_clusterer, ..., io")->required();
+  cmd->add_option("--name", request->name, "the component (UpperCamelCase)")->required();
+  cmd->add_option("--format", request->format, "xml or json")->capture_default_str();
+  cmd->add_option("--root", request->root, "the project root (default: here)");
+  return {cmd, [request] {
+            try {
+              for (const auto& f : scaffold_component(*request))
+                std::cout << "wrote " << f.string() << "\n";
+              std::cout << "build the pack, then: morphomap describe " << request->pack << "."
+                        << request->name << "\n";
+              return 0;
+            } catch (const std::exception& e) {
+              std::cerr << "morphomap new-component: " << e.what() << "\n";
+              return 1;
+            }
+          }};
 }
 
 }  // namespace morphomap::host

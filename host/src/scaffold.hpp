@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "subcommand.hpp"
+
 namespace morphomap::host {
 
 struct ScaffoldRequest {
@@ -19,5 +21,8 @@ struct ScaffoldRequest {
 /// it has none (plugins/<pack>/ in a MorphoMap checkout, root/ for a pack of one's own).
 /// Never overwrites a file. Returns the files written; throws std::runtime_error with the reason.
 std::vector<std::filesystem::path> scaffold_component(const ScaffoldRequest& request);
+
+/// The `new-component` subcommand around scaffold_component.
+Subcommand add_new_component_command(CLI::App& app);
 
 }  // namespace morphomap::host

@@ -1,0 +1,121 @@
+#include "model_commands.hpp"
+
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "morphomap/host/model.hpp"
+#include "morphomap/host/model_graph.hpp"
+#include "spec_json.hpp"
+
+namespace morphomap::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ModelArgs {
+  fs::path model_file;
+};
+
+struct ComponentArgs {
+  std::string type;
+  bool as_json = false;
+};
+
+int validate(const ModelArgs& args, const std::vector<fs::path>& plugin_dirs) {
+  return with_exit_codes([&] {
+    const Model model = load_model(args.model_file, load_packs(plugin_dirs, false));
+    std::cout << args.model_file.string() << ": valid (" << model.instances.size()
+              << " component instances, frames " << model.first_frame << ".." << model.last_frame
+              << ")\n";
+    return kOk;
+  });
+}
+
+int graph(const ModelArgs& args, const std::vector<fs::path>& plugin_dirs) {
+  return with_exit_codes([&] {
+    const Model model = load_model(args.model_file, load_packs(plugin_dirs, false));
+    write_dot(model, build_model_graph(model), std::cout);
+    return kOk;
+  });
+}
+
+int components(const ComponentArgs& args, const std::vector<fs::path>& plugin_dirs) {
+  const PackRegistry packs = load_packs(plugin_dirs, false);
+  if (args.as_json) {
+    std::cout << all_specs_json(packs).dump(2) << "\n";
+    return kOk;
+  }
+  for (const auto& [name, pack] : packs.packs())
+    for (const auto& entry : pack->body->components)
+      std::cout << name << "." << entry.spec.name << "  (" << to_string(entry.spec.family) << ")  "
+                << entry.spec.doc << "\n";
+  return kOk;
+}
+
+void print_spec(const ResolvedComponent& resolved) {
+  const ComponentSpec& spec = resolved.entry->spec;
+  std::cout << resolved.pack->name() << "." << spec.name << "  (" << to_string(spec.family)
+            << ", pack " << resolved.pack->name() << " " << resolved.pack->version() << ")\n  "
+            << spec.doc << "\n";
+  for (const auto& p : spec.params)
+    std::cout << "  param  " << p.name << ": " << to_string(p.type) << " = "
+              << to_string(p.default_value) << (p.min ? "  min " + format_number(*p.min) : "")
+              << (p.max ? "  max " + format_number(*p.max) : "") << "  " << p.doc << "\n";
+  for (const auto& p : spec.inlets)
+    std::cout << "  inlet  " << p.name << ": " << p.type << (p.optional ? " (optional)" : "")
+              << "  " << p.doc << "\n";
+  for (const auto& p : spec.outlets)
+    std::cout << "  outlet " << p.name << ": " << p.type << "  " << p.doc << "\n";
+  std::cout << "  reads: " << state_names(spec.reads) << "; writes: " << state_names(spec.writes)
+            << "\n";
+}
+
+int describe(const ComponentArgs& args, const std::vector<fs::path>& plugin_dirs) {
+  const PackRegistry packs = load_packs(plugin_dirs, false);
+  std::string why;
+  const auto resolved = packs.resolve(args.type, &why);
+  if (!resolved.entry) {
+    std::cerr << "morphomap describe: " << why << "\n";
+    return kUsage;
+  }
+  if (args.as_json)
+    std::cout << spec_json(resolved.pack->name(), resolved.entry->spec).dump(2) << "\n";
+  else
+    print_spec(resolved);
+  return kOk;
+}
+
+}  // namespace
+
+std::vector<Subcommand> add_model_commands(CLI::App& app,
+                                           const std::vector<fs::path>& plugin_dirs) {
+  std::vector<Subcommand> out;
+  for (const bool is_graph : {true, false}) {
+    auto args = std::make_shared<ModelArgs>();
+    auto* cmd = is_graph ? app.add_subcommand(
+                               "graph", "print the model's lines and connections as Graphviz dot")
+                         : app.add_subcommand("validate", "check a model without running it");
+    cmd->add_option("model", args->model_file, "the model file (JSON)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    out.push_back({cmd, [args, &plugin_dirs, is_graph] {
+                     return is_graph ? graph(*args, plugin_dirs) : validate(*args, plugin_dirs);
+                   }});
+  }
+  auto list_args = std::make_shared<ComponentArgs>();
+  auto* list = app.add_subcommand("components", "list the components of every loaded pack");
+  list->add_flag("--json", list_args->as_json, "machine-readable output (stable)");
+  out.push_back({list, [list_args, &plugin_dirs] { return components(*list_args, plugin_dirs); }});
+
+  auto one_args = std::make_shared<ComponentArgs>();
+  auto* one = app.add_subcommand("describe", "print the spec of one component");
+  one->add_option("component", one_args->type, "pack.Component")->required();
+  one->add_flag("--json", one_args->as_json, "machine-readable output (stable)");
+  out.push_back({one, [one_args, &plugin_dirs] { return describe(*one_args, plugin_dirs); }});
+  return out;
+}
+
+}  // namespace morphomap::host
