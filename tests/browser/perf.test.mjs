@@ -38,10 +38,10 @@ test("1000 x 1000 quad cloth: the 3D view keeps up with the run", { timeout: 900
   assert.equal(grid.type, "core.QuadGrid");
   const scale = grid.params.width / n;
   grid.params.width = n;
-  grid.params.height = n / 2;
+  grid.params.height = n;
   grid.params.cell_size *= scale;
-  Object.assign(model.components.tear.params, { row: n / 4, grid_width: n, start_frame: 10, edges_per_frame: n / 4 });
-  model.components.wave.params.split_y = (n / 4 + 1) * grid.params.cell_size;  // the torn row's line
+  Object.assign(model.components.tear.params, { row: n / 2, grid_width: n, start_frame: 10, edges_per_frame: n / 4 });
+  model.components.wave.params.split_y = (n / 2 + 1) * grid.params.cell_size;  // the torn row's line
   model.frames.last = 60;
   delete model.components[model.lines.export[0]];
   model.lines.export = [];
