@@ -4,6 +4,9 @@
 find_program(MORPHOMAP_NODE node)
 find_program(MORPHOMAP_CHROMIUM NAMES chromium chromium-browser)
 if(NOT MORPHOMAP_NODE OR NOT MORPHOMAP_CHROMIUM OR NOT TARGET morphomap_studio_assets)
+  if(DEFINED ENV{CI})  # CI must run the browser tests, never pass without them
+    message(FATAL_ERROR "browser tests: node, chromium or the studio's front end missing under CI; cmake/setup-debian.sh installs them")
+  endif()
   message(STATUS "browser tests: node, chromium or the studio's front end missing, not registered")
   return()
 endif()
