@@ -5,7 +5,8 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { copyExample, repoRoot, tempDir, waitInPage, withStudio } from "./studio_harness.mjs";
+import { copyExample, repoRoot, startStudio, tempDir, waitInPage, withStudio } from "./studio_harness.mjs";
+import { withPlainChromium } from "./plain_chromium.mjs";
 
 /** Frame 0 drawn: the page asks for it on opening (one step). */
 async function firstFrame(page, timeoutMs) {
@@ -49,83 +50,98 @@ test("1000 x 1000 quad cloth: the 3D view keeps up with the run", { timeout: 900
   const file = path.join(dir, "cloth1000.model.json");
   fs.writeFileSync(file, JSON.stringify(model, null, 2));
 
-  await withStudio(file, async ({ studio, page, check, pageErrors }) => {
-    await page.goto(studio.url);
-    // opening computes frame 0 (the initial lines on a million quads take a while): then run
-    await waitInPage(page, () => window.__studio && window.__studio.valid && window.__studio.firstFrameMs !== null && window.__studio.status === "paused", undefined, { timeoutMs: 300000, what: "frame 0 shown, paused" });
-    const t0 = Date.now();
-    await page.locator('[data-testid="run"]').click();
-    // sample in the page: frames received and drawn over the run
-    const r = await page.evaluate(async (lastFrame) => {
-      const s = window.__studio;
-      const samples = [];
-      const start = performance.now();
-      let firstAt = null;
-      let firstReceived = 0, firstDrawn = 0;
-      let lastChange = start, lastCounts = "";
-      let lastReceivedAt = start, lastDrawnAt = start;
-      for (;;) {
-        await new Promise((res) => setTimeout(res, 50));
-        const now = performance.now();
-        if (firstAt === null && s.framesReceived > 0) { firstAt = now; firstReceived = s.framesReceived; firstDrawn = s.framesDrawn; }
-        const counts = `${s.framesReceived}/${s.framesDrawn}`;
-        if (counts !== lastCounts) {
-          const [r0, d0] = lastCounts.split("/").map(Number);
-          if (s.framesReceived !== r0) lastReceivedAt = now;
-          if (s.framesDrawn !== d0) lastDrawnAt = now;
-          lastCounts = counts;
-          lastChange = now;
+  // the page has no test driver attached (plain_chromium.mjs: Playwright's would copy every
+  // frame to this process); page errors are collected in the page itself
+  const studio = await startStudio(file);
+  try {
+    await withPlainChromium("about:blank", async (page) => {
+      await page.send("Page.enable");  // for the script below; the Network domain stays off
+      await page.send("Page.addScriptToEvaluateOnNewDocument", { source: `
+        window.__errors = [];
+        addEventListener("error", (e) => window.__errors.push(String(e.message)));
+        addEventListener("unhandledrejection", (e) => window.__errors.push(String(e.reason)));
+        const consoleError = console.error.bind(console);
+        console.error = (...a) => { window.__errors.push(a.map(String).join(" ")); consoleError(...a); };` });
+      await page.send("Page.navigate", { url: studio.url });
+      // opening computes frame 0 (the initial lines on a million quads take a while): then run
+      await page.waitFor(() => window.__studio && window.__studio.valid && window.__studio.firstFrameMs !== null && window.__studio.status === "paused", undefined, { timeoutMs: 300000, what: "frame 0 shown, paused" });
+      const t0 = Date.now();
+      await page.evaluate(() => document.querySelector('[data-testid="run"]').click());
+      // sample in the page: frames received and drawn over the run
+      const r = await page.evaluate(async (lastFrame) => {
+        const s = window.__studio;
+        const samples = [];
+        const start = performance.now();
+        let firstAt = null;
+        let firstReceived = 0, firstDrawn = 0;
+        let lastChange = start, lastCounts = "";
+        let lastReceivedAt = start, lastDrawnAt = start;
+        for (;;) {
+          await new Promise((res) => setTimeout(res, 50));
+          const now = performance.now();
+          if (firstAt === null && s.framesReceived > 0) { firstAt = now; firstReceived = s.framesReceived; firstDrawn = s.framesDrawn; }
+          const counts = `${s.framesReceived}/${s.framesDrawn}`;
+          if (counts !== lastCounts) {
+            const [r0, d0] = lastCounts.split("/").map(Number);
+            if (s.framesReceived !== r0) lastReceivedAt = now;
+            if (s.framesDrawn !== d0) lastDrawnAt = now;
+            lastCounts = counts;
+            lastChange = now;
+          }
+          samples.push([now - start, s.framesReceived, s.framesDrawn]);
+          // the run's end: done (or failed), its last frame in, nothing new for a while
+          if ((s.status === "done" || s.status === "failed") && s.framesDrawn > 0 && now - lastChange > 2000) break;
+          if (now - start > 800000) break;
         }
-        samples.push([now - start, s.framesReceived, s.framesDrawn]);
-        // the run's end: done (or failed), its last frame in, nothing new for a while
-        if ((s.status === "done" || s.status === "failed") && s.framesDrawn > 0 && now - lastChange > 2000) break;
-        if (now - start > 800000) break;
+        const end = Math.max(lastReceivedAt, lastDrawnAt);
+        return { firstAt: firstAt - start, end: end - start, lastFrameSeen: s.lastFrame, lastFrame, received: s.framesReceived, drawn: s.framesDrawn, firstReceived, firstDrawn, status: s.status, stats: s.stats };
+      }, model.frames.last);
+      const span = (r.end - r.firstAt) / 1000;
+      const recvFps = (r.received - r.firstReceived) / span;
+      const drawFps = (r.drawn - r.firstDrawn) / span;
+      const st = r.stats;
+      console.log(`studio perf: 1000 x 1000 quads: ${r.received} frames received, ${r.drawn} drawn; after the first frame ${recvFps.toFixed(2)} fps received, ${drawFps.toFixed(2)} fps drawn over ${span.toFixed(1)} s (run clicked to end ${(Date.now() - t0) / 1000} s, first frame after ${(r.firstAt / 1000).toFixed(1)} s)`);
+      console.log(`studio perf: the last frame received: ${r.lastFrameSeen} (the run's last: ${r.lastFrame})${r.lastFrameSeen === r.lastFrame ? "" : " — the server dropped the final frames' geometry"}`);
+      console.log(`studio perf: page time per drawn frame: upload ${(st.uploadMs / Math.max(1, r.drawn)).toFixed(1)} ms, draw ${(st.drawMs / Math.max(1, st.renders)).toFixed(1)} ms; ${(st.bytesReceived / Math.max(1, r.received) / 1e6).toFixed(1)} MB a frame`);
+      // the view alone: the live frame's positions fed again as positions-only frames at 20 a
+      // second (in the page, no server): how many it draws, and the time each takes
+      const fed = await page.evaluate(async () => {
+        const s = window.__studio, v = s.view3d;
+        const live = v.store.get(s.lastFrame);
+        if (!live) return null;
+        const drawn0 = s.framesDrawn, up0 = v.stats.uploadMs, t0 = performance.now();
+        const n = 60;
+        // two position sets, alternated (the feeding is not what is measured)
+        const sets = [new Float32Array(live.positions), new Float32Array(live.positions)];
+        for (let i = 2; i < sets[1].length; i += 3) sets[1][i] += 0.002;
+        for (let k = 1; k <= n; ++k) {
+          const positions = sets[k % 2];
+          v.receive({ frame: live.frame + k, flags: 0, topologyRevision: 0, vertexCount: live.vertexCount, positions,
+            faceOffsets: null, corners: null, faceCluster: null, facePiece: null, points: null, highlight: null, byteLength: positions.byteLength + 40 });
+          await new Promise((r) => setTimeout(r, 50));
+        }
+        await new Promise((r) => setTimeout(r, 500));
+        const secs = (performance.now() - t0) / 1000;
+        const drawn = s.framesDrawn - drawn0;
+        return { fed: n, drawn, secs, fps: drawn / secs, msPerFrame: (v.stats.uploadMs - up0) / Math.max(1, drawn) };
+      });
+      if (fed) console.log(`studio perf: the view alone at 1000 x 1000: ${fed.drawn} of ${fed.fed} positions-only frames drawn, ${fed.fps.toFixed(1)} fps (fed at 20 fps), ${fed.msPerFrame.toFixed(1)} ms each to update`);
+      if (process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT) {
+        const shot = await page.send("Page.captureScreenshot", { format: "png" });
+        fs.writeFileSync(process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT, Buffer.from(shot.data, "base64"));
       }
-      const end = Math.max(lastReceivedAt, lastDrawnAt);
-      return { firstAt: firstAt - start, end: end - start, lastFrameSeen: s.lastFrame, lastFrame, received: s.framesReceived, drawn: s.framesDrawn, firstReceived, firstDrawn, status: s.status, stats: s.stats };
-    }, model.frames.last);
-    const span = (r.end - r.firstAt) / 1000;
-    const recvFps = (r.received - r.firstReceived) / span;
-    const drawFps = (r.drawn - r.firstDrawn) / span;
-    const st = r.stats;
-    console.log(`studio perf: 1000 x 1000 quads: ${r.received} frames received, ${r.drawn} drawn; after the first frame ${recvFps.toFixed(2)} fps received, ${drawFps.toFixed(2)} fps drawn over ${span.toFixed(1)} s (run clicked to end ${(Date.now() - t0) / 1000} s, first frame after ${(r.firstAt / 1000).toFixed(1)} s)`);
-    console.log(`studio perf: the last frame received: ${r.lastFrameSeen} (the run's last: ${r.lastFrame})${r.lastFrameSeen === r.lastFrame ? "" : " — the server dropped the final frames' geometry"}`);
-    console.log(`studio perf: page time per drawn frame: upload ${(st.uploadMs / Math.max(1, r.drawn)).toFixed(1)} ms, draw ${(st.drawMs / Math.max(1, st.renders)).toFixed(1)} ms; ${(st.bytesReceived / Math.max(1, r.received) / 1e6).toFixed(1)} MB a frame`);
-    // the view alone: the live frame's positions fed again as positions-only frames at 20 a
-    // second (in the page, no server): how many it draws, and the time each takes
-    const fed = await page.evaluate(async () => {
-      const s = window.__studio, v = s.view3d;
-      const live = v.store.get(s.lastFrame);
-      if (!live) return null;
-      const drawn0 = s.framesDrawn, up0 = v.stats.uploadMs, t0 = performance.now();
-      const n = 60;
-      // two position sets, alternated (the feeding is not what is measured)
-      const sets = [new Float32Array(live.positions), new Float32Array(live.positions)];
-      for (let i = 2; i < sets[1].length; i += 3) sets[1][i] += 0.002;
-      for (let k = 1; k <= n; ++k) {
-        const positions = sets[k % 2];
-        v.receive({ frame: live.frame + k, flags: 0, topologyRevision: 0, vertexCount: live.vertexCount, positions,
-          faceOffsets: null, corners: null, faceCluster: null, facePiece: null, points: null, highlight: null, byteLength: positions.byteLength + 40 });
-        await new Promise((r) => setTimeout(r, 50));
-      }
-      await new Promise((r) => setTimeout(r, 500));
-      const secs = (performance.now() - t0) / 1000;
-      const drawn = s.framesDrawn - drawn0;
-      return { fed: n, drawn, secs, fps: drawn / secs, msPerFrame: (v.stats.uploadMs - up0) / Math.max(1, drawn) };
+      assert.equal(r.status, "done");
+      assert.ok(r.drawn >= 2, "frames drawn");
+      // the issue's figure: 10 frames a second or more, received and drawn (the tear's frames
+      // included); a shared machine is reported, not failed, below that (MORPHOMAP_STUDIO_PERF_STRICT=1
+      // makes it an assertion)
+      const meets = recvFps >= 10 && drawFps >= 10;
+      console.log(`studio perf: 10 fps at 1000 x 1000 ${meets ? "met" : "NOT met"}: ${recvFps.toFixed(2)} received, ${drawFps.toFixed(2)} drawn`);
+      if (process.env.MORPHOMAP_STUDIO_PERF_STRICT === "1") assert.ok(meets, "10 fps received and drawn");
+      assert.equal(r.lastFrameSeen, r.lastFrame, "the run's last frame reaches the page");
+      assert.deepEqual(await page.evaluate(() => window.__errors), []);
     });
-    if (fed) console.log(`studio perf: the view alone at 1000 x 1000: ${fed.drawn} of ${fed.fed} positions-only frames drawn, ${fed.fps.toFixed(1)} fps (fed at 20 fps), ${fed.msPerFrame.toFixed(1)} ms each to update`);
-    if (process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT) await page.locator('[data-testid="view3d-canvas"]').screenshot({ path: process.env.MORPHOMAP_STUDIO_PERF_SCREENSHOT });
-    console.log(`studio perf: the server sent ${check.received.frame_done ?? 0} frame_done and ${check.binary} binary frames (${(check.binaryBytes / 1e6).toFixed(0)} MB) in all`);
-    assert.equal(r.status, "done");
-    assert.ok(r.drawn >= 2, "frames drawn");
-    // the issue's figure: 10 frames a second or more, received and drawn (the tear's frames
-    // included); a shared machine is reported, not failed, below that (MORPHOMAP_STUDIO_PERF_STRICT=1
-    // makes it an assertion)
-    const meets = recvFps >= 10 && drawFps >= 10;
-    console.log(`studio perf: 10 fps at 1000 x 1000 ${meets ? "met" : "NOT met"}: ${recvFps.toFixed(2)} received, ${drawFps.toFixed(2)} drawn`);
-    if (process.env.MORPHOMAP_STUDIO_PERF_STRICT === "1") assert.ok(meets, "10 fps received and drawn");
-    assert.equal(r.lastFrameSeen, r.lastFrame, "the run's last frame reaches the page");
-    assert.deepEqual(pageErrors, []);
-    assert.deepEqual(check.violations, []);
-  });
+  } finally {
+    await studio.stop();
+  }
 });
