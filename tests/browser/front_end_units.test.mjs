@@ -1,62 +1,90 @@
 // Units of the studio's front end that need no browser: the binary frame decoder (the layout of
-// docs/design/0016-studio.md), fan triangulation, the frame store's budget and the 3D view's
-// level of detail (a tear stays open). Bundled with esbuild into a temporary module.
-import { test, before } from "node:test";
+// docs/design/0016-studio.md, corner patches included), fan triangulation, the frame store's
+// budget and its patched topologies, and the 3D view's level of detail (a tear stays open).
+// Bundled with esbuild into a temporary module.
+import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { createRequire } from "node:module";
 import { pathToFileURL } from "node:url";
-import { studioDir } from "./studio_harness.mjs";
+import { studioDir, expectedFrameBytes } from "./studio_harness.mjs";
 
 let M;
+let tempDir;
 before(async () => {
   const require = createRequire(path.join(studioDir, "package.json"));
   const esbuild = require("esbuild");
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), "mm-front-units-"));
-  const entry = path.join(dir, "entry.ts");
+  tempDir = fs.mkdtempSync(path.join(os.tmpdir(), "mm-front-units-"));
+  const entry = path.join(tempDir, "entry.ts");
   fs.writeFileSync(entry, ["geometry_frame", "frame_store", "lod"].map((m) => `export * from ${JSON.stringify(path.join(studioDir, "src", m))};`).join("\n"));
-  const out = path.join(dir, "units.mjs");
+  const out = path.join(tempDir, "units.mjs");
   await esbuild.build({ entryPoints: [entry], bundle: true, format: "esm", platform: "neutral", outfile: out, logLevel: "warning" });
   M = await import(pathToFileURL(out).href);
-  fs.rmSync(dir, { recursive: true, force: true });
 });
+after(() => fs.rmSync(tempDir, { recursive: true, force: true }));
 
-/** A W x H quad grid as the server encodes it (flags 1|2, optionally 8 with highlight). */
-function gridFrame(W, H, { frame = 3, cut = -1, highlight = [] } = {}) {
+/**
+ * A W x H quad grid's mesh. A cut at column `cut` is an unsew's result: the quads right of it
+ * use vertices of their own on that line, appended after the grid's (x moved by 0.3).
+ */
+function gridMesh(W, H, { cut = -1 } = {}) {
   const positions = [];
-  const vertex = new Map();
-  const vid = (i, j, side) => {
-    const key = `${i},${j},${side}`;
-    if (!vertex.has(key)) { vertex.set(key, positions.length / 3); positions.push(i + (side ? 0.3 : 0), j, 0); }
-    return vertex.get(key);
-  };
+  for (let j = 0; j <= H; ++j) for (let i = 0; i <= W; ++i) positions.push(i, j, 0);
+  const grid = (i, j) => j * (W + 1) + i;
+  const cutVertex = (j) => (W + 1) * (H + 1) + j;
+  if (cut >= 0) for (let j = 0; j <= H; ++j) positions.push(cut + 0.3, j, 0);
   const offsets = [0], corners = [], cluster = [], piece = [];
   for (let j = 0; j < H; ++j) for (let i = 0; i < W; ++i) {
-    // a cut at column `cut`: the quads right of it use their own vertices on that line
     const side = cut >= 0 && i >= cut ? 1 : 0;
-    const v = (a, b) => vid(a, b, a === cut ? side : 0);
+    const v = (a, b) => (side && a === cut ? cutVertex(b) : grid(a, b));
     corners.push(v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1));
     offsets.push(corners.length);
     cluster.push(i < W / 2 ? 0 : 1);
     piece.push(side);
   }
-  const V = positions.length / 3, F = W * H, C = corners.length, Hn = highlight.length;
-  const flags = 1 | 2 | (Hn ? 8 : 0);
-  const bytes = 40 + 12 * V + 4 * (F + 1) + 4 * C + 8 * F + 4 * Hn;
-  const buf = new ArrayBuffer(bytes);
+  return { positions, offsets, corners, cluster, piece };
+}
+
+/**
+ * A binary frame as the server encodes it: the flags follow from what is given (offsets and
+ * corners: 1, cluster and piece: 2, highlight: 8, base and pairs: 16).
+ */
+function encodeFrame({ frame = 3, revision = 7, positions, faces = 0, offsets, corners, base, pairs, cluster, piece, highlight = [] }) {
+  const V = positions.length / 3, Hn = highlight.length;
+  const F = offsets ? offsets.length - 1 : cluster ? cluster.length : faces;
+  const C = corners ? corners.length : pairs ? pairs.length / 2 : 0;
+  const flags = (offsets ? 1 : 0) | (cluster ? 2 : 0) | (Hn ? 8 : 0) | (pairs ? 16 : 0);
+  const words = [].concat(offsets ? [offsets, corners] : [], pairs ? [[base], pairs] : [], cluster ? [cluster, piece] : [], [highlight]).flat();
+  const buf = new ArrayBuffer(40 + 12 * V + 4 * words.length);
   const dv = new DataView(buf);
   dv.setUint32(0, 0x314d4d46, true); dv.setUint32(4, flags, true); dv.setBigInt64(8, BigInt(frame), true);
-  dv.setUint32(16, V, true); dv.setUint32(20, F, true); dv.setUint32(24, C, true); dv.setUint32(28, 0, true); dv.setUint32(32, Hn, true); dv.setUint32(36, 7, true);
-  let o = 40;
-  new Float32Array(buf, o, 3 * V).set(positions); o += 12 * V;
-  new Uint32Array(buf, o, F + 1).set(offsets); o += 4 * (F + 1);
-  new Uint32Array(buf, o, C).set(corners); o += 4 * C;
-  new Uint32Array(buf, o, F).set(cluster); o += 4 * F;
-  new Uint32Array(buf, o, F).set(piece); o += 4 * F;
-  new Uint32Array(buf, o, Hn).set(highlight);
+  dv.setUint32(16, V, true); dv.setUint32(20, F, true); dv.setUint32(24, C, true); dv.setUint32(28, 0, true); dv.setUint32(32, Hn, true); dv.setUint32(36, revision, true);
+  new Float32Array(buf, 40, 3 * V).set(positions);
+  new Uint32Array(buf, 40 + 12 * V, words.length).set(words);
   return buf;
+}
+
+/** A W x H quad grid as the server encodes it (flags 1|2, optionally 8 with highlight). */
+function gridFrame(W, H, { frame = 3, cut = -1, highlight = [] } = {}) {
+  return encodeFrame({ frame, ...gridMesh(W, H, { cut }), highlight });
+}
+
+/** The pairs (corner, vertex) that turn corners `from` into `to`. */
+function cornerPatch(from, to) {
+  const pairs = [];
+  for (let i = 0; i < to.length; ++i) if (from[i] !== to[i]) pairs.push(i, to[i]);
+  return pairs;
+}
+
+/** fn() with console.error collected instead of printed. */
+function collectingErrors(fn) {
+  const errors = [];
+  const consoleError = console.error;
+  console.error = (...a) => errors.push(a.map(String).join(" "));
+  try { fn(); } finally { console.error = consoleError; }
+  return errors;
 }
 
 test("the binary frame decodes with zero-copy views", () => {
@@ -74,6 +102,91 @@ test("the binary frame decodes with zero-copy views", () => {
   assert.throws(() => M.decodeGeometryFrame(buf.slice(0, 100)), /layout needs/);
   const bad = buf.slice(0); new DataView(bad).setUint32(0, 1, true);
   assert.throws(() => M.decodeGeometryFrame(bad), /magic/);
+  const longer = new Uint8Array(buf.byteLength + 4); longer.set(new Uint8Array(buf));
+  assert.throws(() => M.decodeGeometryFrame(longer.buffer), /header says/);
+});
+
+test("a corner patch and colours without connectivity decode", () => {
+  const { positions, cluster, piece } = gridMesh(3, 2, { cut: 1 });
+  const patch = encodeFrame({ frame: 6, revision: 9, positions, faces: 6, base: 8, pairs: [1, 12, 6, 13], highlight: [2] });
+  assert.equal(expectedFrameBytes(Buffer.from(patch)), patch.byteLength, "the harness's layout agrees");
+  const g = M.decodeGeometryFrame(patch);
+  assert.equal(g.flags, 16 | 8);
+  assert.equal(g.faceCount, 6);
+  assert.equal(g.topologyRevision, 9);
+  assert.equal(g.patchBase, 8);
+  assert.deepEqual([...g.patchPairs], [1, 12, 6, 13]);
+  assert.equal(g.faceOffsets, null);
+  assert.equal(g.corners, null);
+  assert.deepEqual([...g.highlight], [2]);
+
+  const colours = encodeFrame({ frame: 7, positions, cluster, piece });
+  assert.equal(expectedFrameBytes(Buffer.from(colours)), colours.byteLength);
+  const c = M.decodeGeometryFrame(colours);
+  assert.equal(c.flags, 2);
+  assert.equal(c.faceOffsets, null);
+  assert.deepEqual([...c.faceCluster], cluster);
+  assert.deepEqual([...c.facePiece], piece);
+  assert.equal(c.patchPairs, null);
+
+  const both = patch.slice(0); new DataView(both).setUint32(4, 16 | 1, true);
+  assert.throws(() => M.decodeGeometryFrame(both), /both full connectivity and a corner patch/);
+  const offsetsOff = gridFrame(2, 2); // 9 vertices, 4 quads: the last face offset says 15 of the 16 corners
+  new DataView(offsetsOff).setUint32(40 + 12 * 9 + 4 * 4, 15, true);
+  assert.throws(() => M.decodeGeometryFrame(offsetsOff), /face offsets run from 0 to 15, not 0 to 16 corners/);
+});
+
+test("a corner patch applied by the store gives the corners of the patched connectivity", () => {
+  const W = 6, H = 4, cut = 3;
+  const whole = gridMesh(W, H), torn = gridMesh(W, H, { cut });
+  const store = new M.FrameStore();
+  const first = store.add(M.decodeGeometryFrame(encodeFrame({ frame: 0, revision: 7, ...whole })));
+  const firstCorners = first.topology.corners.slice();
+  const pairs = cornerPatch(whole.corners, torn.corners);
+  assert.ok(pairs.length > 0 && pairs.length / 2 < torn.corners.length / 4, "a patch is a few corners");
+  const patchFrame = encodeFrame({ frame: 1, revision: 8, positions: torn.positions, faces: W * H, base: 7, pairs });
+  const patched = store.add(M.decodeGeometryFrame(patchFrame));
+  const full = M.decodeGeometryFrame(encodeFrame({ frame: 1, revision: 8, ...torn }));
+  assert.deepEqual([...patched.topology.corners], [...full.corners]);
+  assert.equal(patched.topology.revision, 8);
+  assert.equal(patched.topology.faceOffsets, first.topology.faceOffsets, "the faces are shared");
+  assert.deepEqual([...patched.topology.faceCluster], whole.cluster, "without colours in the patch, the previous ones");
+  assert.notEqual(patched.topology.serial, first.topology.serial);
+  assert.deepEqual([...first.topology.corners], [...firstCorners], "the older frame keeps its own corners");
+  assert.deepEqual([...store.get(0).topology.corners], [...firstCorners]);
+  assert.equal(patched.bytes, patchFrame.byteLength + 4 * torn.corners.length, "the stored frame counts the corners it owns");
+  // a patch with its colours takes them; one applied again from a newer revision still fits (cumulative, absolute)
+  const recoloured = store.add(M.decodeGeometryFrame(encodeFrame({ frame: 2, revision: 9, positions: torn.positions, base: 7, pairs, cluster: torn.piece, piece: torn.piece })));
+  assert.deepEqual([...recoloured.topology.corners], [...full.corners]);
+  assert.deepEqual([...recoloured.topology.faceCluster], torn.piece);
+  // then a positions-only frame keeps the topology as it is
+  const moved = store.add(M.decodeGeometryFrame(encodeFrame({ frame: 3, revision: 9, positions: torn.positions })));
+  assert.equal(moved.topology, recoloured.topology);
+});
+
+test("a patch the page's connectivity is too old for is refused, the old topology kept", () => {
+  const whole = gridMesh(4, 2), torn = gridMesh(4, 2, { cut: 2 });
+  const pairs = cornerPatch(whole.corners, torn.corners);
+  const patchFrame = (base) => M.decodeGeometryFrame(encodeFrame({ frame: 1, revision: 12, positions: torn.positions, faces: 8, base, pairs }));
+  const empty = new M.FrameStore();
+  const noTopology = collectingErrors(() => empty.add(patchFrame(7)));
+  assert.equal(empty.topology, null);
+  assert.match(noTopology.join("\n"), /corner patch .*not applied .*no connectivity/);
+
+  const store = new M.FrameStore();
+  const first = store.add(M.decodeGeometryFrame(encodeFrame({ frame: 0, revision: 7, ...whole })));
+  const before = first.topology.corners.slice();
+  let stale;
+  const errors = collectingErrors(() => { stale = store.add(patchFrame(9)); });
+  assert.equal(errors.length, 1);
+  assert.match(errors[0], /revision 7, older than the patch's base/);
+  assert.equal(store.topology, first.topology);
+  assert.equal(stale.topology, first.topology);
+  assert.deepEqual([...first.topology.corners], [...before]);
+  // and one that names a corner past the connectivity's
+  const wrong = collectingErrors(() => store.add(M.decodeGeometryFrame(encodeFrame({ frame: 2, revision: 12, positions: torn.positions, faces: 8, base: 7, pairs: [1000, 0] }))));
+  assert.match(wrong.join("\n"), /sets corner 1000 of 32/);
+  assert.equal(store.topology, first.topology);
 });
 
 test("polygons triangulate as fans, with their faces", () => {
@@ -118,3 +231,4 @@ test("the level of detail reduces a large grid and keeps a tear open", () => {
     if (sideOf(lod.clusterOf[v]) !== side(v)) assert.fail(`vertex ${v} at x=${g.positions[3 * v]} clustered across the tear`);
   }
 });
+

@@ -95,7 +95,8 @@ export function expectedFrameBytes(buf) {
   const V = buf.readUInt32LE(16), F = buf.readUInt32LE(20), C = buf.readUInt32LE(24), P = buf.readUInt32LE(28), H = buf.readUInt32LE(32);
   let n = 40 + 12 * V;
   if (flags & 1) n += 4 * (F + 1) + 4 * C;
-  if (flags & 2) n += 8 * F;
+  if (flags & 16) n += 4 + 8 * C; // a corner patch: its base revision, then C pairs
+  if (flags & 2) n += 8 * F; // with or without connectivity: F faces either way
   if (flags & 4) n += 12 * P;
   if (flags & 8) n += 4 * H;
   return n;

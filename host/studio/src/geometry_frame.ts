@@ -6,6 +6,7 @@ export const FLAG_CONNECTIVITY = 1;
 export const FLAG_COLOURS = 2;
 export const FLAG_POINTS = 4;
 export const FLAG_HIGHLIGHT = 8;
+export const FLAG_CORNER_PATCH = 16;
 const HEADER_BYTES = 40;
 export const NO_CLUSTER = 0xffffffff;
 
@@ -14,9 +15,15 @@ export interface GeometryFrame {
   flags: number;
   topologyRevision: number;
   vertexCount: number;
+  /** F: the faces of the connectivity, the colours or the patch (0 without any) */
+  faceCount: number;
   positions: Float32Array; // 3V
   faceOffsets: Uint32Array | null; // F+1
   corners: Uint32Array | null; // C vertex indices
+  /** with a corner patch: the revision from which on the patch applies */
+  patchBase: number | null;
+  /** with a corner patch: K pairs (corner index, vertex index), set corner to vertex */
+  patchPairs: Uint32Array | null; // 2K
   faceCluster: Uint32Array | null; // F
   facePiece: Uint32Array | null; // F
   points: Float32Array | null; // 3P
@@ -41,27 +48,41 @@ export function decodeGeometryFrame(buffer: ArrayBuffer): GeometryFrame {
   const H = head.getUint32(32, true);
   const topologyRevision = head.getUint32(36, true);
 
+  const hasConnectivity = (flags & FLAG_CONNECTIVITY) !== 0;
+  const hasPatch = (flags & FLAG_CORNER_PATCH) !== 0;
+  const hasColours = (flags & FLAG_COLOURS) !== 0;
+  if (hasConnectivity && hasPatch) throw new FrameDecodeError(`frame ${frame}: flags ${flags} carry both full connectivity and a corner patch`);
+  if (!hasConnectivity && !hasPatch && !hasColours && F !== 0) throw new FrameDecodeError(`frame ${frame}: ${F} faces but neither connectivity, a patch nor colours`);
+  if (!hasConnectivity && !hasPatch && C !== 0) throw new FrameDecodeError(`frame ${frame}: ${C} corners but neither connectivity nor a patch`);
+
   let offset = HEADER_BYTES;
+  const layoutBytes = HEADER_BYTES + 4 * (3 * V + (hasConnectivity ? F + 1 + C : 0) + (hasPatch ? 1 + 2 * C : 0) + (hasColours ? 2 * F : 0) +
+    ((flags & FLAG_POINTS) !== 0 ? 3 * P : 0) + ((flags & FLAG_HIGHLIGHT) !== 0 ? H : 0));
+  if (layoutBytes > buffer.byteLength) throw new FrameDecodeError(`frame ${frame}: ${buffer.byteLength} bytes, layout needs at least ${layoutBytes}`);
+  if (layoutBytes < buffer.byteLength) throw new FrameDecodeError(`frame ${frame}: ${buffer.byteLength} bytes, its header says ${layoutBytes}`);
   const take = <T extends Float32Array | Uint32Array>(make: (b: ArrayBuffer, o: number, n: number) => T, n: number): T => {
-    const end = offset + n * 4;
-    if (end > buffer.byteLength) throw new FrameDecodeError(`frame ${frame}: ${buffer.byteLength} bytes, layout needs at least ${end}`);
     const view = make(buffer, offset, n);
-    offset = end;
+    offset += n * 4;
     return view;
   };
   const f32 = (b: ArrayBuffer, o: number, n: number) => new Float32Array(b, o, n);
   const u32 = (b: ArrayBuffer, o: number, n: number) => new Uint32Array(b, o, n);
 
   const positions = take(f32, 3 * V);
-  const hasConnectivity = (flags & FLAG_CONNECTIVITY) !== 0;
   const faceOffsets = hasConnectivity ? take(u32, F + 1) : null;
   const corners = hasConnectivity ? take(u32, C) : null;
-  const hasColours = (flags & FLAG_COLOURS) !== 0;
+  // the two ends are enough to catch a header and arrays that disagree; the rest is the server's
+  if (faceOffsets && (faceOffsets[0] !== 0 || faceOffsets[F] !== C)) throw new FrameDecodeError(`frame ${frame}: face offsets run from ${faceOffsets[0]} to ${faceOffsets[F]}, not 0 to ${C} corners`);
+  const patchBase = hasPatch ? take(u32, 1)[0]! : null;
+  const patchPairs = hasPatch ? take(u32, 2 * C) : null;
   const faceCluster = hasColours ? take(u32, F) : null;
   const facePiece = hasColours ? take(u32, F) : null;
   const points = (flags & FLAG_POINTS) !== 0 ? take(f32, 3 * P) : null;
   const highlight = (flags & FLAG_HIGHLIGHT) !== 0 ? take(u32, H) : null;
-  return { frame, flags, topologyRevision, vertexCount: V, positions, faceOffsets, corners, faceCluster, facePiece, points, highlight, byteLength: buffer.byteLength };
+  return {
+    frame, flags, topologyRevision, vertexCount: V, faceCount: F, positions, faceOffsets, corners, patchBase, patchPairs,
+    faceCluster, facePiece, points, highlight, byteLength: buffer.byteLength,
+  };
 }
 
 /** The face each triangle of triangulateFans comes from. */
