@@ -1,7 +1,8 @@
 // Units of the studio's front end that need no browser: the binary frame decoder (the layout of
 // docs/design/0016-studio.md, corner patches included), fan triangulation, the frame store's
-// budget and its patched topologies, and the 3D view's level of detail (a tear stays open).
-// Bundled with esbuild into a temporary module.
+// budget and its patched topologies, the 3D view's level of detail (a tear stays open) and its
+// worker (run in a Node worker thread standing in for the page's Web Worker). Bundled with
+// esbuild into temporary modules.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
@@ -9,19 +10,27 @@ import os from "node:os";
 import path from "node:path";
 import { createRequire } from "node:module";
 import { pathToFileURL } from "node:url";
+import { Worker } from "node:worker_threads";
 import { studioDir, expectedFrameBytes } from "./studio_harness.mjs";
 
 let M;
+let workerFile;
 let tempDir;
 before(async () => {
   const require = createRequire(path.join(studioDir, "package.json"));
   const esbuild = require("esbuild");
   tempDir = fs.mkdtempSync(path.join(os.tmpdir(), "mm-front-units-"));
   const entry = path.join(tempDir, "entry.ts");
-  fs.writeFileSync(entry, ["geometry_frame", "frame_store", "lod"].map((m) => `export * from ${JSON.stringify(path.join(studioDir, "src", m))};`).join("\n"));
+  fs.writeFileSync(entry, ["geometry_frame", "frame_store", "lod", "lod_builder"].map((m) => `export * from ${JSON.stringify(path.join(studioDir, "src", m))};`).join("\n"));
   const out = path.join(tempDir, "units.mjs");
   await esbuild.build({ entryPoints: [entry], bundle: true, format: "esm", platform: "neutral", outfile: out, logLevel: "warning" });
   M = await import(pathToFileURL(out).href);
+  // the worker as built for the page, with a worker thread's port standing in for `self`
+  workerFile = path.join(tempDir, "lod_worker.mjs");
+  await esbuild.build({
+    entryPoints: [path.join(studioDir, "src/lod_worker.ts")], bundle: true, format: "esm", platform: "neutral", outfile: workerFile, logLevel: "warning",
+    banner: { js: 'import { parentPort } from "node:worker_threads"; const self = { postMessage: (m, t) => parentPort.postMessage(m, t) }; parentPort.on("message", (data) => self.onmessage({ data }));' },
+  });
 });
 after(() => fs.rmSync(tempDir, { recursive: true, force: true }));
 
@@ -232,3 +241,68 @@ test("the level of detail reduces a large grid and keeps a tear open", () => {
   }
 });
 
+/** A Node worker thread running the bundled lod_worker, in the shape LodBuilder drives. */
+function nodeLodWorker(file) {
+  const thread = new Worker(file);
+  const like = {
+    onmessage: null, onerror: null,
+    postMessage: (job, transfer) => thread.postMessage(job, transfer),
+    terminate: () => thread.terminate(),
+  };
+  thread.on("message", (data) => like.onmessage?.({ data }));
+  thread.on("error", (e) => like.onerror?.(e));
+  return like;
+}
+
+test("the worker builds the same level of detail as buildLod does on the main thread", async () => {
+  const W = 120, H = 90;
+  const g = M.decodeGeometryFrame(gridFrame(W, H, { cut: 40 }));
+  const triangles = M.triangulateFans(g.faceOffsets, g.corners);
+  const expected = M.buildLod(g.vertexCount, g.positions, g.faceOffsets, g.corners, triangles, 800);
+  let worker;
+  const built = await new Promise((resolve, reject) => {
+    const builder = new M.LodBuilder((build, context) => resolve({ build, context }), () => (worker = nodeLodWorker(workerFile)));
+    builder.request({ vertexCount: g.vertexCount, positions: g.positions, faceOffsets: g.faceOffsets, corners: g.corners, targetClusters: 800 }, "grid");
+    setTimeout(() => reject(new Error("no build from the worker in 20 s")), 20000).unref();
+  });
+  await worker.terminate();
+  assert.equal(built.context, "grid");
+  assert.equal(built.build.error, null);
+  assert.equal(built.build.triangles, W * H * 2);
+  assert.deepEqual([...built.build.reps], [...expected.reps]);
+  assert.deepEqual([...built.build.index], [...expected.index]);
+  assert.deepEqual([...built.build.clusterOf], [...expected.clusterOf]);
+  // each representative takes the colour of a face it is a corner of
+  const faceOf = M.vertexFaces(g.vertexCount, g.faceOffsets, g.corners);
+  assert.deepEqual([...built.build.repFace], [...expected.reps].map((r) => faceOf[r]));
+  assert.equal(g.positions.length, 3 * g.vertexCount, "the page's arrays are not the ones transferred");
+});
+
+test("the level-of-detail builder keeps one build in flight and only the newest request waiting", async () => {
+  const posted = [];
+  const fake = { onmessage: null, onerror: null, postMessage: (job) => posted.push(job), terminate: () => {} };
+  const done = [];
+  const builder = new M.LodBuilder((build, context) => done.push(context), () => fake);
+  const mesh = M.decodeGeometryFrame(gridFrame(4, 4));
+  const input = { vertexCount: mesh.vertexCount, positions: mesh.positions, faceOffsets: mesh.faceOffsets, corners: mesh.corners, targetClusters: 4 };
+  for (const name of ["a", "b", "c"]) builder.request(input, name);
+  assert.equal(posted.length, 1, "one in flight");
+  assert.notEqual(posted[0].input.corners, mesh.corners, "a copy is posted");
+  assert.ok(builder.busy);
+  const reply = (job) => fake.onmessage({ data: { ticket: job.ticket, build: M.lodOfMesh(job.input) } });
+  reply(posted[0]);
+  assert.equal(posted.length, 2, "the newest waiting one is sent next");
+  reply(posted[1]);
+  assert.deepEqual(done, ["a", "c"], "b was replaced by c before it started");
+  assert.ok(!builder.busy);
+
+  // a worker that cannot start: the builds go on, on the main thread, and the console says so
+  let fallback;
+  const errors = collectingErrors(() => {
+    fallback = new M.LodBuilder((build, context) => done.push(context), () => { throw new Error("no workers here"); });
+    fallback.request(input, "d");
+  });
+  assert.match(errors.join("\n"), /level-of-detail worker failed .*no workers here/);
+  await new Promise((r) => setTimeout(r, 20));
+  assert.deepEqual(done, ["a", "c", "d"]);
+});

@@ -95,12 +95,17 @@ export function triangleFaces(faceOffsets: Uint32Array, triangleCount: number): 
   return out;
 }
 
+/** How many triangles triangulateFans makes of these faces (without making them). */
+export function fanTriangleCount(faceOffsets: Uint32Array): number {
+  let triangles = 0;
+  for (let f = 0; f + 1 < faceOffsets.length; ++f) triangles += Math.max(0, faceOffsets[f + 1]! - faceOffsets[f]! - 2);
+  return triangles;
+}
+
 /** Polygons (face offsets + corners) triangulated as fans: three vertex indices per triangle. */
 export function triangulateFans(faceOffsets: Uint32Array, corners: Uint32Array): Uint32Array {
   const faces = faceOffsets.length - 1;
-  let triangles = 0;
-  for (let f = 0; f < faces; ++f) triangles += Math.max(0, faceOffsets[f + 1]! - faceOffsets[f]! - 2);
-  const out = new Uint32Array(triangles * 3);
+  const out = new Uint32Array(fanTriangleCount(faceOffsets) * 3);
   let k = 0;
   for (let f = 0; f < faces; ++f) {
     const a = faceOffsets[f]!;
@@ -110,6 +115,20 @@ export function triangulateFans(faceOffsets: Uint32Array, corners: Uint32Array):
       out[k++] = first;
       out[k++] = corners[i]!;
       out[k++] = corners[i + 1]!;
+    }
+  }
+  return out;
+}
+
+export const NO_FACE = 0xffffffff;
+
+/** For each vertex, the last face with a corner at it (NO_FACE: none): the face whose colour it takes when vertices are shared. */
+export function vertexFaces(vertexCount: number, faceOffsets: Uint32Array, corners: Uint32Array): Uint32Array {
+  const out = new Uint32Array(vertexCount).fill(NO_FACE);
+  for (let f = 0; f + 1 < faceOffsets.length; ++f) {
+    for (let i = faceOffsets[f]!, e = faceOffsets[f + 1]!; i < e; ++i) {
+      const v = corners[i]!;
+      if (v < vertexCount) out[v] = f;
     }
   }
   return out;

@@ -2,8 +2,10 @@
 // interactive rate (SwiftShader in headless Chromium draws about 0.5 M triangles a second): the
 // vertices in one cell of a regular grid are grouped when the mesh's EDGES join them (so a tear,
 // which leaves no edge across it, stays open), each group drawn at one representative vertex, and
-// the triangles between three different groups kept. Built once per connectivity; each frame only
-// the representatives' positions are gathered.
+// the triangles between three different groups kept. Built once per connectivity (lodOfMesh, in
+// a worker: lod_worker.ts); each frame only the representatives' positions are gathered.
+
+import { triangulateFans, vertexFaces } from "./geometry_frame";
 
 export interface Lod {
   /** representative (original) vertex of each cluster */
@@ -100,4 +102,44 @@ export function gatherPositions(positions: Float32Array, from: Uint32Array, out:
     out[3 * i + 1] = positions[v + 1]!;
     out[3 * i + 2] = positions[v + 2]!;
   }
+}
+
+/** What a level of detail is built from; a worker is given copies of its own. */
+export interface LodInput {
+  vertexCount: number;
+  positions: Float32Array;
+  faceOffsets: Uint32Array;
+  corners: Uint32Array;
+  targetClusters: number;
+}
+
+export interface LodOfMesh extends Lod {
+  /** the face whose colour each representative takes (NO_FACE: none), so recolouring is O(reps) */
+  repFace: Uint32Array;
+  /** triangles of the full mesh */
+  triangles: number;
+  /** why the level of detail is empty (a corner names a vertex past V), else null */
+  error: string | null;
+  /** time taken to build it */
+  ms: number;
+}
+
+/** A mesh's fans triangulated and reduced (buildLod), with each representative's face. */
+export function lodOfMesh(input: LodInput): LodOfMesh {
+  const t0 = performance.now();
+  const { vertexCount: V, positions, faceOffsets, corners } = input;
+  const triangles = triangulateFans(faceOffsets, corners);
+  let error: string | null = null;
+  for (let i = 0; i < triangles.length; ++i) {
+    if (triangles[i]! >= V) {
+      error = `frame connectivity names vertex ${triangles[i]} of ${V}`;
+      break;
+    }
+  }
+  const lod = error === null ? buildLod(V, positions, faceOffsets, corners, triangles, input.targetClusters)
+    : { reps: new Uint32Array(0), index: new Uint32Array(0), clusterOf: new Uint32Array(V) };
+  const faceOf = vertexFaces(V, faceOffsets, corners);
+  const repFace = new Uint32Array(lod.reps.length);
+  for (let i = 0; i < repFace.length; ++i) repFace[i] = faceOf[lod.reps[i]!]!;
+  return { ...lod, repFace, triangles: triangles.length / 3, error, ms: performance.now() - t0 };
 }

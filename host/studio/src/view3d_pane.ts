@@ -1,22 +1,47 @@
 // The 3D view: the current frame's mesh (three.js), an orbit camera, colour by cluster, piece or
 // plain, the AFS points and the last modification's vertices as overlays, and a slider over the
-// frames computed so far. Renders on demand only.
+// frames computed so far. Renders on demand only. A large mesh's level of detail is built in a
+// worker (lod_builder.ts): meanwhile the previous one is drawn, so frames keep coming and showing.
 
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { GeometryFrame } from "./geometry_frame";
-import { triangleFaces, triangulateFans } from "./geometry_frame";
+import { fanTriangleCount, NO_CLUSTER, NO_FACE, triangleFaces, triangulateFans, vertexFaces } from "./geometry_frame";
 import { FrameStore, type StoredFrame, type Topology } from "./frame_store";
 import { paletteColour } from "./palette";
 import { flatMaterial } from "./mesh_material";
 import { el } from "./dom";
-import { buildLod, gatherPositions, type Lod } from "./lod";
+import { gatherPositions, type LodOfMesh } from "./lod";
+import { LodBuilder } from "./lod_builder";
 
 /** Above this many triangles the view draws a level of detail (unless "full detail" is asked). */
 const LOD_TRIANGLES = 200_000;
 const LOD_TARGET_TRIANGLES = 24_000;
 
 export type ColourMode = "cluster" | "piece" | "plain";
+
+/**
+ * How the shown connectivity is drawn: not at all (none yet, or its first level of detail is
+ * being built); every triangle with its own corners (small meshes: exact face colours); a level
+ * of detail; every triangle, indexed ("full detail").
+ */
+type Drawing = "nothing" | "exact" | "lod" | "full";
+
+/** The connectivity a level of detail is asked for; `seq` orders the requests. */
+interface LodRequest {
+  topology: Topology;
+  vertexCount: number;
+  seq: number;
+}
+
+interface InstalledLod {
+  build: LodOfMesh;
+  request: LodRequest;
+  /** the highest representative: the frames it can be drawn with have more vertices */
+  maxRep: number;
+  /** its triangles, one attribute for as long as it is drawn (one buffer uploaded once) */
+  index: THREE.BufferAttribute;
+}
 
 export interface View3dStats {
   framesReceived: number;
@@ -25,9 +50,14 @@ export interface View3dStats {
   firstFrameMs: number | null;
   renders: number;
   bytesReceived: number;
+  /** main-thread time taking new connectivity in (triangulating, copying for the worker) */
   topologyMs: number;
+  /** main-thread time putting frames into the geometry (topologyMs included) */
   uploadMs: number;
   drawMs: number;
+  /** levels of detail built, and the time they took (in the worker) */
+  lodBuilds: number;
+  lodMs: number;
 }
 
 const BACKGROUND = 0x1d1f24;
@@ -35,7 +65,7 @@ const BACKGROUND = 0x1d1f24;
 export class View3dPane {
   readonly stats: View3dStats = {
     framesReceived: 0, framesDrawn: 0, lastFrame: -1, firstFrameMs: null, renders: 0,
-    bytesReceived: 0, topologyMs: 0, uploadMs: 0, drawMs: 0,
+    bytesReceived: 0, topologyMs: 0, uploadMs: 0, drawMs: 0, lodBuilds: 0, lodMs: 0,
   };
   readonly store = new FrameStore();
   private renderer: THREE.WebGLRenderer | null = null;
@@ -51,19 +81,30 @@ export class View3dPane {
   private highlightGeometry = new THREE.BufferGeometry();
   private highlight = new THREE.Points(this.highlightGeometry, new THREE.PointsMaterial({ color: 0xff2bd6, size: 5, sizeAttenuation: false }));
   private colourMode: ColourMode = "cluster";
-  private shownTopologySerial = -1;
+  /** the connectivity drawn (its corners array: a new one exactly when it changed) */
+  private shownCorners: Uint32Array | null = null;
+  private shownTopology: Topology | null = null;
   private shownColourKey = "";
   private shownVertexCount = -1;
+  private drawing: Drawing = "nothing";
   private pending: StoredFrame | null = null;
   private shown: StoredFrame | null = null;
   private live: StoredFrame | null = null;
   private pendingIsLive = false;
+  /** the live frame was put in while its level of detail was being built: it counts as drawn once that is shown */
+  private liveAwaitingLod = false;
   private followLive = true;
   private fitted = false;
-  private lod: Lod | null = null;
+  private readonly lodBuilder = new LodBuilder<LodRequest>((build, request) => this.lodBuilt(build, request));
+  /** the level of detail drawn, and the newest one asked for */
+  private lod: InstalledLod | null = null;
+  private lodWanted: LodRequest | null = null;
+  private lodRequests = 0;
   /** the vertex each drawn position is taken from (null: all vertices, in place) */
   private gather: Uint32Array | null = null;
   private triangleFace: Uint32Array | null = null;
+  /** "full detail": the face whose colour each vertex takes, made when first coloured */
+  private fullVertexFace: Uint32Array | null = null;
   private detail: "auto" | "full" = "auto";
   private readonly detailNote: HTMLElement;
   private frameRequested = false;
@@ -85,9 +126,8 @@ export class View3dPane {
     this.showHighlight = checkbox(bar, "last change", "highlight the vertices of the cells the last modification selected or created", true, () => this.refreshOverlays());
     const full = checkbox(bar, "full detail", "draw every triangle of a large mesh (slow in a software renderer); otherwise a level of detail above 200,000 triangles", false, () => {
       this.detail = full.checked ? "full" : "auto";
-      this.shownTopologySerial = -1;
-      if (this.shown) this.pending = this.shown;
-      this.requestRender();
+      this.shownCorners = null;
+      this.redrawShown();
     });
     const fit = bar.appendChild(el("button", { title: "fit the camera to the mesh" }, "fit"));
     fit.onclick = () => this.fitCamera();
@@ -154,7 +194,16 @@ export class View3dPane {
   setColourMode(mode: ColourMode): void {
     this.colourMode = mode;
     this.shownColourKey = "";
-    if (this.shown) this.pending = this.shown;
+    this.redrawShown();
+  }
+
+  /** The shown frame again (a new colouring or level of detail): not a newly drawn frame, unless it waited for its level of detail. */
+  private redrawShown(): void {
+    if (!this.pending && this.shown) {
+      this.pending = this.shown;
+      this.pendingIsLive = this.liveAwaitingLod && this.shown === this.live;
+    }
+    this.liveAwaitingLod = false;
     this.requestRender();
   }
 
@@ -200,92 +249,158 @@ export class View3dPane {
       this.stats.uploadMs += performance.now() - t0;
       newLiveFrame = this.pendingIsLive;
       this.pending = null;
+      this.pendingIsLive = false;
     }
     const t1 = performance.now();
     r.render(this.scene, this.camera);
     this.stats.drawMs += performance.now() - t1;
     this.stats.renders++;
-    if (newLiveFrame) {
+    if (newLiveFrame && this.drawing === "lod" && !this.lod) this.liveAwaitingLod = true;
+    else if (newLiveFrame) {
       this.stats.framesDrawn++;
       if (this.stats.firstFrameMs === null) this.stats.firstFrameMs = performance.now();
     }
   }
 
   /**
-   * Puts a stored frame into the geometry. Three ways to draw, chosen per connectivity:
+   * Puts a stored frame into the geometry. Four ways to draw (Drawing), chosen per connectivity:
    * - up to LOD_TRIANGLES triangles: every triangle with its own corners (exact face colours);
    *   each frame the corners' positions are gathered from the frame's vertices;
-   * - more, "auto": a level of detail (lod.ts), its representatives' positions gathered;
+   * - more, "auto": a level of detail (lod.ts, built in a worker), its representatives'
+   *   positions gathered; nothing until the first one is built;
    * - more, "full detail": indexed triangles, the positions copied in place.
-   * The attribute's array is reused (needsUpdate) while its size is unchanged.
+   * The attribute's array is reused (needsUpdate) while its size is unchanged, so a frame of
+   * positions only costs as much as the vertices drawn.
    */
   private apply(f: StoredFrame): void {
     const g = this.geometry;
     const V = f.vertexCount;
     const topo = f.topology;
-    if (!topo || topo.serial !== this.shownTopologySerial || V !== this.shownVertexCount) this.rebuildTopology(topo, V, f.positions);
+    if ((topo?.corners ?? null) !== this.shownCorners || V !== this.shownVertexCount) this.takeConnectivity(topo, V, f.positions);
+    this.shownTopology = topo;
+    if (this.drawing === "lod") this.useInstalledLod();
     const gather = this.gather;
-    const drawn = gather ? gather.length : V;
-    let pos = g.getAttribute("position") as THREE.BufferAttribute | undefined;
-    if (!pos || pos.count !== drawn) {
-      pos = new THREE.BufferAttribute(new Float32Array(3 * drawn), 3);
-      pos.setUsage(THREE.DynamicDrawUsage);
-      g.setAttribute("position", pos);
+    const visible = this.drawing !== "nothing" && !(this.drawing === "lod" && !this.lod);
+    if (visible) {
+      const drawn = gather ? gather.length : V;
+      let pos = g.getAttribute("position") as THREE.BufferAttribute | undefined;
+      if (!pos || pos.count !== drawn) {
+        pos = new THREE.BufferAttribute(new Float32Array(3 * drawn), 3);
+        pos.setUsage(THREE.DynamicDrawUsage);
+        g.setAttribute("position", pos);
+      }
+      const array = pos.array as Float32Array;
+      if (gather) gatherPositions(f.positions, gather, array);
+      else array.set(f.positions.subarray(0, 3 * V));
+      pos.needsUpdate = true;
+      const colourKey = `${this.colourMode}:${topo?.serial}:${this.lod?.request.seq}`;
+      if (colourKey !== this.shownColourKey) {
+        this.applyColours(topo, V);
+        this.shownColourKey = colourKey;
+      }
     }
-    const array = pos.array as Float32Array;
-    if (gather) gatherPositions(f.positions, gather, array);
-    else array.set(f.positions.subarray(0, 3 * V));
-    pos.needsUpdate = true;
-    const colourKey = `${this.colourMode}:${this.shownTopologySerial}:${drawn}`;
-    if (colourKey !== this.shownColourKey) {
-      this.applyColours(topo, V);
-      this.shownColourKey = colourKey;
-    }
-    g.setDrawRange(0, topo ? Infinity : 0);
+    g.setDrawRange(0, visible ? Infinity : 0);
     this.shown = f;
     this.refreshOverlays();
     this.frameLabel.textContent = `frame ${f.frame}${f === this.live ? " (live)" : ""}`;
-    if (!this.fitted && V > 0) {
+    if (!this.fitted && visible && V > 0) {
       this.fitCamera();
       this.fitted = true;
     }
   }
 
-  /** A new connectivity: the triangles (fans), and a level of detail when there are too many. */
-  private rebuildTopology(topo: Topology | null, V: number, positions: Float32Array): void {
+  /** A new connectivity: the triangles (fans), or a level of detail asked for when there are too many. */
+  private takeConnectivity(topo: Topology | null, V: number, positions: Float32Array): void {
     const g = this.geometry;
-    this.shownTopologySerial = topo?.serial ?? -1;
+    this.shownCorners = topo?.corners ?? null;
     this.shownVertexCount = V;
     this.shownColourKey = "";
-    this.lod = null;
     this.gather = null;
     this.triangleFace = null;
-    this.detailNote.textContent = "";
+    this.fullVertexFace = null;
+    this.lodWanted = null;
+    this.setDetailNote("");
     g.setIndex(null);
-    if (!topo) return;
+    if (!topo) {
+      this.drawing = "nothing";
+      return;
+    }
     const t0 = performance.now();
-    let index = triangulateFans(topo.faceOffsets, topo.corners);
-    for (let i = 0; i < index.length; ++i) {
-      if (index[i]! >= V) {
-        console.error(`studio: frame connectivity names vertex ${index[i]} of ${V}`);
-        index = new Uint32Array(0);
-        break;
+    const triangles = fanTriangleCount(topo.faceOffsets);
+    if (triangles > LOD_TRIANGLES && this.detail === "auto") {
+      this.drawing = "lod";
+      const request: LodRequest = { topology: topo, vertexCount: V, seq: ++this.lodRequests };
+      this.lodWanted = request;
+      // the level of detail drawn so far goes on being drawn while the new one is built, with
+      // this frame's positions, when its representatives are vertices of the same faces
+      if (this.lod && !this.lodFits(this.lod, topo, V)) this.lod = null;
+      this.lodBuilder.request({ vertexCount: V, positions, faceOffsets: topo.faceOffsets, corners: topo.corners, targetClusters: LOD_TARGET_TRIANGLES / 2 }, request);
+    } else {
+      let index = triangulateFans(topo.faceOffsets, topo.corners);
+      for (let i = 0; i < index.length; ++i) {
+        if (index[i]! >= V) {
+          console.error(`studio: frame connectivity names vertex ${index[i]} of ${V}`);
+          index = new Uint32Array(0);
+          break;
+        }
+      }
+      if (index.length / 3 <= LOD_TRIANGLES) {
+        this.drawing = "exact";
+        this.gather = index;
+        this.triangleFace = triangleFaces(topo.faceOffsets, index.length / 3);
+      } else {
+        this.drawing = "full";
+        g.setIndex(new THREE.BufferAttribute(index, 1));
       }
     }
-    const triangles = index.length / 3;
-    if (triangles <= LOD_TRIANGLES) {
-      this.gather = index;
-      this.triangleFace = triangleFaces(topo.faceOffsets, triangles);
-    } else if (this.detail === "auto") {
-      const lod = buildLod(V, positions, topo.faceOffsets, topo.corners, index, LOD_TARGET_TRIANGLES / 2);
-      this.lod = lod;
-      this.gather = lod.reps;
-      g.setIndex(new THREE.BufferAttribute(lod.index, 1));
-      this.detailNote.textContent = `level of detail: ${(lod.index.length / 3).toLocaleString("en")} of ${triangles.toLocaleString("en")} triangles`;
-    } else {
-      g.setIndex(new THREE.BufferAttribute(index, 1));
-    }
     this.stats.topologyMs += performance.now() - t0;
+  }
+
+  /** Whether a level of detail can be drawn with frames of this connectivity: the same faces, and its representatives among the vertices. */
+  private lodFits(lod: InstalledLod, topo: Topology, V: number): boolean {
+    return lod.maxRep < V && sameFaces(lod.request.topology.faceOffsets, topo.faceOffsets);
+  }
+
+  /** The installed level of detail into the geometry (when it is not there yet), and the note that says what is drawn. */
+  private useInstalledLod(): void {
+    const lod = this.lod;
+    const g = this.geometry;
+    if ((g.getIndex() ?? null) !== (lod?.index ?? null)) {
+      g.setIndex(lod?.index ?? null);
+      this.gather = lod ? lod.build.reps : null;
+      this.shownColourKey = "";
+    }
+    if (!lod) {
+      this.setDetailNote("building level of detail…");
+      return;
+    }
+    const updating = this.lodWanted && this.lodWanted !== lod.request ? " (a newer one is being built)" : "";
+    this.setDetailNote(`level of detail: ${(lod.build.index.length / 3).toLocaleString("en")} of ${lod.build.triangles.toLocaleString("en")} triangles${updating}`);
+  }
+
+  /**
+   * A level of detail from the worker: drawn when it is the newest asked for, or newer than the
+   * one drawn and fitting the shown faces (a run that changes connectivity every frame, faster
+   * than builds take, still sees them).
+   */
+  private lodBuilt(build: LodOfMesh, request: LodRequest): void {
+    this.stats.lodBuilds++;
+    this.stats.lodMs += build.ms;
+    if (build.error) console.error(`studio: ${build.error}`);
+    const shown = this.shownTopology;
+    if (this.drawing !== "lod" || !shown) return;
+    let maxRep = -1;
+    for (let i = 0; i < build.reps.length; ++i) maxRep = Math.max(maxRep, build.reps[i]!);
+    const candidate: InstalledLod = { build, request, maxRep, index: new THREE.BufferAttribute(build.index, 1) };
+    const newest = request === this.lodWanted;
+    if (newest || ((this.lod?.request.seq ?? 0) < request.seq && this.lodFits(candidate, shown, this.shownVertexCount))) {
+      this.lod = candidate;
+      this.redrawShown();
+    }
+  }
+
+  private setDetailNote(text: string): void {
+    if (this.detailNote.textContent !== text) this.detailNote.textContent = text;
   }
 
   private applyColours(topo: Topology | null, V: number): void {
@@ -296,40 +411,25 @@ export class View3dPane {
       return;
     }
     let drawn: Float32Array;
-    if (this.triangleFace) {
+    if (this.drawing === "exact" && this.triangleFace) {
       // every triangle its own corners: the exact colour of its face
       const tf = this.triangleFace;
       drawn = new Float32Array(9 * tf.length);
       for (let t = 0; t < tf.length; ++t) {
-        const c = paletteColour(ids[tf[t]!] ?? 0xffffffff);
+        const c = paletteColour(ids[tf[t]!] ?? NO_CLUSTER);
         for (let k = 9 * t; k < 9 * t + 9; k += 3) {
           drawn[k] = c[0];
           drawn[k + 1] = c[1];
           drawn[k + 2] = c[2];
         }
       }
+    } else if (this.drawing === "lod" && this.lod) {
+      // each representative's face was found by the worker: as many colours as representatives
+      drawn = faceColours(ids, this.lod.build.repFace);
     } else {
       // shared vertices: a vertex takes the colour of one of its faces
-      const colours = new Float32Array(3 * V).fill(0.5);
-      const { faceOffsets, corners } = topo;
-      const F = faceOffsets.length - 1;
-      for (let f = 0; f < F; ++f) {
-        const c = paletteColour(ids[f]!);
-        const r = c[0], gg = c[1], b = c[2];
-        for (let i = faceOffsets[f]!, e = faceOffsets[f + 1]!; i < e; ++i) {
-          const v = corners[i]!;
-          if (v < V) {
-            colours[3 * v] = r;
-            colours[3 * v + 1] = gg;
-            colours[3 * v + 2] = b;
-          }
-        }
-      }
-      drawn = colours;
-      if (this.lod) {
-        drawn = new Float32Array(3 * this.lod.reps.length);
-        gatherPositions(colours, this.lod.reps, drawn);
-      }
+      this.fullVertexFace ??= vertexFaces(V, topo.faceOffsets, topo.corners);
+      drawn = faceColours(ids, this.fullVertexFace);
     }
     this.geometry.setAttribute("color", new THREE.BufferAttribute(drawn, 3));
     this.mesh.material = this.colourMaterial;
@@ -363,7 +463,7 @@ export class View3dPane {
     if (variant === "small") this.renderer!.setSize(100, 100);
     if (variant === "full") {
       this.detail = "full";
-      this.shownTopologySerial = -1;
+      this.shownCorners = null;
       if (this.shown) this.apply(this.shown);
     }
     const t0 = performance.now();
@@ -407,14 +507,16 @@ export class View3dPane {
   }
 
   /**
-   * Compiles the mesh's shader without waiting for it (KHR_parallel_shader_compile when there),
-   * so a software renderer compiles while the server computes the first frame instead of after.
+   * Compiles the shaders of the mesh and of both overlays without waiting for them
+   * (KHR_parallel_shader_compile when there), so a software renderer compiles while the server
+   * computes the first frame instead of when one is first drawn: a run's first highlighted
+   * vertices would otherwise stall the view for a few hundred milliseconds.
    */
   warmUp(): void {
     const r = this.renderer;
     if (!r || this.warmed) return;
     this.warmed = true;
-    r.compileAsync(this.mesh, this.camera).catch(() => {});
+    r.compileAsync(this.scene, this.camera).catch(() => {});
   }
   private warmed = false;
 }
@@ -426,4 +528,26 @@ function checkbox(parent: HTMLElement, label: string, title: string, checked: bo
   box.onchange = onChange;
   l.appendChild(document.createTextNode(label));
   return box;
+}
+
+/** The faces' palette colours at the drawn vertices, by the face each takes its colour from (NO_FACE: grey). */
+function faceColours(ids: Uint32Array, faceOf: Uint32Array): Float32Array {
+  const out = new Float32Array(3 * faceOf.length).fill(0.5);
+  for (let i = 0; i < faceOf.length; ++i) {
+    const f = faceOf[i]!;
+    if (f === NO_FACE) continue;
+    const c = paletteColour(ids[f] ?? NO_CLUSTER);
+    out[3 * i] = c[0];
+    out[3 * i + 1] = c[1];
+    out[3 * i + 2] = c[2];
+  }
+  return out;
+}
+
+/** The same faces: one array (a patch or a colour change keeps it), or equal offsets (the server resent them whole). */
+function sameFaces(a: Uint32Array, b: Uint32Array): boolean {
+  if (a === b) return true;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; ++i) if (a[i] !== b[i]) return false;
+  return true;
 }
