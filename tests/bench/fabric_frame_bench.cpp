@@ -161,7 +161,7 @@ void FabricFrame_Model(benchmark::State& state) {
   mesh.rebuild(map);
   const auto first_tear_start = Clock::now();
   engine.step();
-  mesh.update(map, std::any_cast<const Cells&>(engine.outlet("tear", "created").value).darts);
+  mesh.update(map);
   const double first_tear_ms = ms_between(first_tear_start, Clock::now());
 
   Totals totals;
@@ -169,8 +169,7 @@ void FabricFrame_Model(benchmark::State& state) {
     const auto start = Clock::now();
     engine.step();
     const auto geometry_start = Clock::now();
-    const auto& created = std::any_cast<const Cells&>(engine.outlet("tear", "created").value);
-    mesh.update(map, created.darts);
+    mesh.update(map);
     benchmark::DoNotOptimize(mesh.positions().data());
     const auto end = Clock::now();
     totals.frame_ms += ms_between(start, end);

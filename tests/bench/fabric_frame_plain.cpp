@@ -128,7 +128,7 @@ LineTimes PlainFabric::frame(std::uint32_t f) {
   animate(f);
   t.animation = ms_since(start);
   start = Clock::now();
-  mesh_.update(map_, created_);
+  mesh_.update(map_);
   t.geometry = ms_since(start);
   return t;
 }

@@ -96,7 +96,7 @@ std::string run_bytes(int threads, const std::string& name) {
     if (mesh.face_count() == 0)
       mesh.rebuild(map);
     else
-      mesh.update(map, created.darts);
+      mesh.update(map);
     append_bytes(bytes, mesh.positions().data(), mesh.positions().size());
     append_bytes(bytes, mesh.corners().data(), mesh.corners().size());
     torn += std::any_cast<const Darts&>(engine.outlet("tear", "unsewn").value).size();
@@ -151,11 +151,10 @@ TEST(ParallelFrames, TheBenchmarksPlainFunctionMakesTheModelsFrames) {
   for (std::uint32_t f = 0; engine.step(); ++f) {
     plain.frame(f);
     const GMap& map = *engine.state().gmap;
-    const auto& created = std::any_cast<const Cells&>(engine.outlet("tear", "created").value);
     if (f == 0)
       mesh.rebuild(map);
     else
-      mesh.update(map, created.darts);
+      mesh.update(map);
     ASSERT_EQ(map.capacity(), plain.map().capacity());
     ASSERT_EQ(map.events().unsews, plain.map().events().unsews) << "frame " << f;
     const auto same = [](auto a, auto b) {

@@ -169,8 +169,8 @@ TEST(FlatMesh, UpdateAfterUnsewsEqualsARebuildAndCornersAreTheCornerDartsVertice
   for (const auto& [stride, phase] : {std::pair{37u, 2u}, std::pair{11u, 5u}}) {
     grid.tear(stride, phase);
     ASSERT_FALSE(grid.created_vertices.empty());
-    updated.update(grid.map, grid.created_vertices);
-    EXPECT_GT(updated.updated_corners(), 0u);
+    EXPECT_TRUE(updated.update(grid.map)) << "unsews only: patched, not rebuilt";
+    EXPECT_GT(updated.updated_corners().size(), 0u);
     FlatMesh fresh;
     fresh.rebuild(grid.map);
     // the same faces (by their smallest dart; a torn-off piece may be walked the other way round

@@ -21,9 +21,9 @@ void FlatMesh::rebuild(const GMap& map) {
   geometry_detail::require_positions<MeshExportError>(map, "flat mesh");
   orient_and_collect(map);
   capacity_ = map.capacity();
-  events_ = map.events();
+  mark_ = map.journal_mark();
   built_ = true;
-  updated_corners_ = corners_.size();
+  updated_slots_.clear();
   refresh_positions(map);
 }
 
@@ -96,28 +96,37 @@ std::uint32_t FlatMesh::slot_of(const GMap& map, Dart d) const {
   return s != kNoSlot ? s : corner_slot_[map.alpha(1, d)];
 }
 
-void FlatMesh::update(const GMap& map, std::span<const Dart> created_vertices) {
-  const TopologyEvents& events = map.events();
-  if (!built_ || map.capacity() != capacity_ || map.dimension() != 2 ||
-      events.sews != events_.sews || events.removed_darts != events_.removed_darts) {
+// An alpha_2 unsew keeps every face and its corners and splits vertices only: the first piece of a
+// split vertex keeps its id, the other pieces get new ones, and each piece holds an end of a
+// broken link. So the corners to look at are those of the vertices of the broken links' ends.
+bool FlatMesh::update(const GMap& map) {
+  const auto changes = built_ && map.dimension() == 2 && map.capacity() == capacity_
+                           ? map.changes_since(mark_)
+                           : std::nullopt;
+  const bool only_unsews =
+      changes && std::all_of(changes->begin(), changes->end(),
+                             [](const LinkChange& c) { return !c.linked && c.alpha == 2; });
+  if (!only_unsews) {
     rebuild(map);
-    return;
+    return false;
   }
-  // an unsew leaves the first piece of a split vertex its id: only the darts of the created
-  // vertex cells changed vertex
-  updated_corners_ = 0;
-  for (const Dart v : created_vertices) {
-    if (!map.is_alive(v))
-      throw MeshExportError("flat mesh: dart " + std::to_string(v) + " is not in the map");
-    foreach_dart_of_cell(map, kVertex, v, [&](Dart z) {
+  updated_slots_.clear();
+  auto patch_vertex = [&](Dart end) {
+    if (!map.is_alive(end)) return;
+    foreach_dart_of_cell(map, kVertex, end, [&](Dart z) {
       const std::uint32_t s = slot_of(map, z);
       if (s == kNoSlot || corners_[s] == map.cell_id(kVertex, z)) return;
       corners_[s] = map.cell_id(kVertex, z);
-      ++updated_corners_;
+      updated_slots_.push_back(s);
     });
+  };
+  for (const LinkChange& c : *changes) {
+    patch_vertex(c.a);
+    patch_vertex(c.b);
   }
-  events_ = events;
+  mark_ = map.journal_mark();
   refresh_positions(map);
+  return true;
 }
 
 void FlatMesh::refresh_positions(const GMap& map) {

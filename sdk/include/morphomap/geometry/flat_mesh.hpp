@@ -6,8 +6,8 @@
 // allows it; mesh vertex i is vertex cell i (an id no live dart carries is a vertex no face uses),
 // so a seam that an unsew opened shows as separate vertices and no index remapping is needed.
 // MeshExtraction (mesh_export.hpp) builds an OpenMesh mesh for files; this is the flat, per-frame
-// counterpart: after a batch of unsews, update() rewrites only the corners of the vertex cells
-// they created; copying positions is data-parallel.
+// counterpart: after a batch of unsews, update() rewrites only the corners the unsews moved to a
+// new vertex (it reads them off the map's change journal); copying positions is data-parallel.
 
 #include <cstdint>
 #include <span>
@@ -24,10 +24,11 @@ class FlatMesh {
   /// Faces, corners and positions from a 2-map with the vertex "position" attribute; throws
   /// MeshExportError (mesh_export.hpp) otherwise. Faces whose darts do not close are left out.
   void rebuild(const GMap& map);
-  /// After unsews (no dart added or removed, no sew since the last rebuild): the corners of the
-  /// vertex cells the unsews created, given by one dart each (core.Unsew's `created`), get their
-  /// new ids, then positions are copied. Falls back to rebuild() after any other change.
-  void update(const GMap& map, std::span<const Dart> created_vertices);
+  /// After alpha_2 unsews only (the change journal says which links broke since the last
+  /// rebuild or update): the corners around the unlinked darts get their vertices' new ids, then
+  /// positions are copied. Rebuilds after any other change, or when the journal cannot tell.
+  /// Returns true when it patched rather than rebuilt.
+  bool update(const GMap& map);
   /// Positions only (the topology is the one of the last rebuild or update).
   void refresh_positions(const GMap& map);
 
@@ -39,8 +40,9 @@ class FlatMesh {
   /// Face f's first corner dart; corner k is (alpha_1 alpha_0)^k of it.
   std::span<const Dart> face_darts() const { return face_darts_; }
   std::size_t face_count() const { return face_darts_.size(); }
-  /// Corners rewritten by the last update().
-  std::size_t updated_corners() const { return updated_corners_; }
+  /// The corner slots (indices into corners()) the last update() rewrote, each once; after a
+  /// rebuild, empty (every corner is new).
+  std::span<const std::uint32_t> updated_corners() const { return updated_slots_; }
 
  private:
   void orient_and_collect(const GMap& map);
@@ -53,8 +55,8 @@ class FlatMesh {
   std::vector<std::int8_t> sign_;           // per dart, while orienting
   std::vector<Dart> queue_;
   std::size_t capacity_ = 0;
-  TopologyEvents events_{};
-  std::size_t updated_corners_ = 0;
+  JournalMark mark_{};
+  std::vector<std::uint32_t> updated_slots_;
   bool built_ = false;
 };
 
