@@ -341,26 +341,36 @@ TEST(StudioServerBigGrid, StreamsAMillionVerticesOverTheSocket) {
 }  // namespace morphomap::host::studio
 
 // A slow page: frames pile up while one is being written. The newest frame always stays queued,
-// and a frame without faces keeps the frame with faces it needs before it.
-TEST(StudioOutgoingQueue, KeepsTheNewestFrameAndTheFacesItNeeds) {
+// and a frame replaces only the unsent frames whose content it covers: a full connectivity
+// stands alone, a (cumulative) corner patch covers an older patch, colours stay until a frame with
+// colours replaces them.
+TEST(StudioOutgoingQueue, KeepsTheNewestFrameAndTheConnectivityAndColoursItNeeds) {
+  using morphomap::host::studio::FrameContent;
   using morphomap::host::studio::OutgoingQueue;
+  using Connectivity = FrameContent::Connectivity;
   const auto frame = [](const char* name) { return std::make_shared<const std::string>(name); };
   const auto binaries = [](const OutgoingQueue& q) {
     std::string out;
     for (const auto& m : q.messages()) out += m.binary ? *m.bytes + " " : "text ";
     return out;
   };
+  const FrameContent positions{}, full{Connectivity::full, true}, patch{Connectivity::patch, false},
+      colours{Connectivity::none, true}, patch_colours{Connectivity::patch, true};
   OutgoingQueue q;
-  q.push_binary(frame("f0+faces"), true);
+  q.push_binary(frame("f0+full"), full);
   ASSERT_NE(q.start_sending(), nullptr);  // f0 is on the wire: never replaced
-  EXPECT_EQ(q.push_binary(frame("f1"), false), 0u);
+  EXPECT_EQ(q.push_binary(frame("f1"), positions), 0u);
   q.push_text("frame_done 2");
-  EXPECT_EQ(q.push_binary(frame("f2"), false), 1u);  // f1 skipped
-  EXPECT_EQ(binaries(q), "f0+faces text f2 ");
-  EXPECT_EQ(q.push_binary(frame("f3+faces"), true), 1u);  // faces stand alone
-  EXPECT_EQ(q.push_binary(frame("f4"), false), 0u);       // needs f3's faces
-  EXPECT_EQ(q.push_binary(frame("f5"), false), 1u);
-  EXPECT_EQ(binaries(q), "f0+faces text f3+faces f5 ");
+  EXPECT_EQ(q.push_binary(frame("f2"), positions), 1u);  // f1 skipped
+  EXPECT_EQ(binaries(q), "f0+full text f2 ");
+  EXPECT_EQ(q.push_binary(frame("f3+full"), full), 1u);  // a full connectivity stands alone
+  EXPECT_EQ(q.push_binary(frame("f4"), positions), 0u);  // the page needs f3's faces
+  EXPECT_EQ(q.push_binary(frame("f5+patch"), patch), 1u);
+  EXPECT_EQ(q.push_binary(frame("f6+patch"), patch), 1u);      // cumulative: f5's patch is in it
+  EXPECT_EQ(q.push_binary(frame("f7+colours"), colours), 0u);  // a patch is not in it
+  EXPECT_EQ(binaries(q), "f0+full text f3+full f6+patch f7+colours ");
+  EXPECT_EQ(q.push_binary(frame("f8+patch+colours"), patch_colours), 2u);
+  EXPECT_EQ(binaries(q), "f0+full text f3+full f8+patch+colours ");
   EXPECT_TRUE(q.sent());
   const auto* next = q.start_sending();
   ASSERT_NE(next, nullptr);

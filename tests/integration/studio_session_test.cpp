@@ -162,7 +162,8 @@ TEST_F(StudioSessionTest, RunToTheEndStreamsEveryFrame) {
   // the same run by a reference engine, for positions and counts
   const Model model = load_model(dir_ / "model.json", test::studio_packs());
   Engine reference(model, RunOptions(dir_ / "reference"));
-  std::uint32_t revision = 0;
+  test::PageGeometry held;
+  int patches = 0, full = 0;
   for (int f = 0; f < kFabricFrames; ++f) {
     SCOPED_TRACE("frame " + std::to_string(f));
     ASSERT_TRUE(reference.step());
@@ -172,47 +173,55 @@ TEST_F(StudioSessionTest, RunToTheEndStreamsEveryFrame) {
     EXPECT_EQ(g.frame, f);
     EXPECT_EQ(done[f]["frame"], f);
     const bool tore = done[f]["events"]["unsews"].get<int>() > 0;
-    const bool faces = (g.flags & 1) != 0;
-    if (f == 0 || tore) {
-      EXPECT_TRUE(faces) << "the topology changed: faces must travel";
+    const bool connectivity = (g.flags & (1 | 16)) != 0;
+    if (f == 0) {
+      EXPECT_TRUE(g.flags & 1) << "the first frame carries all the faces";
     }
     if (f > 0) {
-      EXPECT_EQ(faces, g.revision != revision) << "faces travel when the revision changes";
+      EXPECT_EQ(connectivity, g.revision != held.revision)
+          << "connectivity travels when the revision changes";
     }
-    EXPECT_EQ(page_.with_connectivity[f], faces);
-    revision = g.revision;
+    if (tore && f > 0) {
+      EXPECT_TRUE(g.flags & 16) << "a tear of a page's connectivity travels as a corner patch";
+    }
+    patches += (g.flags & 16) != 0;
+    full += (g.flags & 1) != 0;
+    using Connectivity = FrameContent::Connectivity;
+    EXPECT_EQ(page_.contents[f].connectivity, (g.flags & 1)    ? Connectivity::full
+                                              : (g.flags & 16) ? Connectivity::patch
+                                                               : Connectivity::none);
+    EXPECT_EQ(page_.contents[f].colours, (g.flags & 2) != 0);
+    ASSERT_EQ(held.apply(g), "");
     const auto expected = vertex_positions(*reference.state().gmap);
     ASSERT_EQ(g.V, expected.size());
     for (std::size_t v = 0; v < expected.size(); v += 7)
       for (int k = 0; k < 3; ++k) ASSERT_EQ(g.positions[3 * v + k], expected[v][k]);
-    if (!faces) continue;
-    ASSERT_EQ(g.offsets.size(), g.F + 1);
-    EXPECT_EQ(g.offsets.front(), 0u);
-    EXPECT_EQ(g.offsets.back(), g.C);
-    EXPECT_TRUE(std::is_sorted(g.offsets.begin(), g.offsets.end()));
-    EXPECT_TRUE(
-        std::all_of(g.corners.begin(), g.corners.end(), [&](std::uint32_t c) { return c < g.V; }));
-    const std::set<std::uint32_t> pieces(g.piece.begin(), g.piece.end());
+    ASSERT_EQ(held.offsets.size(), held.piece.size() + 1);
+    EXPECT_EQ(held.offsets.front(), 0u);
+    EXPECT_EQ(held.offsets.back(), held.corners.size());
+    EXPECT_TRUE(std::is_sorted(held.offsets.begin(), held.offsets.end()));
+    EXPECT_TRUE(std::all_of(held.corners.begin(), held.corners.end(),
+                            [&](std::uint32_t c) { return c < g.V; }));
+    const std::set<std::uint32_t> pieces(held.piece.begin(), held.piece.end());
     EXPECT_EQ(pieces.size(), done[f]["cells"].back().get<std::size_t>())
         << "pieces are the connected components";
     EXPECT_TRUE(g.flags & 4) << "the model has a motion: its points travel";
+    // the faces the page holds are the map's, flattened afresh
+    if (connectivity) {
+      FlatMesh fresh;
+      fresh.rebuild(*reference.state().gmap);
+      EXPECT_EQ(face_set(held.offsets, held.corners),
+                face_set(fresh.face_offsets(), fresh.corners()));
+    }
   }
   const auto tears = std::count_if(
       done.begin(), done.end(), [](const json& d) { return d["events"]["unsews"].get<int>() > 0; });
-  const auto with_faces =
-      std::count(page_.with_connectivity.begin(), page_.with_connectivity.end(), true);
   EXPECT_GT(tears, 0);
-  EXPECT_LT(with_faces, kFabricFrames) << "faces travel only when they changed";
+  EXPECT_GT(patches, 0);
+  EXPECT_EQ(full, 1) << "after frame 0, unsews only: every change is a patch";
+  EXPECT_LT(patches, kFabricFrames) << "connectivity travels only when it changed";
   EXPECT_EQ(done.back()["cells"].back(), 2) << "the cloth ends in two pieces";
   EXPECT_TRUE(fs::exists(dir_ / "out" / "run.json"));
-
-  // the faces patched after each tear are the faces of the final map, flattened afresh
-  GeometryFrame last;
-  for (const auto& bytes : page_.frames)
-    if (decode_frame(bytes).flags & 1) last = decode_frame(bytes);
-  FlatMesh fresh;
-  fresh.rebuild(*reference.state().gmap);
-  EXPECT_EQ(face_set(last.offsets, last.corners), face_set(fresh.face_offsets(), fresh.corners()));
 }
 
 TEST_F(StudioSessionTest, SetParamRerunsFromFrameZeroWithTheNewText) {
@@ -305,9 +314,9 @@ TEST_F(StudioSessionTest, ARunErrorNamesTheInstance) {
 
 std::size_t final_pieces(const RecordingPage& page) {
   const json done = page.of_type("frame_done").back();
-  GeometryFrame last;
+  GeometryFrame last;  // with the colours the page holds at the end
   for (const auto& bytes : page.frames)
-    if (decode_frame(bytes).flags & 1) last = decode_frame(bytes);
+    if (decode_frame(bytes).flags & 2) last = decode_frame(bytes);
   const std::set<std::uint32_t> pieces(last.piece.begin(), last.piece.end());
   EXPECT_EQ(pieces.size(), done["cells"].back().get<std::size_t>());
   return pieces.size();
@@ -468,10 +477,10 @@ using nlohmann::json;
 class CountingPage : public StudioOutput {
  public:
   void text(std::string) override { ++texts; }
-  void binary(std::shared_ptr<const std::string> bytes, bool connectivity) override {
+  void binary(std::shared_ptr<const std::string> bytes, FrameContent content) override {
     ++frames;
     bytes_last = bytes->size();
-    faces += connectivity;
+    faces += content.connectivity != FrameContent::Connectivity::none;
   }
   int texts = 0, frames = 0, faces = 0;
   std::size_t bytes_last = 0;

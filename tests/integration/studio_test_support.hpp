@@ -73,7 +73,9 @@ struct GeometryFrame {
   std::uint32_t V = 0, F = 0, C = 0, P = 0, H = 0, revision = 0;
   std::vector<float> positions, points;
   std::vector<std::uint32_t> offsets, corners, cluster, piece, highlight;
-  bool length_matches = false;  // the message is exactly as long as its counts say
+  std::uint32_t patch_base = 0;
+  std::vector<std::uint32_t> patch;  // (corner, vertex) pairs, flattened
+  bool length_matches = false;       // the message is exactly as long as its counts say
 };
 
 inline GeometryFrame decode_frame(const std::string& bytes) {
@@ -104,6 +106,10 @@ inline GeometryFrame decode_frame(const std::string& bytes) {
     take_array(g.offsets, g.F + 1);
     take_array(g.corners, g.C);
   }
+  if (g.flags & 16) {
+    take(g.patch_base);
+    take_array(g.patch, 2 * std::size_t{g.C});
+  }
   if (g.flags & 2) {
     take_array(g.cluster, g.F);
     take_array(g.piece, g.F);
@@ -123,9 +129,9 @@ class RecordingPage : public StudioOutput {
         << "not a valid server message: " << text.substr(0, 800);
     messages.push_back(std::move(m));
   }
-  void binary(std::shared_ptr<const std::string> bytes, bool connectivity) override {
+  void binary(std::shared_ptr<const std::string> bytes, FrameContent content) override {
     frames.push_back(*bytes);
-    with_connectivity.push_back(connectivity);
+    contents.push_back(content);
   }
 
   std::vector<json> of_type(const std::string& type) const {
@@ -142,12 +148,43 @@ class RecordingPage : public StudioOutput {
   void clear() {
     messages.clear();
     frames.clear();
-    with_connectivity.clear();
+    contents.clear();
   }
 
   std::vector<json> messages;
   std::vector<std::string> frames;
-  std::vector<bool> with_connectivity;
+  std::vector<FrameContent> contents;
+};
+
+/// What a page holds after the frames it took: the connectivity (full ones replace it, corner
+/// patches set corners) and the colours. apply() returns what was wrong with a frame, or "".
+struct PageGeometry {
+  std::uint32_t revision = ~std::uint32_t{0};
+  std::vector<std::uint32_t> offsets, corners, piece;
+  bool has_faces = false;
+
+  std::string apply(const GeometryFrame& g) {
+    if ((g.flags & 1) && (g.flags & 16)) return "a full connectivity and a patch in one frame";
+    if (g.flags & 1) {
+      offsets = g.offsets;
+      corners = g.corners;
+      has_faces = true;
+    } else if (g.flags & 16) {
+      if (!has_faces) return "a patch for a page without connectivity";
+      if (revision < g.patch_base || revision == ~std::uint32_t{0})
+        return "a patch from revision " + std::to_string(g.patch_base) + " for a page at " +
+               std::to_string(revision);
+      for (std::size_t k = 0; k + 1 < g.patch.size(); k += 2) {
+        if (g.patch[k] >= corners.size()) return "a patch past the corners";
+        corners[g.patch[k]] = g.patch[k + 1];
+      }
+    } else if (has_faces && g.revision != revision) {
+      return "the revision changed without connectivity";
+    }
+    if (g.flags & 2) piece = g.piece;
+    revision = g.revision;
+    return "";
+  }
 };
 
 inline const PackRegistry& studio_packs() {

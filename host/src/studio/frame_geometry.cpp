@@ -39,10 +39,14 @@ void FrameGeometry::reset() {
   flat_ = FlatMesh{};
   clusters_revision_ = ~std::uint64_t{0};
   ++topology_revision_;  // a receiver's connectivity is of the old map
+  patch_base_ = topology_revision_;
+  ++colour_revision_;
   positions_.clear();
   view_ = {};
-  face_offsets_.clear();
-  corners_.clear();
+  offsets_ = corners_ = {};
+  face_darts_ = {};
+  patch_slots_.clear();
+  in_patch_.clear();
   face_cluster_.clear();
   face_piece_.clear();
   highlight_.clear();
@@ -56,9 +60,7 @@ bool FrameGeometry::topology_changed(const GMap& map) const {
          e.removed_darts != events_.removed_darts;
 }
 
-void FrameGeometry::update(const State& state, long long frame, bool patchable,
-                           std::span<const Dart> created_vertices,
-                           std::span<const Dart> highlight) {
+void FrameGeometry::update(const State& state, long long frame, std::span<const Dart> highlight) {
   frame_ = frame;
   highlight_.clear();
   collect_points(state, frame);
@@ -69,16 +71,11 @@ void FrameGeometry::update(const State& state, long long frame, bool patchable,
   }
   const GMap& map = *state.gmap;
   const bool changed = topology_changed(map);
-  if (map.dimension() == 2)
-    rebuild_2(map, patchable, created_vertices, changed);
-  else
-    rebuild_3(map, changed);
-  const bool clusters_changed = state.clusters.revision() != clusters_revision_;
-  if (changed) compute_pieces();
-  if (changed || clusters_changed) {
+  const bool connectivity_changed =
+      map.dimension() == 2 ? update_2(map, changed) : update_3(map, changed);
+  if (connectivity_changed) compute_pieces();
+  if (connectivity_changed || state.clusters.revision() != clusters_revision_)
     compute_clusters(map, state.clusters);
-    ++topology_revision_;
-  }
   built_ = faces_ = true;
   dimension_ = map.dimension();
   capacity_ = map.capacity();
@@ -88,24 +85,30 @@ void FrameGeometry::update(const State& state, long long frame, bool patchable,
   collect_highlight(map, highlight);
 }
 
-void FrameGeometry::rebuild_2(const GMap& map, bool patchable,
-                              std::span<const Dart> created_vertices, bool changed) {
-  if (!changed)
+bool FrameGeometry::update_2(const GMap& map, bool changed) {
+  bool connectivity_changed = false;
+  if (!changed) {
     flat_.refresh_positions(map);
-  else if (patchable && built_ && dimension_ == 2)
-    flat_.update(map, created_vertices);  // patches after unsews only, rebuilds otherwise
-  else
-    flat_.rebuild(map);
-  positions_.clear();
-  view_ = flat_.positions();  // encoded from FlatMesh's own array: no copy
-  if (!changed) return;
-  face_offsets_.assign(flat_.face_offsets().begin(), flat_.face_offsets().end());
-  corners_.assign(flat_.corners().begin(), flat_.corners().end());
-  face_darts_.assign(flat_.face_darts().begin(), flat_.face_darts().end());
-  if (face_offsets_.empty()) face_offsets_.push_back(0);
+  } else if (built_ && flat_.update(map)) {  // unsews only: the corners they moved
+    connectivity_changed = !flat_.updated_corners().empty();
+    if (connectivity_changed) add_to_patch(flat_.updated_corners());
+  } else {  // update() rebuilt, or nothing was built
+    if (!built_) flat_.rebuild(map);
+    start_base();
+    connectivity_changed = true;
+  }
+  view_ = flat_.positions();  // encoded from FlatMesh's own arrays: no copy
+  offsets_ = flat_.face_offsets();
+  corners_ = flat_.corners();
+  face_darts_ = flat_.face_darts();
+  if (offsets_.empty()) {
+    offsets_3_.assign(1, 0);
+    offsets_ = offsets_3_;
+  }
+  return connectivity_changed;
 }
 
-void FrameGeometry::rebuild_3(const GMap& map, bool changed) {
+bool FrameGeometry::update_3(const GMap& map, bool changed) {
   if (changed)
     extraction_.rebuild(map);
   else
@@ -115,54 +118,104 @@ void FrameGeometry::rebuild_3(const GMap& map, bool changed) {
   positions_.resize(n);
   if (n) std::memcpy(positions_.data(), mesh.points(), n * sizeof(glm::vec3));
   view_ = positions_;
-  if (!changed) return;
-  face_offsets_.assign(1, 0);
-  corners_.clear();
+  if (!changed) return false;
+  offsets_3_.assign(1, 0);
+  corners_3_.clear();
   for (const auto f : mesh.faces()) {
-    for (const auto v : mesh.fv_range(f)) corners_.push_back(static_cast<std::uint32_t>(v.idx()));
-    face_offsets_.push_back(static_cast<std::uint32_t>(corners_.size()));
+    for (const auto v : mesh.fv_range(f)) corners_3_.push_back(static_cast<std::uint32_t>(v.idx()));
+    offsets_3_.push_back(static_cast<std::uint32_t>(corners_3_.size()));
   }
-  face_darts_.assign(extraction_.face_darts().begin(), extraction_.face_darts().end());
+  offsets_ = offsets_3_;
+  corners_ = corners_3_;
+  face_darts_ = extraction_.face_darts();
   const auto cells = extraction_.vertex_cells();
   const std::uint32_t top = cells.empty() ? 0 : *std::max_element(cells.begin(), cells.end());
   mesh_vertex_of_cell_.assign(cells.empty() ? 0 : std::size_t{top} + 1, kNoCluster);
   for (std::size_t i = 0; i < cells.size(); ++i)
     mesh_vertex_of_cell_[cells[i]] = static_cast<std::uint32_t>(i);
+  start_base();
+  return true;
+}
+
+// A new connectivity that patches cannot describe: every receiver gets it in full.
+void FrameGeometry::start_base() {
+  patch_base_ = ++topology_revision_;
+  patch_slots_.clear();
+  in_patch_.clear();
+}
+
+// The patch is cumulative since the base; past a sixteenth of the corners a full connectivity
+// is cheaper to send and to apply, so it becomes the new base.
+void FrameGeometry::add_to_patch(std::span<const std::uint32_t> slots) {
+  ++topology_revision_;
+  in_patch_.resize(flat_.corners().size(), 0);
+  for (const std::uint32_t s : slots) {
+    if (in_patch_[s]) continue;
+    in_patch_[s] = 1;
+    patch_slots_.push_back(s);
+  }
+  if (patch_slots_.size() > flat_.corners().size() / 16) {
+    patch_base_ = topology_revision_;
+    patch_slots_.clear();
+    in_patch_.clear();
+  }
+}
+
+FrameContent FrameGeometry::needed(std::uint32_t revision, std::uint32_t colours) const {
+  FrameContent c;
+  if (!faces_) return c;
+  using Connectivity = FrameContent::Connectivity;
+  if (revision != topology_revision_)
+    c.connectivity =
+        revision != kNothing && revision >= patch_base_ && revision < topology_revision_
+            ? Connectivity::patch
+            : Connectivity::full;
+  c.colours = colours != colour_revision_;
+  return c;
 }
 
 void FrameGeometry::compute_pieces() {
   const auto vertices = static_cast<std::uint32_t>(view_.size());
   parent_.resize(vertices);
   for (std::uint32_t v = 0; v < vertices; ++v) parent_[v] = v;
-  const std::size_t faces = face_offsets_.size() - 1;
+  const std::size_t faces = offsets_.size() - 1;
   for (std::size_t f = 0; f < faces; ++f)
-    for (std::uint32_t k = face_offsets_[f] + 1; k < face_offsets_[f + 1]; ++k) {
-      const std::uint32_t a = find_root(parent_, corners_[face_offsets_[f]]);
+    for (std::uint32_t k = offsets_[f] + 1; k < offsets_[f + 1]; ++k) {
+      const std::uint32_t a = find_root(parent_, corners_[offsets_[f]]);
       const std::uint32_t b = find_root(parent_, corners_[k]);
       if (a != b) parent_[std::max(a, b)] = std::min(a, b);
     }
   label_.assign(vertices, kNoCluster);
-  face_piece_.resize(faces);
-  pieces_ = 0;
+  colour_scratch_.resize(faces);
+  std::uint32_t pieces = 0;
   for (std::size_t f = 0; f < faces; ++f) {
-    if (face_offsets_[f] == face_offsets_[f + 1]) {
-      face_piece_[f] = kNoCluster;
+    if (offsets_[f] == offsets_[f + 1]) {
+      colour_scratch_[f] = kNoCluster;
       continue;
     }
-    std::uint32_t& label = label_[find_root(parent_, corners_[face_offsets_[f]])];
-    if (label == kNoCluster) label = pieces_++;
-    face_piece_[f] = label;
+    std::uint32_t& label = label_[find_root(parent_, corners_[offsets_[f]])];
+    if (label == kNoCluster) label = pieces++;
+    colour_scratch_[f] = label;
+  }
+  pieces_ = pieces;
+  if (colour_scratch_ != face_piece_) {
+    face_piece_.swap(colour_scratch_);
+    ++colour_revision_;
   }
 }
 
 void FrameGeometry::compute_clusters(const GMap& map, const Clusters& clusters) {
-  const std::size_t faces = face_offsets_.size() - 1;
-  face_cluster_.assign(faces, kNoCluster);
+  const std::size_t faces = offsets_.size() - 1;
+  colour_scratch_.assign(faces, kNoCluster);
   const unsigned dim = clusters.cell_dimension();
-  if (clusters.empty() || dim > map.dimension() || !map.has_cell_ids(dim)) return;
-  for (std::size_t f = 0; f < faces && f < face_darts_.size(); ++f) {
-    const auto of = clusters.clusters_of_cell(map.cell_id(dim, face_darts_[f]));
-    if (!of.empty()) face_cluster_[f] = *std::min_element(of.begin(), of.end());
+  if (!clusters.empty() && dim <= map.dimension() && map.has_cell_ids(dim))
+    for (std::size_t f = 0; f < faces && f < face_darts_.size(); ++f) {
+      const auto of = clusters.clusters_of_cell(map.cell_id(dim, face_darts_[f]));
+      if (!of.empty()) colour_scratch_[f] = *std::min_element(of.begin(), of.end());
+    }
+  if (colour_scratch_ != face_cluster_) {
+    face_cluster_.swap(colour_scratch_);
+    ++colour_revision_;
   }
 }
 
@@ -197,19 +250,28 @@ void FrameGeometry::collect_highlight(const GMap& map, std::span<const Dart> dar
   }
 }
 
-void FrameGeometry::encode(bool connectivity, std::string& out) const {
-  const bool with_faces = connectivity && faces_;
+void FrameGeometry::encode(FrameContent content, std::string& out) const {
+  using Connectivity = FrameContent::Connectivity;
+  const bool full = faces_ && content.connectivity == Connectivity::full;
+  const bool patch = faces_ && content.connectivity == Connectivity::patch;
+  const bool colours = faces_ && content.colours;
   const auto V = static_cast<std::uint32_t>(view_.size());
-  const auto F = static_cast<std::uint32_t>(with_faces ? face_offsets_.size() - 1 : 0);
-  const auto C = static_cast<std::uint32_t>(with_faces ? corners_.size() : 0);
+  const auto F = static_cast<std::uint32_t>(full || patch || colours ? offsets_.size() - 1 : 0);
+  const auto C = static_cast<std::uint32_t>(full    ? corners_.size()
+                                            : patch ? patch_slots_.size()
+                                                    : 0);
   const auto P = static_cast<std::uint32_t>(has_points_ ? points_.size() : 0);
   const auto H = static_cast<std::uint32_t>(highlight_.size());
   std::uint32_t flags = 0;
-  if (with_faces) flags |= kHasConnectivity | kHasColours;
+  if (full) flags |= kHasConnectivity;
+  if (patch) flags |= kHasCornerPatch;
+  if (colours) flags |= kHasColours;
   if (has_points_) flags |= kHasPoints;
   if (H) flags |= kHasHighlight;
   std::size_t bytes = kHeaderBytes + 12 * std::size_t{V} + 12 * std::size_t{P} + 4 * std::size_t{H};
-  if (with_faces) bytes += 4 * (std::size_t{F} + 1) + 4 * std::size_t{C} + 8 * std::size_t{F};
+  if (full) bytes += 4 * (std::size_t{F} + 1) + 4 * std::size_t{C};
+  if (patch) bytes += 4 + 8 * std::size_t{C};
+  if (colours) bytes += 8 * std::size_t{F};
   out.resize(bytes);  // no shrink: the capacity stays for the next frame
   std::size_t at = 0;
   put(out, at, kFrameMagic);
@@ -217,9 +279,18 @@ void FrameGeometry::encode(bool connectivity, std::string& out) const {
   put(out, at, static_cast<std::int64_t>(frame_));
   for (const std::uint32_t n : {V, F, C, P, H, topology_revision_}) put(out, at, n);
   put_array(out, at, view_);
-  if (with_faces) {
-    put_array(out, at, std::span<const std::uint32_t>(face_offsets_));
-    put_array(out, at, std::span<const std::uint32_t>(corners_));
+  if (full) {
+    put_array(out, at, offsets_);
+    put_array(out, at, corners_);
+  }
+  if (patch) {
+    put(out, at, patch_base_);
+    for (const std::uint32_t s : patch_slots_) {
+      put(out, at, s);
+      put(out, at, corners_[s]);
+    }
+  }
+  if (colours) {
     put_array(out, at, std::span<const std::uint32_t>(face_cluster_));
     put_array(out, at, std::span<const std::uint32_t>(face_piece_));
   }

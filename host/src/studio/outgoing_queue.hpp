@@ -1,14 +1,17 @@
 #pragma once
-// What one page's WebSocket still has to send. Text goes out in order. Of the binary geometry
-// frames only the newest unsent one is kept, so a slow page skips frames rather than queueing
-// them without bound; a frame without faces also keeps the newest unsent frame with faces before
-// it, whose faces it needs. So at most two frames wait, and the newest frame (the run's last one
-// too) always reaches the page.
+// What one page's WebSocket still has to send. Text goes out in order. A binary geometry frame
+// replaces the unsent frames before it whose content it covers (frame_geometry.hpp: connectivity
+// none < corner patch < full, and colours), so a slow page skips frames rather than queueing them
+// without bound, yet never loses faces or colours it needs; the newest frame (the run's last one
+// too) always reaches the page. At most three frames wait: one with full connectivity, one with
+// colours or a patch, and the newest.
 
 #include <cstddef>
 #include <deque>
 #include <memory>
 #include <string>
+
+#include "studio/frame_geometry.hpp"
 
 namespace morphomap::host::studio {
 
@@ -18,25 +21,29 @@ class OutgoingQueue {
     bool binary = false;
     std::string text;
     std::shared_ptr<const std::string> bytes;
-    bool connectivity = false;
+    FrameContent content;
   };
 
-  void push_text(std::string json) { queue_.push_back({false, std::move(json), nullptr, false}); }
+  void push_text(std::string json) { queue_.push_back({false, std::move(json), nullptr, {}}); }
 
   /// Returns the number of unsent binary frames dropped for this one.
-  std::size_t push_binary(std::shared_ptr<const std::string> bytes, bool connectivity) {
+  std::size_t push_binary(std::shared_ptr<const std::string> bytes, FrameContent content) {
     std::size_t dropped = 0;
     for (auto it = queue_.begin() + (sending_ ? 1 : 0); it != queue_.end();) {
-      // a frame with faces stands alone; one without replaces only frames without faces
-      if (it->binary && (connectivity || !it->connectivity)) {
+      if (it->binary && covers(content, it->content)) {
         it = queue_.erase(it);
         ++dropped;
       } else {
         ++it;
       }
     }
-    queue_.push_back({true, {}, std::move(bytes), connectivity});
+    queue_.push_back({true, {}, std::move(bytes), content});
     return dropped;
+  }
+
+  /// Whether a page that gets `newer` no longer needs `older` (patches are cumulative).
+  static bool covers(FrameContent newer, FrameContent older) {
+    return newer.connectivity >= older.connectivity && (newer.colours || !older.colours);
   }
 
   /// The next message to send, marked as being sent (it is no longer replaced); null when none

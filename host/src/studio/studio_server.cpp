@@ -24,8 +24,12 @@ constexpr std::size_t kMaxClientMessage = 64u << 20;  // a model text is far sma
 class WsSession : public std::enable_shared_from_this<WsSession>, public StudioOutput {
  public:
   // the session, not the server: the session outlives the io_context, which may destroy this
-  WsSession(tcp::socket socket, StudioSession& session, std::shared_ptr<WriteGauge> gauge)
-      : ws_(std::move(socket)), session_(session), gauge_(std::move(gauge)) {}
+  WsSession(tcp::socket socket, StudioSession& session, std::shared_ptr<WriteGauge> gauge,
+            std::shared_ptr<SessionGate> gate)
+      : ws_(std::move(socket)),
+        session_(session),
+        gauge_(std::move(gauge)),
+        gate_(std::move(gate)) {}
   ~WsSession() override { detach(); }
 
   void run(HttpRequest request) {
@@ -46,10 +50,9 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
     write_next();
   }
 
-  void binary(std::shared_ptr<const std::string> bytes, bool connectivity) override {
+  void binary(std::shared_ptr<const std::string> bytes, FrameContent content) override {
     if (!attached_) return;
-    gauge_->binaries_pending -=
-        static_cast<int>(queue_.push_binary(std::move(bytes), connectivity));
+    gauge_->binaries_pending -= static_cast<int>(queue_.push_binary(std::move(bytes), content));
     ++gauge_->binaries_pending;
     write_next();
   }
@@ -58,7 +61,9 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
   void on_accept(beast::error_code ec) {
     if (ec) return;
     attached_ = true;
-    session_.attach(*this);
+    gate_->run([self = shared_from_this()] {
+      if (self->attached_) self->session_.attach(*self);
+    });
     read();
   }
 
@@ -71,14 +76,16 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
       detach();
       return;
     }
-    if (ws_.got_text()) {
-      const std::string message = beast::buffers_to_string(buffer_.data());
-      buffer_.consume(buffer_.size());
-      session_.handle(*this, message);
-    } else {
-      buffer_.consume(buffer_.size());
-      session_.handle_binary(*this);
-    }
+    const bool text = ws_.got_text();
+    std::string message = text ? beast::buffers_to_string(buffer_.data()) : std::string();
+    buffer_.consume(buffer_.size());
+    gate_->run([self = shared_from_this(), text, message = std::move(message)] {
+      if (!self->attached_) return;
+      if (text)
+        self->session_.handle(*self, message);
+      else
+        self->session_.handle_binary(*self);
+    });
     read();
   }
 
@@ -111,6 +118,7 @@ class WsSession : public std::enable_shared_from_this<WsSession>, public StudioO
   websocket::stream<beast::tcp_stream> ws_;
   StudioSession& session_;
   std::shared_ptr<WriteGauge> gauge_;
+  std::shared_ptr<SessionGate> gate_;
   HttpRequest request_;
   beast::flat_buffer buffer_;
   OutgoingQueue queue_;
@@ -139,7 +147,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (websocket::is_upgrade(request_) && authorised(request_, server_.options().token) &&
         request_path(request_) == "/ws") {
       stream_.expires_never();
-      std::make_shared<WsSession>(stream_.release_socket(), server_.session(), server_.gauge())
+      std::make_shared<WsSession>(stream_.release_socket(), server_.session(), server_.gauge(),
+                                  server_.gate())
           ->run(std::move(request_));
       return;
     }
@@ -190,6 +199,8 @@ StudioServer::StudioServer(net::io_context& io, StudioSession& session, ServerOp
 
 StudioServer::~StudioServer() {
   *alive_ = false;
+  engine_thread_.join();  // a frame being computed ends; its completion is not run
+  gate_->drop();          // held messages for a session that will not complete its frame
   session_.set_wake({});
 }
 
@@ -216,12 +227,15 @@ void StudioServer::wake() {
 }
 
 // A frame's geometry (megabytes) is written in many partial writes, each waiting for the reactor,
-// which a chain of posted slices would starve: the next slice waits, a little, for the geometry
-// still queued or being written. A page slower than that gets the newest frame in place of those it
-// missed.
+// which a chain of slices run on this thread would starve: such a slice waits, a little, for the
+// geometry still queued or being written. A frame computed on the engine thread overlaps the
+// writing of the one before it, but waits, as little, for older ones: frames no page can take
+// would only take the processors from the page. A page slower than that gets the newest frame in
+// place of those it missed.
 void StudioServer::schedule_tick() {
   constexpr auto kPaceBudget = std::chrono::milliseconds(100);
-  if (gauge_->binaries_pending > 0 &&
+  const int may_wait = session_.next_slice_is_a_frame() ? 1 : 0;
+  if (gauge_->binaries_pending > may_wait &&
       std::chrono::steady_clock::now() - pace_start_ < kPaceBudget) {
     pace_timer_.expires_after(std::chrono::milliseconds(1));
     pace_timer_.async_wait([this, alive = alive_](beast::error_code ec) {
@@ -236,8 +250,31 @@ void StudioServer::schedule_tick() {
   }
   net::post(io_, [this, alive = alive_] {
     if (!*alive) return;
-    tick_posted_ = false;
-    if (session_.tick()) wake();
+    tick();
+  });
+}
+
+void StudioServer::tick() {
+  tick_posted_ = false;
+  if (gate_->closed()) return;  // a frame is being computed; its completion wakes
+  if (session_.next_slice_is_a_frame()) {
+    compute_frame_apart();
+    return;
+  }
+  if (session_.tick()) wake();
+}
+
+// The engine thread computes; messages wait at the gate; the io thread goes on writing.
+void StudioServer::compute_frame_apart() {
+  gate_->close();
+  net::post(engine_thread_, [this, alive = alive_] {
+    session_.compute_frame();
+    net::post(io_, [this, alive] {
+      if (!*alive) return;
+      const bool more = session_.complete_frame();
+      gate_->open();
+      if (more) wake();
+    });
   });
 }
 

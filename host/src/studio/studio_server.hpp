@@ -1,16 +1,22 @@
 #pragma once
 // The studio's network part (docs/design/0016-studio.md): a listener, one HTTP session per
 // connection, and a WebSocket session per page with a write queue (Beast writes one message at a
-// time). Everything runs on one io_context thread, the session's slices too: wake() posts them
-// one after the other, so messages are handled between two slices.
+// time). The network and the session run on one io_context thread; a slice that is a whole frame
+// computes its engine step and geometry on the engine thread (StudioSession::compute_frame),
+// while the pages' sockets go on writing the frames before it. Messages that arrive meanwhile wait
+// in the SessionGate and are handled, in order, once the frame is complete.
 //
 // The StudioSession must outlive the io_context: connections detach from it when they end,
 // also when the io_context is destroyed with them still pending.
 
 #include <chrono>
+#include <deque>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
+
+#include <boost/asio/thread_pool.hpp>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -23,6 +29,34 @@ namespace morphomap::host::studio {
 /// Binary messages queued for pages or being written (the server paces slices by it).
 struct WriteGauge {
   int binaries_pending = 0;
+};
+
+/// Session calls from the network thread: run now, or held while the engine thread computes a
+/// frame and run in order after it.
+class SessionGate {
+ public:
+  void run(std::function<void()> call) {
+    if (closed_)
+      held_.push_back(std::move(call));
+    else
+      call();
+  }
+  void close() { closed_ = true; }
+  /// Runs what was held; a call that closes the gate again holds the rest.
+  void open() {
+    closed_ = false;
+    while (!closed_ && !held_.empty()) {
+      auto call = std::move(held_.front());
+      held_.pop_front();
+      call();
+    }
+  }
+  bool closed() const { return closed_; }
+  void drop() { held_.clear(); }
+
+ private:
+  bool closed_ = false;
+  std::deque<std::function<void()>> held_;
 };
 
 struct ServerOptions {
@@ -52,11 +86,14 @@ class StudioServer {
   /// Posts the session's next slice unless one is already posted.
   void wake();
   const std::shared_ptr<WriteGauge>& gauge() const { return gauge_; }
+  const std::shared_ptr<SessionGate>& gate() const { return gate_; }
 
  private:
   void accept();
   void poll();
   void schedule_tick();
+  void tick();
+  void compute_frame_apart();
 
   boost::asio::io_context& io_;
   StudioSession& session_;
@@ -65,6 +102,8 @@ class StudioServer {
   boost::asio::steady_timer poll_timer_;
   boost::asio::steady_timer pace_timer_;
   std::shared_ptr<WriteGauge> gauge_ = std::make_shared<WriteGauge>();
+  std::shared_ptr<SessionGate> gate_ = std::make_shared<SessionGate>();
+  boost::asio::thread_pool engine_thread_{1};
   std::chrono::steady_clock::time_point pace_start_;
   unsigned short port_ = 0;
   bool tick_posted_ = false;

@@ -4,7 +4,8 @@
 // The network part (studio_server.hpp) feeds it text messages and runs its slices; a test or a
 // fuzzer can drive it with nothing but handle() and tick().
 //
-// Everything happens on one thread. A command that makes the engine run (run, step, restart
+// Everything happens on one thread but for compute_frame(), which the server runs on its engine
+// thread while it holds messages back. A command that makes the engine run (run, step, restart
 // with run) only sets what to do; each tick() then runs one slice: one frame normally, one
 // component when stepping by component or line or when a breakpoint is enabled, so a message
 // arriving during a run is handled between two slices.
@@ -34,9 +35,9 @@ struct StudioOutput {
   virtual ~StudioOutput() = default;
   /// A JSON text message.
   virtual void text(std::string json) = 0;
-  /// A binary geometry message; `connectivity`: it carries faces (a receiver that cannot send it
-  /// must not drop it in favour of one without, or its faces would be stale).
-  virtual void binary(std::shared_ptr<const std::string> bytes, bool connectivity) = 0;
+  /// A binary geometry message carrying `content` beside the positions (a receiver that cannot
+  /// send it may drop it only for a newer one whose content covers it: OutgoingQueue).
+  virtual void binary(std::shared_ptr<const std::string> bytes, FrameContent content) = 0;
 };
 
 struct StudioOptions {
@@ -63,6 +64,16 @@ class StudioSession {
   void handle_binary(StudioOutput& from);
   /// Runs one slice; true when there is more to run (call again, after other messages).
   bool tick();
+  /// Whether the next slice is a whole frame (running by frames, no breakpoint enabled). Such a
+  /// slice may be split: compute_frame() on another thread, then complete_frame() here.
+  bool next_slice_is_a_frame() const;
+  /// The frame's engine step and geometry. It touches the engine, the model and the geometry
+  /// only, never the pages nor what messages change: while it runs, the caller holds every
+  /// message (handle, attach, poll_file) back; detach() may be called.
+  void compute_frame();
+  /// The rest of the frame: frame_done, geometry and state to the pages, or the run's error.
+  /// Returns tick()'s value.
+  bool complete_frame();
   /// Compares the model file with what was last read or written; sends file_changed when it
   /// differs. The server calls it every 500 ms.
   void poll_file();
@@ -78,8 +89,9 @@ class StudioSession {
     bool enabled = true;
     nlohmann::json condition;  // null: always
   };
-  struct Peer {
-    std::uint32_t revision_sent = ~std::uint32_t{0};  // topology revision it has
+  struct Peer {  // what it has once the frames queued for it arrive
+    std::uint32_t revision = FrameGeometry::kNothing;  // of the connectivity
+    std::uint32_t colours = FrameGeometry::kNothing;
   };
 
   // commands (studio_session_commands.cpp)
@@ -120,8 +132,11 @@ class StudioSession {
   void finish_request();
   void fail(const std::string& message, long long frame, const std::string& instance,
             const std::string& line, const RunError* error);
-  void frame_completed();
-  bool collect_frame_darts();
+  void after_slice(bool unit_done, bool frame_closed);
+  /// Returns a warning for the log ("" when none): the geometry could not be made.
+  std::string update_frame_geometry();
+  void announce_frame(const std::string& geometry_warning);
+  void collect_highlight();
   nlohmann::json watches_json();
   void send_geometry();
 
@@ -162,9 +177,17 @@ class StudioSession {
   std::vector<std::string> watches_;
   std::map<std::string, std::uint64_t> watch_fingerprints_;
 
+  struct ComputedFrame {  // compute_frame()'s outcome, for complete_frame()
+    bool frame_closed = false;
+    std::optional<RunError> run_error;
+    std::string error;  // another exception's message
+    std::string geometry_warning;
+  };
+  ComputedFrame computed_;
   FrameGeometry geometry_;
-  std::vector<Dart> created_, highlight_;                    // scratch, per frame
-  std::shared_ptr<std::string> with_faces_, without_faces_;  // reused when no one holds them
+  std::vector<Dart> highlight_;  // scratch, per frame
+  // one encoding per content a page needs this frame; reused when no page holds it any more
+  std::vector<std::pair<FrameContent, std::shared_ptr<std::string>>> encodings_;
 };
 
 }  // namespace morphomap::host::studio

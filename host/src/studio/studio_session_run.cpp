@@ -25,7 +25,44 @@ void StudioSession::start(Unit unit, long long count, StudioOutput* requester, c
 
 bool StudioSession::tick() {
   if (!running_) return false;
+  if (next_slice_is_a_frame()) {
+    compute_frame();
+    return complete_frame();
+  }
   run_slice();
+  return running_;
+}
+
+bool StudioSession::next_slice_is_a_frame() const {
+  return running_ && engine_ && !fine_slices() && !engine_->position().done;
+}
+
+void StudioSession::compute_frame() {
+  computed_ = ComputedFrame{};
+  const std::size_t frames_before = engine_->records().size();
+  try {
+    engine_->step();
+  } catch (const RunError& e) {
+    computed_.run_error = e;
+  } catch (const std::exception& e) {
+    computed_.error = e.what();
+  }
+  computed_.frame_closed = engine_->records().size() != frames_before;
+  if (computed_.frame_closed && !computed_.run_error && computed_.error.empty())
+    computed_.geometry_warning = update_frame_geometry();
+}
+
+bool StudioSession::complete_frame() {
+  const EnginePosition p = engine_->position();
+  if (computed_.run_error) {
+    const RunError e = *computed_.run_error;
+    fail(e.what(), e.frame(), e.instance(), p.line, &e);
+  } else if (!computed_.error.empty()) {
+    fail(computed_.error, p.frame, p.instance, p.line, nullptr);
+  } else {
+    if (computed_.frame_closed) announce_frame(computed_.geometry_warning);
+    after_slice(true, computed_.frame_closed);
+  }
   return running_;
 }
 
@@ -91,7 +128,7 @@ void StudioSession::run_slice() {
             (unit_ == Unit::frame && frame_closed);
       }
     } else {
-      engine.step();
+      engine.step();  // a whole frame, here rather than on another thread (tick())
     }
   } catch (const RunError& e) {
     const EnginePosition p = engine.position();
@@ -103,9 +140,13 @@ void StudioSession::run_slice() {
     return;
   }
   const bool frame_closed = engine.records().size() != frames_before;
-  if (frame_closed) frame_completed();
+  if (frame_closed) announce_frame(update_frame_geometry());
+  after_slice(unit_done, frame_closed);
+}
+
+void StudioSession::after_slice(bool unit_done, bool frame_closed) {
   if (unit_done && remaining_ > 0) --remaining_;
-  if (engine.position().done)
+  if (engine_->position().done)
     stop(Status::done, "end");
   else if (remaining_ == 0)
     stop(Status::paused, "step");
@@ -156,39 +197,24 @@ void StudioSession::fail(const std::string& message, long long frame, const std:
   broadcast_state();
 }
 
-// The darts the frame's selectors and modifiers output (highlighted), and the vertex cells its
-// unsews created. True when those are all the frame's topological changes came from, so the
-// flat mesh may be patched rather than rebuilt.
-bool StudioSession::collect_frame_darts() {
-  created_.clear();
+// The darts the frame's selectors and modifiers output: their vertices are highlighted.
+void StudioSession::collect_highlight() {
   highlight_.clear();
-  bool patchable = true;
   const auto stats = engine_->instance_stats();
   for (const auto& [name, inst] : model_->instances) {
     const ComponentSpec& spec = inst.component.entry->spec;
-    const bool modifier = spec.family == Family::topological_modifier;
-    if (!modifier && spec.family != Family::cell_selector) continue;
+    if (spec.family != Family::topological_modifier && spec.family != Family::cell_selector)
+      continue;
     const auto s = stats.find(name);
     if (s == stats.end() || s->second.runs_frame == 0) continue;
-    bool gave_created = false;
     for (const auto& port : spec.outlets) {
       if (port.type != "cells" && port.type != "darts") continue;
       const PortSlot& slot = engine_->outlet(name, port.name);
       const Darts* darts = std::any_cast<Darts>(&slot.value);
-      const Cells* cells = std::any_cast<Cells>(&slot.value);
-      if (cells) darts = &cells->darts;
-      if (!darts) continue;
-      highlight_.insert(highlight_.end(), darts->begin(), darts->end());
-      if (modifier && port.name == "created" && cells && cells->dimension == kVertex) {
-        created_.insert(created_.end(), darts->begin(), darts->end());
-        gave_created = true;
-      }
+      if (const Cells* cells = std::any_cast<Cells>(&slot.value)) darts = &cells->darts;
+      if (darts) highlight_.insert(highlight_.end(), darts->begin(), darts->end());
     }
-    // a modifier without its created vertices, or run more than once (its outlet holds only the
-    // last batch): the mesh is rebuilt
-    if (modifier && (!gave_created || s->second.runs_frame != 1)) patchable = false;
   }
-  return patchable;
 }
 
 json StudioSession::watches_json() {
@@ -209,15 +235,20 @@ json StudioSession::watches_json() {
   return out;
 }
 
-void StudioSession::frame_completed() {
-  const FrameRecord& r = engine_->records().back();
-  const bool patchable = collect_frame_darts();
+std::string StudioSession::update_frame_geometry() {
+  collect_highlight();
   try {
-    geometry_.update(engine_->state(), r.frame, patchable, created_, highlight_);
+    geometry_.update(engine_->state(), engine_->records().back().frame, highlight_);
   } catch (const std::exception& e) {
-    log("warning", std::string("no geometry for this frame: ") + e.what(), r.frame);
     geometry_.reset();
+    return std::string("no geometry for this frame: ") + e.what();
   }
+  return {};
+}
+
+void StudioSession::announce_frame(const std::string& geometry_warning) {
+  const FrameRecord& r = engine_->records().back();
+  if (!geometry_warning.empty()) log("warning", geometry_warning, r.frame);
   json ms = json::object();
   for (const auto& [line, t] : r.line_ms) ms[line] = t;
   json done{{"type", "frame_done"},
@@ -242,19 +273,23 @@ void StudioSession::frame_completed() {
 }
 
 void StudioSession::send_geometry() {
-  // One encoding per variant and frame, shared by the pages that need it; a buffer no page
+  // One encoding per content and frame, shared by the pages that need it; a buffer no page
   // still holds is written over, so its capacity is reused.
-  bool encoded[2] = {false, false};
+  std::size_t used = 0;
   for (auto& [out, peer] : peers_) {
-    const bool faces = peer.revision_sent != geometry_.topology_revision();
-    std::shared_ptr<std::string>& buffer = faces ? with_faces_ : without_faces_;
-    if (!encoded[faces]) {
+    const FrameContent content = geometry_.needed(peer.revision, peer.colours);
+    std::size_t k = 0;
+    while (k < used && encodings_[k].first != content) ++k;
+    if (k == used) {
+      if (used == encodings_.size()) encodings_.emplace_back();
+      auto& [c, buffer] = encodings_[used++];
+      c = content;
       if (!buffer || buffer.use_count() > 1) buffer = std::make_shared<std::string>();
-      geometry_.encode(faces, *buffer);
-      encoded[faces] = true;
+      geometry_.encode(content, *buffer);
     }
-    peer.revision_sent = geometry_.topology_revision();
-    out->binary(buffer, faces);
+    peer.revision = geometry_.topology_revision();
+    peer.colours = geometry_.colour_revision();
+    out->binary(encodings_[k].second, content);
   }
 }
 
