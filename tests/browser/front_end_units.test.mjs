@@ -1,8 +1,8 @@
 // Units of the studio's front end that need no browser: the binary frame decoder (the layout of
 // docs/design/0016-studio.md, corner patches included), fan triangulation, the frame store's
-// budget and its patched topologies, the 3D view's level of detail (a tear stays open) and its
-// worker (run in a Node worker thread standing in for the page's Web Worker). Bundled with
-// esbuild into temporary modules.
+// budget and its patched topologies, the 3D view's level of detail (a tear stays open; patched
+// along a tear, it equals one built afresh) and its worker (run in a Node worker thread standing
+// in for the page's Web Worker). Bundled with esbuild into temporary modules.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
@@ -36,18 +36,19 @@ after(() => fs.rmSync(tempDir, { recursive: true, force: true }));
 
 /**
  * A W x H quad grid's mesh. A cut at column `cut` is an unsew's result: the quads right of it
- * use vertices of their own on that line, appended after the grid's (x moved by 0.3).
+ * use vertices of their own on that line (below row `rows`: a tear that far), appended after the
+ * grid's, at x moved by `gap`.
  */
-function gridMesh(W, H, { cut = -1 } = {}) {
+function gridMesh(W, H, { cut = -1, rows = H + 1, gap = 0.3 } = {}) {
   const positions = [];
   for (let j = 0; j <= H; ++j) for (let i = 0; i <= W; ++i) positions.push(i, j, 0);
   const grid = (i, j) => j * (W + 1) + i;
   const cutVertex = (j) => (W + 1) * (H + 1) + j;
-  if (cut >= 0) for (let j = 0; j <= H; ++j) positions.push(cut + 0.3, j, 0);
+  if (cut >= 0) for (let j = 0; j <= H; ++j) positions.push(cut + gap, j, 0);
   const offsets = [0], corners = [], cluster = [], piece = [];
   for (let j = 0; j < H; ++j) for (let i = 0; i < W; ++i) {
     const side = cut >= 0 && i >= cut ? 1 : 0;
-    const v = (a, b) => (side && a === cut ? cutVertex(b) : grid(a, b));
+    const v = (a, b) => (side && a === cut && b < rows ? cutVertex(b) : grid(a, b));
     corners.push(v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1));
     offsets.push(corners.length);
     cluster.push(i < W / 2 ? 0 : 1);
@@ -260,22 +261,81 @@ test("the worker builds the same level of detail as buildLod does on the main th
   const triangles = M.triangulateFans(g.faceOffsets, g.corners);
   const expected = M.buildLod(g.vertexCount, g.positions, g.faceOffsets, g.corners, triangles, 800);
   let worker;
-  const built = await new Promise((resolve, reject) => {
-    const builder = new M.LodBuilder((build, context) => resolve({ build, context }), () => (worker = nodeLodWorker(workerFile)));
-    builder.request({ vertexCount: g.vertexCount, positions: g.positions, faceOffsets: g.faceOffsets, corners: g.corners, targetClusters: 800 }, "grid");
-    setTimeout(() => reject(new Error("no build from the worker in 20 s")), 20000).unref();
-  });
-  await worker.terminate();
+  const results = [];
+  let resolveNext = null;
+  const builder = new M.LodBuilder((lod, context) => { results.push({ lod, context }); resolveNext?.(); }, () => (worker = nodeLodWorker(workerFile)));
+  const next = (input, context) => new Promise((resolve, reject) => {
+    resolveNext = resolve;
+    builder.request(input, context);
+    setTimeout(() => reject(new Error("no level of detail from the worker in 20 s")), 20000).unref();
+  }).then(() => results.at(-1));
+  const built = await next({ vertexCount: g.vertexCount, positions: g.positions, faceOffsets: g.faceOffsets, corners: g.corners, targetClusters: 800 }, "grid");
   assert.equal(built.context, "grid");
-  assert.equal(built.build.error, null);
-  assert.equal(built.build.triangles, W * H * 2);
-  assert.deepEqual([...built.build.reps], [...expected.reps]);
-  assert.deepEqual([...built.build.index], [...expected.index]);
-  assert.deepEqual([...built.build.clusterOf], [...expected.clusterOf]);
+  assert.equal(built.lod.error, null);
+  assert.equal(built.lod.patched, false);
+  assert.equal(built.lod.triangles, W * H * 2);
+  assert.deepEqual([...built.lod.reps], [...expected.reps]);
+  assert.deepEqual([...built.lod.index], [...expected.index]);
+  assert.deepEqual([...built.lod.clusterOf], [...expected.clusterOf]);
   // each representative takes the colour of a face it is a corner of
   const faceOf = M.vertexFaces(g.vertexCount, g.faceOffsets, g.corners);
-  assert.deepEqual([...built.build.repFace], [...expected.reps].map((r) => faceOf[r]));
+  assert.deepEqual([...built.lod.repFace], [...expected.reps].map((r) => faceOf[r]));
   assert.equal(g.positions.length, 3 * g.vertexCount, "the page's arrays are not the ones transferred");
+
+  // the same faces with a few corners moved: the worker patches what it kept
+  const torn = M.decodeGeometryFrame(gridFrame(W, H, { cut: 80 }));
+  const patched = await next({ vertexCount: torn.vertexCount, positions: torn.positions, faceOffsets: g.faceOffsets, corners: torn.corners, targetClusters: 800 }, "torn");
+  await worker.terminate();
+  assert.equal(patched.context, "torn");
+  assert.equal(patched.lod.patched, true);
+  assert.ok(patched.lod.index.length / 3 > 500);
+});
+
+/** A level of detail as vertex sets: each vertex's representative, and the coarse triangles as sorted representative triples. */
+function lodShape(lod) {
+  const repOf = [...lod.clusterOf].map((c) => lod.reps[c]);
+  const triangles = [];
+  for (let t = 0; t < lod.index.length; t += 3) triangles.push([lod.reps[lod.index[t]], lod.reps[lod.index[t + 1]], lod.reps[lod.index[t + 2]]].sort((a, b) => a - b).join(","));
+  return { repOf, triangles: triangles.sort() };
+}
+
+test("a level of detail patched along a tear equals one built afresh for the torn mesh", () => {
+  const W = 60, H = 40, cut = 23, target = 300;
+  // the new vertices sit where the old ones are (an unsew moves nothing), so a build afresh puts
+  // them in the same cells as the patch does
+  const whole = gridMesh(W, H);
+  const halfway = gridMesh(W, H, { cut, rows: H / 2, gap: 0 });
+  const through = gridMesh(W, H, { cut, gap: 0 });
+  const input = (mesh, positions = mesh.positions) => ({
+    vertexCount: positions.length / 3, positions: Float32Array.from(positions), faceOffsets: Uint32Array.from(whole.offsets),
+    corners: Uint32Array.from(mesh.corners), targetClusters: target,
+  });
+  const { kept, lod: first } = M.IncrementalLod.build(input(whole));
+  assert.ok(kept, "a grid's level of detail can be patched");
+  assert.equal(first.patched, false);
+  // the tear halfway (the cut's vertices all there, the upper ones unused yet), then through
+  let corners = whole.corners;
+  for (const mesh of [halfway, through]) {
+    const pairs = Uint32Array.from(cornerPatch(corners, mesh.corners));
+    const lod = kept.patch(pairs, mesh.positions.length / 3);
+    assert.ok(lod && lod.patched);
+    const fresh = M.lodOfMesh(input(mesh));
+    assert.deepEqual(lodShape(lod), lodShape(fresh));
+    const faceOf = M.vertexFaces(fresh.clusterOf.length, Uint32Array.from(whole.offsets), Uint32Array.from(mesh.corners));
+    for (let c = 0; c < lod.reps.length; ++c) {
+      if (lod.clusterOf[lod.reps[c]] === c) assert.equal(lod.repFace[c], faceOf[lod.reps[c]], `cluster ${c}'s colour face`);
+    }
+    assert.ok(lod.ms < fresh.ms * 10 + 50);
+    corners = mesh.corners;
+  }
+  // nothing joins the two sides of the tear
+  const final = kept.patch(new Uint32Array(0), through.positions.length / 3);
+  const side = (v) => (v >= (W + 1) * (H + 1) || v % (W + 1) > cut ? 1 : v % (W + 1) < cut ? 0 : -1);
+  for (let t = 0; t < final.index.length; t += 3) {
+    const sides = new Set([0, 1, 2].map((k) => side(final.reps[final.index[t + k]])).filter((s) => s >= 0));
+    assert.ok(sides.size <= 1, `coarse triangle ${t / 3} across the tear`);
+  }
+  assert.equal(kept.patch(Uint32Array.from([0, 1]), 3), null, "fewer vertices than it has: build anew");
 });
 
 test("the level-of-detail builder keeps one build in flight and only the newest request waiting", async () => {
@@ -287,14 +347,31 @@ test("the level-of-detail builder keeps one build in flight and only the newest 
   const input = { vertexCount: mesh.vertexCount, positions: mesh.positions, faceOffsets: mesh.faceOffsets, corners: mesh.corners, targetClusters: 4 };
   for (const name of ["a", "b", "c"]) builder.request(input, name);
   assert.equal(posted.length, 1, "one in flight");
+  assert.equal(posted[0].kind, "build");
   assert.notEqual(posted[0].input.corners, mesh.corners, "a copy is posted");
   assert.ok(builder.busy);
-  const reply = (job) => fake.onmessage({ data: { ticket: job.ticket, build: M.lodOfMesh(job.input) } });
+  const runner = new M.LodJobRunner();
+  const reply = (job) => fake.onmessage({ data: runner.run(job) });
   reply(posted[0]);
   assert.equal(posted.length, 2, "the newest waiting one is sent next");
+  assert.equal(posted[1].kind, "patch", "the same mesh again: a patch");
+  assert.equal(posted[1].pairs.length, 0);
   reply(posted[1]);
   assert.deepEqual(done, ["a", "c"], "b was replaced by c before it started");
   assert.ok(!builder.busy);
+  // other faces: a build; a patch the runner cannot follow: built anew
+  const other = M.decodeGeometryFrame(gridFrame(5, 4));
+  builder.request({ vertexCount: other.vertexCount, positions: other.positions, faceOffsets: other.faceOffsets, corners: other.corners, targetClusters: 4 }, "e");
+  assert.equal(posted.at(-1).kind, "build");
+  reply(posted.at(-1));
+  const moved = other.corners.slice(); moved[0] = 1;
+  builder.request({ vertexCount: other.vertexCount, positions: other.positions, faceOffsets: other.faceOffsets, corners: moved, targetClusters: 4 }, "f");
+  assert.equal(posted.at(-1).kind, "patch");
+  assert.deepEqual([...posted.at(-1).pairs], [0, 1]);
+  fake.onmessage({ data: { ticket: posted.at(-1).ticket, lod: null } });
+  assert.equal(posted.at(-1).kind, "build", "sent again whole");
+  reply(posted.at(-1));
+  assert.deepEqual(done, ["a", "c", "e", "f"]);
 
   // a worker that cannot start: the builds go on, on the main thread, and the console says so
   let fallback;
@@ -304,5 +381,5 @@ test("the level-of-detail builder keeps one build in flight and only the newest 
   });
   assert.match(errors.join("\n"), /level-of-detail worker failed .*no workers here/);
   await new Promise((r) => setTimeout(r, 20));
-  assert.deepEqual(done, ["a", "c", "d"]);
+  assert.deepEqual(done, ["a", "c", "e", "f", "d"]);
 });

@@ -133,3 +133,24 @@ export function vertexFaces(vertexCount: number, faceOffsets: Uint32Array, corne
   }
   return out;
 }
+
+/** The same faces: one array (a patch or a colour change keeps it), or equal offsets (the server resent them whole). */
+export function sameFaceOffsets(a: Uint32Array, b: Uint32Array): boolean {
+  if (a === b) return true;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; ++i) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+/** The corners `to` holds that `from` does not, as pairs (corner, vertex); null past `most` of them or for arrays of different lengths. */
+export function cornerChanges(from: Uint32Array, to: Uint32Array, most: number): Uint32Array | null {
+  if (from.length !== to.length) return null;
+  if (from === to) return new Uint32Array(0);
+  const pairs: number[] = [];
+  for (let i = 0; i < to.length; ++i) {
+    if (from[i] === to[i]) continue;
+    if (pairs.length >= 2 * most) return null;
+    pairs.push(i, to[i]!);
+  }
+  return Uint32Array.from(pairs);
+}

@@ -1,19 +1,10 @@
 // The 3D view's level-of-detail builds, off the page's main thread: building one for a million
 // vertices takes hundreds of milliseconds, during which the page could neither take frames off
 // the socket nor draw. Bundled on its own (build.mjs) as assets/lod_worker.js; lod_builder.ts
-// is the page's side. The arrays come in as copies the worker owns and go back transferred.
+// is the page's side and says what the jobs are. The level of detail last made is kept here, so
+// that a tear's few moved corners patch it instead of building it anew.
 
-import { lodOfMesh, type LodInput, type LodOfMesh } from "./lod";
-
-export interface LodJob {
-  ticket: number;
-  input: LodInput;
-}
-
-export interface LodReply {
-  ticket: number;
-  build: LodOfMesh;
-}
+import { lodArrays, LodJobRunner, type LodJob, type LodReply } from "./lod_builder";
 
 /** The part of a dedicated worker's global scope used here (the DOM library has no worker types). */
 interface WorkerScope {
@@ -22,8 +13,8 @@ interface WorkerScope {
 }
 
 const scope = self as unknown as WorkerScope;
+const runner = new LodJobRunner();
 scope.onmessage = (e) => {
-  const { ticket, input } = e.data;
-  const build = lodOfMesh(input);
-  scope.postMessage({ ticket, build }, [build.reps.buffer, build.index.buffer, build.clusterOf.buffer, build.repFace.buffer]);
+  const reply = runner.run(e.data);
+  scope.postMessage(reply, reply.lod ? lodArrays(reply.lod).map((a) => a.buffer) : []);
 };

@@ -6,7 +6,7 @@
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { GeometryFrame } from "./geometry_frame";
-import { fanTriangleCount, NO_CLUSTER, NO_FACE, triangleFaces, triangulateFans, vertexFaces } from "./geometry_frame";
+import { fanTriangleCount, NO_CLUSTER, NO_FACE, sameFaceOffsets, triangleFaces, triangulateFans, vertexFaces } from "./geometry_frame";
 import { FrameStore, type StoredFrame, type Topology } from "./frame_store";
 import { paletteColour } from "./palette";
 import { flatMaterial } from "./mesh_material";
@@ -55,8 +55,9 @@ export interface View3dStats {
   /** main-thread time putting frames into the geometry (topologyMs included) */
   uploadMs: number;
   drawMs: number;
-  /** levels of detail built, and the time they took (in the worker) */
+  /** levels of detail made (lodPatches of them by patching the one before), and the time they took (in the worker) */
   lodBuilds: number;
+  lodPatches: number;
   lodMs: number;
 }
 
@@ -65,7 +66,7 @@ const BACKGROUND = 0x1d1f24;
 export class View3dPane {
   readonly stats: View3dStats = {
     framesReceived: 0, framesDrawn: 0, lastFrame: -1, firstFrameMs: null, renders: 0,
-    bytesReceived: 0, topologyMs: 0, uploadMs: 0, drawMs: 0, lodBuilds: 0, lodMs: 0,
+    bytesReceived: 0, topologyMs: 0, uploadMs: 0, drawMs: 0, lodBuilds: 0, lodPatches: 0, lodMs: 0,
   };
   readonly store = new FrameStore();
   private renderer: THREE.WebGLRenderer | null = null;
@@ -95,7 +96,7 @@ export class View3dPane {
   private liveAwaitingLod = false;
   private followLive = true;
   private fitted = false;
-  private readonly lodBuilder = new LodBuilder<LodRequest>((build, request) => this.lodBuilt(build, request));
+  private readonly lodBuilder = new LodBuilder<LodRequest>((lod, request) => this.lodBuilt(lod, request));
   /** the level of detail drawn, and the newest one asked for */
   private lod: InstalledLod | null = null;
   private lodWanted: LodRequest | null = null;
@@ -358,7 +359,7 @@ export class View3dPane {
 
   /** Whether a level of detail can be drawn with frames of this connectivity: the same faces, and its representatives among the vertices. */
   private lodFits(lod: InstalledLod, topo: Topology, V: number): boolean {
-    return lod.maxRep < V && sameFaces(lod.request.topology.faceOffsets, topo.faceOffsets);
+    return lod.maxRep < V && sameFaceOffsets(lod.request.topology.faceOffsets, topo.faceOffsets);
   }
 
   /** The installed level of detail into the geometry (when it is not there yet), and the note that says what is drawn. */
@@ -385,6 +386,7 @@ export class View3dPane {
    */
   private lodBuilt(build: LodOfMesh, request: LodRequest): void {
     this.stats.lodBuilds++;
+    if (build.patched) this.stats.lodPatches++;
     this.stats.lodMs += build.ms;
     if (build.error) console.error(`studio: ${build.error}`);
     const shown = this.shownTopology;
@@ -544,10 +546,3 @@ function faceColours(ids: Uint32Array, faceOf: Uint32Array): Float32Array {
   return out;
 }
 
-/** The same faces: one array (a patch or a colour change keeps it), or equal offsets (the server resent them whole). */
-function sameFaces(a: Uint32Array, b: Uint32Array): boolean {
-  if (a === b) return true;
-  if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; ++i) if (a[i] !== b[i]) return false;
-  return true;
-}
