@@ -375,8 +375,9 @@ export class View3dPane {
       this.setDetailNote("building level of detail…");
       return;
     }
-    const updating = this.lodWanted && this.lodWanted !== lod.request ? " (a newer one is being built)" : "";
-    this.setDetailNote(`level of detail: ${(lod.build.index.length / 3).toLocaleString("en")} of ${lod.build.triangles.toLocaleString("en")} triangles${updating}`);
+    // the same words while a newer one is built: a longer note could wrap the bar, and resizing
+    // the canvas in a software renderer stalls the page for hundreds of milliseconds
+    this.setDetailNote(`level of detail: ${(lod.build.index.length / 3).toLocaleString("en")} of ${lod.build.triangles.toLocaleString("en")} triangles`);
   }
 
   /**
@@ -502,6 +503,8 @@ export class View3dPane {
     if (!r) return;
     const w = Math.max(1, this.canvasHost.clientWidth);
     const h = Math.max(1, this.canvasHost.clientHeight);
+    const size = r.getSize(new THREE.Vector2());
+    if (size.x === w && size.y === h) return; // a new drawing buffer is costly: only for a new size
     r.setSize(w, h, true);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
@@ -509,16 +512,28 @@ export class View3dPane {
   }
 
   /**
-   * Compiles the shaders of the mesh and of both overlays without waiting for them
-   * (KHR_parallel_shader_compile when there), so a software renderer compiles while the server
-   * computes the first frame instead of when one is first drawn: a run's first highlighted
-   * vertices would otherwise stall the view for a few hundred milliseconds.
+   * Compiles the shaders of the mesh (both materials) and of the overlays without waiting for
+   * them (KHR_parallel_shader_compile when there), then draws each once with nothing in it: a
+   * program's first use asks the GPU process about it and waits for the answer, which behind a
+   * busy software renderer takes hundreds of milliseconds (a run's first highlighted vertices
+   * stalled the view so). Done while the server computes the first frame.
    */
   warmUp(): void {
     const r = this.renderer;
     if (!r || this.warmed) return;
     this.warmed = true;
-    r.compileAsync(this.scene, this.camera).catch(() => {});
+    const empty = new THREE.BufferGeometry();
+    empty.setAttribute("position", new THREE.BufferAttribute(new Float32Array(0), 3));
+    const warm = new THREE.Scene();
+    for (const material of [this.colourMaterial, this.plainMaterial]) warm.add(new THREE.Mesh(empty, material));
+    for (const overlay of [this.points, this.highlight]) warm.add(new THREE.Points(empty, overlay.material));
+    for (const o of warm.children) o.frustumCulled = false;
+    r.compileAsync(warm, this.camera)
+      .then(() => {
+        r.render(warm, this.camera);
+        if (this.shown) this.requestRender(); // what was shown, again
+      })
+      .catch(() => {});
   }
   private warmed = false;
 }
