@@ -1,6 +1,6 @@
 // The log: each step, frame, log line and run error; an error links to its box in the graph
-// and to its place in the editor. DOM updates are batched per animation frame; the oldest lines
-// go beyond a cap.
+// and to its place in the editor. DOM updates are batched per animation frame (while a run goes
+// on, every RUN_REFRESH_MS: run_pacer.ts); the oldest lines go beyond a cap.
 
 import { el } from "./dom";
 
@@ -27,6 +27,7 @@ export class LogPane {
   private queue: LogEntry[] = [];
   private scheduled = false;
   private readonly showFrames: HTMLInputElement;
+  private paceMs = 0;
   errors = 0;
 
   constructor(container: HTMLElement, private readonly links: LogLinks) {
@@ -49,8 +50,14 @@ export class LogPane {
     this.queue.push(entry);
     if (!this.scheduled) {
       this.scheduled = true;
-      requestAnimationFrame(() => this.flush());
+      if (this.paceMs > 0) window.setTimeout(() => this.flush(), this.paceMs);
+      else requestAnimationFrame(() => this.flush());
     }
+  }
+
+  /** While a run goes on, lines are added every `ms` rather than at every animation frame. */
+  pace(ms: number): void {
+    this.paceMs = ms;
   }
 
   private flush(): void {

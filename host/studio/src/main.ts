@@ -1,6 +1,7 @@
 // The studio's app shell: the panes, the toolbar and the connection, wired together. The host
 // is the engine; this page shows what it sends and sends back edits and commands.
 
+import { RunPacer, RUN_REFRESH_MS } from "./run_pacer";
 import "./studio.css";
 import { Connection } from "./connection";
 import type { ComponentSpec, Granularity, HelloMessage, ModelMessage, ServerMessage, StateMessage, Structure, ValueSummary } from "./protocol";
@@ -197,7 +198,7 @@ class Studio {
       case "frame_done":
         this.watches = m.watches ?? this.watches;
         if (this.state) this.state = { ...this.state, stats: m.stats };
-        this.pushRun();
+        this.runPacer.request(this.state?.status !== "running");
         this.log.add({
           level: "frame", frame: m.frame,
           text: `${m.darts} darts · cells ${m.cells.join("/")} · sews ${m.events.sews}, unsews ${m.events.unsews}, removed ${m.events.removed_darts} · ${Object.values(m.ms).reduce((a, b) => a + b, 0).toFixed(1)} ms`,
@@ -347,10 +348,11 @@ class Studio {
       window.setTimeout(() => this.view3d.warmUp(), 0);
     }
     this.state = s;
-    this.toolbar.setState(s);
     if (s.status !== "failed") this.errorInstance = null;
     if (!s.position.initialised && s.frames_done === 0 && prev && (prev.frames_done > 0 || prev.position.initialised)) this.view3d.reset();
-    this.pushRun();
+    const running = s.status === "running";
+    this.log.pace(running ? RUN_REFRESH_MS : 0);
+    this.runPacer.request(!running || prev?.status !== "running");
     if (s.reason === "step" || s.reason === "breakpoint") {
       const p = s.position;
       this.log.add({
@@ -388,6 +390,13 @@ class Studio {
     mark("frame");
     this.view3d.receive(f);
   }
+
+  /** The toolbar and the graph's run view (times, counts, highlights): paced while running. */
+  private refreshRun(): void {
+    if (this.state) this.toolbar.setState(this.state);
+    this.pushRun();
+  }
+  private readonly runPacer = new RunPacer(() => this.refreshRun());
 
   private pushRun(): void {
     if (!this.graph) return;
