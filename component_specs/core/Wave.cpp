@@ -1,5 +1,7 @@
 #include "Wave.generated.hpp"
 
+#include "morphomap/topology/topology_stamp.hpp"
+
 namespace morphomap_pack_core {
 
 class Wave final : public WaveBase {
@@ -10,8 +12,11 @@ class Wave final : public WaveBase {
  private:
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
 
+  void find_sides(float split_y);
+
   std::vector<glm::vec3> rest_;  // per vertex cell id
   std::vector<float> side_;      // -1 / +1 / 0: which half a vertex belongs to
+  TopologyStamp sides_of_;       // the topology side_ was found for
 };
 
 void Wave::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
@@ -25,9 +30,24 @@ void Wave::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) 
     side_.resize(cells, 0.0f);
     for (std::size_t c = old; c < cells; ++c) rest_[c] = p[c];
   }
-  // Each half moves away from the line y = split_y. A vertex on the line follows the edges it still
-  // has: a lip has neighbours on one side only; an untorn vertex on both, so it stays.
-  const auto split_y = static_cast<float>(param.split_y);
+  if (!sides_of_.matches(gmap())) find_sides(static_cast<float>(param.split_y));
+  const double t = static_cast<double>(frame().current - frame().first) / frame().rate;
+  const double k = 2.0 * M_PI / param.wavelength;
+  const double w = 2.0 * M_PI * param.speed;
+  const auto opening =
+      static_cast<float>(param.opening * static_cast<double>(frame().current - frame().first));
+  for (std::size_t c = 0; c < cells; ++c) {
+    const glm::vec3 r = rest_[c];
+    p[c] = {r.x, r.y + side_[c] * opening,
+            static_cast<float>(param.amplitude * std::sin(k * r.x - w * t))};
+  }
+}
+
+// Each half moves away from the line y = split_y. A vertex on the line follows the edges it still
+// has: a lip has neighbours on one side only; an untorn vertex on both, so it stays. Only a tear
+// changes that, so it is found again only when the topology changed (a walk over every dart).
+void Wave::find_sides(float split_y) {
+  auto position = gmap().attribute<glm::vec3>(kVertex, kPositionAttribute);
   foreach_cell(gmap(), kVertex, [&](Dart v) {
     const std::uint32_t c = position.slot(v);
     float side = rest_[c].y - split_y;
@@ -39,16 +59,7 @@ void Wave::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) 
     }
     side_[c] = side > 1e-6f ? 1.0f : side < -1e-6f ? -1.0f : 0.0f;
   });
-  const double t = static_cast<double>(frame().current - frame().first) / frame().rate;
-  const double k = 2.0 * M_PI / param.wavelength;
-  const double w = 2.0 * M_PI * param.speed;
-  const auto opening =
-      static_cast<float>(param.opening * static_cast<double>(frame().current - frame().first));
-  for (std::size_t c = 0; c < cells; ++c) {
-    const glm::vec3 r = rest_[c];
-    p[c] = {r.x, r.y + side_[c] * opening,
-            static_cast<float>(param.amplitude * std::sin(k * r.x - w * t))};
-  }
+  sides_of_ = TopologyStamp(gmap());
 }
 
 void Wave::save_state(StateWriter& archive) const {
