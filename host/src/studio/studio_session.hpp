@@ -139,6 +139,7 @@ class StudioSession {
   void collect_highlight();
   nlohmann::json watches_json();
   void send_geometry();
+  std::shared_ptr<std::string> free_frame_buffer();
 
   // messages
   void send(StudioOutput& to, const nlohmann::json& m);
@@ -186,8 +187,8 @@ class StudioSession {
   ComputedFrame computed_;
   FrameGeometry geometry_;
   std::vector<Dart> highlight_;  // scratch, per frame
-  // one encoding per content a page needs this frame; reused when no page holds it any more
-  std::vector<std::pair<FrameContent, std::shared_ptr<std::string>>> encodings_;
+  static constexpr std::size_t kFrameBufferPool = 8;
+  std::vector<std::shared_ptr<std::string>> frame_buffers_;  // encoded frames, reused
 };
 
 }  // namespace morphomap::host::studio

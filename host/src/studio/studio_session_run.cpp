@@ -1,5 +1,6 @@
 // Running a session's engine in slices, and what every completed frame sends: frame_done, then
 // its geometry as one binary message per page.
+#include <algorithm>
 #include <cmath>
 
 #include "studio/outlet_summary.hpp"
@@ -273,24 +274,31 @@ void StudioSession::announce_frame(const std::string& geometry_warning) {
 }
 
 void StudioSession::send_geometry() {
-  // One encoding per content and frame, shared by the pages that need it; a buffer no page
-  // still holds is written over, so its capacity is reused.
-  std::size_t used = 0;
+  // One encoding per content and frame, shared by the pages that need it.
+  std::vector<std::pair<FrameContent, std::shared_ptr<const std::string>>> encodings;
   for (auto& [out, peer] : peers_) {
     const FrameContent content = geometry_.needed(peer.revision, peer.colours);
-    std::size_t k = 0;
-    while (k < used && encodings_[k].first != content) ++k;
-    if (k == used) {
-      if (used == encodings_.size()) encodings_.emplace_back();
-      auto& [c, buffer] = encodings_[used++];
-      c = content;
-      if (!buffer || buffer.use_count() > 1) buffer = std::make_shared<std::string>();
+    auto it = std::find_if(encodings.begin(), encodings.end(),
+                           [&](const auto& e) { return e.first == content; });
+    if (it == encodings.end()) {
+      std::shared_ptr<std::string> buffer = free_frame_buffer();
       geometry_.encode(content, *buffer);
+      it = encodings.emplace(encodings.end(), content, std::move(buffer));
     }
     peer.revision = geometry_.topology_revision();
     peer.colours = geometry_.colour_revision();
-    out->binary(encodings_[k].second, content);
+    out->binary(it->second, content);
   }
+}
+
+// A buffer no page's queue holds any more (only the pool does): written over, so neither its
+// memory nor its pages are new each frame. Frames wait in at most three per page.
+std::shared_ptr<std::string> StudioSession::free_frame_buffer() {
+  for (const auto& b : frame_buffers_)
+    if (b.use_count() == 1) return b;
+  auto fresh = std::make_shared<std::string>();
+  if (frame_buffers_.size() < kFrameBufferPool) frame_buffers_.push_back(fresh);
+  return fresh;
 }
 
 }  // namespace morphomap::host::studio
