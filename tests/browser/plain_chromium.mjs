@@ -97,8 +97,11 @@ export async function withPlainChromium(url, body, { width = 1600, height = 1000
   const proc = spawn(chromiumPath, [
     "--headless", "--no-sandbox", `--user-data-dir=${profile}`, "--remote-debugging-port=0",
     `--window-size=${width},${height}`,
-    // as the harness's: WebGL2 through ANGLE on SwiftShader, no network
+    // WebGL2 through ANGLE on SwiftShader as in the harness, but the page composited in software,
+    // as Chromium does on a machine without a GPU (design 0019): compositing on SwiftShader
+    // repaints the whole page at every frame and halved the frames drawn
     "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist",
+    "--disable-gpu-compositing",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
     "--no-first-run", "--disable-default-apps", "--disable-extensions", "about:blank",
   ], { stdio: ["ignore", "ignore", "pipe"] });
