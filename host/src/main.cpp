@@ -22,7 +22,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<std::filesystem::path> plugin_dirs;
   app.add_option("--plugins", plugin_dirs,
-                 "a directory of component packs (repeatable; searched first)");
+                 "a directory of component packs (repeatable; searched first; before or after the "
+                 "subcommand)")
+      ->allow_extra_args(false);  // one DIR each: `run --plugins DIR MODEL` leaves MODEL to run
+  // a subcommand hands the options it does not know (--plugins) to the app: `run MODEL --plugins
+  // DIR` as well as `--plugins DIR run MODEL`; the subcommands inherit this when they are added
+  app.fallthrough();
 
   std::vector<Subcommand> subcommands;
   subcommands.push_back(add_run_command(app, plugin_dirs));
