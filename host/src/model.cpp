@@ -239,8 +239,7 @@ void Loader::read_packs() {
     if (!p.is_string())
       check_.fail(ptr, "expected a pack name, got " + p.dump());
     else if (!packs_.find_pack(p.get<std::string>()))
-      check_.fail(ptr, "pack '" + p.get<std::string>() +
-                           "' is not on the plugin path (--plugins DIR or MORPHOMAP_PLUGIN_PATH)");
+      check_.fail(ptr, packs_.why_not_loaded(p.get<std::string>()));
     else
       model_.packs.push_back(p.get<std::string>());
   }

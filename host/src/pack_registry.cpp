@@ -7,8 +7,8 @@
 
 #include <boost/dll/import.hpp>
 
-#include "flow_pack.hpp"
 #include <boost/dll/runtime_symbol_info.hpp>
+#include "flow_pack.hpp"
 
 namespace morphomap::host {
 
@@ -35,50 +35,73 @@ void PackRegistry::add_directory(const fs::path& dir) {
   for (const auto& f : files) add_file(f);
 }
 
+namespace {
+
+/// The pack a file is named after (morphomap_pack_<name>.so), for a file refused before its header
+/// said its name; empty for another file name.
+std::string pack_named_by(const fs::path& file) {
+  const std::string stem = file.stem().string(), prefix = "morphomap_pack_";
+  return stem.rfind(prefix, 0) == 0 ? stem.substr(prefix.size()) : std::string();
+}
+
+}  // namespace
+
+bool PackRegistry::refuse(const std::string& pack, const std::string& why) {
+  diagnostics_.push_back(why + "; skipped");
+  if (!pack.empty()) refused_.emplace(pack, why);  // a name's first refusal is kept
+  return false;
+}
+
 bool PackRegistry::add_file(const fs::path& file) {
   auto pack = std::make_shared<LoadedPack>();
   pack->file = file;
   try {
     pack->library.load(file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
-    diagnostics_.push_back(file.string() + ": cannot be loaded (" + e.what() + "); skipped");
-    return false;
+    return refuse(pack_named_by(file), file.string() + ": cannot be loaded (" + e.what() + ")");
   }
-  if (!pack->library.has("morphomap_pack")) {
-    diagnostics_.push_back(file.string() + ": not a MorphoMap pack (no morphomap_pack entry point); skipped");
-    return false;
-  }
+  if (!pack->library.has("morphomap_pack"))
+    return refuse(pack_named_by(file),
+                  file.string() + ": not a MorphoMap pack (no morphomap_pack entry point)");
   using Entry = const PackHeader*();
   Entry* entry = pack->library.get_alias<Entry>("morphomap_pack");
   const PackHeader* header = entry();
-  if (!header || header->magic != kPackMagic) {
-    diagnostics_.push_back(file.string() + ": its morphomap_pack entry point does not return a pack header; skipped");
-    return false;
-  }
+  if (!header || header->magic != kPackMagic)
+    return refuse(pack_named_by(file),
+                  file.string() + ": its morphomap_pack entry point does not return a pack header");
   const std::string name = header->pack_name ? header->pack_name : "?";
-  if (header->abi_version != static_cast<std::uint32_t>(kAbiVersion)) {
-    std::ostringstream msg;
-    msg << "pack '" << name << "' (" << file.string() << ") was built for MorphoMap ABI " << header->abi_version
-        << " (SDK " << (header->sdk_version ? header->sdk_version : "?") << "), this host has ABI " << kAbiVersion
-        << " (SDK " << kVersionString << "): rebuild the pack against this SDK; skipped";
-    diagnostics_.push_back(msg.str());
-    return false;
-  }
-  if (!header->compiler_tag || std::strcmp(header->compiler_tag, kCompilerTag) != 0) {
-    diagnostics_.push_back("pack '" + name + "' (" + file.string() + ") was built with " +
-                           (header->compiler_tag ? header->compiler_tag : "?") + ", this host with " +
-                           kCompilerTag + ": rebuild the pack with the host's compiler; skipped");
-    return false;
-  }
+  if (const std::string why = header_mismatch(*header); !why.empty())
+    return refuse(name, "pack '" + name + "' (" + file.string() + ") " + why);
   if (const auto it = packs_.find(name); it != packs_.end()) {
-    diagnostics_.push_back("pack '" + name + "' in " + file.string() + " duplicates the one already loaded from " +
-                           it->second->file.string() + "; skipped");
+    diagnostics_.push_back("pack '" + name + "' in " + file.string() +
+                           " duplicates the one already loaded from " + it->second->file.string() +
+                           "; skipped");
     return false;
   }
   pack->header = header;
   pack->body = header->body();
   packs_.emplace(name, std::move(pack));
   return true;
+}
+
+std::string PackRegistry::header_mismatch(const PackHeader& header) {
+  if (header.abi_version != static_cast<std::uint32_t>(kAbiVersion)) {
+    std::ostringstream msg;
+    msg << "was built for MorphoMap ABI " << header.abi_version << " (SDK "
+        << (header.sdk_version ? header.sdk_version : "?") << "), this host has ABI " << kAbiVersion
+        << " (SDK " << kVersionString << "): rebuild the pack against this SDK";
+    return msg.str();
+  }
+  if (!header.compiler_tag || std::strcmp(header.compiler_tag, kCompilerTag) != 0)
+    return std::string("was built with ") + (header.compiler_tag ? header.compiler_tag : "?") +
+           ", this host with " + kCompilerTag + ": rebuild the pack with the host's compiler";
+  return {};
+}
+
+std::string PackRegistry::why_not_loaded(const std::string& name) const {
+  if (const auto it = refused_.find(name); it != refused_.end())
+    return "pack '" + name + "' was found on the plugin path but not loaded: " + it->second;
+  return "pack '" + name + "' is not on the plugin path (--plugins DIR or MORPHOMAP_PLUGIN_PATH)";
 }
 
 std::vector<fs::path> PackRegistry::search_path(const std::vector<fs::path>& plugin_dirs) {
@@ -108,7 +131,7 @@ ResolvedComponent PackRegistry::resolve(const std::string& type, std::string* wh
   const std::string pack_name = type.substr(0, dot), component = type.substr(dot + 1);
   const auto it = packs_.find(pack_name);
   if (it == packs_.end()) {
-    if (why) *why = "no pack '" + pack_name + "' is loaded (is it listed in \"packs\" and on the plugin path?)";
+    if (why) *why = why_not_loaded(pack_name);
     return {};
   }
   for (const auto& entry : it->second->body->components)

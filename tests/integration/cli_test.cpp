@@ -97,4 +97,22 @@ TEST(Cli, PluginsIsTakenBeforeOrAfterTheSubcommand) {
   }
 }
 
+TEST(Cli, AModelCheckSaysWhyAPackWasRefusedEvenWhenQuiet) {
+  const auto dir = temp_dir("refused");
+  const std::string model =
+      write_file(dir / "model.json",
+                 R"({"morphomap": 1, "packs": ["wrongabi"], "components": {}, "lines": {}})")
+          .string();
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"run", model, "--quiet", "--plugins", MORPHOMAP_TEST_BAD_PACK_DIR},
+           {"validate", model, "--plugins", MORPHOMAP_TEST_BAD_PACK_DIR}}) {
+    const auto r = morphomap(args, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("/packs/0: pack 'wrongabi' was found on the plugin path but not "
+                                 "loaded: pack 'wrongabi' ("));
+    EXPECT_THAT(r.err, HasSubstr("rebuild the pack against this SDK"));
+    EXPECT_THAT(r.err, Not(HasSubstr("is not on the plugin path")));
+  }
+}
+
 }  // namespace

@@ -14,9 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 fs::path temp_dir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("morphomap_host_test_" + name + "_" + std::to_string(::getpid()));
+  const auto dir = fs::temp_directory_path() /
+                   ("morphomap_host_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -42,7 +44,7 @@ TEST(PackRegistry, LoadsTheCorePack) {
   EXPECT_EQ(packs.resolve("core.NoSuchThing", &why).entry, nullptr);
   EXPECT_THAT(why, HasSubstr("has no component 'NoSuchThing'"));
   EXPECT_EQ(packs.resolve("nopack.X", &why).entry, nullptr);
-  EXPECT_THAT(why, HasSubstr("no pack 'nopack'"));
+  EXPECT_THAT(why, HasSubstr("pack 'nopack' is not on the plugin path"));
 }
 
 TEST(PackRegistry, RefusesAnotherAbiAndSkipsFilesThatAreNotPacks) {
@@ -66,12 +68,41 @@ TEST(PackRegistry, RefusesAnotherAbiAndSkipsFilesThatAreNotPacks) {
   for (const auto& line : d) EXPECT_EQ(line.find('\n'), std::string::npos);
 }
 
+// A model needing a pack whose file was refused says why it was refused, not that it is missing:
+// with --quiet, that line is all one sees of the refusal.
+TEST(Model, APackRefusedForItsAbiIsReportedWithTheRefusal) {
+  PackRegistry r = core_packs();
+  r.add_directory(MORPHOMAP_TEST_BAD_PACK_DIR);
+  const auto dir = temp_dir("refused_pack");
+  const auto file = write_model(dir, R"({
+    "morphomap": 1, "packs": ["core", "wrongabi"],
+    "components": { "x": { "type": "wrongabi.Anything" } }, "lines": {}
+  })");
+  try {
+    load_model(file, r);
+    FAIL() << "the model should have been refused";
+  } catch (const ModelError& e) {
+    auto by_pointer = e.by_pointer();
+    for (const char* ptr : {"/packs/1", "/components/x/type"}) {
+      EXPECT_THAT(by_pointer[ptr], HasSubstr("pack 'wrongabi' was found on the plugin path but not "
+                                             "loaded: pack 'wrongabi' ("))
+          << ptr;
+      EXPECT_THAT(by_pointer[ptr], HasSubstr("was built for MorphoMap ABI " +
+                                             std::to_string(kAbiVersion + 1) + " (SDK 9.9.9)"));
+      EXPECT_THAT(by_pointer[ptr], HasSubstr("rebuild the pack against this SDK"));
+      EXPECT_THAT(by_pointer[ptr], Not(HasSubstr("not on the plugin path")));
+      EXPECT_THAT(by_pointer[ptr], Not(HasSubstr("skipped")));
+    }
+  }
+}
+
 TEST(PackRegistry, ADuplicatePackNameIsSkipped) {
   PackRegistry r;
   r.add_directory(MORPHOMAP_TEST_PACK_DIR);
   const auto before = r.packs().size();
   const auto dir = temp_dir("dup");
-  fs::copy_file(fs::path(MORPHOMAP_TEST_PACK_DIR) / "morphomap_pack_core.so", dir / "morphomap_pack_core_copy.so");
+  fs::copy_file(fs::path(MORPHOMAP_TEST_PACK_DIR) / "morphomap_pack_core.so",
+                dir / "morphomap_pack_core_copy.so");
   r.add_directory(dir);
   EXPECT_EQ(r.packs().size(), before);  // the copy of core is not loaded
   ASSERT_FALSE(r.diagnostics().empty());
@@ -94,18 +125,21 @@ TEST(Model, ReportsEveryProblemWithItsPointer) {
   } catch (const ModelError& e) {
     auto by_pointer = e.by_pointer();
     EXPECT_THAT(by_pointer["/packs/1"], HasSubstr("pack 'ghost'"));
-    EXPECT_THAT(by_pointer["/components/grid/params/width"], HasSubstr("expects int, got a string"));
+    EXPECT_THAT(by_pointer["/components/grid/params/width"],
+                HasSubstr("expects int, got a string"));
     EXPECT_THAT(by_pointer["/components/grid/params/height"], HasSubstr("outside its range"));
     EXPECT_THAT(by_pointer["/components/grid/params/colour"], HasSubstr("no parameter 'colour'"));
     EXPECT_THAT(by_pointer["/components/what/type"], HasSubstr("no component 'Nothing'"));
-    EXPECT_THAT(by_pointer["/lines/initial_geometry/1"], HasSubstr("no component instance 'missing'"));
+    EXPECT_THAT(by_pointer["/lines/initial_geometry/1"],
+                HasSubstr("no component instance 'missing'"));
     EXPECT_EQ(e.diagnostics().size(), 6u);
   }
 }
 
 TEST(Model, RefusesAnotherSchemaVersionByName) {
   const auto dir = temp_dir("version");
-  const auto file = write_model(dir, R"({"morphomap": 7, "packs": [], "components": {}, "lines": {}})");
+  const auto file =
+      write_model(dir, R"({"morphomap": 7, "packs": [], "components": {}, "lines": {}})");
   try {
     load_model(file, core_packs());
     FAIL();
@@ -131,7 +165,8 @@ TEST(Engine, SmokeModelTearsAsItSays) {
     const long long torn = std::clamp<long long>(2 * (r.frame - 2 + 1), 0, 24);
     ASSERT_TRUE(engine.state().gmap->is_valid());
     EXPECT_EQ(r.darts, 8u * 24 * 12);
-    EXPECT_EQ(r.cells[0], grid_vertices + static_cast<std::size_t>(torn) + (torn == 24 ? 1 : 0)) << "frame " << r.frame;
+    EXPECT_EQ(r.cells[0], grid_vertices + static_cast<std::size_t>(torn) + (torn == 24 ? 1 : 0))
+        << "frame " << r.frame;
     EXPECT_EQ(r.cells[3], torn == 24 ? 2u : 1u) << "frame " << r.frame;
   }
   engine.write_run_report("ok");
@@ -142,9 +177,10 @@ TEST(Engine, SmokeModelTearsAsItSays) {
     std::snprintf(name, sizeof name, "frame_%04d.obj", f);
     EXPECT_TRUE(fs::exists(out / name)) << name;
   }
-  EXPECT_TRUE(std::none_of(fs::directory_iterator(out), fs::directory_iterator(), [](const fs::directory_entry& e) {
-    return e.path().filename().string().find(".partial") != std::string::npos;
-  }));
+  EXPECT_TRUE(std::none_of(
+      fs::directory_iterator(out), fs::directory_iterator(), [](const fs::directory_entry& e) {
+        return e.path().filename().string().find(".partial") != std::string::npos;
+      }));
 }
 
 TEST(Engine, AFailingComponentNamesTheFrameAndTheInstance) {

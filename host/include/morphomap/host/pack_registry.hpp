@@ -43,9 +43,13 @@ class PackRegistry {
 
   /// Search order: each --plugins DIR, then MORPHOMAP_PLUGIN_PATH (':'-separated), then the
   /// installed default beside the executable (<prefix>/lib/morphomap/packs).
-  static std::vector<std::filesystem::path> search_path(const std::vector<std::filesystem::path>& plugin_dirs);
+  static std::vector<std::filesystem::path> search_path(
+      const std::vector<std::filesystem::path>& plugin_dirs);
 
   const LoadedPack* find_pack(const std::string& name) const;
+  /// Why no pack `name` is loaded: the refusal of the file that has it (its ABI, its compiler, a
+  /// library that does not load), which says what to do, or that no file on the path has it.
+  std::string why_not_loaded(const std::string& name) const;
   /// "pack.Component" -> the component, or nullptr with `why` filled in.
   ResolvedComponent resolve(const std::string& type, std::string* why) const;
 
@@ -53,7 +57,13 @@ class PackRegistry {
   const std::vector<std::string>& diagnostics() const { return diagnostics_; }
 
  private:
+  /// Records why `file` was skipped (in diagnostics, and by pack name when it is known); false.
+  bool refuse(const std::string& pack, const std::string& why);
+  /// Why a pack with this header cannot work in this host (ABI, compiler), or empty.
+  static std::string header_mismatch(const PackHeader& header);
+
   std::map<std::string, std::shared_ptr<LoadedPack>> packs_;
+  std::map<std::string, std::string> refused_;  // pack name -> why its file was skipped
   std::vector<std::string> diagnostics_;
 };
 
