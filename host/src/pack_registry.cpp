@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
+#include <map>
 #include <sstream>
 
 #include <boost/dll/import.hpp>
@@ -44,7 +44,43 @@ std::string pack_named_by(const fs::path& file) {
   return stem.rfind(prefix, 0) == 0 ? stem.substr(prefix.size()) : std::string();
 }
 
+/// A compiler tag's three parts (pack.hpp): compiler, standard library, "c++<__cplusplus>".
+std::vector<std::string> tag_parts(const std::string& tag) {
+  std::vector<std::string> parts;
+  std::stringstream in(tag);
+  for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
+  return parts;
+}
+
+/// "c++202002L" -> "C++20"; another text as it is.
+std::string standard_name(const std::string& part) {
+  static const std::map<std::string, std::string> kNames{{"c++201103L", "C++11"},
+                                                         {"c++201402L", "C++14"},
+                                                         {"c++201703L", "C++17"},
+                                                         {"c++202002L", "C++20"},
+                                                         {"c++202302L", "C++23"}};
+  const auto it = kNames.find(part);
+  return it == kNames.end() ? part : it->second;
+}
+
 }  // namespace
+
+std::string compiler_tag_mismatch(const std::string& pack_tag, const std::string& host_tag) {
+  if (pack_tag == host_tag) return {};
+  const auto pack = tag_parts(pack_tag), host = tag_parts(host_tag);
+  if (pack.size() == 3 && host.size() == 3 && pack[0] == host[0] && pack[1] == host[1]) {
+    const std::string level = standard_name(host[2]);
+    const std::string number = level.substr(3);  // "20" of "C++20"
+    return "was built for another C++ standard, " + standard_name(pack[2]) + ", this host for " +
+           level + " (both " + host[0] + ", " + host[1] + "): rebuild the pack with " +
+           (level == host[2]
+                ? "the host's -std"
+                : "-std=c++" + number + " (CMake: set(CMAKE_CXX_STANDARD " + number + "))");
+  }
+  return "was built with " + pack_tag + ", this host with " + host_tag +
+         " (compiler/standard library/C++ level): rebuild the pack with the host's compiler, " +
+         (host.empty() ? host_tag : host[0]) + ", and its standard library";
+}
 
 bool PackRegistry::refuse(const std::string& pack, const std::string& why) {
   diagnostics_.push_back(why + "; skipped");
@@ -92,10 +128,7 @@ std::string PackRegistry::header_mismatch(const PackHeader& header) {
         << " (SDK " << kVersionString << "): rebuild the pack against this SDK";
     return msg.str();
   }
-  if (!header.compiler_tag || std::strcmp(header.compiler_tag, kCompilerTag) != 0)
-    return std::string("was built with ") + (header.compiler_tag ? header.compiler_tag : "?") +
-           ", this host with " + kCompilerTag + ": rebuild the pack with the host's compiler";
-  return {};
+  return compiler_tag_mismatch(header.compiler_tag ? header.compiler_tag : "?", kCompilerTag);
 }
 
 std::string PackRegistry::why_not_loaded(const std::string& name) const {

@@ -96,6 +96,27 @@ TEST(Model, APackRefusedForItsAbiIsReportedWithTheRefusal) {
   }
 }
 
+TEST(PackRegistry, ACompilerTagMismatchSaysWhichPartDiffers) {
+  EXPECT_EQ(compiler_tag_mismatch(kCompilerTag, kCompilerTag), "");
+#if defined(__GNUC__) && !defined(__clang__)
+  EXPECT_THAT(kCompilerTag, ::testing::StartsWith("gcc-" + std::to_string(__GNUC__) + "/"));
+#endif
+  const std::string std17 =
+      compiler_tag_mismatch("gcc-12/libstdc++-12/c++201703L", "gcc-12/libstdc++-12/c++202002L");
+  EXPECT_THAT(std17, HasSubstr("another C++ standard, C++17, this host for C++20"));
+  EXPECT_THAT(std17, HasSubstr("rebuild the pack with -std=c++20"));
+  EXPECT_THAT(std17, HasSubstr("set(CMAKE_CXX_STANDARD 20)"));
+  EXPECT_THAT(std17, Not(HasSubstr("compiler")));
+  const std::string clang =
+      compiler_tag_mismatch("clang-16/libstdc++-12/c++202002L", "gcc-12/libstdc++-12/c++202002L");
+  EXPECT_THAT(clang, HasSubstr("was built with clang-16/libstdc++-12/c++202002L, this host with "
+                               "gcc-12/libstdc++-12/c++202002L"));
+  EXPECT_THAT(clang, HasSubstr("rebuild the pack with the host's compiler, gcc-12"));
+  EXPECT_THAT(
+      compiler_tag_mismatch("gcc-12/libstdc++-12/c++201709L", "gcc-12/libstdc++-12/c++202002L"),
+      HasSubstr("C++20"));
+}
+
 TEST(PackRegistry, ADuplicatePackNameIsSkipped) {
   PackRegistry r;
   r.add_directory(MORPHOMAP_TEST_PACK_DIR);

@@ -26,6 +26,12 @@ add_test(NAME snippet_syntax_check
 # compile-time checks: the sanitizer pass (same sources, other flags) does not repeat them
 set_tests_properties(snippet_syntax_check PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: clang"
   LABELS no-sanitize)
+add_test(NAME compiler_tag_names_clang
+  COMMAND ${CMAKE_COMMAND} -DMODE=compiler_tag -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DCLANG=${MORPHOMAP_CLANGXX} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compiler_tag_names_clang
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/snippet_check.cmake)
+set_tests_properties(compiler_tag_names_clang PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: clang"
+  LABELS no-sanitize)
 add_test(NAME snippet_persistence_rule
   COMMAND ${CMAKE_COMMAND} -DMODE=persistence -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DCODEGEN=$<TARGET_FILE:morphomap-codegen> -DCXX=${CMAKE_CXX_COMPILER}

@@ -30,6 +30,10 @@ struct ResolvedComponent {
   const ComponentEntry* entry = nullptr;
 };
 
+/// Why a pack built with compiler tag `pack_tag` (pack.hpp) cannot be loaded by a host built with
+/// `host_tag`, saying which part differs and what to rebuild with; empty when they are the same.
+std::string compiler_tag_mismatch(const std::string& pack_tag, const std::string& host_tag);
+
 class PackRegistry {
  public:
   /// Starts with the built-in `flow` pack (Jumper, Popper, If, DoWhile, WhileDo, ForEach, Goto).

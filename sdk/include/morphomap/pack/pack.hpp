@@ -35,18 +35,35 @@ struct PackHeader {
   std::uint32_t magic;
   std::uint32_t abi_version;
   const char* sdk_version;
-  const char* compiler_tag;  // compiler, standard library and language level the pack was built with
+  const char*
+      compiler_tag;  // compiler, standard library and language level the pack was built with
   const char* pack_name;
   const char* pack_version;
   const PackBody* (*body)();
 };
 
-/// The tag a pack and the host must share: C++ types cross the boundary.
+/// The tag a pack and the host must share: C++ types cross the boundary. Three parts, '/' between
+/// them: the compiler ("gcc-12", "clang-16"; clang also defines __GNUC__, as 4, so it is tested
+/// first), the standard library ("libstdc++-12", "libc++-170000") and the language level
+/// ("c++202002L", the value of __cplusplus, which -std sets).
 #define MORPHOMAP_STRINGIFY2(x) #x
 #define MORPHOMAP_STRINGIFY(x) MORPHOMAP_STRINGIFY2(x)
-#define MORPHOMAP_COMPILER_TAG                                                              \
-  "gcc-" MORPHOMAP_STRINGIFY(__GNUC__) "/libstdc++-" MORPHOMAP_STRINGIFY(_GLIBCXX_RELEASE) \
-      "/c++" MORPHOMAP_STRINGIFY(__cplusplus)
+#if defined(__clang__)
+#define MORPHOMAP_COMPILER_NAME "clang-" MORPHOMAP_STRINGIFY(__clang_major__)
+#elif defined(__GNUC__)
+#define MORPHOMAP_COMPILER_NAME "gcc-" MORPHOMAP_STRINGIFY(__GNUC__)
+#else
+#define MORPHOMAP_COMPILER_NAME "other-compiler"
+#endif
+#if defined(_LIBCPP_VERSION)
+#define MORPHOMAP_STDLIB_NAME "libc++-" MORPHOMAP_STRINGIFY(_LIBCPP_VERSION)
+#elif defined(_GLIBCXX_RELEASE)
+#define MORPHOMAP_STDLIB_NAME "libstdc++-" MORPHOMAP_STRINGIFY(_GLIBCXX_RELEASE)
+#else
+#define MORPHOMAP_STDLIB_NAME "other-stdlib"
+#endif
+#define MORPHOMAP_COMPILER_TAG \
+  MORPHOMAP_COMPILER_NAME "/" MORPHOMAP_STDLIB_NAME "/c++" MORPHOMAP_STRINGIFY(__cplusplus)
 
 inline constexpr const char* kCompilerTag = MORPHOMAP_COMPILER_TAG;
 
