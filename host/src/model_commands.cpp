@@ -82,7 +82,7 @@ int describe(const ComponentArgs& args, const std::vector<fs::path>& plugin_dirs
     return kUsage;
   }
   if (args.as_json)
-    std::cout << spec_json(resolved.pack->name(), resolved.entry->spec).dump(2) << "\n";
+    std::cout << spec_file_json(resolved.entry->spec).dump(2) << "\n";
   else
     print_spec(resolved);
   return kOk;

@@ -104,11 +104,12 @@ target_compile_definitions(studio_server_tests PRIVATE
   MORPHOMAP_TEST_PROTOCOL_SCHEMA="${PROJECT_SOURCE_DIR}/host/studio/protocol.schema.json")
 
 # The command's messages as a user sees them, the built binary run with arguments (issue 23).
-morphomap_add_test(cli_tests SOURCES cli_test.cpp)
+morphomap_add_test(cli_tests SOURCES cli_test.cpp LINK morphomap_codegen_lib nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests morphomap morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack
   morphomap_test_pack_wrong_abi)
 target_compile_definitions(cli_tests PRIVATE
   MORPHOMAP_TEST_BINARY="$<TARGET_FILE:morphomap>"
   MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
   MORPHOMAP_TEST_BAD_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_packs"
+  MORPHOMAP_TEST_CORE_SPEC_DIR="${PROJECT_SOURCE_DIR}/component_specs/core"
   MORPHOMAP_TEST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -13,6 +13,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "morphomap/codegen/generator.hpp"
+#include "morphomap/codegen/spec_reader.hpp"
 
 namespace {
 
@@ -113,6 +117,37 @@ TEST(Cli, AModelCheckSaysWhyAPackWasRefusedEvenWhenQuiet) {
     EXPECT_THAT(r.err, HasSubstr("rebuild the pack against this SDK"));
     EXPECT_THAT(r.err, Not(HasSubstr("is not on the plugin path")));
   }
+}
+
+// describe --json prints the spec in its own JSON form: read back as a spec file, every core
+// component's gives the same generated code as its spec on disk.
+TEST(Cli, DescribeJsonIsTheSpecsOwnJsonForm) {
+  const auto dir = temp_dir("describe");
+  int described = 0;
+  for (const auto& entry : fs::directory_iterator(MORPHOMAP_TEST_CORE_SPEC_DIR)) {
+    if (entry.path().extension() != ".xml" && entry.path().extension() != ".json") continue;
+    const std::string name = entry.path().stem().string();
+    const auto r = morphomap({"describe", "core." + name, "--json"}, dir);
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    const auto file = write_file(dir / (name + ".json"), r.out);
+    morphomap::codegen::SpecFile described_spec, on_disk;
+    ASSERT_NO_THROW(described_spec = morphomap::codegen::read_spec_file(file)) << r.out;
+    on_disk = morphomap::codegen::read_spec_file(entry.path());
+    described_spec.file = on_disk.file = name + ".spec";  // the header comment names the file
+    EXPECT_EQ(morphomap::codegen::generate_component(described_spec, "core").header,
+              morphomap::codegen::generate_component(on_disk, "core").header)
+        << name;
+    ++described;
+  }
+  EXPECT_GT(described, 30);
+  const auto grid =
+      nlohmann::json::parse(morphomap({"describe", "core.QuadGrid", "--json"}, dir).out);
+  EXPECT_EQ(grid["component"], "QuadGrid");
+  EXPECT_EQ(grid["state"]["reads"], nlohmann::json::array());
+  EXPECT_EQ(grid["state"]["writes"], nlohmann::json::array({"gmap"}));
+  EXPECT_TRUE(grid["params"][0]["min"].is_number_integer()) << grid["params"][0].dump();
+  EXPECT_EQ(grid["params"][0]["max"].dump(), "100000");
+  EXPECT_FALSE(grid["params"][2].contains("max"));  // unset, as in a spec file
 }
 
 }  // namespace
