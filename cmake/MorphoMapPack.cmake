@@ -31,6 +31,7 @@ function(morphomap_add_component_pack name)
   set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}_generated")
   set(codegen "$<TARGET_FILE:MorphoMap::codegen>")
   set(generated "")
+  set(generated_headers "")
   set(abs_specs "")
   set(spec_dirs "")
   foreach(spec IN LISTS ARG_SPECS)
@@ -59,14 +60,17 @@ function(morphomap_add_component_pack name)
     set_source_files_properties("${snippet}" PROPERTIES OBJECT_DEPENDS "${gen_dir}/${stem}.snippet-checked"
       SKIP_UNITY_BUILD_INCLUSION ON)
     list(APPEND generated "${gen_dir}/${stem}.generated.cpp" "${snippet}")
+    list(APPEND generated_headers "${gen_dir}/${stem}.generated.hpp")
     list(APPEND abs_specs "${spec}")
     list(APPEND spec_dirs "${dir}")  # a pack's own port types are declared in headers beside its specs
   endforeach()
   if(abs_specs)
+    # After every spec's own step: a malformed spec is then reported once, by its step, instead of
+    # also by this one reading it at the same time.
     add_custom_command(
       OUTPUT "${gen_dir}/pack.generated.cpp"
       COMMAND "${codegen}" pack --name ${name} --version ${ARG_VERSION} --out "${gen_dir}/pack.generated.cpp" ${abs_specs}
-      DEPENDS ${abs_specs} "${codegen}"
+      DEPENDS ${abs_specs} ${generated_headers} "${codegen}"
       COMMENT "morphomap-codegen: pack ${name}"
       VERBATIM)
     list(APPEND generated "${gen_dir}/pack.generated.cpp")

@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
       }
     }
   } catch (const std::exception& e) {
-    std::cerr << "morphomap-codegen: " << e.what() << "\n";
+    // one write: the build may run several codegen steps at once on the same stderr
+    std::cerr << std::string("morphomap-codegen: ") + e.what() + "\n";
     return 1;
   }
   return 0;

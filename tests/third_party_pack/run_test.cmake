@@ -30,4 +30,18 @@ run("${WORK_DIR}/prefix/bin/morphomap" --plugins "${WORK_DIR}/scratch/build" des
 if(NOT last_output MATCHES "\"family\": \"sensor\"")
   message(FATAL_ERROR "the scaffolded component does not describe itself as a sensor:\n${last_output}")
 endif()
-message(STATUS "third-party pack built out of tree and ran beside core; a scaffolded pack built and loaded")
+
+# A malformed spec stops the build with its message printed once, prefixed once, even when the
+# build runs its codegen steps two at a time.
+set(spec "${WORK_DIR}/scratch/component_specs/scratch/Probe.xml")
+file(READ "${spec}" text)
+string(REPLACE "default=\"1\"" "default=\"one\"" text "${text}")
+file(WRITE "${spec}" "${text}")
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/scratch/build" --parallel 2
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX MATCHALL "Probe.xml:3: default=\"one\" is not a real" said "${out}${err}")
+list(LENGTH said times)
+if(rc EQUAL 0 OR NOT times EQUAL 1 OR "${out}${err}" MATCHES "morphomap-codegen: morphomap-codegen:")
+  message(FATAL_ERROR "a malformed spec should fail the build with its message once (rc ${rc}, said ${times} times):\n${out}\n${err}")
+endif()
+message(STATUS "third-party pack built out of tree and ran beside core; a scaffolded pack built and loaded; a malformed spec said once")
