@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <tuple>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -199,6 +200,43 @@ TEST(Snippet, TheOldFormIsRefusedWithHowToConvertIt) {
   } catch (const SpecError& e) {
     EXPECT_THAT(e.what(), HasSubstr("no MORPHOMAP_COMPONENT(morphomap_pack_<pack>::Probe) line"));
   }
+}
+
+// A class of kNewForm's with `members` before execute.
+std::string snippet_with(const std::string& members) {
+  std::string text = kNewForm;
+  const std::string at = "  void execute(";
+  return text.insert(text.find(at), members);
+}
+
+TEST(Snippet, SaveStateWithoutLoadStateIsRefusedAtItsLine) {
+  // line 7 is the first member's; a comment naming both functions does not count
+  const std::string comment =
+      "  // save_state(StateWriter&) and load_state(StateReader&)\n  /* or\n  load_state( */\n";
+  const std::string save =
+      " public:\n  void save_state(StateWriter& a) const override { a.write(n_); }\n";
+  const std::string load = " public:\n  void load_state(StateReader& a) override { a.read(n_); }\n";
+  const std::string member = "  int n_ = 0;\n";
+  for (const auto& [members, line, has, lacks] :
+       {std::tuple{save + member, "8", "save_state", "load_state"},
+        std::tuple{comment + load + member, "11", "load_state", "save_state"}}) {
+    try {
+      check_text("Probe", snippet_with(members));
+      ADD_FAILURE() << "accepted " << has << " without " << lacks;
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.where(), line) << e.what();
+      EXPECT_THAT(e.what(), HasSubstr("Probe.cpp:" + std::string(line) +
+                                      ": the component defines " + has + " but not " + lacks));
+      EXPECT_THAT(e.what(), HasSubstr("void load_state(StateReader& archive) override"));
+      EXPECT_THAT(e.what(), HasSubstr("Persistence::stateless"));
+    }
+  }
+  EXPECT_NO_THROW(check_text("Probe", snippet_with(comment + save + load + member)));
+  // declared in the class, defined out of it: both are there
+  EXPECT_NO_THROW(
+      check_text("Probe", snippet_with(" public:\n  void save_state(StateWriter&) const override;\n"
+                                       "  void load_state (StateReader&) override;\n")));
+  EXPECT_NO_THROW(check_text("Probe", snippet_with("  int my_save_state(int);\n")));
 }
 
 struct Bad {

@@ -1,6 +1,7 @@
 #include "morphomap/codegen/generator.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -140,65 +141,133 @@ std::string pack_namespace(const std::string& pack) {
   return "morphomap_pack_" + pack;
 }
 
+namespace {
+
+/// The code of `line` without its comments; `in_comment` carries a /* comment across lines.
+std::string code_of(const std::string& line, bool& in_comment) {
+  std::string code;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (in_comment) {
+      if (line.compare(i, 2, "*/") == 0) {
+        in_comment = false;
+        ++i;
+      }
+    } else if (line.compare(i, 2, "//") == 0) {
+      break;
+    } else if (line.compare(i, 2, "/*") == 0) {
+      in_comment = true;
+      ++i;
+    } else {
+      code += line[i];
+    }
+  }
+  return code;
+}
+
+/// Whether `code` names the function `name`: that identifier (not a longer one), then '('.
+bool names_function(const std::string& code, const std::string& name) {
+  const auto identifier = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  };
+  for (auto at = code.find(name); at != std::string::npos; at = code.find(name, at + 1)) {
+    const auto after = code.find_first_not_of(" \t", at + name.size());
+    if ((at == 0 || !identifier(code[at - 1])) && after != std::string::npos && code[after] == '(')
+      return true;
+  }
+  return false;
+}
+
+/// The name of an old-form section marker on `line` ("process" of "// @process"), or empty.
+std::string old_marker(const std::string& line) {
+  static const char* const kOldMarkers[] = {"members", "helpers", "process",
+                                            "save",    "load",    "stateless"};
+  const auto first = line.find_first_not_of(" \t");
+  if (first == std::string::npos || line.compare(first, 4, "// @") != 0) return {};
+  const auto end = line.find_first_of(" \t\r", first + 4);
+  const std::string name =
+      line.substr(first + 4, end == std::string::npos ? std::string::npos : end - first - 4);
+  for (const char* marker : kOldMarkers)
+    if (name == marker) return name;
+  return {};
+}
+
+/// How a snippet of `component` is written, for the messages that refuse one.
+std::string snippet_form(const std::string& component) {
+  return "a snippet is a C++ file: #include \"" + component + ".generated.hpp\", then `class " +
+         component + " final : public " + component +
+         "Base` defining `void execute(const Params& param, const Inlets& in, Outlets& out) "
+         "override`, then MORPHOMAP_COMPONENT(morphomap_pack_<pack>::" +
+         component +
+         ") (docs/components/writing-a-component.md, and `morphomap new-component` writes one)";
+}
+
+SpecError old_form_error(const std::string& file, int line, const std::string& marker,
+                         const std::string& component) {
+  return SpecError(
+      file, std::to_string(line),
+      "'// @" + marker +
+          "' marks a section of the old snippet form, which is no longer read. To convert: " +
+          snippet_form(component) +
+          "; @members become members of the class, @helpers ordinary code at namespace scope "
+          "(#includes at the top), @process the body of execute (gmap, motion, clusters, frame "
+          "and context are then the accessors gmap(), motion(), clusters(), frame(), context()), "
+          "@save and @load the functions save_state(StateWriter& archive) const and "
+          "load_state(StateReader& archive), and @stateless the declaration `static constexpr "
+          "Persistence persistence_kind = Persistence::stateless;`");
+}
+
+/// save_state without load_state, or the reverse: refused at the line of the one written (the
+/// compiler's static_assert in MORPHOMAP_COMPONENT would point at the MORPHOMAP_COMPONENT line).
+void check_save_load_pair(const std::string& file, int save_line, int load_line) {
+  if ((save_line == 0) == (load_line == 0)) return;
+  const bool saves = save_line != 0;
+  const std::string has = saves ? "save_state" : "load_state",
+                    lacks = saves ? "load_state" : "save_state";
+  throw SpecError(
+      file, std::to_string(saves ? save_line : load_line),
+      "the component defines " + has + " but not " + lacks +
+          ": a component that saves its state defines both, public, `void save_state(StateWriter& "
+          "archive) const override` and `void load_state(StateReader& archive) override`, "
+          "load_state reading back what save_state writes, in the same order; if nothing needs "
+          "saving, remove " +
+          has +
+          " and declare `static constexpr Persistence persistence_kind = "
+          "Persistence::stateless;` (docs/components/writing-a-component.md, Persistence)");
+}
+
+}  // namespace
+
 void check_snippet(const std::filesystem::path& file, const std::string& component) {
   std::ifstream in(file);
   if (!in)
     throw SpecError(file.string(), "0",
                     "cannot read the snippet (the component's code, beside its spec)");
   const std::string header = component + ".generated.hpp";
-  const std::string how =
-      "a snippet is a C++ file: #include \"" + header + "\", then `class " + component +
-      " final : public " + component +
-      "Base` defining `void execute(const Params& param, const Inlets& in, Outlets& out) "
-      "override`, "
-      "then MORPHOMAP_COMPONENT(morphomap_pack_<pack>::" +
-      component +
-      ") (docs/components/writing-a-component.md, and `morphomap new-component` writes one)";
-  static const char* const kOldMarkers[] = {"members", "helpers", "process",
-                                            "save",    "load",    "stateless"};
   std::string line;
-  int number_of_line = 0;
-  bool includes_header = false, registers = false;
+  int number_of_line = 0, save_line = 0, load_line = 0;
+  bool includes_header = false, registers = false, in_comment = false;
   while (std::getline(in, line)) {
     ++number_of_line;
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string::npos) continue;
-    if (line.compare(first, 4, "// @") == 0) {
-      const auto end = line.find_first_of(" \t\r", first + 4);
-      const std::string name =
-          line.substr(first + 4, end == std::string::npos ? std::string::npos : end - first - 4);
-      for (const char* marker : kOldMarkers)
-        if (name == marker)
-          throw SpecError(
-              file.string(), std::to_string(number_of_line),
-              "'// @" + name +
-                  "' marks a section of the old snippet form, which is no longer read. To "
-                  "convert: " +
-                  how +
-                  "; @members become members of the class, @helpers ordinary code at namespace "
-                  "scope "
-                  "(#includes at the top), @process the body of execute (gmap, motion, clusters, "
-                  "frame "
-                  "and context are then the accessors gmap(), motion(), clusters(), frame(), "
-                  "context()), "
-                  "@save and @load the functions save_state(StateWriter& archive) const and "
-                  "load_state(StateReader& archive), and @stateless the declaration `static "
-                  "constexpr "
-                  "Persistence persistence_kind = Persistence::stateless;`");
-    }
-    if (line.compare(first, 8, "#include") == 0 &&
-        line.find("\"" + header + "\"") != std::string::npos)
+    if (const std::string marker = old_marker(line); !marker.empty())
+      throw old_form_error(file.string(), number_of_line, marker, component);
+    const std::string code = code_of(line, in_comment);
+    if (code.find("#include") != std::string::npos &&
+        code.find("\"" + header + "\"") != std::string::npos)
       includes_header = true;
-    if (line.find("MORPHOMAP_COMPONENT(") != std::string::npos) registers = true;
+    if (code.find("MORPHOMAP_COMPONENT(") != std::string::npos) registers = true;
+    if (!save_line && names_function(code, "save_state")) save_line = number_of_line;
+    if (!load_line && names_function(code, "load_state")) load_line = number_of_line;
   }
   if (!includes_header)
-    throw SpecError(
-        file.string(), "1",
-        "the snippet does not include \"" + header + "\" (its generated base class): " + how);
+    throw SpecError(file.string(), "1",
+                    "the snippet does not include \"" + header +
+                        "\" (its generated base class): " + snippet_form(component));
   if (!registers)
-    throw SpecError(file.string(), std::to_string(std::max(number_of_line, 1)),
-                    "the snippet has no MORPHOMAP_COMPONENT(morphomap_pack_<pack>::" + component +
-                        ") line, which defines the component's factory: " + how);
+    throw SpecError(
+        file.string(), std::to_string(std::max(number_of_line, 1)),
+        "the snippet has no MORPHOMAP_COMPONENT(morphomap_pack_<pack>::" + component +
+            ") line, which defines the component's factory: " + snippet_form(component));
+  check_save_load_pair(file.string(), save_line, load_line);
 }
 
 GeneratedComponent generate_component(const SpecFile& s, const std::string& pack) {
