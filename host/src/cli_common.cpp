@@ -4,7 +4,6 @@
 
 #include "morphomap/host/checkpoint.hpp"
 #include "morphomap/host/engine.hpp"
-#include "morphomap/host/model.hpp"
 
 namespace morphomap::host {
 
@@ -15,6 +14,32 @@ PackRegistry load_packs(const std::vector<std::filesystem::path>& plugin_dirs, b
   if (!quiet)
     for (const auto& d : registry.diagnostics()) std::cerr << "morphomap: " << d << "\n";
   return registry;
+}
+
+void add_override_options(CLI::App& cmd, OverrideArgs& args) {
+  cmd.add_option("--set", args.sets, "override a parameter: instance.param=VALUE (repeatable)");
+  cmd.add_option("--input", args.inputs,
+                 "replace an input file: NAME=FILE, e.g. motion=cloth.pc2 (repeatable)");
+}
+
+bool parse_overrides(const OverrideArgs& args, ParamOverrides& overrides, InputOverrides& inputs) {
+  for (const auto& s : args.sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos) {
+      std::cerr << "morphomap: --set " << s << ": expected instance.param=VALUE\n";
+      return false;
+    }
+    overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  for (const auto& s : args.inputs) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "morphomap: --input " << s << ": expected NAME=FILE\n";
+      return false;
+    }
+    inputs[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  return true;
 }
 
 int with_exit_codes(const std::function<int()>& body) {

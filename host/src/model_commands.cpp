@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +18,17 @@ namespace fs = std::filesystem;
 
 struct ModelArgs {
   fs::path model_file;
+  OverrideArgs overrides;  // --set and --input, as run takes them
 };
+
+/// The model with the arguments' --set and --input applied; nothing when one of those is
+/// malformed (said why on stderr).
+std::optional<Model> load_with_overrides(const ModelArgs& args, const std::vector<fs::path>& dirs) {
+  ParamOverrides overrides;
+  InputOverrides inputs;
+  if (!parse_overrides(args.overrides, overrides, inputs)) return std::nullopt;
+  return load_model(args.model_file, load_packs(dirs, false), overrides, inputs);
+}
 
 struct ComponentArgs {
   std::string type;
@@ -26,19 +37,21 @@ struct ComponentArgs {
 
 int validate(const ModelArgs& args, const std::vector<fs::path>& plugin_dirs) {
   return with_exit_codes([&] {
-    const Model model = load_model(args.model_file, load_packs(plugin_dirs, false));
-    std::cout << args.model_file.string() << ": valid (" << model.instances.size()
-              << " component instances, frames " << model.first_frame << ".." << model.last_frame
+    const std::optional<Model> model = load_with_overrides(args, plugin_dirs);
+    if (!model) return int{kUsage};
+    std::cout << args.model_file.string() << ": valid (" << model->instances.size()
+              << " component instances, frames " << model->first_frame << ".." << model->last_frame
               << ")\n";
-    return kOk;
+    return int{kOk};
   });
 }
 
 int graph(const ModelArgs& args, const std::vector<fs::path>& plugin_dirs) {
   return with_exit_codes([&] {
-    const Model model = load_model(args.model_file, load_packs(plugin_dirs, false));
-    write_dot(model, build_model_graph(model), std::cout);
-    return kOk;
+    const std::optional<Model> model = load_with_overrides(args, plugin_dirs);
+    if (!model) return int{kUsage};
+    write_dot(*model, build_model_graph(*model), std::cout);
+    return int{kOk};
   });
 }
 
@@ -101,6 +114,7 @@ std::vector<Subcommand> add_model_commands(CLI::App& app,
     cmd->add_option("model", args->model_file, "the model file (JSON)")
         ->required()
         ->check(CLI::ExistingFile);
+    add_override_options(*cmd, args->overrides);
     out.push_back({cmd, [args, &plugin_dirs, is_graph] {
                      return is_graph ? graph(*args, plugin_dirs) : validate(*args, plugin_dirs);
                    }});

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 struct RunArgs {
   fs::path model_file, out_dir, resume_dir;
-  std::vector<std::string> sets, input_args;
+  OverrideArgs overrides;
   std::string frames;
   bool quiet = false, check = false;
   std::uint64_t max_steps = RunOptions{}.max_steps_per_line;
@@ -36,27 +36,6 @@ bool parse_frames(const std::string& text, RunOptions& options) {
   options.first = a;
   options.last = b;
   options.frame_step = step;
-  return true;
-}
-
-/// --set instance.param=VALUE and --input NAME=FILE; false (and said why) when one is malformed.
-bool parse_overrides(const RunArgs& args, ParamOverrides& overrides, InputOverrides& inputs) {
-  for (const auto& s : args.sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos) {
-      std::cerr << "morphomap: --set " << s << ": expected instance.param=VALUE\n";
-      return false;
-    }
-    overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
-  }
-  for (const auto& s : args.input_args) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      std::cerr << "morphomap: --input " << s << ": expected NAME=FILE\n";
-      return false;
-    }
-    inputs[s.substr(0, eq)] = s.substr(eq + 1);
-  }
   return true;
 }
 
@@ -113,13 +92,13 @@ void run_engine(const Model& model, const RunOptions& options, bool resumed, boo
 int run(RunArgs& args, const std::vector<fs::path>& plugin_dirs) {
   ParamOverrides overrides;
   InputOverrides inputs;
-  if (!parse_overrides(args, overrides, inputs)) return kUsage;
+  if (!parse_overrides(args.overrides, overrides, inputs)) return kUsage;
   const PackRegistry packs = load_packs(plugin_dirs, args.quiet);
   return with_exit_codes([&] {
     std::optional<CheckpointHeader> resumed;
     if (!args.resume_dir.empty()) {
-      if (!args.sets.empty() || !args.input_args.empty() || !args.frames.empty() ||
-          !args.out_dir.empty() || args.check || args.checkpoint_every) {
+      if (!args.overrides.empty() || !args.frames.empty() || !args.out_dir.empty() || args.check ||
+          args.checkpoint_every) {
         std::cerr << "morphomap run: --resume continues a run with the options it was started "
                      "with: give no --set, --input, --frames, --out, --check or "
                      "--checkpoint-every\n";
@@ -166,9 +145,7 @@ Subcommand add_run_command(CLI::App& app, const std::vector<fs::path>& plugin_di
                   "the model file (JSON); with --resume, only if it moved")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out_dir, "output directory (default: morphomap-out/<model name>)");
-  cmd->add_option("--set", args->sets, "override a parameter: instance.param=VALUE (repeatable)");
-  cmd->add_option("--input", args->input_args,
-                  "replace an input file: NAME=FILE, e.g. motion=cloth.pc2 (repeatable)");
+  add_override_options(*cmd, args->overrides);
   cmd->add_flag("--quiet,-q", args->quiet, "print nothing but errors");
   cmd->add_option("--frames", args->frames,
                   "frame range A:B or A:B:S (every S-th frame), overriding the model's");

@@ -150,4 +150,29 @@ TEST(Cli, DescribeJsonIsTheSpecsOwnJsonForm) {
   EXPECT_FALSE(grid["params"][2].contains("max"));  // unset, as in a spec file
 }
 
+// A model whose input file is elsewhere (as the dragon models' fetched mesh) validates with
+// --input, and --set is checked as run checks it.
+TEST(Cli, ValidateTakesInputAndSetAsRunDoes) {
+  const auto dir = temp_dir("validate");
+  const fs::path examples = MORPHOMAP_TEST_EXAMPLES_DIR;
+  const auto model = dir / "cache.model.json";  // its motion, cloth_cache.pc2, is not beside it
+  fs::copy_file(examples / "fine_tear" / "cache.model.json", model);
+  const std::string motion = "motion=" + (examples / "fine_tear" / "cloth_cache.pc2").string();
+  const auto missing = morphomap({"validate", model.string()}, dir);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("/inputs/motion: no such file"));
+  const auto given = morphomap({"validate", model.string(), "--input", motion}, dir);
+  EXPECT_EQ(given.exit_code, 0) << given.err;
+  EXPECT_THAT(given.out, HasSubstr("valid"));
+  EXPECT_THAT(given.out, HasSubstr("frames 0..15"));  // the replaced motion's 16 frames
+  const auto set =
+      morphomap({"validate", model.string(), "--input", motion, "--set", "grid.width=-3"}, dir);
+  EXPECT_EQ(set.exit_code, 2);
+  EXPECT_THAT(set.err, HasSubstr("--set grid.width: parameter 'width' = -3 is outside its range"));
+  const auto malformed = morphomap({"validate", model.string(), "--set", "grid.width"}, dir);
+  EXPECT_EQ(malformed.exit_code, 1);
+  EXPECT_THAT(malformed.err, HasSubstr("--set grid.width: expected instance.param=VALUE"));
+  EXPECT_EQ(morphomap({"graph", model.string(), "--input", motion}, dir).exit_code, 0);
+}
+
 }  // namespace
