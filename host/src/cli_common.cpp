@@ -51,6 +51,9 @@ int with_exit_codes(const std::function<int()>& body) {
   } catch (const RunError& e) {
     std::cerr << "morphomap: " << e.what() << "\n";
     return kComponentFailed;
+  } catch (const FrameRangeError& e) {
+    std::cerr << "morphomap: " << e.what() << "\n";
+    return kUsage;
   } catch (const CheckpointError& e) {
     std::cerr << "morphomap: " << e.what() << "\n";
     return kCheckpoint;

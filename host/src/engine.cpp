@@ -70,7 +70,25 @@ Engine::Engine(const Model& model, RunOptions options)
   if (options_.checkpoint_every < 0)
     throw std::invalid_argument("checkpoint_every must be 0 (never) or more");
   if (options_.checkpoint_every > 0) check_checkpointable();
-  settle();  // the cursor on the first component (empty lines skipped)
+  check_frames_in_motion();  // a motion file: before the initial lines, which may take long
+  settle();                  // the cursor on the first component (empty lines skipped)
+}
+
+void Engine::check_frames_in_motion() const {
+  if (!state_.motion) return;
+  const auto count = static_cast<long long>(state_.motion->frames());
+  if (last_frame_ < count) return;
+  const std::string last = std::to_string(count - 1),
+                    has = "the motion has " + std::to_string(count) + " frames, 0 to " + last;
+  if (!options_.last)
+    throw ModelError(model_.file.string(),
+                     {{"/frames/last", "frame " + std::to_string(last_frame_) +
+                                           " is past the motion's last frame (" + has +
+                                           "): make \"last\" at most " + last}});
+  throw FrameRangeError("frames " + std::to_string(first_frame_) + ":" +
+                        std::to_string(last_frame_) + " go past the motion's last frame: " + has +
+                        "; run at most to frame " + last + " (--frames " +
+                        std::to_string(std::min(first_frame_, count - 1)) + ":" + last + ")");
 }
 
 Engine::~Engine() {
@@ -172,6 +190,7 @@ Engine::Settled Engine::settle() {
     line_index_ = 0;
     if (phase_ == Phase::initial) {
       phase_ = Phase::frames;
+      check_frames_in_motion();  // a motion an initial line made
       return settled;
     }
     close_frame();

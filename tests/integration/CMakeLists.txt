@@ -52,9 +52,10 @@ target_compile_definitions(parallel_frames_tests PRIVATE
 # The core pack's motion sensors on hand-made motions, and the VTK series exporter read back.
 morphomap_add_test(core_sensor_tests SOURCES sensors_test.cpp vtk_series_test.cpp
   LINK morphomap_engine pugixml::pugixml nlohmann_json::nlohmann_json)
-add_dependencies(core_sensor_tests morphomap_pack_core morphomap_pack_physics)
+add_dependencies(core_sensor_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack)
 target_compile_definitions(core_sensor_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
   MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing")
 
 # Checkpoints, resume (a run really killed), failures mid-way, and finer stepping (issue 5).

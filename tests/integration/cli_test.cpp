@@ -175,4 +175,40 @@ TEST(Cli, ValidateTakesInputAndSetAsRunDoes) {
   EXPECT_EQ(morphomap({"graph", model.string(), "--input", motion}, dir).exit_code, 0);
 }
 
+/// The files `dir` holds, by name.
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  return names;
+}
+
+// --frames past the motion is refused before frame 0 (usage, exit 1), naming the motion's frame
+// count, whether the motion is a file or made by an initial line; the model's own frames past a
+// made motion are a model error at /frames/last.
+TEST(Cli, FramesPastTheMotionAreRefusedBeforeFrameZero) {
+  const auto dir = temp_dir("frames");
+  const fs::path examples = MORPHOMAP_TEST_EXAMPLES_DIR;
+  const auto out = dir / "out";
+  const auto cache = morphomap({"run", (examples / "fine_tear" / "cache.model.json").string(),
+                                "--frames", "0:200", "--quiet", "--out", out.string()},
+                               dir);
+  EXPECT_EQ(cache.exit_code, 1) << cache.err;
+  EXPECT_THAT(cache.err, HasSubstr("frames 0:200 go past the motion's last frame: the motion has "
+                                   "16 frames, 0 to 15; run at most to frame 15 (--frames 0:15)"));
+  EXPECT_THAT(files_in(out), ::testing::Each(::testing::Eq("run.json")));  // no frame written
+  const std::string fabric = (examples / "fabric_tearing" / "model.json").string();
+  const auto made = morphomap({"run", fabric, "--set", "simulate.frames=10", "--frames", "2:20",
+                               "--quiet", "--out", (dir / "made").string()},
+                              dir);
+  EXPECT_EQ(made.exit_code, 1) << made.err;
+  EXPECT_THAT(made.err, HasSubstr("frames 2:20 go past the motion's last frame: the motion has 10 "
+                                  "frames, 0 to 9; run at most to frame 9 (--frames 2:9)"));
+  const auto model = morphomap(
+      {"run", fabric, "--set", "simulate.frames=10", "--quiet", "--out", (dir / "m").string()},
+      dir);
+  EXPECT_EQ(model.exit_code, 2) << model.err;
+  EXPECT_THAT(model.err, HasSubstr("/frames/last: frame 47 is past the motion's last frame (the "
+                                   "motion has 10 frames, 0 to 9): make \"last\" at most 9"));
+}
+
 }  // namespace

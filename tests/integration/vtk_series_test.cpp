@@ -26,18 +26,34 @@ namespace fs = std::filesystem;
 using test::core_packs;
 using test::temp_dir;
 
+/// The core pack and the test pack (testpack.Thrower).
+const PackRegistry& core_and_test_packs() {
+  static const PackRegistry registry = [] {
+    PackRegistry r;
+    r.add_directory(MORPHOMAP_TEST_PACK_DIR);
+    r.add_directory(MORPHOMAP_TEST_TEST_PACK_DIR);
+    return r;
+  }();
+  return registry;
+}
+
 /// The example's model.json with a core.VtkSeries "vtk" after its exporter, run over frames
-/// 0 .. last of a scene simulated for `simulated` frames (0: the scene's own count).
-Model fabric_with_vtk(const fs::path& dir, long long last, long long simulated = 0) {
+/// 0 .. last; with `fail_at` >= 0, testpack.Thrower fails the run at that frame, before anything
+/// of the frame is exported.
+Model fabric_with_vtk(const fs::path& dir, long long last, long long fail_at = -1) {
   const fs::path example(MORPHOMAP_TEST_FABRIC_DIR);
   nlohmann::json model = nlohmann::json::parse(std::ifstream(example / "model.json"));
   model["inputs"]["scene"] = (example / "scene.json").string();
   model["frames"]["last"] = last;
-  if (simulated > 0) model["components"]["simulate"]["params"]["frames"] = simulated;
   model["components"]["vtk"] = {{"type", "core.VtkSeries"}, {"params", {{"prefix", "cloth"}}}};
   model["lines"]["export"].push_back("vtk");
+  if (fail_at >= 0) {
+    model["packs"].push_back("testpack");
+    model["components"]["fail"] = {{"type", "testpack.Thrower"}, {"params", {{"at", fail_at}}}};
+    model["lines"]["modification"].insert(model["lines"]["modification"].begin(), "fail");
+  }
   std::ofstream(dir / "model.json") << model.dump(2);
-  return load_model(dir / "model.json", core_packs());
+  return load_model(dir / "model.json", core_and_test_packs());
 }
 
 std::string frame_file(long long frame) {
@@ -125,7 +141,8 @@ TEST(VtkSeries, EveryFrameFileHoldsTheMapsVerticesAndFacesAndTheCollectionListsE
 
 TEST(VtkSeries, ARunThatFailsPartWayLeavesASeriesThatLoads) {
   const auto dir = temp_dir("failed");
-  // the motion has 12 frames but the model asks for 16: the sensor fails at frame 12
+  // the model asks for 16 frames and a component fails at frame 12 (a motion that short is now
+  // refused before frame 0)
   const Model model = fabric_with_vtk(dir, 15, 12);
   Engine engine(model, RunOptions(dir));
   engine.initialise();

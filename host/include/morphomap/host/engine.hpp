@@ -30,6 +30,13 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The frames asked for (RunOptions::first, last) go past the motion's last frame: refused before
+/// frame 0 (the command exits with 1, a usage error).
+class FrameRangeError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 class RunError : public std::runtime_error {
  public:
   RunError(long long frame, std::string instance, const std::string& message)
@@ -174,6 +181,9 @@ class Engine {
   const std::vector<Step*>& current_line() const;
   const std::vector<std::string>& phase_lines() const;
   void check_checkpointable() const;
+  /// The frames to run all in the motion, once it is there (read at load, or made by an initial
+  /// line); else a FrameRangeError (--frames), or a ModelError at /frames/last (the model's own).
+  void check_frames_in_motion() const;
   void mark_required_outlets();
 
   const Model& model_;
