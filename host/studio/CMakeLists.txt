@@ -29,7 +29,7 @@ add_custom_command(
   VERBATIM)
 
 add_custom_command(
-  OUTPUT "${studio_out}/index.html" "${studio_out}/assets/studio.js" "${studio_out}/assets/lod_worker.js"
+  OUTPUT "${studio_out}/index.html" "${studio_out}/assets/studio.js" "${studio_out}/assets/lod_worker.js" "${studio_out}/assets/socket_worker.js"
   COMMAND "${MORPHOMAP_NPX}" --no-install tsc --noEmit -p tsconfig.json
   COMMAND "${MORPHOMAP_NODE}" build.mjs "${studio_out}"
   WORKING_DIRECTORY "${studio_src}"
@@ -38,6 +38,6 @@ add_custom_command(
   COMMENT "studio: type check (tsc, strict) and bundle (esbuild)"
   VERBATIM)
 add_custom_target(morphomap_studio_assets ALL
-  DEPENDS "${studio_out}/index.html" "${studio_out}/assets/studio.js" "${studio_out}/assets/lod_worker.js")
+  DEPENDS "${studio_out}/index.html" "${studio_out}/assets/studio.js" "${studio_out}/assets/lod_worker.js" "${studio_out}/assets/socket_worker.js")
 
 install(DIRECTORY "${studio_out}/" DESTINATION "${CMAKE_INSTALL_DATADIR}/morphomap/studio")

@@ -1,6 +1,6 @@
 // Bundles the studio's front end: src/main.ts -> OUTDIR/assets/studio.js (+ studio.css), and the
-// 3D view's level-of-detail worker src/lod_worker.ts -> OUTDIR/assets/lod_worker.js (a worker
-// loads a script of its own, beside the page's), with index.html copied beside.
+// workers src/lod_worker.ts and src/socket_worker.ts -> OUTDIR/assets/*_worker.js (a worker loads
+// a script of its own, beside the page's), with index.html copied beside.
 // Usage: node build.mjs OUTDIR [--dev] (--dev: no minification).
 import { build } from "esbuild";
 import { copyFileSync, mkdirSync } from "node:fs";
@@ -14,7 +14,11 @@ const outdir = resolve(args.find((a) => !a.startsWith("--")) ?? join(here, "dist
 
 mkdirSync(join(outdir, "assets"), { recursive: true });
 await build({
-  entryPoints: { studio: join(here, "src/main.ts"), lod_worker: join(here, "src/lod_worker.ts") },
+  entryPoints: {
+    studio: join(here, "src/main.ts"),
+    lod_worker: join(here, "src/lod_worker.ts"),
+    socket_worker: join(here, "src/socket_worker.ts"),
+  },
   outdir: join(outdir, "assets"),
   bundle: true,
   format: "esm",
