@@ -21,7 +21,7 @@ before(async () => {
   const esbuild = require("esbuild");
   tempDir = fs.mkdtempSync(path.join(os.tmpdir(), "mm-front-units-"));
   const entry = path.join(tempDir, "entry.ts");
-  fs.writeFileSync(entry, ["geometry_frame", "frame_store", "lod", "lod_builder"].map((m) => `export * from ${JSON.stringify(path.join(studioDir, "src", m))};`).join("\n"));
+  fs.writeFileSync(entry, ["geometry_frame", "frame_store", "lod", "lod_builder", "vertex_normals"].map((m) => `export * from ${JSON.stringify(path.join(studioDir, "src", m))};`).join("\n"));
   const out = path.join(tempDir, "units.mjs");
   await esbuild.build({ entryPoints: [entry], bundle: true, format: "esm", platform: "neutral", outfile: out, logLevel: "warning" });
   M = await import(pathToFileURL(out).href);
@@ -197,6 +197,36 @@ test("a patch the page's connectivity is too old for is refused, the old topolog
   const wrong = collectingErrors(() => store.add(M.decodeGeometryFrame(encodeFrame({ frame: 2, revision: 12, positions: torn.positions, faces: 8, base: 7, pairs: [1000, 0] }))));
   assert.match(wrong.join("\n"), /sets corner 1000 of 32/);
   assert.equal(store.topology, first.topology);
+});
+
+// An independent oracle: a sphere's vertex normals point away from its centre. A tessellated
+// sphere (latitude-longitude quads as two triangles, outward winding) is enough.
+test("vertex normals are unit, outward on a sphere, and area-weighted", () => {
+  const rings = 24, segments = 48, positions = [], index = [];
+  for (let i = 0; i <= rings; ++i) {
+    const theta = (Math.PI * i) / rings;
+    for (let j = 0; j < segments; ++j) {
+      const phi = (2 * Math.PI * j) / segments;
+      positions.push(Math.sin(theta) * Math.cos(phi), Math.sin(theta) * Math.sin(phi), Math.cos(theta));
+    }
+  }
+  const at = (i, j) => i * segments + (j % segments);
+  for (let i = 0; i < rings; ++i)
+    for (let j = 0; j < segments; ++j) index.push(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1));
+  const p = Float32Array.from(positions), n = new Float32Array(p.length).fill(7);
+  M.computeVertexNormals(Uint32Array.from(index), p, n);
+  let worst = 1;
+  for (let v = segments; v < p.length / 3 - segments; ++v) {  // the poles' rings are degenerate
+    const len = Math.hypot(n[3 * v], n[3 * v + 1], n[3 * v + 2]);
+    assert.ok(Math.abs(len - 1) < 1e-5, `unit length at ${v}: ${len}`);
+    worst = Math.min(worst, n[3 * v] * p[3 * v] + n[3 * v + 1] * p[3 * v + 1] + n[3 * v + 2] * p[3 * v + 2]);
+  }
+  assert.ok(worst > 0.99, `every normal within 8 degrees of the radius: worst cosine ${worst}`);
+  // one big and one small triangle sharing a vertex: the big one's normal dominates
+  const q = Float32Array.from([0, 0, 0, 10, 0, 0, 0, 10, 0, 0, 0, 0.1, 0, 0.1, 0.1]);
+  const m = new Float32Array(15);
+  M.computeVertexNormals([0, 1, 2, 0, 3, 4], q, m);  // z-normal (area 50) and x-normal (area 0.005)
+  assert.ok(m[2] > 0.99 && Math.abs(m[0]) < 0.01, `area weighted: ${Array.from(m.slice(0, 3))}`);
 });
 
 test("polygons triangulate as fans, with their faces", () => {

@@ -9,7 +9,8 @@ import type { GeometryFrame } from "./geometry_frame";
 import { fanTriangleCount, NO_CLUSTER, NO_FACE, sameFaceOffsets, triangleFaces, triangulateFans, vertexFaces } from "./geometry_frame";
 import { FrameStore, type StoredFrame, type Topology } from "./frame_store";
 import { paletteColour } from "./palette";
-import { flatMaterial } from "./mesh_material";
+import { meshMaterial } from "./mesh_material";
+import { computeVertexNormals } from "./vertex_normals";
 import { el } from "./dom";
 import { gatherPositions, type LodOfMesh } from "./lod";
 import { LodBuilder } from "./lod_builder";
@@ -74,9 +75,11 @@ export class View3dPane {
   private camera = new THREE.PerspectiveCamera(40, 1, 0.001, 1000);
   private controls: OrbitControls | null = null;
   private geometry = new THREE.BufferGeometry();
-  private colourMaterial = flatMaterial(true);
-  private plainMaterial = flatMaterial(false);
-  private mesh = new THREE.Mesh(this.geometry, this.colourMaterial);
+  private readonly materials = {
+    flat: { colour: meshMaterial(true, "flat"), plain: meshMaterial(false, "flat") },
+    vertex: { colour: meshMaterial(true, "vertex"), plain: meshMaterial(false, "vertex") },
+  };
+  private mesh = new THREE.Mesh(this.geometry, this.materials.flat.colour);
   private pointsGeometry = new THREE.BufferGeometry();
   private points = new THREE.Points(this.pointsGeometry, new THREE.PointsMaterial({ color: 0x7fd4ff, size: 4, sizeAttenuation: false }));
   private highlightGeometry = new THREE.BufferGeometry();
@@ -294,6 +297,7 @@ export class View3dPane {
       if (gather) gatherPositions(f.positions, gather, array);
       else array.set(f.positions.subarray(0, 3 * V));
       pos.needsUpdate = true;
+      if (this.litPerVertex()) this.updateNormals(drawn, array);
       const colourKey = `${this.colourMode}:${topo?.serial}:${this.lod?.request.seq}`;
       if (colourKey !== this.shownColourKey) {
         this.applyColours(topo, V);
@@ -408,8 +412,9 @@ export class View3dPane {
 
   private applyColours(topo: Topology | null, V: number): void {
     const ids = !topo ? null : this.colourMode === "cluster" ? topo.faceCluster : this.colourMode === "piece" ? topo.facePiece : null;
+    const materials = this.litPerVertex() ? this.materials.vertex : this.materials.flat;
     if (!topo || !ids) {
-      this.mesh.material = this.plainMaterial;
+      this.mesh.material = materials.plain;
       this.geometry.deleteAttribute("color");
       return;
     }
@@ -435,7 +440,25 @@ export class View3dPane {
       drawn = faceColours(ids, this.fullVertexFace);
     }
     this.geometry.setAttribute("color", new THREE.BufferAttribute(drawn, 3));
-    this.mesh.material = this.colourMaterial;
+    this.mesh.material = materials.colour;
+  }
+
+  private updateNormals(drawn: number, positions: Float32Array): void {
+    const index = this.geometry.getIndex();
+    if (!index) return;
+    let normal = this.geometry.getAttribute("normal") as THREE.BufferAttribute | undefined;
+    if (!normal || normal.count !== drawn) {
+      normal = new THREE.BufferAttribute(new Float32Array(3 * drawn), 3);
+      normal.setUsage(THREE.DynamicDrawUsage);
+      this.geometry.setAttribute("normal", normal);
+    }
+    computeVertexNormals(index.array, positions, normal.array as Float32Array);
+    normal.needsUpdate = true;
+  }
+
+  /** Indexed drawing (a level of detail, or every triangle on asking) is lit per vertex. */
+  private litPerVertex(): boolean {
+    return this.drawing === "lod" || this.drawing === "full";
   }
 
   private refreshOverlays(): void {
@@ -525,7 +548,8 @@ export class View3dPane {
     const empty = new THREE.BufferGeometry();
     empty.setAttribute("position", new THREE.BufferAttribute(new Float32Array(0), 3));
     const warm = new THREE.Scene();
-    for (const material of [this.colourMaterial, this.plainMaterial]) warm.add(new THREE.Mesh(empty, material));
+    const { flat, vertex } = this.materials;
+    for (const material of [flat.colour, flat.plain, vertex.colour, vertex.plain]) warm.add(new THREE.Mesh(empty, material));
     for (const overlay of [this.points, this.highlight]) warm.add(new THREE.Points(empty, overlay.material));
     for (const o of warm.children) o.frustumCulled = false;
     r.compileAsync(warm, this.camera)
