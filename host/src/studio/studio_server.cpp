@@ -2,6 +2,10 @@
 
 #include <chrono>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <boost/asio/post.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -205,6 +209,10 @@ StudioServer::~StudioServer() {
 }
 
 void StudioServer::start() {
+  // The engine thread yields to the pages' drawing on a machine it shares with the browser: a
+  // run computes with what the page leaves (nice 10; nothing to do if the system refuses).
+  net::post(engine_thread_,
+            [] { ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10); });
   session_.set_wake([this] { wake(); });
   accept();
   poll();
