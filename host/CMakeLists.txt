@@ -5,6 +5,12 @@ add_library(morphomap_engine STATIC
   src/checkpoint.cpp src/port_archive.cpp src/spec_json.cpp)
 target_include_directories(morphomap_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_compile_definitions(morphomap_engine PUBLIC BOOST_DLL_USE_STD_FS)
+# Where the installed packs are, seen from the executable's folder (the build tree mirrors the
+# install tree): lib/morphomap/packs, or lib/x86_64-linux-gnu/morphomap/packs under /usr.
+file(RELATIVE_PATH morphomap_packs_from_bin "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+     "${CMAKE_INSTALL_PREFIX}/${MORPHOMAP_PACK_INSTALL_DIR}")
+set_source_files_properties(src/pack_registry.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "MORPHOMAP_PACKS_FROM_BIN=\"${morphomap_packs_from_bin}\"")
 target_link_libraries(morphomap_engine
   PUBLIC morphomap_sdk Boost::headers ${CMAKE_DL_LIBS}
   PRIVATE nlohmann_json::nlohmann_json)

@@ -145,8 +145,8 @@ std::vector<fs::path> PackRegistry::search_path(const std::vector<fs::path>& plu
     while (std::getline(in, item, ':'))
       if (!item.empty()) path.emplace_back(item);
   }
-  const fs::path exe = boost::dll::program_location().parent_path();
-  path.push_back(exe.parent_path() / "lib" / "morphomap" / "packs");
+  const fs::path bin = boost::dll::program_location().parent_path();
+  path.push_back((bin / MORPHOMAP_PACKS_FROM_BIN).lexically_normal());
   return path;
 }
 

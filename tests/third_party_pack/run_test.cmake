@@ -21,6 +21,18 @@ if(NOT counts STREQUAL "0 26\n1 27\n2 28\n3 30\n")
   message(FATAL_ERROR "unexpected vertex counts from the third-party pack:\n${counts}")
 endif()
 
+# `cmake --install` of the pack, with no option, puts it where the installed host finds it
+run(${CMAKE_COMMAND} --install "${WORK_DIR}/build")
+file(GLOB installed "${WORK_DIR}/prefix/lib*/morphomap/packs/*thirdparty*")
+if(NOT installed)
+  message(FATAL_ERROR "cmake --install of the pack put nothing in the prefix's pack folder")
+endif()
+run("${WORK_DIR}/prefix/bin/morphomap" run "${SOURCE_DIR}/model.json" --out "${WORK_DIR}/out-installed" --quiet)
+file(READ "${WORK_DIR}/out-installed/vertex_counts.txt" installed_counts)
+if(NOT installed_counts STREQUAL counts)
+  message(FATAL_ERROR "the installed pack, found without --plugins, counted otherwise:\n${installed_counts}")
+endif()
+
 # `morphomap new-component` writes a spec, a snippet and a CMakeLists that build and load as they are
 run("${WORK_DIR}/prefix/bin/morphomap" new-component --pack scratch --family sensor --name Probe --root "${WORK_DIR}/scratch")
 run(${CMAKE_COMMAND} -S "${WORK_DIR}/scratch" -B "${WORK_DIR}/scratch/build" -DCMAKE_BUILD_TYPE=Release
@@ -44,4 +56,4 @@ list(LENGTH said times)
 if(rc EQUAL 0 OR NOT times EQUAL 1 OR "${out}${err}" MATCHES "morphomap-codegen: morphomap-codegen:")
   message(FATAL_ERROR "a malformed spec should fail the build with its message once (rc ${rc}, said ${times} times):\n${out}\n${err}")
 endif()
-message(STATUS "third-party pack built out of tree and ran beside core; a scaffolded pack built and loaded; a malformed spec said once")
+message(STATUS "third-party pack built out of tree and ran beside core, installed where the host finds it; a scaffolded pack built and loaded; a malformed spec said once")
