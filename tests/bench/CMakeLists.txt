@@ -52,6 +52,21 @@ add_test(NAME fine_tear_bench_smoke
 set_tests_properties(fine_tear_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 
+# studio_stream_bench (issue 25): what the studio adds to a frame of an N x N cloth (the engine's
+# step, the flat mesh, the binary message) against the engine alone, and a tear frame's patch.
+# Smoke run: N = 100 only.
+add_executable(studio_stream_bench studio_stream_bench.cpp)
+target_link_libraries(studio_stream_bench PRIVATE morphomap_studio morphomap_engine morphomap_sdk
+                      benchmark::benchmark nlohmann_json::nlohmann_json)
+morphomap_target_warnings(studio_stream_bench)
+add_dependencies(studio_stream_bench morphomap_pack_core)
+target_compile_definitions(studio_stream_bench PRIVATE
+  MORPHOMAP_BENCH_CORE_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")
+add_test(NAME studio_stream_bench_smoke
+  COMMAND studio_stream_bench "--benchmark_filter=/100" --benchmark_min_time=0)
+set_tests_properties(studio_stream_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
 if(NOT CGAL_FOUND)
   message(WARNING "CGAL not found: gmap_bench (MorphoMap vs CGAL) is not built (cmake/setup-debian.sh installs libcgal-dev)")
   return()

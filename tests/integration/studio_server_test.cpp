@@ -276,8 +276,9 @@ struct RunningServer {
   std::thread thread;
 };
 
-// Issue 25: a 1000 x 1000 quad cloth streams at 10 frames a second or more, end to end over the
-// socket; a page that reads slower than frames are made skips frames, never the newest one.
+// Issue 25: a 1000 x 1000 quad cloth streams end to end over the socket; a page that reads slower
+// than frames are made skips frames, never the newest one. (Its speed: studio_stream_bench, and
+// the browser's figure in tests/browser/perf.test.mjs.)
 TEST(StudioServerBigGrid, StreamsAMillionVerticesOverTheSocket) {
   const fs::path dir =
       fs::temp_directory_path() / ("morphomap_studio_socket_big_" + std::to_string(::getpid()));
@@ -313,25 +314,8 @@ TEST(StudioServerBigGrid, StreamsAMillionVerticesOverTheSocket) {
     EXPECT_EQ(last.frame, 20) << "the newest frame is never the one skipped";
     EXPECT_TRUE(last.length_matches);
     EXPECT_EQ(last.V, 1001u * 1001u);
-    const double fps = done / seconds;
-    // the engine's own time for these frames (the machine may be busy: the bound is relative)
-    const Model model = load_model(dir / "model.json", test::studio_packs());
-    Engine reference(model, RunOptions(dir / "reference"));
-    reference.step();
-    const auto t0 = std::chrono::steady_clock::now();
-    while (reference.step()) {
-    }
-    const double engine_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
-        20;
-    std::cout << "1000 x 1000 grid over the socket: " << fps << " frames/s (" << 1000 / fps
-              << " ms a frame, the engine alone " << engine_ms << " ms), " << page.frames.size() - 1
-              << " of " << done << " geometry frames received\n";
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-    // 10 frames/s or more when the engine alone takes 40 ms a frame or less (an idle machine,
-    // where it measured 15 to 19); the client shares the two cores, hence the slack
-    EXPECT_LT(1000 / fps, 1.5 * engine_ms + 60.0);
-#endif
+    std::cout << "1000 x 1000 grid over the socket: " << done / seconds << " frames/s, "
+              << page.frames.size() - 1 << " of " << done << " geometry frames received\n";
     page.close();
   }
   fs::remove_all(dir);

@@ -486,17 +486,9 @@ class CountingPage : public StudioOutput {
   std::size_t bytes_last = 0;
 };
 
-bool optimised_build() {
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-  return true;
-#else
-  return false;
-#endif
-}
-
-// Issue 25: a 1000 x 1000 quad cloth (about a million vertices) streams at 10 frames a second or
-// more: what the studio adds to a frame (mesh refresh, encoding) stays well under 100 ms.
-TEST(StudioBigGrid, GeometryOfAMillionVerticesPerFrameIsCheap) {
+// A 1000 x 1000 quad cloth (about a million vertices): its faces travel once, then positions
+// only, every frame. (What this costs a frame is tests/bench/studio_stream_bench.cpp's.)
+TEST(StudioBigGrid, AMillionVerticesTravelAsPositionsOnlyOnceTheFacesDid) {
   const fs::path dir =
       fs::temp_directory_path() / ("morphomap_studio_big_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -517,28 +509,12 @@ TEST(StudioBigGrid, GeometryOfAMillionVerticesPerFrameIsCheap) {
   EXPECT_EQ(page.faces, 1);
   EXPECT_GT(page.bytes_last, 1'000'000u * 12);
 
-  // the engine's time alone, for the same frames, by a reference engine
-  const Model model = load_model(dir / "model.json", test::studio_packs());
-  Engine reference(model, RunOptions(dir / "reference"));
-  reference.step();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int f = 1; f <= 10; ++f) reference.step();
-  const double engine_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 10;
-
   session.handle(page, R"({"type": "run"})");
-  const auto t1 = std::chrono::steady_clock::now();
   while (session.tick()) {
   }
-  const double studio_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count() / 10;
   ASSERT_EQ(page.frames, 11);
   EXPECT_EQ(page.faces, 1) << "positions only, once the faces travelled";
-  std::cout << "1000 x 1000 grid: " << studio_ms << " ms a frame in the studio, " << engine_ms
-            << " ms of them the engine's; " << page.bytes_last << " bytes a frame\n";
-  if (optimised_build()) {
-    EXPECT_LT(studio_ms - engine_ms, 50.0);
-  }
+  EXPECT_EQ(page.bytes_last, 40u + 12u * 1001u * 1001u) << "the header and the positions";
   session.detach(page);
   fs::remove_all(dir);
 }
