@@ -1,4 +1,5 @@
-# morphomap_add_component_pack(NAME [VERSION v] [SPECS spec...] [SOURCES src...] [LINK target...])
+# morphomap_add_component_pack(NAME [VERSION v] [SPECS spec...] [SOURCES src...] [LINK target...]
+#                              [STAMP_ABI n])
 #
 # Builds the component pack NAME as the loadable module morphomap_pack_NAME.so: hidden visibility
 # (only the pack's entry point is exported), linked to the SDK only.
@@ -15,12 +16,20 @@
 #
 # In-tree packs land in the build tree's pack directory beside the host; out-of-tree packs land in
 # their own build tree (point the host at it with --plugins DIR or MORPHOMAP_PLUGIN_PATH).
+#
+# STAMP_ABI n (or -DMORPHOMAP_PACK_STAMP_ABI=n for every pack of a build) is for testing only: the
+# pack says it was built for ABI n, so that a host refuses it (docs/components/abi.md).
+set(MORPHOMAP_PACK_STAMP_ABI "" CACHE STRING
+    "testing only: stamp the packs built here with this ABI version, so that hosts refuse them")
 if(NOT TARGET morphomap_packs)
   add_custom_target(morphomap_packs)
 endif()
 
 function(morphomap_add_component_pack name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "VERSION" "SPECS;SOURCES;LINK")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "VERSION;STAMP_ABI" "SPECS;SOURCES;LINK")
+  if(NOT ARG_STAMP_ABI AND MORPHOMAP_PACK_STAMP_ABI)
+    set(ARG_STAMP_ABI "${MORPHOMAP_PACK_STAMP_ABI}")
+  endif()
   if(NOT name MATCHES "^[a-z][a-z0-9_]*$")
     message(FATAL_ERROR "morphomap_add_component_pack: pack name '${name}' must be lower case letters, digits and _")
   endif()
@@ -94,6 +103,13 @@ function(morphomap_add_component_pack name)
   list(REMOVE_DUPLICATES spec_dirs)
   target_include_directories(${target} PRIVATE "${gen_dir}" ${spec_dirs})
   target_compile_definitions(${target} PRIVATE MORPHOMAP_PACK_NAME="${name}")
+  if(ARG_STAMP_ABI)
+    if(NOT ARG_STAMP_ABI MATCHES "^[0-9]+$")
+      message(FATAL_ERROR "morphomap_add_component_pack(${name}): STAMP_ABI '${ARG_STAMP_ABI}' is not a number")
+    endif()
+    target_compile_definitions(${target} PRIVATE MORPHOMAP_PACK_ABI_STAMP=${ARG_STAMP_ABI})
+    message(STATUS "MorphoMap: pack ${name} stamped with ABI ${ARG_STAMP_ABI}, for testing: hosts of another ABI refuse it")
+  endif()
   target_link_libraries(${target} PRIVATE MorphoMap::sdk ${ARG_LINK})
   if(COMMAND morphomap_target_warnings)
     morphomap_target_warnings(${target})

@@ -14,15 +14,19 @@ set(MORPHOMAP_PACK_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/test_packs")
 set(MORPHOMAP_PACK_INSTALL_DIR_SAVED "${MORPHOMAP_PACK_INSTALL_DIR}")
 unset(MORPHOMAP_PACK_INSTALL_DIR)  # a test pack is never installed
 morphomap_add_component_pack(testpack VERSION 2.0.1 SPECS ${test_pack_specs})
+# The documented way to provoke an ABI refusal (docs/components/abi.md): a pack stamped for ABI 999.
+set(MORPHOMAP_PACK_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/stamped_packs")
+morphomap_add_component_pack(stampedabi SOURCES stamped_abi_pack.cpp STAMP_ABI 999)
 set(MORPHOMAP_PACK_INSTALL_DIR "${MORPHOMAP_PACK_INSTALL_DIR_SAVED}")
 set(MORPHOMAP_PACK_OUTPUT_DIR "${core_pack_dir}")
 
 morphomap_add_test(host_tests SOURCES host_test.cpp ports_test.cpp LINK morphomap_engine)
-add_dependencies(host_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack morphomap_test_pack_wrong_abi morphomap_test_not_a_pack)
+add_dependencies(host_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack morphomap_test_pack_wrong_abi morphomap_test_not_a_pack morphomap_pack_stampedabi)
 target_compile_definitions(host_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
   MORPHOMAP_TEST_BAD_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_packs"
+  MORPHOMAP_TEST_STAMPED_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/stamped_packs"
   MORPHOMAP_TEST_SMOKE_MODEL="${PROJECT_SOURCE_DIR}/examples/smoke/model.json")
 
 # The tearing cloth end to end (issue 7): the example's scene and model through the core pack.

@@ -68,6 +68,19 @@ TEST(PackRegistry, RefusesAnotherAbiAndSkipsFilesThatAreNotPacks) {
   for (const auto& line : d) EXPECT_EQ(line.find('\n'), std::string::npos);
 }
 
+// STAMP_ABI, the documented way for a pack author to see the refusal: the host names the pack,
+// the stamped ABI and its own, and skips it.
+TEST(PackRegistry, APackStampedForAnotherAbiIsRefusedWithBothVersions) {
+  PackRegistry r;
+  r.add_directory(MORPHOMAP_TEST_STAMPED_PACK_DIR);
+  EXPECT_EQ(r.find_pack("stampedabi"), nullptr);
+  ASSERT_EQ(r.diagnostics().size(), 1u);
+  const std::string& d = r.diagnostics()[0];
+  EXPECT_THAT(d, HasSubstr("pack 'stampedabi'"));
+  EXPECT_THAT(d, HasSubstr("was built for MorphoMap ABI 999"));
+  EXPECT_THAT(d, HasSubstr("this host has ABI " + std::to_string(kAbiVersion)));
+}
+
 // A model needing a pack whose file was refused says why it was refused, not that it is missing:
 // with --quiet, that line is all one sees of the refusal.
 TEST(Model, APackRefusedForItsAbiIsReportedWithTheRefusal) {
