@@ -26,3 +26,15 @@ add_test(NAME third_party_pack
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/third_party_pack
           -P ${CMAKE_CURRENT_SOURCE_DIR}/third_party_pack/run_test.cmake)
 set_tests_properties(third_party_pack PROPERTIES LABELS "install" RUN_SERIAL ON)
+
+# find_package(MorphoMap) refuses a pack project of another compiler or C++ standard at configure
+# time (the host would refuse the pack at load time).
+find_program(MORPHOMAP_CLANGXX NAMES clang++ clang++-14)
+if(MORPHOMAP_CLANGXX)
+  add_test(NAME pack_config_check
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/pack_config_check
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pack_config_check -DCLANGXX=${MORPHOMAP_CLANGXX}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/pack_config_check/run_test.cmake)
+  set_tests_properties(pack_config_check PROPERTIES LABELS "install" RUN_SERIAL ON)
+endif()
