@@ -17,9 +17,18 @@ target_link_libraries(morphomap_engine
 morphomap_target_warnings(morphomap_engine)
 
 add_executable(morphomap src/main.cpp src/cli_common.cpp src/run_command.cpp src/model_commands.cpp
-  src/scaffold.cpp src/motion_cli.cpp)
+  src/scaffold.cpp src/motion_cli.cpp src/component_reference.cpp)
 target_link_libraries(morphomap PRIVATE morphomap_engine morphomap_studio CLI11::CLI11 nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap)
+# docs/components/reference.md from the shipped packs' specs; the test component_reference checks
+# it is up to date
+add_custom_target(component_reference
+  COMMAND ${CMAKE_COMMAND} -DMORPHOMAP=$<TARGET_FILE:morphomap>
+          -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/components/reference.md -DMODE=write
+          -P ${PROJECT_SOURCE_DIR}/cmake/component_reference.cmake
+  DEPENDS morphomap morphomap_packs
+  COMMENT "docs/components/reference.md from the specs"
+  VERBATIM)
 install(TARGETS morphomap EXPORT MorphoMapTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `morphomap render`: offscreen OpenGL through Mesa's OSMesa (no display, no GPU needed), PNGs

@@ -19,6 +19,12 @@ endif()
 add_subdirectory(integration)
 add_subdirectory(browser)   # the studio in headless Chromium (label browser)
 
+# The component reference (docs/components/reference.md) says what the shipped specs say.
+add_test(NAME component_reference
+  COMMAND ${CMAKE_COMMAND} -DMORPHOMAP=$<TARGET_FILE:morphomap>
+          -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/components/reference.md -DMODE=check
+          -P ${PROJECT_SOURCE_DIR}/cmake/component_reference.cmake)
+
 # A pack built out of tree against the installed SDK, loaded beside the built-in packs.
 add_test(NAME third_party_pack
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}

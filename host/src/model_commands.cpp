@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "component_reference.hpp"
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/model_graph.hpp"
 #include "spec_json.hpp"
@@ -33,6 +34,7 @@ std::optional<Model> load_with_overrides(const ModelArgs& args, const std::vecto
 struct ComponentArgs {
   std::string type;
   bool as_json = false;
+  bool as_markdown = false;
 };
 
 int validate(const ModelArgs& args, const std::vector<fs::path>& plugin_dirs) {
@@ -59,6 +61,10 @@ int components(const ComponentArgs& args, const std::vector<fs::path>& plugin_di
   const PackRegistry packs = load_packs(plugin_dirs, false);
   if (args.as_json) {
     std::cout << all_specs_json(packs).dump(2) << "\n";
+    return kOk;
+  }
+  if (args.as_markdown) {
+    write_component_reference(packs, std::cout);
     return kOk;
   }
   for (const auto& [name, pack] : packs.packs())
@@ -122,6 +128,8 @@ std::vector<Subcommand> add_model_commands(CLI::App& app,
   auto list_args = std::make_shared<ComponentArgs>();
   auto* list = app.add_subcommand("components", "list the components of every loaded pack");
   list->add_flag("--json", list_args->as_json, "machine-readable output (stable)");
+  list->add_flag("--markdown", list_args->as_markdown,
+                 "the component reference: docs, parameters, ports and state of each (Markdown)");
   out.push_back({list, [list_args, &plugin_dirs] { return components(*list_args, plugin_dirs); }});
 
   auto one_args = std::make_shared<ComponentArgs>();
