@@ -14,6 +14,7 @@ packages=(
   libvalijson-dev                                            # the model file's JSON Schema (header-only)
   nodejs chromium                                            # the studio: its front end's build, the browser tests
   clang                                                      # the snippets' syntax check (clang++ -fsyntax-only, as clangd)
+  doxygen                                                    # the SDK's API reference (target api_reference)
 )
 # npm: Debian's package, unless the nodejs installed already brings its own (NodeSource's nodejs
 # provides npm and conflicts with Debian's npm package, so asking for both would fail).

@@ -32,3 +32,17 @@ install(TARGETS morphomap_sdk EXPORT MorphoMapTargets
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/morphomap/version.hpp"
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/morphomap)
+
+# The SDK's API reference (Doxygen, from Debian): cmake --build build --target api_reference
+# writes build/docs/api/html; the test api_reference checks it has what a pack author needs.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(MORPHOMAP_API_OUT "${PROJECT_BINARY_DIR}/docs/api")
+  configure_file(doc/Doxyfile.in "${PROJECT_BINARY_DIR}/docs/Doxyfile" @ONLY)
+  add_custom_target(api_reference
+    COMMAND "${DOXYGEN_EXECUTABLE}" "${PROJECT_BINARY_DIR}/docs/Doxyfile"
+    COMMENT "the SDK's API reference: ${MORPHOMAP_API_OUT}/html/index.html"
+    VERBATIM)
+else()
+  message(STATUS "MorphoMap: doxygen not found: no api_reference target (cmake/setup-debian.sh installs it)")
+endif()

@@ -19,6 +19,16 @@ endif()
 add_subdirectory(integration)
 add_subdirectory(browser)   # the studio in headless Chromium (label browser)
 
+# The SDK's API reference (target api_reference, sdk/CMakeLists.txt) has what a pack author needs.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  add_test(NAME api_reference
+    COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE}
+            -DDOXYFILE=${PROJECT_BINARY_DIR}/docs/Doxyfile -DOUT=${PROJECT_BINARY_DIR}/docs/api
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_api_reference.cmake)
+  set_tests_properties(api_reference PROPERTIES LABELS "docs")
+endif()
+
 # The component reference (docs/components/reference.md) says what the shipped specs say.
 add_test(NAME component_reference
   COMMAND ${CMAKE_COMMAND} -DMORPHOMAP=$<TARGET_FILE:morphomap>
