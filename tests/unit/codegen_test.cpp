@@ -116,6 +116,16 @@ TEST(Generator, TheBaseClassHasTheDeclaredStateOnly) {
   EXPECT_THAT(g.source, HasSubstr("  execute(param, in, out);\n"));
   EXPECT_EQ(g.source.find("execute("), g.source.rfind("execute("));  // one call per step
 
+  // written clusters are mutable, only read ones const; a map only written still has gmap()
+  EXPECT_EQ(g.header.find("const morphomap::Clusters& clusters()"), std::string::npos);
+  const SpecFile reader = read_spec_json(
+      R"({"component": "R", "family": "sensor", "state": {"reads": ["clusters"]}})", "R.json");
+  EXPECT_THAT(generate_component(reader, "p").header,
+              HasSubstr("const morphomap::Clusters& clusters() const"));
+  const SpecFile builder = read_spec_json(
+      R"({"component": "B", "family": "io", "state": {"writes": ["gmap"]}})", "B.json");
+  EXPECT_THAT(generate_component(builder, "p").header, HasSubstr("morphomap::GMap& gmap() const"));
+
   const SpecFile bare = read_spec_json(R"({"component": "A", "family": "io"})", "A.json");
   const auto b = generate_component(bare, "p");
   for (const char* absent : {"gmap()", "motion()", "clusters()", "frame()"})
