@@ -61,3 +61,8 @@ morphomap_add_test(animation_frames_tests SOURCES animation_frames_test.cpp)
 
 # The change journal of the G-map kernel and the caches that update locally from it.
 morphomap_add_test(journal_tests SOURCES journal_test.cpp LINK TBB::tbb)
+
+# `morphomap pack build`'s reading of gcc, clang, morphomap-codegen and CMake messages (issue 23).
+morphomap_add_test(build_diagnostics_tests SOURCES build_diagnostics_test.cpp
+  LINK morphomap_engine nlohmann_json::nlohmann_json)
+target_include_directories(build_diagnostics_tests PRIVATE "${PROJECT_SOURCE_DIR}/host/src")
