@@ -24,29 +24,7 @@ void write_new(const fs::path& file, const std::string& text, std::vector<fs::pa
   written.push_back(file);
 }
 
-}  // namespace
-
-std::vector<fs::path> scaffold_component(const ScaffoldRequest& r) {
-  if (!std::regex_match(r.pack, std::regex("[a-z][a-z0-9_]*")))
-    throw std::runtime_error("pack name '" + r.pack +
-                             "': lower case letters, digits and _, starting with a letter");
-  if (!std::regex_match(r.name, std::regex("[A-Z][A-Za-z0-9]*")))
-    throw std::runtime_error("component name '" + r.name + "': an UpperCamelCase identifier");
-  if (!family_from_string(r.family))
-    throw std::runtime_error(
-        "family '" + r.family +
-        "': one of sensor, global_clusterer, local_clusterer, cell_selector, topological_modifier, "
-        "animator, control_flow, io");
-  if (r.format != "xml" && r.format != "json")
-    throw std::runtime_error("format '" + r.format + "': xml or json");
-
-  const fs::path specs = r.root / "component_specs" / r.pack;
-  // The first checks above are all done before anything is written: a refused request writes
-  // nothing.
-  for (const auto& f : {specs / (r.name + "." + r.format), specs / (r.name + ".cpp")})
-    if (fs::exists(f))
-      throw std::runtime_error(f.string() + " exists already; nothing was written");
-
+std::string spec_text(const ScaffoldRequest& r) {
   const std::string doc = "TODO: one sentence on what " + r.name + " does.";
   std::string spec;
   if (r.format == "xml") {
@@ -65,6 +43,10 @@ std::vector<fs::path> scaffold_component(const ScaffoldRequest& r) {
            "\"an example outlet: darts in the map\" }\n  ],\n  \"state\": { \"reads\": [\"gmap\", "
            "\"frame\"] }\n}\n";
   }
+  return spec;
+}
+
+std::string snippet_text(const ScaffoldRequest& r) {
   // The snippet is an ordinary C++ file (docs/components/writing-a-component.md); @Name@ and @ns@
   // are replaced below.
   std::string snippet =
@@ -98,38 +80,68 @@ MORPHOMAP_COMPONENT(@ns@::@Name@)
          at = snippet.find(key, at + value.size()))
       snippet.replace(at, key.size(), value);
 
+  return snippet;
+}
+
+}  // namespace
+
+void write_pack_cmakelists(const fs::path& root, const std::string& pack,
+                           std::vector<fs::path>& written) {
+  const std::string glob =
+      "file(GLOB specs CONFIGURE_DEPENDS\n  \"${SPECS_DIR}/*.xml\" \"${SPECS_DIR}/*.json\")\n"
+      "morphomap_add_component_pack(" +
+      pack + " VERSION 0.1.0 SPECS ${specs})\n";
+  if (fs::is_directory(root / "plugins") && fs::is_directory(root / "sdk")) {
+    const fs::path cmake = root / "plugins" / pack / "CMakeLists.txt";
+    if (!fs::exists(cmake))
+      write_new(cmake,
+                "# The " + pack + " pack: its components are specs + snippets in component_specs/" +
+                    pack + "/.\nset(SPECS_DIR \"${PROJECT_SOURCE_DIR}/component_specs/" + pack +
+                    "\")\n" + glob,
+                written);
+    return;
+  }
+  const fs::path cmake = root / "CMakeLists.txt";
+  if (!fs::exists(cmake))
+    write_new(cmake,
+              "# The " + pack +
+                  " pack, built against an installed MorphoMap.\ncmake_minimum_required(VERSION "
+                  "3.25)\nproject(" +
+                  pack +
+                  "_pack LANGUAGES CXX)\nset(CMAKE_CXX_STANDARD 20)\n"
+                  "set(CMAKE_CXX_STANDARD_REQUIRED ON)\nfind_package(MorphoMap REQUIRED)\n"
+                  "set(SPECS_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/component_specs/" +
+                  pack + "\")\n" + glob,
+              written);
+}
+
+std::vector<fs::path> scaffold_component(const ScaffoldRequest& r) {
+  if (!std::regex_match(r.pack, std::regex("[a-z][a-z0-9_]*")))
+    throw std::runtime_error("pack name '" + r.pack +
+                             "': lower case letters, digits and _, starting with a letter");
+  if (!std::regex_match(r.name, std::regex("[A-Z][A-Za-z0-9]*")))
+    throw std::runtime_error("component name '" + r.name + "': an UpperCamelCase identifier");
+  if (!family_from_string(r.family))
+    throw std::runtime_error(
+        "family '" + r.family +
+        "': one of sensor, global_clusterer, local_clusterer, cell_selector, topological_modifier, "
+        "animator, control_flow, io");
+  if (r.format != "xml" && r.format != "json")
+    throw std::runtime_error("format '" + r.format + "': xml or json");
+
+  const fs::path specs = r.root / "component_specs" / r.pack;
+  // The first checks above are all done before anything is written: a refused request writes
+  // nothing.
+  for (const auto& f : {specs / (r.name + "." + r.format), specs / (r.name + ".cpp")})
+    if (fs::exists(f))
+      throw std::runtime_error(f.string() + " exists already; nothing was written");
+
+  const std::string spec = spec_text(r), snippet = snippet_text(r);
   std::vector<fs::path> written;
   write_new(specs / (r.name + "." + r.format), spec, written);
   write_new(specs / (r.name + ".cpp"), snippet, written);
 
-  const std::string glob =
-      "file(GLOB specs CONFIGURE_DEPENDS\n  \"${SPECS_DIR}/*.xml\" \"${SPECS_DIR}/*.json\")\n"
-      "morphomap_add_component_pack(" +
-      r.pack + " VERSION 0.1.0 SPECS ${specs})\n";
-  if (fs::is_directory(r.root / "plugins") && fs::is_directory(r.root / "sdk")) {
-    const fs::path cmake = r.root / "plugins" / r.pack / "CMakeLists.txt";
-    if (!fs::exists(cmake))
-      write_new(cmake,
-                "# The " + r.pack +
-                    " pack: its components are specs + snippets in component_specs/" + r.pack +
-                    "/.\nset(SPECS_DIR \"${PROJECT_SOURCE_DIR}/component_specs/" + r.pack +
-                    "\")\n" + glob,
-                written);
-  } else {
-    const fs::path cmake = r.root / "CMakeLists.txt";
-    if (!fs::exists(cmake))
-      write_new(
-          cmake,
-          "# The " + r.pack +
-              " pack, built against an installed MorphoMap.\ncmake_minimum_required(VERSION 3.25)\n"
-              "project(" +
-              r.pack +
-              "_pack LANGUAGES CXX)\nset(CMAKE_CXX_STANDARD 20)\n"
-              "set(CMAKE_CXX_STANDARD_REQUIRED ON)\nfind_package(MorphoMap REQUIRED)\n"
-              "set(SPECS_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/component_specs/" +
-              r.pack + "\")\n" + glob,
-          written);
-  }
+  write_pack_cmakelists(r.root, r.pack, written);
   return written;
 }
 

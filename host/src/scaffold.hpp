@@ -22,6 +22,11 @@ struct ScaffoldRequest {
 /// Never overwrites a file. Returns the files written; throws std::runtime_error with the reason.
 std::vector<std::filesystem::path> scaffold_component(const ScaffoldRequest& request);
 
+/// Writes the pack's CMakeLists.txt when it has none: plugins/<pack>/CMakeLists.txt in a MorphoMap
+/// checkout, root/CMakeLists.txt (find_package(MorphoMap), morphomap_add_component_pack) else.
+void write_pack_cmakelists(const std::filesystem::path& root, const std::string& pack,
+                           std::vector<std::filesystem::path>& written);
+
 /// The `new-component` subcommand around scaffold_component.
 Subcommand add_new_component_command(CLI::App& app);
 
