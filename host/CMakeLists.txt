@@ -2,7 +2,8 @@
 # can drive it step by step) and the `morphomap` command line.
 add_library(morphomap_engine STATIC
   src/pack_registry.cpp src/flow_pack.cpp src/model.cpp src/line_compiler.cpp src/model_graph.cpp src/engine.cpp
-  src/checkpoint.cpp src/port_archive.cpp src/spec_json.cpp src/build_diagnostics.cpp)
+  src/checkpoint.cpp src/port_archive.cpp src/spec_json.cpp
+  src/build_diagnostics.cpp src/child_process.cpp src/pack_build.cpp)
 target_include_directories(morphomap_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_compile_definitions(morphomap_engine PUBLIC BOOST_DLL_USE_STD_FS)
 # Where the installed packs are, seen from the executable's folder (the build tree mirrors the
@@ -11,13 +12,19 @@ file(RELATIVE_PATH morphomap_packs_from_bin "${CMAKE_INSTALL_PREFIX}/${CMAKE_INS
      "${CMAKE_INSTALL_PREFIX}/${MORPHOMAP_PACK_INSTALL_DIR}")
 set_source_files_properties(src/pack_registry.cpp PROPERTIES COMPILE_DEFINITIONS
                             "MORPHOMAP_PACKS_FROM_BIN=\"${morphomap_packs_from_bin}\"")
+# `morphomap pack build` builds against the SDK the host was installed with (its config, seen
+# from the executable's folder) and with the compiler the host was built with.
+file(RELATIVE_PATH morphomap_config_from_bin "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+     "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/cmake/MorphoMap")
+set_source_files_properties(src/pack_build.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MORPHOMAP_CONFIG_FROM_BIN=\"${morphomap_config_from_bin}\";MORPHOMAP_HOST_CXX_COMPILER=\"${CMAKE_CXX_COMPILER}\"")
 target_link_libraries(morphomap_engine
   PUBLIC morphomap_sdk Boost::headers ${CMAKE_DL_LIBS}
   PRIVATE nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_engine)
 
 add_executable(morphomap src/main.cpp src/cli_common.cpp src/run_command.cpp src/model_commands.cpp
-  src/scaffold.cpp src/motion_cli.cpp src/component_reference.cpp)
+  src/scaffold.cpp src/pack_command.cpp src/motion_cli.cpp src/component_reference.cpp)
 target_link_libraries(morphomap PRIVATE morphomap_engine morphomap_studio CLI11::CLI11 nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap)
 # docs/components/reference.md from the shipped packs' specs; the test component_reference checks

@@ -8,6 +8,7 @@
 #include "model_commands.hpp"
 #include "morphomap/version.hpp"
 #include "motion_cli.hpp"
+#include "pack_command.hpp"
 #include "render/render_command.hpp"
 #include "run_command.hpp"
 #include "scaffold.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   subcommands.push_back(add_run_command(app, plugin_dirs));
   for (auto& s : add_model_commands(app, plugin_dirs)) subcommands.push_back(std::move(s));
   subcommands.push_back(add_new_component_command(app));
+  subcommands.push_back(add_pack_command(app));
   subcommands.push_back(add_render_command(app));
   subcommands.push_back(add_motion_command(app));
   subcommands.push_back(add_simulate_command(app));
