@@ -56,4 +56,98 @@ list(LENGTH said times)
 if(rc EQUAL 0 OR NOT times EQUAL 1 OR "${out}${err}" MATCHES "morphomap-codegen: morphomap-codegen:")
   message(FATAL_ERROR "a malformed spec should fail the build with its message once (rc ${rc}, said ${times} times):\n${out}\n${err}")
 endif()
-message(STATUS "third-party pack built out of tree and ran beside core, installed where the host finds it; a scaffolded pack built and loaded; a malformed spec said once")
+
+# `morphomap pack new` + `morphomap pack build`: a pack folder (its path has a space: no shell
+# between the host and CMake) built against the SDK the installed host came with.
+set(morphomap "${WORK_DIR}/prefix/bin/morphomap")
+set(pack_dir "${WORK_DIR}/built pack")
+set(pack_lib "${pack_dir}/build/morphomap_pack_built.so")
+function(run_failing expected_text)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(FIND "${out}${err}" "${expected_text}" at)
+  if(rc EQUAL 0 OR at EQUAL -1)
+    message(FATAL_ERROR "expected a failure saying '${expected_text}' (rc ${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+# the 1-based line and column of the first `text` in `file`
+function(position_of file text)
+  file(STRINGS "${file}" lines)
+  set(n 0)
+  foreach(line IN LISTS lines)
+    math(EXPR n "${n} + 1")
+    string(FIND "${line}" "${text}" col)
+    if(NOT col EQUAL -1)
+      math(EXPR col "${col} + 1")
+      set(found_line ${n} PARENT_SCOPE)
+      set(found_column ${col} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "'${text}' is not in ${file}")
+endfunction()
+
+run("${morphomap}" pack new "${pack_dir}" --pack built)
+run("${morphomap}" pack build "${pack_dir}")
+if(NOT EXISTS "${pack_lib}")
+  message(FATAL_ERROR "pack build exited 0 but wrote no ${pack_lib}")
+endif()
+run("${morphomap}" --plugins "${pack_dir}/build" describe built.Probe --json)
+if(NOT last_output MATCHES "\"family\": \"sensor\"")
+  message(FATAL_ERROR "the pack built by pack build does not describe built.Probe:\n${last_output}")
+endif()
+run_failing("CMakeLists.txt exists and builds the pack 'built', not 'other'; nothing was written"
+            "${morphomap}" pack new "${pack_dir}" --pack other)
+run("${morphomap}" pack new "${pack_dir}" --pack built --component Second)  # same pack: one more
+
+# a C++ error in the snippet: said at its line and column, in text and in JSON; no library left
+set(snippet "${pack_dir}/component_specs/built/Probe.cpp")
+file(READ "${snippet}" good_snippet)
+string(REPLACE "out.count = " "out.count = undeclared_in_probe + " text "${good_snippet}")
+file(WRITE "${snippet}" "${text}")
+position_of("${snippet}" "undeclared_in_probe")
+run_failing("component_specs/built/Probe.cpp:${found_line}:${found_column}: error: 'undeclared_in_probe' was not declared"
+            "${morphomap}" pack build "${pack_dir}")
+if(EXISTS "${pack_lib}")
+  message(FATAL_ERROR "a failed pack build left the old ${pack_lib}")
+endif()
+run_failing("the build failed" "${morphomap}" pack build "${pack_dir}" --json)
+string(JSON count LENGTH "${last_output}")
+set(matched OFF)
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  string(JSON file GET "${last_output}" ${i} file)
+  string(JSON line GET "${last_output}" ${i} line)
+  string(JSON column GET "${last_output}" ${i} column)
+  string(JSON severity GET "${last_output}" ${i} severity)
+  if(file STREQUAL "component_specs/built/Probe.cpp" AND line EQUAL found_line
+     AND column EQUAL found_column AND severity STREQUAL "error")
+    set(matched ON)
+  endif()
+endforeach()
+if(NOT matched)
+  message(FATAL_ERROR "pack build --json has no error at Probe.cpp:${found_line}:${found_column}:\n${last_output}")
+endif()
+
+# a malformed spec: codegen's message at the spec's line
+file(WRITE "${snippet}" "${good_snippet}")
+set(spec "${pack_dir}/component_specs/built/Probe.xml")
+file(READ "${spec}" text)
+string(REPLACE "default=\"1\"" "default=\"one\"" text "${text}")
+file(WRITE "${spec}" "${text}")
+position_of("${spec}" "default=\"one\"")
+run_failing("component_specs/built/Probe.xml:${found_line}: error: default=\"one\" is not a real"
+            "${morphomap}" pack build "${pack_dir}")
+if(EXISTS "${pack_lib}")
+  message(FATAL_ERROR "a pack build failed by its spec left the old ${pack_lib}")
+endif()
+
+# the host in MorphoMap's build tree has no SDK config to offer, and says so
+run_failing("this morphomap runs from its build tree"
+            ${CMAKE_COMMAND} -E env --unset=MORPHOMAP_DIR --unset=CMAKE_PREFIX_PATH
+            "${BUILD_DIR}/bin/morphomap" pack build "${pack_dir}")
+file(WRITE "${WORK_DIR}/not a pack/CMakeLists.txt" "project(other)\n")
+run_failing("CMakeLists.txt exists and builds no pack, not 'built'; nothing was written"
+            "${morphomap}" pack new "${WORK_DIR}/not a pack" --pack built)
+
+message(STATUS "third-party pack built out of tree and ran beside core, installed where the host finds it; a scaffolded pack built and loaded; a malformed spec said once; pack new + pack build built it, and said a broken snippet and spec at their lines")
