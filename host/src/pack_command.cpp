@@ -1,5 +1,6 @@
 #include "pack_command.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -69,7 +70,10 @@ void print_result(const PackBuildResult& r, bool json) {
   if (r.ok) return;
   std::cerr << "morphomap pack build: " << r.failure
             << "; no pack library is left in the build dir";
-  if (r.diagnostics.empty()) std::cerr << "; what CMake printed:\n" << r.output;
+  // a link error (or any other the parser does not know) is in the output only
+  const bool said = std::any_of(r.diagnostics.begin(), r.diagnostics.end(),
+                                [](const BuildDiagnostic& d) { return d.severity == "error"; });
+  if (!said) std::cerr << "; what CMake printed:\n" << r.output;
   std::cerr << "\n";
 }
 
