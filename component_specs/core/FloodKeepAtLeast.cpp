@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "morphomap/clusters/nearest_cell.hpp"
+#include "morphomap/clusters/publish_clustering.hpp"
 
 namespace morphomap_pack_core {
 
@@ -107,11 +108,8 @@ void FloodKeepAtLeast::execute(const Params& param, const Inlets& /*in*/, Outlet
     cell_list.insert(cell_list.end(), kept[p].begin(), kept[p].end());
     cell_offsets[p + 1] = static_cast<std::uint32_t>(cell_list.size());
   }
-  clusters().assign(dim, std::move(point_offsets), std::move(point_list), std::move(cell_offsets),
-                    std::move(cell_list));
-  clusters().bind(gmap());
-  clusters().rebuild_neighbours(gmap());
-  neighbour_point_pairs(clusters(), out.neighbour_pairs);
+  publish_clustering(clusters(), gmap(), dim, std::move(point_offsets), std::move(point_list),
+                     std::move(cell_offsets), std::move(cell_list), out.neighbour_pairs);
 }
 
 }  // namespace morphomap_pack_core

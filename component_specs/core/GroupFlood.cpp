@@ -4,6 +4,8 @@
 #include <limits>
 #include <sstream>
 
+#include "morphomap/clusters/publish_clustering.hpp"
+
 namespace morphomap_pack_core {
 
 class GroupFlood final : public GroupFloodBase {
@@ -122,11 +124,8 @@ void GroupFlood::execute(const Params& param, const Inlets& /*in*/, Outlets& out
       if (owner[c] == k) cell_list.push_back(static_cast<std::uint32_t>(c));
     cell_offsets.push_back(static_cast<std::uint32_t>(cell_list.size()));
   }
-  clusters().assign(dim, std::move(point_offsets), std::move(point_list), std::move(cell_offsets),
-                    std::move(cell_list));
-  clusters().bind(gmap());
-  clusters().rebuild_neighbours(gmap());
-  neighbour_point_pairs(clusters(), out.neighbour_pairs);
+  publish_clustering(clusters(), gmap(), dim, std::move(point_offsets), std::move(point_list),
+                     std::move(cell_offsets), std::move(cell_list), out.neighbour_pairs);
 }
 
 }  // namespace morphomap_pack_core

@@ -1,6 +1,7 @@
 #include "NearestPoint.generated.hpp"
 
 #include "morphomap/clusters/nearest_cell.hpp"
+#include "morphomap/clusters/publish_clustering.hpp"
 
 namespace morphomap_pack_core {
 
@@ -49,11 +50,8 @@ void NearestPoint::execute(const Params& param, const Inlets& /*in*/, Outlets& o
   std::vector<std::uint32_t> cursor(cell_offsets.begin(), cell_offsets.end() - 1);
   for (std::size_t c = 0; c < centre_.size(); ++c)
     if (live[c]) cell_list[cursor[nearest_[c]]++] = static_cast<std::uint32_t>(c);
-  clusters().assign(dim, std::move(point_offsets), std::move(point_list), std::move(cell_offsets),
-                    std::move(cell_list));
-  clusters().bind(gmap());
-  clusters().rebuild_neighbours(gmap());
-  neighbour_point_pairs(clusters(), out.neighbour_pairs);
+  publish_clustering(clusters(), gmap(), dim, std::move(point_offsets), std::move(point_list),
+                     std::move(cell_offsets), std::move(cell_list), out.neighbour_pairs);
 }
 
 }  // namespace morphomap_pack_core

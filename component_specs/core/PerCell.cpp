@@ -1,6 +1,7 @@
 #include "PerCell.generated.hpp"
 
 #include "morphomap/clusters/nearest_cell.hpp"
+#include "morphomap/clusters/publish_clustering.hpp"
 
 namespace morphomap_pack_core {
 
@@ -59,11 +60,8 @@ void PerCell::execute(const Params& param, const Inlets& /*in*/, Outlets& out) {
   }
   for (std::size_t i = 0; i < cells_in_order.size(); ++i)
     cell_list[start[choice[i]]++] = cells_in_order[i];
-  clusters().assign(dim, std::move(point_offsets), std::move(point_list), std::move(cell_offsets),
-                    std::move(cell_list));
-  clusters().bind(gmap());
-  clusters().rebuild_neighbours(gmap());
-  neighbour_point_pairs(clusters(), out.neighbour_pairs);
+  publish_clustering(clusters(), gmap(), dim, std::move(point_offsets), std::move(point_list),
+                     std::move(cell_offsets), std::move(cell_list), out.neighbour_pairs);
 }
 
 }  // namespace morphomap_pack_core
