@@ -170,6 +170,203 @@ bool unique_below(const std::vector<std::uint32_t>& values, std::uint64_t bound,
   return true;
 }
 
+// --- loading, one part of the format after the other
+// ----------------------------------------------
+
+struct Header {
+  std::uint32_t dimension = 0;
+  std::uint64_t capacity = 0;  // dart slots, deleted ones included
+  std::uint64_t live = 0;
+};
+
+void read_magic(Reader& r) {
+  const std::byte* magic = r.take(sizeof GMapSerializer::kMagic, "the magic 'MORPHOGM'");
+  if (std::memcmp(magic, GMapSerializer::kMagic, sizeof GMapSerializer::kMagic) == 0) return;
+  std::string found;
+  for (std::size_t k = 0; k < sizeof GMapSerializer::kMagic; ++k) {
+    const auto c = static_cast<unsigned char>(magic[k]);
+    found += c >= 32 && c < 127 ? static_cast<char>(c) : '?';
+  }
+  r.fail("not a MorphoMap G-map file: expected the magic 'MORPHOGM', found '" + found + "'", 0);
+}
+
+Header read_header(Reader& r) {
+  read_magic(r);
+  const std::uint32_t version = r.u32("the format version");
+  if (version != GMapSerializer::kFormatVersion)
+    r.fail("format version " + std::to_string(version) +
+               " is not supported; this build reads version " +
+               std::to_string(GMapSerializer::kFormatVersion),
+           8);
+  Header h;
+  h.dimension = r.u32("the dimension");
+  if (h.dimension < 1 || h.dimension > kMaxDimension)
+    r.fail("dimension " + std::to_string(h.dimension) + " is out of range: expected 1.." +
+               std::to_string(kMaxDimension),
+           12);
+  h.capacity = r.u64("the dart capacity");
+  if (h.capacity >= kNoDart)
+    r.fail("capacity " + std::to_string(h.capacity) + ": expected fewer than 2^32 - 1 darts", 16);
+  h.live = r.u64("the live dart count");
+  if (h.live > h.capacity)
+    r.fail(std::to_string(h.live) + " live darts: expected at most the capacity, " +
+               std::to_string(h.capacity),
+           24);
+  return h;
+}
+
+/// alpha_i of every dart slot, each a dart below the capacity (or, for alpha_0, the deleted mark).
+std::vector<std::uint32_t> read_involution(Reader& r, unsigned i, std::uint64_t capacity) {
+  const std::uint64_t at = r.offset();
+  auto alpha =
+      r.u32s(capacity, "alpha_" + std::to_string(i) + " of " + std::to_string(capacity) + " darts");
+  for (std::size_t d = 0; d < alpha.size(); ++d)
+    if (alpha[d] >= capacity && !(i == 0 && alpha[d] == kNoDart))
+      r.fail("alpha_" + std::to_string(i) + "(" + std::to_string(d) +
+                 ") = " + std::to_string(alpha[d]) + ": expected a dart below the capacity " +
+                 std::to_string(capacity),
+             at + 4 * d);
+  return alpha;
+}
+
+void check_deleted_count(Reader& r, std::span<const Dart> alpha0, const Header& h) {
+  const auto dead = static_cast<std::uint64_t>(std::count(alpha0.begin(), alpha0.end(), kNoDart));
+  if (dead != h.capacity - h.live)
+    r.fail("the header counts " + std::to_string(h.live) + " live darts but alpha_0 marks " +
+               std::to_string(dead) + " of the " + std::to_string(h.capacity) + " as deleted",
+           24);
+}
+
+/// The free list: distinct darts that alpha_0 marks as deleted.
+std::vector<std::uint32_t> read_free_darts(Reader& r, std::span<const Dart> alpha0,
+                                           const Header& h) {
+  const std::uint64_t at = r.offset();
+  const std::uint64_t count = h.capacity - h.live;
+  auto free_darts = r.u32s(count, "the free list of " + std::to_string(count) + " darts");
+  std::size_t bad = 0;
+  if (!unique_below(free_darts, h.capacity, bad))
+    r.fail(
+        "free list entry " + std::to_string(free_darts[bad]) + ": expected a distinct deleted dart",
+        at + 4 * bad);
+  for (std::size_t k = 0; k < free_darts.size(); ++k)
+    if (alpha0[free_darts[k]] != kNoDart)
+      r.fail("free list entry " + std::to_string(free_darts[k]) +
+                 " is a live dart: expected a deleted one",
+             at + 4 * k);
+  return free_darts;
+}
+
+/// A numbered level's id capacity, the id of every dart slot (deleted darts carry none) and the
+/// recycled ids.
+void read_cell_ids(Reader& r, detail::CellLevel& l, const std::string& where,
+                   std::span<const Dart> alpha0, std::uint64_t capacity) {
+  l.id_capacity = r.u32("the id capacity of the " + where);
+  const std::uint64_t free_at = r.offset();
+  const std::uint64_t free_count = r.u64("the free id count of the " + where);
+  if (free_count > l.id_capacity)
+    r.fail(std::to_string(free_count) + " free ids for the " + where +
+               ": expected at most the id capacity " + std::to_string(l.id_capacity),
+           free_at);
+  const std::uint64_t ids_at = r.offset();
+  l.cell_of = r.u32s(capacity, "the " + where + " ids of " + std::to_string(capacity) + " darts");
+  for (std::size_t d = 0; d < l.cell_of.size(); ++d) {
+    const bool alive = alpha0[d] != kNoDart;
+    if (l.cell_of[d] >= l.id_capacity && (alive || l.cell_of[d] != kNoId))
+      r.fail("dart " + std::to_string(d) + " has " + where + " id " + std::to_string(l.cell_of[d]) +
+                 ": expected an id below " + std::to_string(l.id_capacity),
+             ids_at + 4 * d);
+  }
+  const std::uint64_t list_at = r.offset();
+  l.free_ids = r.u32s(free_count, "the free " + where + " ids");
+  std::size_t bad = 0;
+  if (!unique_below(l.free_ids, l.id_capacity, bad))
+    r.fail("free " + where + " id " + std::to_string(l.free_ids[bad]) +
+               ": expected distinct ids below " + std::to_string(l.id_capacity),
+           list_at + 4 * bad);
+}
+
+/// One attribute column of a level: a new name, a known type with its value size, a merge policy
+/// and at least one value per cell id (per dart slot at the dart level).
+void read_column(Reader& r, detail::CellLevel& l, const std::string& where, std::uint32_t c,
+                 std::uint64_t expected_values, bool dart_level) {
+  const std::uint64_t name_at = r.offset();
+  const std::string name = r.str("the name of column " + std::to_string(c) + " of the " + where);
+  for (const auto& existing : l.columns)
+    if (existing->name() == name)
+      r.fail("attribute '" + name + "' appears twice on the " + where + ": expected distinct names",
+             name_at);
+  const std::uint64_t type_at = r.offset();
+  const std::string type = r.str("the type of attribute '" + name + "'");
+  const ColumnType* t = find_type(type);
+  if (!t)
+    r.fail("attribute '" + name + "' on the " + where + " has the unknown type '" + type +
+               "': expected one of " + known_types(),
+           type_at);
+  const std::uint64_t policy_at = r.offset();
+  const std::uint8_t policy = r.u8("the merge policy of attribute '" + name + "'");
+  if (policy > static_cast<std::uint8_t>(MergePolicy::custom))
+    r.fail("merge policy " + std::to_string(policy) + " of attribute '" + name + "': expected 0..3",
+           policy_at);
+  const std::uint64_t size_at = r.offset();
+  const std::uint32_t value_size = r.u32("the value size of attribute '" + name + "'");
+  if (value_size != t->value_size)
+    r.fail("attribute '" + name + "' of type " + type + " has " + std::to_string(value_size) +
+               "-byte values: expected " + std::to_string(t->value_size),
+           size_at);
+  const std::uint64_t values_at = r.offset();
+  const std::uint64_t count = r.u64("the value count of attribute '" + name + "'");
+  if (count < expected_values)
+    r.fail("attribute '" + name + "' has " + std::to_string(count) + " values: expected at least " +
+               std::to_string(expected_values) + ", one per " +
+               (dart_level ? "dart slot" : "cell id"),
+           values_at);
+  const std::string what = std::to_string(count) + " values of attribute '" + name + "'";
+  if (count > r.left() / value_size) r.need(count * value_size, what);
+  const std::byte* data = r.take(count * value_size, what);
+  try {
+    l.columns.push_back(t->make(name, static_cast<MergePolicy>(policy), data, count));
+  } catch (const std::invalid_argument& e) {
+    r.fail(std::string("merge policy of attribute '") + name + "': " + e.what(), policy_at);
+  }
+}
+
+/// Level k (cells of dimension k, or the darts for k = n + 1): whether it is numbered, its cell
+/// ids if so, then its attribute columns.
+void read_level(Reader& r, detail::CellLevel& l, unsigned k, unsigned n,
+                std::span<const Dart> alpha0, std::uint64_t capacity) {
+  const std::string where = level_name(k, n);
+  const bool dart_level = k == n + 1;
+  const std::uint64_t numbered_at = r.offset();
+  const std::uint8_t numbered = r.u8("the numbered flag of the " + where);
+  if (numbered > 1 || (numbered && dart_level))
+    r.fail("numbered flag " + std::to_string(numbered) + " for the " + where + ": expected " +
+               (dart_level ? "0" : "0 or 1"),
+           numbered_at);
+  l.numbered = numbered == 1;
+  if (l.numbered) read_cell_ids(r, l, where, alpha0, capacity);
+  const std::uint64_t count_at = r.offset();
+  const std::uint32_t columns = r.u32("the column count of the " + where);
+  if (columns != 0 && !dart_level && !l.numbered)
+    r.fail(std::to_string(columns) + " columns on the " + where +
+               ", which have no cell ids: expected 0",
+           count_at);
+  const std::uint64_t expected_values = dart_level ? capacity : l.id_capacity;
+  for (std::uint32_t c = 0; c < columns; ++c)
+    read_column(r, l, where, c, expected_values, dart_level);
+}
+
+/// A map that decodes must also be a G-map; the offset named is that of the first broken dart.
+void check_valid(const GMap& map, const std::string& source) {
+  const Validity v = map.validate();
+  if (v.ok) return;
+  const std::uint64_t at =
+      v.dart == kNoDart ? kHeaderBytes : kHeaderBytes + 4 * std::uint64_t{v.dart};
+  throw SerializationError(source + ": byte " + std::to_string(at) +
+                               ": the data decodes but is not a valid G-map (" + v.rule +
+                               "): " + v.message,
+                           at);
+}
+
 }  // namespace
 
 void GMapSerializer::save(const GMap& map, std::ostream& out) {
@@ -223,172 +420,21 @@ void GMapSerializer::save(const GMap& map, std::ostream& out) {
 
 GMap GMapSerializer::load(std::span<const std::byte> bytes, const std::string& source) {
   Reader r(bytes, source);
-  const std::byte* magic = r.take(sizeof kMagic, "the magic 'MORPHOGM'");
-  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) {
-    std::string found;
-    for (std::size_t k = 0; k < sizeof kMagic; ++k) {
-      const auto c = static_cast<unsigned char>(magic[k]);
-      found += c >= 32 && c < 127 ? static_cast<char>(c) : '?';
-    }
-    r.fail("not a MorphoMap G-map file: expected the magic 'MORPHOGM', found '" + found + "'", 0);
-  }
-  const std::uint32_t version = r.u32("the format version");
-  if (version != kFormatVersion)
-    r.fail("format version " + std::to_string(version) +
-               " is not supported; this build reads version " + std::to_string(kFormatVersion),
-           8);
-  const std::uint32_t n = r.u32("the dimension");
-  if (n < 1 || n > kMaxDimension)
-    r.fail("dimension " + std::to_string(n) + " is out of range: expected 1.." +
-               std::to_string(kMaxDimension),
-           12);
-  const std::uint64_t capacity = r.u64("the dart capacity");
-  if (capacity >= kNoDart)
-    r.fail("capacity " + std::to_string(capacity) + ": expected fewer than 2^32 - 1 darts", 16);
-  const std::uint64_t live = r.u64("the live dart count");
-  if (live > capacity)
-    r.fail(std::to_string(live) + " live darts: expected at most the capacity, " +
-               std::to_string(capacity),
-           24);
-
-  GMap map(n);
-  for (unsigned i = 0; i <= n; ++i) {
-    const std::uint64_t at = r.offset();
-    auto alpha = r.u32s(
-        capacity, "alpha_" + std::to_string(i) + " of " + std::to_string(capacity) + " darts");
-    for (std::size_t d = 0; d < alpha.size(); ++d)
-      if (alpha[d] >= capacity && !(i == 0 && alpha[d] == kNoDart))
-        r.fail("alpha_" + std::to_string(i) + "(" + std::to_string(d) +
-                   ") = " + std::to_string(alpha[d]) + ": expected a dart below the capacity " +
-                   std::to_string(capacity),
-               at + 4 * d);
+  const Header h = read_header(r);
+  GMap map(h.dimension);
+  for (unsigned i = 0; i <= h.dimension; ++i) {
+    const auto alpha = read_involution(r, i, h.capacity);
     map.alpha_[i].assign(alpha.begin(), alpha.end());
   }
-  const auto dead =
-      static_cast<std::uint64_t>(std::count(map.alpha_[0].begin(), map.alpha_[0].end(), kNoDart));
-  if (dead != capacity - live)
-    r.fail("the header counts " + std::to_string(live) + " live darts but alpha_0 marks " +
-               std::to_string(dead) + " of the " + std::to_string(capacity) + " as deleted",
-           24);
-  {
-    const std::uint64_t at = r.offset();
-    auto free_darts =
-        r.u32s(capacity - live, "the free list of " + std::to_string(capacity - live) + " darts");
-    std::size_t bad = 0;
-    if (!unique_below(free_darts, capacity, bad))
-      r.fail("free list entry " + std::to_string(free_darts[bad]) +
-                 ": expected a distinct deleted dart",
-             at + 4 * bad);
-    for (std::size_t k = 0; k < free_darts.size(); ++k)
-      if (map.alpha_[0][free_darts[k]] != kNoDart)
-        r.fail("free list entry " + std::to_string(free_darts[k]) +
-                   " is a live dart: expected a deleted one",
-               at + 4 * k);
-    map.free_darts_ = std::move(free_darts);
-  }
-
-  for (unsigned k = 0; k <= n + 1; ++k) {
-    detail::CellLevel& l = *map.levels_[k];
-    const std::string where = level_name(k, n);
-    const std::uint64_t numbered_at = r.offset();
-    const std::uint8_t numbered = r.u8("the numbered flag of the " + where);
-    if (numbered > 1 || (numbered && k == n + 1))
-      r.fail("numbered flag " + std::to_string(numbered) + " for the " + where + ": expected " +
-                 (k == n + 1 ? "0" : "0 or 1"),
-             numbered_at);
-    l.numbered = numbered == 1;
-    if (l.numbered) {
-      l.id_capacity = r.u32("the id capacity of the " + where);
-      const std::uint64_t free_at = r.offset();
-      const std::uint64_t free_count = r.u64("the free id count of the " + where);
-      if (free_count > l.id_capacity)
-        r.fail(std::to_string(free_count) + " free ids for the " + where +
-                   ": expected at most the id capacity " + std::to_string(l.id_capacity),
-               free_at);
-      const std::uint64_t ids_at = r.offset();
-      l.cell_of =
-          r.u32s(capacity, "the " + where + " ids of " + std::to_string(capacity) + " darts");
-      for (std::size_t d = 0; d < l.cell_of.size(); ++d) {
-        const bool alive = map.alpha_[0][d] != kNoDart;
-        if (l.cell_of[d] >= l.id_capacity && (alive || l.cell_of[d] != kNoId))
-          r.fail("dart " + std::to_string(d) + " has " + where + " id " +
-                     std::to_string(l.cell_of[d]) + ": expected an id below " +
-                     std::to_string(l.id_capacity),
-                 ids_at + 4 * d);
-      }
-      const std::uint64_t list_at = r.offset();
-      l.free_ids = r.u32s(free_count, "the free " + where + " ids");
-      std::size_t bad = 0;
-      if (!unique_below(l.free_ids, l.id_capacity, bad))
-        r.fail("free " + where + " id " + std::to_string(l.free_ids[bad]) +
-                   ": expected distinct ids below " + std::to_string(l.id_capacity),
-               list_at + 4 * bad);
-    }
-    const std::uint64_t count_at = r.offset();
-    const std::uint32_t columns = r.u32("the column count of the " + where);
-    if (columns != 0 && k <= n && !l.numbered)
-      r.fail(std::to_string(columns) + " columns on the " + where +
-                 ", which have no cell ids: expected 0",
-             count_at);
-    const std::uint64_t expected_values = k == n + 1 ? capacity : l.id_capacity;
-    for (std::uint32_t c = 0; c < columns; ++c) {
-      const std::uint64_t name_at = r.offset();
-      const std::string name =
-          r.str("the name of column " + std::to_string(c) + " of the " + where);
-      for (const auto& existing : l.columns)
-        if (existing->name() == name)
-          r.fail("attribute '" + name + "' appears twice on the " + where +
-                     ": expected distinct names",
-                 name_at);
-      const std::uint64_t type_at = r.offset();
-      const std::string type = r.str("the type of attribute '" + name + "'");
-      const ColumnType* t = find_type(type);
-      if (!t)
-        r.fail("attribute '" + name + "' on the " + where + " has the unknown type '" + type +
-                   "': expected one of " + known_types(),
-               type_at);
-      const std::uint64_t policy_at = r.offset();
-      const std::uint8_t policy = r.u8("the merge policy of attribute '" + name + "'");
-      if (policy > static_cast<std::uint8_t>(MergePolicy::custom))
-        r.fail("merge policy " + std::to_string(policy) + " of attribute '" + name +
-                   "': expected 0..3",
-               policy_at);
-      const std::uint64_t size_at = r.offset();
-      const std::uint32_t value_size = r.u32("the value size of attribute '" + name + "'");
-      if (value_size != t->value_size)
-        r.fail("attribute '" + name + "' of type " + type + " has " + std::to_string(value_size) +
-                   "-byte values: expected " + std::to_string(t->value_size),
-               size_at);
-      const std::uint64_t values_at = r.offset();
-      const std::uint64_t count = r.u64("the value count of attribute '" + name + "'");
-      if (count < expected_values)
-        r.fail("attribute '" + name + "' has " + std::to_string(count) +
-                   " values: expected at least " + std::to_string(expected_values) + ", one per " +
-                   (k == n + 1 ? "dart slot" : "cell id"),
-               values_at);
-      const std::string what = std::to_string(count) + " values of attribute '" + name + "'";
-      if (count > r.left() / value_size) r.need(count * value_size, what);
-      const std::byte* data = r.take(count * value_size, what);
-      try {
-        l.columns.push_back(t->make(name, static_cast<MergePolicy>(policy), data, count));
-      } catch (const std::invalid_argument& e) {
-        r.fail(std::string("merge policy of attribute '") + name + "': " + e.what(), policy_at);
-      }
-    }
-  }
+  const std::span<const Dart> alpha0 = map.alpha_[0];
+  check_deleted_count(r, alpha0, h);
+  map.free_darts_ = read_free_darts(r, alpha0, h);
+  for (unsigned k = 0; k <= h.dimension + 1; ++k)
+    read_level(r, *map.levels_[k], k, h.dimension, alpha0, h.capacity);
   if (r.left() != 0)
     r.fail("unexpected data after the end of the map: " + std::to_string(r.left()) + " more bytes",
            r.offset());
-
-  const Validity v = map.validate();
-  if (!v.ok) {
-    const std::uint64_t at =
-        v.dart == kNoDart ? kHeaderBytes : kHeaderBytes + 4 * std::uint64_t{v.dart};
-    throw SerializationError(source + ": byte " + std::to_string(at) +
-                                 ": the data decodes but is not a valid G-map (" + v.rule +
-                                 "): " + v.message,
-                             at);
-  }
+  check_valid(map, source);
   return map;
 }
 
