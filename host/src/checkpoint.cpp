@@ -3,6 +3,7 @@
 // docs/design/0007-checkpoint-and-resume.md.
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -251,44 +252,119 @@ void Engine::write_checkpoint() {
   }
 }
 
+namespace {
+
+/// A checkpoint resumes only the run that wrote it: the same model and overrides, the same frames.
+void check_same_run(const CheckpointHeader& h, const std::string& file,
+                    const std::string& model_hash, long long first_frame, long long last_frame,
+                    long long frame_step) {
+  if (h.model_hash != model_hash)
+    throw CheckpointError(file +
+                          " was written by a run of another model or other --set values (hash " +
+                          h.model_hash + ", this model has " + model_hash +
+                          "): resume with the model and options of that run");
+  if (h.first_frame != first_frame || h.last_frame != last_frame || h.frame_step != frame_step)
+    throw CheckpointError(file + " is of a run over frames " + std::to_string(h.first_frame) + ":" +
+                          std::to_string(h.last_frame) + ":" + std::to_string(h.frame_step) +
+                          ", not the frames asked for now: resume without --frames");
+}
+
+std::vector<FrameRecord> read_records(StateReader& r) {
+  std::vector<FrameRecord> records;
+  const auto count = r.read<std::uint64_t>();
+  for (std::uint64_t i = 0; i < count; ++i) records.push_back(read_record(r));
+  return records;
+}
+
+std::optional<GMap> read_map(StateReader& r, const std::string& file) {
+  if (!r.read<bool>()) return std::nullopt;
+  const auto map_bytes = r.read_block();
+  return GMapSerializer::load(map_bytes, file + " (the map)");
+}
+
+/// The outlets a component had at the checkpoint, one value each, of the types its spec has now.
+void restore_outlets(StateReader& r, std::vector<PortSlot>& outlets, const std::string& file,
+                     const std::string& name) {
+  const auto count = r.read<std::uint64_t>();
+  if (count != outlets.size())
+    throw CheckpointError(file + ": component '" + name + "' saved " + std::to_string(count) +
+                          " outlets, its spec now has " + std::to_string(outlets.size()) +
+                          ": the pack changed since the checkpoint");
+  for (auto& slot : outlets) {
+    const auto slot_type = r.read<std::string>();
+    if (slot_type != slot.type)
+      throw CheckpointError(file + ": an outlet of '" + name + "' saved as '" + slot_type +
+                            "' is now '" + slot.type + "': the pack changed since the checkpoint");
+    StateReader value(r.read_block(), file + " (an outlet of '" + name + "')");
+    load_port_value(slot, value);
+  }
+}
+
+/// What a component saved of itself, loaded back by it, which must read all of it.
+void restore_component_state(StateReader& r, Component& component, const std::string& file,
+                             const std::string& name, const std::string& type) {
+  const auto persistence = r.read<Persistence>();
+  StateReader state(r.read_block(), file + " (the state of '" + name + "')");
+  if (persistence != component.persistence())
+    throw CheckpointError(file + ": component '" + name +
+                          "' saved its state another way than its pack now does: the pack "
+                          "changed since the checkpoint");
+  if (persistence != Persistence::saved) return;
+  try {
+    component.load_state(state);
+  } catch (const std::exception& e) {
+    throw CheckpointError("component '" + name + "' (" + type +
+                          ") could not load its state: " + e.what());
+  }
+  if (!state.at_end())
+    throw CheckpointError("component '" + name + "' (" + type + ") read " +
+                          std::to_string(state.offset()) + " of the " +
+                          std::to_string(state.size()) +
+                          " bytes it saved: its @load does not read what its @save writes");
+}
+
+/// Files made after the checkpoint come from frames that run again; a file half-written when the
+/// run was killed must not survive them.
+void remove_files_not_listed(const fs::path& dir, const std::vector<std::string>& listed) {
+  const std::set<std::string> keep(listed.begin(), listed.end());
+  for (const auto& name : output_files(dir))
+    if (!keep.count(name)) fs::remove(dir / name);
+}
+
+/// The next frame and the records saved must be those of a run over these frames.
+void check_next_frame(const CheckpointHeader& h, std::size_t records, const std::string& file,
+                      long long first_frame, long long last_frame, long long frame_step) {
+  if (h.next_frame < first_frame || (h.next_frame - first_frame) % frame_step != 0 ||
+      static_cast<long long>(records) != (h.next_frame - first_frame) / frame_step)
+    throw CheckpointError(file + ": its next frame " + std::to_string(h.next_frame) + " and its " +
+                          std::to_string(records) + " frame records do not fit frames " +
+                          std::to_string(first_frame) + ":" + std::to_string(last_frame) + ":" +
+                          std::to_string(frame_step));
+}
+
+}  // namespace
+
 void Engine::resume() {
   if (stepped_) throw CheckpointError("resume() must come before any step of the engine");
   const fs::path file = options_.output_dir / kCheckpointFile;
+  const std::string where = file.string();
   const std::string bytes = read_file(file);
-  StateReader r(bytes, file.string());
+  StateReader r(bytes, where);
   try {
     const CheckpointHeader h = open_checkpoint(r);
-    if (h.model_hash != model_.hash)
-      throw CheckpointError(file.string() +
-                            " was written by a run of another model or other --set values (hash " +
-                            h.model_hash + ", this model has " + model_.hash +
-                            "): resume with the model and options of that run");
-    if (h.first_frame != first_frame_ || h.last_frame != last_frame_ ||
-        h.frame_step != options_.frame_step)
-      throw CheckpointError(file.string() + " is of a run over frames " +
-                            std::to_string(h.first_frame) + ":" + std::to_string(h.last_frame) +
-                            ":" + std::to_string(h.frame_step) +
-                            ", not the frames asked for now: resume without --frames");
+    check_same_run(h, where, model_.hash, first_frame_, last_frame_, options_.frame_step);
     // The initial lines rebuild what is not saved (the motion, attribute merge functions); then
     // every component starts afresh and takes back what it saved.
     initialise();
     for (auto& s : steps_) s->component = s->instance->component.entry->create();
 
-    std::vector<FrameRecord> records;
-    const auto count = r.read<std::uint64_t>();
-    for (std::uint64_t i = 0; i < count; ++i) records.push_back(read_record(r));
-
-    if (r.read<bool>()) {
-      const auto map_bytes = r.read_block();
-      state_.gmap = GMapSerializer::load(map_bytes, file.string() + " (the map)");
-    } else {
-      state_.gmap.reset();
-    }
+    std::vector<FrameRecord> records = read_records(r);
+    state_.gmap = read_map(r, where);
     ClustersArchive::load(state_.clusters, r);
 
     const auto steps = r.read<std::uint64_t>();
     if (steps != steps_.size())
-      throw CheckpointError(file.string() + " holds " + std::to_string(steps) +
+      throw CheckpointError(where + " holds " + std::to_string(steps) +
                             " component instances, the model " + std::to_string(steps_.size()));
     for (std::uint64_t i = 0; i < steps; ++i) {
       const auto name = r.read<std::string>();
@@ -296,62 +372,17 @@ void Engine::resume() {
       const auto it = std::find_if(steps_.begin(), steps_.end(),
                                    [&](const auto& s) { return s->instance->name == name; });
       if (it == steps_.end() || (*it)->instance->type != type)
-        throw CheckpointError(file.string() + " holds component '" + name + "' (" + type +
+        throw CheckpointError(where + " holds component '" + name + "' (" + type +
                               "), which this model does not have");
-      Step& s = **it;
-      const auto outlets = r.read<std::uint64_t>();
-      if (outlets != s.outlets.size())
-        throw CheckpointError(file.string() + ": component '" + name + "' saved " +
-                              std::to_string(outlets) + " outlets, its spec now has " +
-                              std::to_string(s.outlets.size()) +
-                              ": the pack changed since the checkpoint");
-      for (auto& slot : s.outlets) {
-        const auto slot_type = r.read<std::string>();
-        if (slot_type != slot.type)
-          throw CheckpointError(file.string() + ": an outlet of '" + name + "' saved as '" +
-                                slot_type + "' is now '" + slot.type +
-                                "': the pack changed since the checkpoint");
-        StateReader value(r.read_block(), file.string() + " (an outlet of '" + name + "')");
-        load_port_value(slot, value);
-      }
-      const auto persistence = r.read<Persistence>();
-      StateReader state(r.read_block(), file.string() + " (the state of '" + name + "')");
-      if (persistence != s.component->persistence())
-        throw CheckpointError(file.string() + ": component '" + name +
-                              "' saved its state another way than its pack now does: the pack "
-                              "changed since the checkpoint");
-      if (persistence == Persistence::saved) {
-        try {
-          s.component->load_state(state);
-        } catch (const std::exception& e) {
-          throw CheckpointError("component '" + name + "' (" + type +
-                                ") could not load its state: " + e.what());
-        }
-        if (!state.at_end())
-          throw CheckpointError("component '" + name + "' (" + type + ") read " +
-                                std::to_string(state.offset()) + " of the " +
-                                std::to_string(state.size()) +
-                                " bytes it saved: its @load does not read what its @save writes");
-      }
+      restore_outlets(r, (*it)->outlets, where, name);
+      restore_component_state(r, *(*it)->component, where, name, type);
     }
     const auto listed = r.read<std::vector<std::string>>();
     if (!r.at_end())
-      throw CheckpointError(file.string() + ": unexpected bytes after the end of the checkpoint");
+      throw CheckpointError(where + ": unexpected bytes after the end of the checkpoint");
+    remove_files_not_listed(options_.output_dir, listed);
 
-    // Files made after the checkpoint come from frames that run again; a file half-written when
-    // the run was killed must not survive them.
-    const std::set<std::string> keep(listed.begin(), listed.end());
-    for (const auto& name : output_files(options_.output_dir))
-      if (!keep.count(name)) fs::remove(options_.output_dir / name);
-
-    if (h.next_frame < first_frame_ || (h.next_frame - first_frame_) % options_.frame_step != 0 ||
-        static_cast<long long>(records.size()) !=
-            (h.next_frame - first_frame_) / options_.frame_step)
-      throw CheckpointError(file.string() + ": its next frame " + std::to_string(h.next_frame) +
-                            " and its " + std::to_string(records.size()) +
-                            " frame records do not fit frames " + std::to_string(first_frame_) +
-                            ":" + std::to_string(last_frame_) + ":" +
-                            std::to_string(options_.frame_step));
+    check_next_frame(h, records.size(), where, first_frame_, last_frame_, options_.frame_step);
     records_ = std::move(records);
     next_frame_ = h.next_frame;
     state_.frame.current = next_frame_;
