@@ -213,107 +213,179 @@ SpecFile read_spec_xml(const std::string& text, const std::string& file) {
 
 // --- JSON --------------------------------------------------------------------------------------
 
-SpecFile read_spec_json(const std::string& text, const std::string& file) {
-  using nlohmann::json;
-  SpecFile out;
-  out.file = file;
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw SpecError(file, "byte " + std::to_string(e.byte), std::string("not valid JSON: ") + e.what());
+namespace {
+
+using nlohmann::json;
+
+/// Reads the JSON form; every message names the JSON pointer of the place.
+struct JsonReader {
+  const std::string& file;
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    throw SpecError(file, pointer, what);
   }
-  auto fail = [&](const std::string& pointer, const std::string& what) -> void { throw SpecError(file, pointer, what); };
-  auto string_at = [&](const json& obj, const std::string& key, const std::string& pointer, bool required) {
+  std::string string_at(const json& obj, const std::string& key, const std::string& pointer,
+                        bool required) const {
     if (!obj.contains(key)) {
       if (required) fail(pointer + "/" + key, "missing (expected a string)");
       return std::string();
     }
-    if (!obj[key].is_string()) fail(pointer + "/" + key, "expected a string, got " + obj[key].dump());
+    if (!obj[key].is_string())
+      fail(pointer + "/" + key, "expected a string, got " + obj[key].dump());
     return obj[key].get<std::string>();
-  };
-  if (!doc.is_object()) fail("", "expected an object {\"component\": \"Name\", \"family\": \"...\", ...}");
-  static const std::vector<std::string> kKeys = {"$schema", "component", "family", "doc", "params", "inlets", "outlets", "state"};
+  }
+};
+
+json parse_spec_json(const std::string& text, const std::string& file) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SpecError(file, "byte " + std::to_string(e.byte),
+                    std::string("not valid JSON: ") + e.what());
+  }
+}
+
+/// The document is an object of known keys only.
+void check_top_level(const JsonReader& r, const json& doc) {
+  if (!doc.is_object())
+    r.fail("", "expected an object {\"component\": \"Name\", \"family\": \"...\", ...}");
+  static const std::vector<std::string> kKeys = {"$schema", "component", "family",  "doc",
+                                                 "params",  "inlets",    "outlets", "state"};
   for (const auto& [key, value] : doc.items())
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
-      fail("/" + key, "unknown key (expected component, family, doc, params, inlets, outlets, state)");
-  ComponentSpec& spec = out.spec;
-  spec.name = string_at(doc, "component", "", true);
-  if (!is_identifier(spec.name)) fail("/component", "component name '" + spec.name + "' is not an identifier");
-  const auto family = family_from_string(string_at(doc, "family", "", true));
-  if (!family) fail("/family", "unknown family '" + doc["family"].get<std::string>() + "'");
-  spec.family = *family;
-  spec.doc = string_at(doc, "doc", "", false);
-  if (doc.contains("params")) {
-    if (!doc["params"].is_array()) fail("/params", "expected an array of parameters");
-    for (std::size_t i = 0; i < doc["params"].size(); ++i) {
-      const json& j = doc["params"][i];
-      const std::string ptr = "/params/" + std::to_string(i);
-      if (!j.is_object()) fail(ptr, "expected {\"name\", \"type\", \"default\", ...}");
-      ParamSpec p;
-      p.name = string_at(j, "name", ptr, true);
-      if (!is_identifier(p.name)) fail(ptr + "/name", "parameter name '" + p.name + "' is not an identifier");
-      const auto type = param_type_from_string(string_at(j, "type", ptr, true));
-      if (!type) fail(ptr + "/type", "unknown parameter type (expected bool, int, real, string or vec3)");
-      p.type = *type;
-      if (!j.contains("default")) fail(ptr + "/default", "missing (every parameter has a default)");
-      const json& d = j["default"];
-      const bool ok = (p.type == ParamType::boolean && d.is_boolean()) || (p.type == ParamType::integer && d.is_number_integer()) ||
-                      (p.type == ParamType::real && d.is_number()) || (p.type == ParamType::string && d.is_string()) ||
-                      (p.type == ParamType::vec3 && d.is_array() && d.size() == 3 &&
-                       std::all_of(d.begin(), d.end(), [](const json& x) { return x.is_number(); }));
-      if (!ok) fail(ptr + "/default", std::string("expected a ") + to_string(p.type) + ", got " + d.dump());
-      switch (p.type) {
-        case ParamType::boolean: p.default_value = d.get<bool>(); break;
-        case ParamType::integer: p.default_value = d.get<std::int64_t>(); break;
-        case ParamType::real: p.default_value = d.get<double>(); break;
-        case ParamType::string: p.default_value = d.get<std::string>(); break;
-        case ParamType::vec3: p.default_value = glm::vec3(d[0].get<float>(), d[1].get<float>(), d[2].get<float>()); break;
-      }
-      for (const char* bound : {"min", "max"})
-        if (j.contains(bound)) {
-          if (!j[bound].is_number()) fail(ptr + "/" + bound, "expected a number");
-          (std::string(bound) == "min" ? p.min : p.max) = j[bound].get<double>();
-        }
-      p.doc = string_at(j, "doc", ptr, false);
-      spec.params.push_back(std::move(p));
-    }
+      r.fail("/" + key,
+             "unknown key (expected component, family, doc, params, inlets, outlets, state)");
+}
+
+/// A parameter's default, of its type.
+ParamValue json_default(const JsonReader& r, const json& j, ParamType type,
+                        const std::string& ptr) {
+  if (!j.contains("default")) r.fail(ptr + "/default", "missing (every parameter has a default)");
+  const json& d = j["default"];
+  const bool ok = (type == ParamType::boolean && d.is_boolean()) ||
+                  (type == ParamType::integer && d.is_number_integer()) ||
+                  (type == ParamType::real && d.is_number()) ||
+                  (type == ParamType::string && d.is_string()) ||
+                  (type == ParamType::vec3 && d.is_array() && d.size() == 3 &&
+                   std::all_of(d.begin(), d.end(), [](const json& x) { return x.is_number(); }));
+  if (!ok)
+    r.fail(ptr + "/default", std::string("expected a ") + to_string(type) + ", got " + d.dump());
+  switch (type) {
+    case ParamType::boolean:
+      return d.get<bool>();
+    case ParamType::integer:
+      return d.get<std::int64_t>();
+    case ParamType::real:
+      return d.get<double>();
+    case ParamType::string:
+      return d.get<std::string>();
+    case ParamType::vec3:
+      return glm::vec3(d[0].get<float>(), d[1].get<float>(), d[2].get<float>());
   }
+  r.fail(ptr + "/type", "unknown parameter type");
+}
+
+ParamSpec read_json_param(const JsonReader& r, const json& j, const std::string& ptr) {
+  if (!j.is_object()) r.fail(ptr, "expected {\"name\", \"type\", \"default\", ...}");
+  ParamSpec p;
+  p.name = r.string_at(j, "name", ptr, true);
+  if (!is_identifier(p.name))
+    r.fail(ptr + "/name", "parameter name '" + p.name + "' is not an identifier");
+  const auto type = param_type_from_string(r.string_at(j, "type", ptr, true));
+  if (!type)
+    r.fail(ptr + "/type", "unknown parameter type (expected bool, int, real, string or vec3)");
+  p.type = *type;
+  p.default_value = json_default(r, j, p.type, ptr);
+  for (const char* bound : {"min", "max"})
+    if (j.contains(bound)) {
+      if (!j[bound].is_number()) r.fail(ptr + "/" + bound, "expected a number");
+      (std::string(bound) == "min" ? p.min : p.max) = j[bound].get<double>();
+    }
+  p.doc = r.string_at(j, "doc", ptr, false);
+  return p;
+}
+
+void read_json_params(const JsonReader& r, const json& doc, ComponentSpec& spec) {
+  if (!doc.contains("params")) return;
+  if (!doc["params"].is_array()) r.fail("/params", "expected an array of parameters");
+  for (std::size_t i = 0; i < doc["params"].size(); ++i)
+    spec.params.push_back(read_json_param(r, doc["params"][i], "/params/" + std::to_string(i)));
+}
+
+/// One inlet or outlet; a port of a pack's own type adds that type to `custom_types`.
+PortSpec read_json_port(const JsonReader& r, const json& j, const std::string& ptr, bool outlet,
+                        std::vector<CustomPortType>& custom_types) {
+  if (!j.is_object()) r.fail(ptr, "expected {\"name\", \"type\", \"doc\"}");
+  PortSpec port;
+  port.name = r.string_at(j, "name", ptr, true);
+  if (!is_identifier(port.name))
+    r.fail(ptr + "/name", "port name '" + port.name + "' is not an identifier");
+  port.type = r.string_at(j, "type", ptr, true);
+  port.doc = r.string_at(j, "doc", ptr, false);
+  if (j.contains("optional")) {
+    if (!j["optional"].is_boolean()) r.fail(ptr + "/optional", "expected true or false");
+    if (outlet) r.fail(ptr + "/optional", "only inlets can be optional");
+    port.optional = j["optional"].get<bool>();
+  }
+  if (j.contains("cpp"))
+    custom_types.push_back(
+        {port.type, r.string_at(j, "cpp", ptr, true), r.string_at(j, "include", ptr, true)});
+  return port;
+}
+
+void read_json_ports(const JsonReader& r, const json& doc, SpecFile& out) {
   for (const char* kind : {"inlets", "outlets"}) {
     if (!doc.contains(kind)) continue;
-    if (!doc[kind].is_array()) fail(std::string("/") + kind, "expected an array of ports");
+    if (!doc[kind].is_array()) r.fail(std::string("/") + kind, "expected an array of ports");
+    const bool outlets = std::string(kind) == "outlets";
     for (std::size_t i = 0; i < doc[kind].size(); ++i) {
-      const json& j = doc[kind][i];
       const std::string ptr = std::string("/") + kind + "/" + std::to_string(i);
-      if (!j.is_object()) fail(ptr, "expected {\"name\", \"type\", \"doc\"}");
-      PortSpec port;
-      port.name = string_at(j, "name", ptr, true);
-      if (!is_identifier(port.name)) fail(ptr + "/name", "port name '" + port.name + "' is not an identifier");
-      port.type = string_at(j, "type", ptr, true);
-      port.doc = string_at(j, "doc", ptr, false);
-      if (j.contains("optional")) {
-        if (!j["optional"].is_boolean()) fail(ptr + "/optional", "expected true or false");
-        if (std::string(kind) == "outlets") fail(ptr + "/optional", "only inlets can be optional");
-        port.optional = j["optional"].get<bool>();
-      }
-      if (j.contains("cpp")) out.custom_types.push_back({port.type, string_at(j, "cpp", ptr, true), string_at(j, "include", ptr, true)});
-      (std::string(kind) == "inlets" ? spec.inlets : spec.outlets).push_back(std::move(port));
+      PortSpec port = read_json_port(r, doc[kind][i], ptr, outlets, out.custom_types);
+      (outlets ? out.spec.outlets : out.spec.inlets).push_back(std::move(port));
     }
   }
-  if (doc.contains("state")) {
-    const json& st = doc["state"];
-    if (!st.is_object()) fail("/state", "expected {\"reads\": [...], \"writes\": [...]}");
-    for (const char* kind : {"reads", "writes"}) {
-      if (!st.contains(kind)) continue;
-      if (!st[kind].is_array()) fail(std::string("/state/") + kind, "expected an array of state variable names");
-      for (std::size_t i = 0; i < st[kind].size(); ++i) {
-        const std::string ptr = std::string("/state/") + kind + "/" + std::to_string(i);
-        const auto bit = st[kind][i].is_string() ? state_bit(st[kind][i].get<std::string>()) : std::nullopt;
-        if (!bit) fail(ptr, "unknown state variable " + st[kind][i].dump() + " (expected motion, gmap, clusters, geometry, frame)");
-        (std::string(kind) == "reads" ? spec.reads : spec.writes) |= *bit;
-      }
+}
+
+/// {"reads": [...], "writes": [...]}: names of state variables, as bits.
+void read_json_state(const JsonReader& r, const json& doc, ComponentSpec& spec) {
+  if (!doc.contains("state")) return;
+  const json& st = doc["state"];
+  if (!st.is_object()) r.fail("/state", "expected {\"reads\": [...], \"writes\": [...]}");
+  for (const char* kind : {"reads", "writes"}) {
+    if (!st.contains(kind)) continue;
+    if (!st[kind].is_array())
+      r.fail(std::string("/state/") + kind, "expected an array of state variable names");
+    for (std::size_t i = 0; i < st[kind].size(); ++i) {
+      const std::string ptr = std::string("/state/") + kind + "/" + std::to_string(i);
+      const auto bit =
+          st[kind][i].is_string() ? state_bit(st[kind][i].get<std::string>()) : std::nullopt;
+      if (!bit)
+        r.fail(ptr, "unknown state variable " + st[kind][i].dump() +
+                        " (expected motion, gmap, clusters, geometry, frame)");
+      (std::string(kind) == "reads" ? spec.reads : spec.writes) |= *bit;
     }
   }
+}
+
+}  // namespace
+
+SpecFile read_spec_json(const std::string& text, const std::string& file) {
+  SpecFile out;
+  out.file = file;
+  const json doc = parse_spec_json(text, file);
+  const JsonReader r{file};
+  check_top_level(r, doc);
+  ComponentSpec& spec = out.spec;
+  spec.name = r.string_at(doc, "component", "", true);
+  if (!is_identifier(spec.name))
+    r.fail("/component", "component name '" + spec.name + "' is not an identifier");
+  const auto family = family_from_string(r.string_at(doc, "family", "", true));
+  if (!family) r.fail("/family", "unknown family '" + doc["family"].get<std::string>() + "'");
+  spec.family = *family;
+  spec.doc = r.string_at(doc, "doc", "", false);
+  read_json_params(r, doc, spec);
+  read_json_ports(r, doc, out);
+  read_json_state(r, doc, spec);
   check_spec(out, [](const char* kind, std::size_t index, const char* field) {
     return "/" + std::string(kind) + "/" + std::to_string(index) + "/" + field;
   });
