@@ -53,16 +53,11 @@ void lu_solve(const double* a, const std::uint32_t* pivot, std::size_t n, glm::d
   }
 }
 
-}  // namespace
-
-bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points) {
-  if (clusters.revision() == clusters_revision_ && rest_points.size() == point_count_) return false;
-  clusters_revision_ = clusters.revision();
-  point_count_ = rest_points.size();
+/// The neighbourhood of every cluster: its own points, then those of the clusters that share a cell
+/// with it (ascending), each point once and below `n_points`. In parallel over clusters.
+std::vector<std::vector<std::uint32_t>> neighbourhoods(const Clusters& clusters,
+                                                       std::uint32_t n_points) {
   const std::size_t zones = clusters.size();
-  const std::uint32_t n_points = rest_points.size();
-
-  // neighbourhoods, per cluster, in parallel; then concatenated in cluster order
   std::vector<std::vector<std::uint32_t>> near(zones);
   struct Stamps {
     std::vector<std::uint32_t> cluster, point;
@@ -97,12 +92,17 @@ bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points) {
                           for (const std::uint32_t p : clusters.points(j)) take(p);
                       }
                     });
+  return near;
+}
 
-  fits_.assign(zones, Fit{});
+}  // namespace
+
+/// The neighbourhoods concatenated in cluster order into points_, one Fit per cluster.
+void LocalRbfs::lay_out_neighbourhoods(const Clusters& clusters,
+                                       const std::vector<std::vector<std::uint32_t>>& near) {
+  fits_.assign(near.size(), Fit{});
   points_.clear();
-  std::uint64_t matrix = 0, coefficient = 0;
-  std::uint32_t pivot = 0;
-  for (std::size_t k = 0; k < zones; ++k) {
+  for (std::size_t k = 0; k < near.size(); ++k) {
     Fit& f = fits_[k];
     f.first_point = static_cast<std::uint32_t>(points_.size());
     points_.insert(points_.end(), near[k].begin(), near[k].end());
@@ -110,35 +110,40 @@ bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points) {
     if (!near[k].empty() && !clusters.points(k).empty()) f.anchor_point = near[k].front();
   }
   scaled_.assign(points_.size(), glm::dvec3(0.0));
+}
 
-  // centre, scale and drop exact duplicates (they would make the system singular)
-  for (std::size_t k = 0; k < zones; ++k) {
-    Fit& f = fits_[k];
-    if (f.points == 0) continue;
-    glm::dvec3 sum(0.0);
-    for (std::uint32_t i = 0; i < f.points; ++i)
-      sum += glm::dvec3(rest_points[points_[f.first_point + i]]);
-    f.centre = sum / static_cast<double>(f.points);
-    double radius = 0.0;
-    for (std::uint32_t i = 0; i < f.points; ++i) {
-      const glm::dvec3 e = glm::dvec3(rest_points[points_[f.first_point + i]]) - f.centre;
-      radius = std::max(radius, std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z));
-    }
-    f.inverse_scale = radius > 0.0 ? 1.0 / radius : 1.0;
-    std::uint32_t kept = 0;
-    for (std::uint32_t i = 0; i < f.points; ++i) {
-      const std::uint32_t p = points_[f.first_point + i];
-      const glm::dvec3 x = (glm::dvec3(rest_points[p]) - f.centre) * f.inverse_scale;
-      bool duplicate = false;
-      for (std::uint32_t j = 0; j < kept && !duplicate; ++j)
-        duplicate = scaled_[f.first_point + j] == x;
-      if (duplicate) continue;
-      points_[f.first_point + kept] = p;
-      scaled_[f.first_point + kept] = x;
-      ++kept;
-    }
-    f.points = kept;
+/// Centres and scales a neighbourhood (into scaled_) and drops exact duplicates, which would make
+/// the system singular.
+void LocalRbfs::centre_and_deduplicate(Fit& f, const FrameView& rest_points) {
+  glm::dvec3 sum(0.0);
+  for (std::uint32_t i = 0; i < f.points; ++i)
+    sum += glm::dvec3(rest_points[points_[f.first_point + i]]);
+  f.centre = sum / static_cast<double>(f.points);
+  double radius = 0.0;
+  for (std::uint32_t i = 0; i < f.points; ++i) {
+    const glm::dvec3 e = glm::dvec3(rest_points[points_[f.first_point + i]]) - f.centre;
+    radius = std::max(radius, std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z));
   }
+  f.inverse_scale = radius > 0.0 ? 1.0 / radius : 1.0;
+  std::uint32_t kept = 0;
+  for (std::uint32_t i = 0; i < f.points; ++i) {
+    const std::uint32_t p = points_[f.first_point + i];
+    const glm::dvec3 x = (glm::dvec3(rest_points[p]) - f.centre) * f.inverse_scale;
+    bool duplicate = false;
+    for (std::uint32_t j = 0; j < kept && !duplicate; ++j)
+      duplicate = scaled_[f.first_point + j] == x;
+    if (duplicate) continue;
+    points_[f.first_point + kept] = p;
+    scaled_[f.first_point + kept] = x;
+    ++kept;
+  }
+  f.points = kept;
+}
+
+/// Room for every cluster's system: an n x n matrix, n pivots and n coefficients, n = points + 4.
+void LocalRbfs::allocate_systems() {
+  std::uint64_t matrix = 0, coefficient = 0;
+  std::uint32_t pivot = 0;
   for (auto& f : fits_) {
     const std::uint64_t n = f.points + 4;
     f.first_matrix = matrix;
@@ -151,53 +156,64 @@ bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points) {
   lu_.assign(matrix, 0.0);
   pivot_.assign(pivot, 0);
   coefficients_.assign(coefficient, glm::dvec3(0.0));
+}
 
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, zones, 8),
+/// The kept polynomial terms (Gram-Schmidt on the columns (1, x, y, z) over the points, into q),
+/// then the system [phi Q; Q^T 0] factored in place; a degenerate one leaves the cluster moving
+/// by its anchor only.
+void LocalRbfs::factor_system(Fit& f, std::vector<double>& q) {
+  const std::size_t m = f.points;
+  const glm::dvec3* x = scaled_.data() + f.first_point;
+  q.assign(4 * m, 0.0);  // kept orthonormal polynomial columns, m entries each
+  f.terms = 0;
+  for (unsigned l = 0; l < 4; ++l) {
+    double* v = q.data() + f.terms * m;
+    double coeff[4] = {0.0, 0.0, 0.0, 0.0};
+    coeff[l] = 1.0;
+    for (std::size_t i = 0; i < m; ++i) v[i] = monomial(x[i], l);
+    for (std::uint32_t j = 0; j < f.terms; ++j) {
+      const double* u = q.data() + j * m;
+      double dot = 0.0;
+      for (std::size_t i = 0; i < m; ++i) dot += u[i] * monomial(x[i], l);
+      for (std::size_t i = 0; i < m; ++i) v[i] -= dot * u[i];
+      for (unsigned t = 0; t < 4; ++t) coeff[t] -= dot * f.basis[j][t];
+    }
+    double norm = 0.0;
+    for (std::size_t i = 0; i < m; ++i) norm += v[i] * v[i];
+    norm = std::sqrt(norm);
+    if (!(norm > 1e-7 * std::sqrt(static_cast<double>(m)))) continue;
+    for (std::size_t i = 0; i < m; ++i) v[i] /= norm;
+    for (unsigned t = 0; t < 4; ++t) f.basis[f.terms][t] = coeff[t] / norm;
+    ++f.terms;
+  }
+  const std::size_t n = m + f.terms;
+  double* a = lu_.data() + f.first_matrix;
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j < m; ++j) a[i * n + j] = cube_of_distance(x[i], x[j]);
+    for (std::size_t j = 0; j < f.terms; ++j) {
+      a[i * n + m + j] = q[j * m + i];
+      a[(m + j) * n + i] = q[j * m + i];
+    }
+  }
+  if (!lu_factor(a, pivot_.data() + f.first_pivot, n)) {
+    f.terms = 0;  // degenerate: the cluster moves by its anchor only
+    f.points = 0;
+  }
+}
+
+bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points) {
+  if (clusters.revision() == clusters_revision_ && rest_points.size() == point_count_) return false;
+  clusters_revision_ = clusters.revision();
+  point_count_ = rest_points.size();
+  lay_out_neighbourhoods(clusters, neighbourhoods(clusters, rest_points.size()));
+  for (auto& f : fits_)
+    if (f.points != 0) centre_and_deduplicate(f, rest_points);
+  allocate_systems();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fits_.size(), 8),
                     [&](const tbb::blocked_range<std::size_t>& r) {
-                      std::vector<double> q;  // kept orthonormal polynomial columns, m entries each
-                      for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                        Fit& f = fits_[k];
-                        const std::size_t m = f.points;
-                        if (m == 0) continue;
-                        const glm::dvec3* x = scaled_.data() + f.first_point;
-                        // Gram-Schmidt on the columns (1, x, y, z) over the points
-                        q.assign(4 * m, 0.0);
-                        f.terms = 0;
-                        for (unsigned l = 0; l < 4; ++l) {
-                          double* v = q.data() + f.terms * m;
-                          double coeff[4] = {0.0, 0.0, 0.0, 0.0};
-                          coeff[l] = 1.0;
-                          for (std::size_t i = 0; i < m; ++i) v[i] = monomial(x[i], l);
-                          for (std::uint32_t j = 0; j < f.terms; ++j) {
-                            const double* u = q.data() + j * m;
-                            double dot = 0.0;
-                            for (std::size_t i = 0; i < m; ++i) dot += u[i] * monomial(x[i], l);
-                            for (std::size_t i = 0; i < m; ++i) v[i] -= dot * u[i];
-                            for (unsigned t = 0; t < 4; ++t) coeff[t] -= dot * f.basis[j][t];
-                          }
-                          double norm = 0.0;
-                          for (std::size_t i = 0; i < m; ++i) norm += v[i] * v[i];
-                          norm = std::sqrt(norm);
-                          if (!(norm > 1e-7 * std::sqrt(static_cast<double>(m)))) continue;
-                          for (std::size_t i = 0; i < m; ++i) v[i] /= norm;
-                          for (unsigned t = 0; t < 4; ++t) f.basis[f.terms][t] = coeff[t] / norm;
-                          ++f.terms;
-                        }
-                        const std::size_t n = m + f.terms;
-                        double* a = lu_.data() + f.first_matrix;
-                        for (std::size_t i = 0; i < m; ++i) {
-                          for (std::size_t j = 0; j < m; ++j)
-                            a[i * n + j] = cube_of_distance(x[i], x[j]);
-                          for (std::size_t j = 0; j < f.terms; ++j) {
-                            a[i * n + m + j] = q[j * m + i];
-                            a[(m + j) * n + i] = q[j * m + i];
-                          }
-                        }
-                        if (!lu_factor(a, pivot_.data() + f.first_pivot, n)) {
-                          f.terms = 0;  // degenerate: the cluster moves by its anchor only
-                          f.points = 0;
-                        }
-                      }
+                      std::vector<double> q;
+                      for (std::size_t k = r.begin(); k != r.end(); ++k)
+                        if (fits_[k].points != 0) factor_system(fits_[k], q);
                     });
   return true;
 }

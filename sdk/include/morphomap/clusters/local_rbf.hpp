@@ -60,6 +60,12 @@ class LocalRbfs {
     glm::dvec3 anchor{0.0};
   };
   glm::dvec3 evaluate(const Fit& fit, const glm::dvec3& x) const;
+  // the steps of fit()
+  void lay_out_neighbourhoods(const Clusters& clusters,
+                              const std::vector<std::vector<std::uint32_t>>& near);
+  void centre_and_deduplicate(Fit& f, const FrameView& rest_points);
+  void allocate_systems();
+  void factor_system(Fit& f, std::vector<double>& q);
 
   std::uint64_t clusters_revision_ = ~std::uint64_t{0};
   std::uint32_t point_count_ = 0;
