@@ -206,82 +206,98 @@ GMap make_hex_grid(unsigned width, unsigned height, unsigned depth) {
   return make_hex_grid(o);
 }
 
-GMap make_hex_grid(const HexGridOptions& options) {
+namespace {
+
+void check_hex_grid_options(const HexGridOptions& options) {
   const std::size_t W = options.width, H = options.height, D = options.depth;
   const std::size_t voxels = W * H * D;
   check_grid_size(voxels, 48);
   if (!options.occupied.empty() && options.occupied.size() != voxels)
     throw std::invalid_argument("hex grid: " + std::to_string(options.occupied.size()) +
                                 " occupancy flags for " + std::to_string(voxels) + " voxels");
-  const bool all = options.occupied.empty();
-  const std::size_t VX = W + 1, VY = H + 1, points = VX * VY * (D + 1);
-  if (points > std::numeric_limits<std::uint32_t>::max())
+  if ((W + 1) * (H + 1) * (D + 1) > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error("hex grid: too many vertices for 32-bit cell ids");
+}
 
-  // Hexahedron number of each occupied voxel and first vertex number of each used grid point
-  // (its vertex orbits, see PointOrbits, take consecutive numbers in grid point order). With
-  // every voxel occupied both are the identity and no table is made.
-  static const PointOrbits point_orbits = make_point_orbits();
+/// The hexahedron number of each occupied voxel and the first vertex number of each used grid
+/// point (its vertex orbits, see PointOrbits, take consecutive numbers in grid point order). With
+/// every voxel occupied both are the identity and no table is made.
+struct HexNumbering {
+  bool all = true;
   std::vector<std::uint32_t> hex_of, vertex_of;
   std::vector<std::uint8_t> octants_of;  // per grid point: which of its octants are occupied
   std::uint32_t hexes = 0, vertices = 0;
-  if (all) {
-    hexes = static_cast<std::uint32_t>(voxels);
-    vertices = static_cast<std::uint32_t>(points);
-  } else {
-    hex_of.assign(voxels, kUnused);
-    vertex_of.assign(points, kUnused);
-    octants_of.assign(points, 0);
-    for (std::size_t v = 0; v < voxels; ++v) {
-      if (!options.occupied[v]) continue;
-      hex_of[v] = hexes++;
-      const std::size_t x = v % W, y = (v / W) % H, z = v / (W * H);
-      for (unsigned c = 0; c < 8; ++c) {
-        const std::size_t g =
-            (x + (c & 1)) + VX * ((y + ((c >> 1) & 1)) + VY * (z + ((c >> 2) & 1)));
-        octants_of[g] = static_cast<std::uint8_t>(octants_of[g] | (1u << c));
-      }
-    }
-    if (hexes == 0) throw std::invalid_argument("hex grid: no voxel is occupied");
-    std::size_t orbits = 0;
-    for (std::size_t g = 0; g < points; ++g) {
-      if (octants_of[g] == 0) continue;
-      vertex_of[g] = static_cast<std::uint32_t>(orbits);
-      orbits += point_orbits.orbits[octants_of[g]];
-      if (orbits >= kUnused)
-        throw std::length_error("hex grid: too many vertices for 32-bit cell ids");
-    }
-    vertices = static_cast<std::uint32_t>(orbits);
+
+  std::uint32_t hex_at(std::size_t v) const {
+    return all ? static_cast<std::uint32_t>(v) : hex_of[v];
   }
-  auto hex_at = [&](std::size_t v) { return all ? static_cast<std::uint32_t>(v) : hex_of[v]; };
+};
 
-  static const HexTemplate t = make_hex_template();
-  GMap map(3);
-  map.append_darts(48 * static_cast<std::size_t>(hexes),
-                   /*free_darts=*/false);  // all written below
-  Dart* const a0 = map.alpha_array_for_building(0).data();
-  Dart* const a1 = map.alpha_array_for_building(1).data();
-  Dart* const a2 = map.alpha_array_for_building(2).data();
-  Dart* const a3 = map.alpha_array_for_building(3).data();
-  std::uint32_t* const vertex = map.cell_ids_for_building(kVertex).data();
-  map.adopt_cell_ids(kVertex, vertices);
-  auto position = map.add_attribute<glm::vec3>(kVertex, kPositionAttribute);
-  glm::vec3* const p = position.column().values().data();
+HexNumbering number_hex_grid(const HexGridOptions& options, const PointOrbits& point_orbits) {
+  const std::size_t W = options.width, H = options.height, D = options.depth;
+  const std::size_t voxels = W * H * D;
+  const std::size_t VX = W + 1, VY = H + 1, points = VX * VY * (D + 1);
+  HexNumbering n;
+  n.all = options.occupied.empty();
+  if (n.all) {
+    n.hexes = static_cast<std::uint32_t>(voxels);
+    n.vertices = static_cast<std::uint32_t>(points);
+    return n;
+  }
+  n.hex_of.assign(voxels, kUnused);
+  n.vertex_of.assign(points, kUnused);
+  n.octants_of.assign(points, 0);
+  for (std::size_t v = 0; v < voxels; ++v) {
+    if (!options.occupied[v]) continue;
+    n.hex_of[v] = n.hexes++;
+    const std::size_t x = v % W, y = (v / W) % H, z = v / (W * H);
+    for (unsigned c = 0; c < 8; ++c) {
+      const std::size_t g = (x + (c & 1)) + VX * ((y + ((c >> 1) & 1)) + VY * (z + ((c >> 2) & 1)));
+      n.octants_of[g] = static_cast<std::uint8_t>(n.octants_of[g] | (1u << c));
+    }
+  }
+  if (n.hexes == 0) throw std::invalid_argument("hex grid: no voxel is occupied");
+  std::size_t orbits = 0;
+  for (std::size_t g = 0; g < points; ++g) {
+    if (n.octants_of[g] == 0) continue;
+    n.vertex_of[g] = static_cast<std::uint32_t>(orbits);
+    orbits += point_orbits.orbits[n.octants_of[g]];
+    if (orbits >= kUnused)
+      throw std::length_error("hex grid: too many vertices for 32-bit cell ids");
+  }
+  n.vertices = static_cast<std::uint32_t>(orbits);
+  return n;
+}
 
-  // grid point offset of each local corner, and of the corner of each local dart
+/// The grid point offset of the corner of each local dart.
+std::array<std::uint32_t, 48> dart_corner_offsets(const HexTemplate& t, std::size_t VX,
+                                                  std::size_t VY) {
   std::array<std::uint32_t, 8> corner_offset{};
   for (unsigned c = 0; c < 8; ++c)
     corner_offset[c] =
         static_cast<std::uint32_t>((c & 1) + VX * (((c >> 1) & 1) + VY * ((c >> 2) & 1)));
   std::array<std::uint32_t, 48> dart_corner_offset{};
   for (unsigned d = 0; d < 48; ++d) dart_corner_offset[d] = corner_offset[t.corner[d]];
-  const std::array<std::size_t, 3> extent{W, H, D};
-  const std::array<std::size_t, 3> stride{1, W, W * H};
+  return dart_corner_offset;
+}
 
-  // One voxel at a time, every entry its hexahedron's first dart plus a template constant
-  // (fixed-length loops: vector stores); alpha_3 per face, to the neighbour or free.
-  auto write_voxel = [&](std::size_t v, std::size_t x, std::size_t y, std::size_t z) {
-    const std::uint32_t h = hex_at(v);
+/// Writes a voxel's hexahedron or a grid point's vertices straight into the map's arrays.
+struct HexGridWriter {
+  const HexGridOptions& options;
+  const HexNumbering& numbering;
+  const PointOrbits& point_orbits;
+  const HexTemplate& t;
+  std::size_t VX, VY;
+  std::array<std::size_t, 3> extent, stride;
+  std::array<std::uint32_t, 48> dart_corner_offset;
+  Dart *a0, *a1, *a2, *a3;
+  std::uint32_t* vertex;
+  glm::vec3* p;
+
+  /// Every entry is its hexahedron's first dart plus a template constant (fixed-length loops:
+  /// vector stores); alpha_3 per face, to the neighbour or free.
+  void write_voxel(std::size_t v, std::size_t x, std::size_t y, std::size_t z) const {
+    const std::uint32_t h = numbering.hex_at(v);
     if (h == kUnused) return;
     const auto base = static_cast<Dart>(48 * static_cast<std::size_t>(h));
     write_offsets<48>(a0 + base, base, t.alpha0.data());
@@ -293,7 +309,7 @@ GMap make_hex_grid(const HexGridOptions& options) {
       const bool up = f % 2 == 1;
       std::uint32_t neighbour = kUnused;
       if (up ? xyz[axis] + 1 < extent[axis] : xyz[axis] > 0)
-        neighbour = hex_at(up ? v + stride[axis] : v - stride[axis]);
+        neighbour = numbering.hex_at(up ? v + stride[axis] : v - stride[axis]);
       Dart* const out = a3 + base + 8 * f;
       if (neighbour == kUnused) {
         write_offsets<8>(out, base + 8 * f, kIdentity8.data());
@@ -303,25 +319,61 @@ GMap make_hex_grid(const HexGridOptions& options) {
       }
     }
     const auto g0 = static_cast<std::uint32_t>(x + VX * (y + VY * z));
-    if (all) {
+    if (numbering.all) {
       write_offsets<48>(vertex + base, g0, dart_corner_offset.data());
     } else {
       for (unsigned d = 0; d < 48; ++d) {
         const std::uint32_t g = g0 + dart_corner_offset[d];
-        vertex[base + d] = vertex_of[g] + point_orbits.orbit_of_octant[octants_of[g]][t.corner[d]];
+        vertex[base + d] = numbering.vertex_of[g] +
+                           point_orbits.orbit_of_octant[numbering.octants_of[g]][t.corner[d]];
       }
     }
-  };
-  auto write_point = [&](std::size_t g, std::size_t i, std::size_t j, std::size_t k) {
-    const std::uint32_t id = all ? static_cast<std::uint32_t>(g) : vertex_of[g];
+  }
+
+  /// Every vertex orbit at the point gets a copy of its position.
+  void write_point(std::size_t g, std::size_t i, std::size_t j, std::size_t k) const {
+    const std::uint32_t id = numbering.all ? static_cast<std::uint32_t>(g) : numbering.vertex_of[g];
     if (id == kUnused) return;
     const glm::vec3 at = options.origin + glm::vec3(static_cast<float>(i), static_cast<float>(j),
                                                     static_cast<float>(k)) *
                                               options.cell_size;
-    // every vertex orbit at the point gets a copy of its position
-    const unsigned orbits = all ? 1u : point_orbits.orbits[octants_of[g]];
+    const unsigned orbits = numbering.all ? 1u : point_orbits.orbits[numbering.octants_of[g]];
     for (unsigned o = 0; o < orbits; ++o) p[id + o] = at;
-  };
+  }
+};
+
+}  // namespace
+
+GMap make_hex_grid(const HexGridOptions& options) {
+  check_hex_grid_options(options);
+  const std::size_t W = options.width, H = options.height, D = options.depth;
+  const std::size_t VX = W + 1, VY = H + 1;
+  static const PointOrbits point_orbits = make_point_orbits();
+  const HexNumbering numbering = number_hex_grid(options, point_orbits);
+
+  static const HexTemplate t = make_hex_template();
+  GMap map(3);
+  map.append_darts(48 * static_cast<std::size_t>(numbering.hexes),
+                   /*free_darts=*/false);  // all written below
+  HexGridWriter w{options,
+                  numbering,
+                  point_orbits,
+                  t,
+                  VX,
+                  VY,
+                  {W, H, D},
+                  {1, W, W * H},
+                  dart_corner_offsets(t, VX, VY),
+                  map.alpha_array_for_building(0).data(),
+                  map.alpha_array_for_building(1).data(),
+                  map.alpha_array_for_building(2).data(),
+                  map.alpha_array_for_building(3).data(),
+                  map.cell_ids_for_building(kVertex).data(),
+                  nullptr};
+  map.adopt_cell_ids(kVertex, numbering.vertices);
+  auto position = map.add_attribute<glm::vec3>(kVertex, kPositionAttribute);
+  w.p = position.column().values().data();
+
   // Rows of voxels (y, z): each writes only its own hexahedra's darts and its own grid points
   // (row (y, z); the last rows of a layer or of the block also the points above), so the result
   // does not depend on the split.
@@ -329,13 +381,13 @@ GMap make_hex_grid(const HexGridOptions& options) {
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t zy = r.begin(); zy != r.end(); ++zy) {
                         const std::size_t z = zy / H, y = zy % H;
-                        for (std::size_t x = 0; x < W; ++x) write_voxel(zy * W + x, x, y, z);
+                        for (std::size_t x = 0; x < W; ++x) w.write_voxel(zy * W + x, x, y, z);
                         // grid points of row (y, z); the last row of a layer also writes y = H, the
                         // last layer z = D
                         for (std::size_t k = z; k <= (z + 1 == D ? D : z); ++k)
                           for (std::size_t j = y; j <= (y + 1 == H ? H : y); ++j)
                             for (std::size_t i = 0; i < VX; ++i)
-                              write_point(i + VX * (j + VY * k), i, j, k);
+                              w.write_point(i + VX * (j + VY * k), i, j, k);
                       }
                     });
   return map;
