@@ -111,17 +111,13 @@ Dart split_face(GMap& map, Dart d1, Dart d2) {
   return a;
 }
 
-Dart split_volume(GMap& map, std::span<const Dart> loop) {
-  const unsigned n = map.dimension();
-  if (n != 3) refuse("split_volume: needs a 3-map, this map has dimension " + std::to_string(n));
-  const std::size_t k = loop.size();
-  if (k < 2) refuse("split_volume: the loop needs at least 2 edges, got " + std::to_string(k));
+namespace {
+
+/// The loop's darts are in one volume, on edges that two faces of it share, each edge once; marks
+/// the loop's edges as seen from inside the volume (alpha_0 and alpha_2 orbits).
+void check_and_mark_loop(const GMap& map, std::span<const Dart> loop, DartMarker& on_loop) {
   const OrbitMask volume_mask = cell_mask(3, kVolume);
   const OrbitMask edge_in_volume = alpha_bit(0) | alpha_bit(2);
-  const OrbitMask vertex_in_volume = alpha_bit(1) | alpha_bit(2);
-  for (const Dart d : loop) check_alive(map, d, "split_volume");
-  // The loop's edges, as seen from inside the volume (alpha_0 and alpha_2 orbits).
-  DartMarker on_loop(map);
   for (const Dart d : loop) {
     if (!same_orbit(map, loop[0], d, volume_mask))
       refuse("split_volume: " + dart_name(d) + " is not in the volume of " + dart_name(loop[0]));
@@ -131,10 +127,12 @@ Dart split_volume(GMap& map, std::span<const Dart> loop) {
       refuse("split_volume: the edge of " + dart_name(d) + " is given twice");
     foreach_dart_of_orbit(map, d, edge_in_volume, [&](Dart x) { on_loop.mark(x); });
   }
-  // Region A: the faces of the volume reachable from loop[0]'s face without crossing the loop.
-  DartMarker region(map);
-  std::vector<Dart> stack{loop[0]};
-  region.mark(loop[0]);
+}
+
+/// Region A: the faces of the volume reachable from `start`'s face without crossing the loop.
+void mark_region(const GMap& map, Dart start, const DartMarker& on_loop, DartMarker& region) {
+  std::vector<Dart> stack{start};
+  region.mark(start);
   while (!stack.empty()) {
     const Dart x = stack.back();
     stack.pop_back();
@@ -147,36 +145,41 @@ Dart split_volume(GMap& map, std::span<const Dart> loop) {
       }
     }
   }
-  // Per loop edge: x on region A's face, y = alpha_2(x) on region B's face.
-  std::vector<Dart> x_side(k), y_side(k);
-  for (std::size_t i = 0; i < k; ++i) {
+}
+
+/// Per loop edge: x on region A's face; refused when both faces at an edge are on one side.
+std::vector<Dart> region_a_sides(const GMap& map, std::span<const Dart> loop,
+                                 const DartMarker& region) {
+  std::vector<Dart> x_side(loop.size());
+  for (std::size_t i = 0; i < loop.size(); ++i) {
     const Dart d = loop[i], d2 = map.alpha(2, d);
     if (region.is_marked(d) == region.is_marked(d2))
       refuse("split_volume: the loop does not separate the volume (both faces at the edge of " +
              dart_name(d) + " lie on the same side)");
     x_side[i] = region.is_marked(d) ? d : d2;
-    y_side[i] = map.alpha(2, x_side[i]);
   }
-  // The new face's corners: endpoint 2 i is x_i, 2 i + 1 is alpha_0(x_i); pair the endpoints that
-  // share a vertex of the volume (alpha_1 of the new face joins them).
-  std::vector<Dart> endpoint(2 * k);
-  for (std::size_t i = 0; i < k; ++i) {
-    endpoint[2 * i] = x_side[i];
-    endpoint[2 * i + 1] = map.alpha(0, x_side[i]);
-  }
-  std::vector<std::size_t> partner(2 * k, k * 2);
-  for (std::size_t p = 0; p < 2 * k; ++p) {
-    for (std::size_t q = 0; q < 2 * k; ++q) {
+  return x_side;
+}
+
+/// The new face's corners, endpoint 2 i being x_i and 2 i + 1 alpha_0(x_i): for each, the other
+/// endpoint at the same vertex of the volume (alpha_1 of the new face joins them). Refused unless
+/// the loop is one simple closed cycle.
+std::vector<std::size_t> pair_endpoints(const GMap& map, std::span<const Dart> endpoint) {
+  const OrbitMask vertex_in_volume = alpha_bit(1) | alpha_bit(2);
+  const std::size_t ends = endpoint.size();
+  std::vector<std::size_t> partner(ends, ends);
+  for (std::size_t p = 0; p < ends; ++p) {
+    for (std::size_t q = 0; q < ends; ++q) {
       if (q == p || q / 2 == p / 2 || !same_orbit(map, endpoint[p], endpoint[q], vertex_in_volume))
         continue;
-      if (partner[p] != 2 * k)
+      if (partner[p] != ends)
         refuse(
             "split_volume: the loop is not a simple cycle (more than two of its edges meet at the "
             "vertex of " +
             dart_name(endpoint[p]) + ")");
       partner[p] = q;
     }
-    if (partner[p] == 2 * k)
+    if (partner[p] == ends)
       refuse("split_volume: the loop is not closed (no other loop edge meets the vertex of " +
              dart_name(endpoint[p]) + ")");
   }
@@ -186,13 +189,20 @@ Dart split_volume(GMap& map, std::span<const Dart> loop) {
     visited += 2;
     p = partner[p ^ 1];
     if (p == 0) break;
-    if (visited > 2 * k) break;
+    if (visited > ends) break;
   }
-  if (visited != 2 * k) refuse("split_volume: the loop's edges form more than one cycle");
+  if (visited != ends) refuse("split_volume: the loop's edges form more than one cycle");
+  return partner;
+}
 
+/// The new face, two sides of 2 k darts (f towards region A, g towards B), sewn in between the
+/// faces along the loop; returns f[0].
+Dart insert_dividing_face(GMap& map, std::span<const Dart> x_side, std::span<const Dart> y_side,
+                          std::span<const Dart> endpoint, std::span<const std::size_t> partner) {
+  const std::size_t k = x_side.size();
   PositionKeeper positions(map, {});
   for (const Dart d : endpoint) positions.add(d);
-  std::vector<Dart> f(2 * k), g(2 * k);  // the new face: f on region A's side, g on region B's
+  std::vector<Dart> f(2 * k), g(2 * k);
   for (auto& d : f) d = map.add_dart();
   for (auto& d : g) d = map.add_dart();
   for (std::size_t i = 0; i < k; ++i) {
@@ -212,6 +222,29 @@ Dart split_volume(GMap& map, std::span<const Dart> loop) {
   }
   positions.restore();
   return f[0];
+}
+
+}  // namespace
+
+Dart split_volume(GMap& map, std::span<const Dart> loop) {
+  const unsigned n = map.dimension();
+  if (n != 3) refuse("split_volume: needs a 3-map, this map has dimension " + std::to_string(n));
+  const std::size_t k = loop.size();
+  if (k < 2) refuse("split_volume: the loop needs at least 2 edges, got " + std::to_string(k));
+  for (const Dart d : loop) check_alive(map, d, "split_volume");
+  DartMarker on_loop(map);
+  check_and_mark_loop(map, loop, on_loop);
+  DartMarker region(map);
+  mark_region(map, loop[0], on_loop, region);
+  const std::vector<Dart> x_side = region_a_sides(map, loop, region);
+  std::vector<Dart> y_side(k), endpoint(2 * k);  // y = alpha_2(x), on region B's face
+  for (std::size_t i = 0; i < k; ++i) {
+    y_side[i] = map.alpha(2, x_side[i]);
+    endpoint[2 * i] = x_side[i];
+    endpoint[2 * i + 1] = map.alpha(0, x_side[i]);
+  }
+  const std::vector<std::size_t> partner = pair_endpoints(map, endpoint);
+  return insert_dividing_face(map, x_side, y_side, endpoint, partner);
 }
 
 }  // namespace morphomap
