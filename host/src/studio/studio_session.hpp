@@ -124,6 +124,7 @@ class StudioSession {
   // running (studio_session_run.cpp)
   /// Runs `count` units (-1: to the end) in slices; `requester` gets a reply with `id` when done.
   void start(Unit unit, long long count, StudioOutput* requester, const nlohmann::json& id);
+  /// One component: stepping by component or line, or with a breakpoint enabled.
   void run_slice();
   bool fine_slices() const;
   bool at_breakpoint() const;

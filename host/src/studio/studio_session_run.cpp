@@ -111,25 +111,21 @@ void StudioSession::run_slice() {
       stop(Status::done, "end");
       return;
     }
-    if (fine_slices()) {
-      // between frames the next component is not known until the frame opens
-      if (engine.position().instance.empty()) engine.begin_frame();
-      if (engine.records().size() == frames_before) {
-        if (!past_breakpoint_ && at_breakpoint()) {
-          stop(Status::paused, "breakpoint");
-          return;
-        }
-        past_breakpoint_ = false;
-        const std::uint64_t lines_before = engine.lines_ended();
-        engine.step_component();
-        const bool frame_closed = engine.records().size() != frames_before;
-        unit_done =
-            unit_ == Unit::component ||
-            (unit_ == Unit::line && (engine.lines_ended() != lines_before || frame_closed)) ||
-            (unit_ == Unit::frame && frame_closed);
+    // one component (a whole frame is tick()'s compute_frame); between frames the next
+    // component is not known until the frame opens
+    if (engine.position().instance.empty()) engine.begin_frame();
+    if (engine.records().size() == frames_before) {
+      if (!past_breakpoint_ && at_breakpoint()) {
+        stop(Status::paused, "breakpoint");
+        return;
       }
-    } else {
-      engine.step();  // a whole frame, here rather than on another thread (tick())
+      past_breakpoint_ = false;
+      const std::uint64_t lines_before = engine.lines_ended();
+      engine.step_component();
+      const bool frame_closed = engine.records().size() != frames_before;
+      unit_done = unit_ == Unit::component ||
+                  (unit_ == Unit::line && (engine.lines_ended() != lines_before || frame_closed)) ||
+                  (unit_ == Unit::frame && frame_closed);
     }
   } catch (const RunError& e) {
     const EnginePosition p = engine.position();
