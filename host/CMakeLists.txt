@@ -24,7 +24,7 @@ target_link_libraries(morphomap_engine
 morphomap_target_warnings(morphomap_engine)
 
 add_executable(morphomap src/main.cpp src/cli_common.cpp src/run_command.cpp src/model_commands.cpp
-  src/scaffold.cpp src/pack_command.cpp src/motion_cli.cpp src/component_reference.cpp)
+  src/pack_command.cpp src/motion_cli.cpp src/component_reference.cpp)
 target_link_libraries(morphomap PRIVATE morphomap_engine morphomap_studio CLI11::CLI11 nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap)
 # docs/components/reference.md from the shipped packs' specs; the test component_reference checks
@@ -85,12 +85,14 @@ add_library(morphomap_studio STATIC
   src/studio/studio_protocol.cpp src/studio/outlet_summary.cpp src/studio/frame_geometry.cpp
   src/studio/model_structure.cpp src/studio/studio_files.cpp src/studio/studio_session.cpp
   src/studio/studio_session_commands.cpp src/studio/studio_session_run.cpp
+  src/studio/studio_session_components.cpp src/studio/component_workshop.cpp src/scaffold.cpp
   src/studio/studio_http.cpp src/studio/studio_server.cpp src/studio/studio_command.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/protocol_schema_text.cpp")
 target_include_directories(morphomap_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_include_directories(morphomap_studio SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")
 target_link_libraries(morphomap_studio
-  PUBLIC morphomap_engine nlohmann_json::nlohmann_json Boost::headers Threads::Threads CLI11::CLI11)
+  PUBLIC morphomap_engine nlohmann_json::nlohmann_json Boost::headers Threads::Threads CLI11::CLI11
+  morphomap_codegen_lib)
 morphomap_target_warnings(morphomap_studio)
 # Asio's scheduler, inlined into our code, trips GCC 12's -Wnull-dereference (a false positive in
 # Boost 1.74's headers: the thread_info pointer is checked by the caller).

@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+
+#include <unistd.h>
 
 #include <boost/dll/import.hpp>
 
@@ -88,36 +91,74 @@ bool PackRegistry::refuse(const std::string& pack, const std::string& why) {
   return false;
 }
 
-bool PackRegistry::add_file(const fs::path& file) {
+std::shared_ptr<LoadedPack> PackRegistry::open_pack(const fs::path& file, const fs::path& load_from,
+                                                    std::string& name, std::string& why) {
   auto pack = std::make_shared<LoadedPack>();
   pack->file = file;
+  name = pack_named_by(file);
   try {
-    pack->library.load(file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+    pack->library.load(load_from,
+                       boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
-    return refuse(pack_named_by(file), file.string() + ": cannot be loaded (" + e.what() + ")");
+    why = file.string() + ": cannot be loaded (" + e.what() + ")";
+    return nullptr;
   }
-  if (!pack->library.has("morphomap_pack"))
-    return refuse(pack_named_by(file),
-                  file.string() + ": not a MorphoMap pack (no morphomap_pack entry point)");
+  if (!pack->library.has("morphomap_pack")) {
+    why = file.string() + ": not a MorphoMap pack (no morphomap_pack entry point)";
+    return nullptr;
+  }
   using Entry = const PackHeader*();
   Entry* entry = pack->library.get_alias<Entry>("morphomap_pack");
   const PackHeader* header = entry();
-  if (!header || header->magic != kPackMagic)
-    return refuse(pack_named_by(file),
-                  file.string() + ": its morphomap_pack entry point does not return a pack header");
-  const std::string name = header->pack_name ? header->pack_name : "?";
-  if (const std::string why = header_mismatch(*header); !why.empty())
-    return refuse(name, "pack '" + name + "' (" + file.string() + ") " + why);
+  if (!header || header->magic != kPackMagic) {
+    why = file.string() + ": its morphomap_pack entry point does not return a pack header";
+    return nullptr;
+  }
+  name = header->pack_name ? header->pack_name : "?";
+  if (const std::string mismatch = header_mismatch(*header); !mismatch.empty()) {
+    why = "pack '" + name + "' (" + file.string() + ") " + mismatch;
+    return nullptr;
+  }
+  pack->header = header;
+  pack->body = header->body();
+  return pack;
+}
+
+bool PackRegistry::add_file(const fs::path& file) {
+  std::string name, why;
+  auto pack = open_pack(file, file, name, why);
+  if (!pack) return refuse(name, why);
   if (const auto it = packs_.find(name); it != packs_.end()) {
     diagnostics_.push_back("pack '" + name + "' in " + file.string() +
                            " duplicates the one already loaded from " + it->second->file.string() +
                            "; skipped");
     return false;
   }
-  pack->header = header;
-  pack->body = header->body();
   packs_.emplace(name, std::move(pack));
   return true;
+}
+
+std::string PackRegistry::load_new_version(
+    const fs::path& file, const std::function<bool(const LoadedPack&)>& may_replace) {
+  // The dynamic loader hands back the library already mapped for a file it has seen (the same
+  // inode), so a rebuilt pack is loaded from a copy of its own; the copy is unlinked at once
+  // (the mapping stays).
+  const fs::path copy =
+      fs::temp_directory_path() / ("morphomap-pack-" + std::to_string(::getpid()) + "-" +
+                                   std::to_string(++loaded_copies_) + ".so");
+  fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
+  std::string name, why;
+  auto pack = open_pack(file, copy, name, why);
+  std::error_code ec;
+  fs::remove(copy, ec);
+  if (!pack) throw std::runtime_error(why);
+  if (const auto it = packs_.find(name); it != packs_.end() && !may_replace(*it->second))
+    throw std::runtime_error("pack '" + name + "' in " + file.string() +
+                             " has the name of the one loaded from " + it->second->file.string() +
+                             ": give the new pack another name");
+  packs_[name] = std::move(pack);
+  refused_.erase(name);
+  return name;
 }
 
 std::string PackRegistry::header_mismatch(const PackHeader& header) {

@@ -26,7 +26,7 @@ struct StudioArgs {
   unsigned short port = 0;
   std::string listen;
   bool no_open = false;
-  fs::path out, assets;
+  fs::path out, assets, packs_dir;
 };
 
 // 128 random bits, in hex: what a page must present (another local user cannot guess it).
@@ -84,10 +84,29 @@ PackRegistry load_packs(const std::vector<fs::path>& plugin_dirs) {
   return registry;
 }
 
+// The packs folder's earlier builds, so that its components are there again after a restart; a
+// pack of the same name on the plugin path wins (it was asked for).
+void load_workshop_builds(PackRegistry& packs, const fs::path& packs_dir) {
+  const studio::ComponentWorkshop workshop(packs_dir);
+  for (const auto& lib : workshop.built_libraries()) {
+    try {
+      packs.load_new_version(lib, [](const LoadedPack&) { return false; });
+    } catch (const std::exception& e) {
+      std::cerr << "morphomap studio: " << e.what() << "; skipped\n";
+    }
+  }
+}
+
 int run(const StudioArgs& a, const std::vector<fs::path>& plugin_dirs) {
-  const PackRegistry packs = load_packs(plugin_dirs);
+  PackRegistry packs = load_packs(plugin_dirs);
   studio::StudioOptions options;
   if (!a.model.empty()) options.model_file = fs::absolute(a.model).lexically_normal();
+  options.packs_dir =
+      fs::absolute(!a.packs_dir.empty()         ? a.packs_dir
+                   : options.model_file.empty() ? fs::path("packs")
+                                                : options.model_file.parent_path() / "packs")
+          .lexically_normal();
+  load_workshop_builds(packs, options.packs_dir);
   options.output_dir =
       fs::absolute(!a.out.empty() ? a.out
                    : options.model_file.empty()
@@ -154,6 +173,9 @@ Subcommand add_studio_command(CLI::App& app, const std::vector<fs::path>& plugin
                   "listen on this address instead of 127.0.0.1 (reachable by others: a warning)");
   cmd->add_flag("--no-open", args->no_open, "do not open a browser");
   cmd->add_option("--out", args->out, "output directory (default: morphomap-out/<model name>)");
+  cmd->add_option("--packs-dir", args->packs_dir,
+                  "the folder of the component editor's packs, one folder per pack (default: "
+                  "packs/ beside the model)");
   cmd->add_option("--assets", args->assets,
                   "the front end's folder (default: MORPHOMAP_STUDIO_ASSETS, else "
                   "../share/morphomap/studio beside the executable)");

@@ -202,6 +202,7 @@ StudioServer::StudioServer(net::io_context& io, StudioSession& session, ServerOp
 }
 
 StudioServer::~StudioServer() {
+  session_.set_background_ready({});  // a build finishing from now on posts nothing here
   *alive_ = false;
   engine_thread_.join();  // a frame being computed ends; its completion is not run
   gate_->drop();          // held messages for a session that will not complete its frame
@@ -214,6 +215,13 @@ void StudioServer::start() {
   net::post(engine_thread_,
             [] { ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10); });
   session_.set_wake([this] { wake(); });
+  // a pack build's thread: its result is delivered here, at the gate like a message
+  session_.set_background_ready([this, alive = alive_] {
+    net::post(io_, [this, alive] {
+      if (!*alive) return;
+      gate_->run([this] { session_.deliver_background(); });
+    });
+  });
   accept();
   poll();
   wake();

@@ -38,8 +38,10 @@ json problems_json(const std::vector<Diagnostic>& problems) {
 
 }  // namespace
 
-StudioSession::StudioSession(const PackRegistry& packs, StudioOptions options)
+StudioSession::StudioSession(PackRegistry& packs, StudioOptions options)
     : packs_(packs), options_(std::move(options)) {
+  if (!options_.packs_dir.empty())
+    workshop_ = std::make_unique<ComponentWorkshop>(options_.packs_dir);
   if (options_.model_file.empty()) {
     text_ = empty_model_text();
   } else {
@@ -52,7 +54,9 @@ StudioSession::StudioSession(const PackRegistry& packs, StudioOptions options)
 }
 
 StudioSession::~StudioSession() {
-  engine_.reset();  // before the model it refers to
+  set_background_ready({});  // a build finishing now has no server to tell
+  workshop_.reset();         // waits for a build in progress
+  engine_.reset();           // before the model it refers to
 }
 
 void StudioSession::attach(StudioOutput& out) {
@@ -64,6 +68,7 @@ void StudioSession::attach(StudioOutput& out) {
              {"output_dir", options_.output_dir.string()},
              {"components", json::parse(all_specs_json(packs_).dump())},
              {"pack_problems", packs_.diagnostics()}};
+  if (workshop_) hello["workshop"] = components_message()["workshop"];
   send(out, hello);
   send(out, model_message(true));
   send(out, state_message());

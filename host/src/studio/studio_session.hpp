@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -26,6 +27,7 @@
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/pack_registry.hpp"
+#include "studio/component_workshop.hpp"
 #include "studio/frame_geometry.hpp"
 
 namespace morphomap::host::studio {
@@ -43,11 +45,13 @@ struct StudioOutput {
 struct StudioOptions {
   std::filesystem::path model_file;  // empty: a new model, not saved yet
   std::filesystem::path output_dir;  // of the runs
+  std::filesystem::path packs_dir;   // the component editor's pack folders; empty: no editor
 };
 
 class StudioSession {
  public:
-  StudioSession(const PackRegistry& packs, StudioOptions options);
+  /// `packs` gains the packs built in the component editor (load_new_version).
+  StudioSession(PackRegistry& packs, StudioOptions options);
   ~StudioSession();
   StudioSession(const StudioSession&) = delete;
   StudioSession& operator=(const StudioSession&) = delete;
@@ -77,6 +81,15 @@ class StudioSession {
   /// Compares the model file with what was last read or written; sends file_changed when it
   /// differs. The server calls it every 500 ms.
   void poll_file();
+
+  /// Called from the build's thread when a pack build is done: the server then calls
+  /// deliver_background() on its own thread, between messages and never during compute_frame().
+  void set_background_ready(std::function<void()> ready);
+  /// Takes a finished build: its result to the pages, the new pack version loaded, the model
+  /// checked again and restarted from frame 0.
+  void deliver_background();
+  /// Whether a pack build is running (tests wait for it).
+  bool building() const { return workshop_ && workshop_->building(); }
 
   /// GET /api/session: {model_file, output_dir, text, problems, valid}.
   nlohmann::json session_json() const;
@@ -108,6 +121,19 @@ class StudioSession {
   void on_bypass(StudioOutput& from, const nlohmann::json& m);
   void on_inspect(StudioOutput& from, const nlohmann::json& m);
   void on_watch(StudioOutput& from, const nlohmann::json& m);
+
+  // the component editor (studio_session_components.cpp)
+  void on_component_new(StudioOutput& from, const nlohmann::json& m);
+  void on_component_open(StudioOutput& from, const nlohmann::json& m);
+  void on_component_check(StudioOutput& from, const nlohmann::json& m);
+  void on_component_build(StudioOutput& from, const nlohmann::json& m);
+  ComponentWorkshop& workshop() const;
+  nlohmann::json component_source_message(const ComponentSource& source) const;
+  nlohmann::json components_message() const;
+  /// The new version of a pack just built, loaded; false (and logged) when the loader refused it.
+  bool load_built_pack(const FinishedBuild& build, std::string& failure);
+  /// The same text loaded again with the packs there are now.
+  void revalidate();
 
   // the model and the engine (studio_session.cpp)
   /// A new model text: loaded, then a model message to every page (with the text to all but
@@ -152,9 +178,12 @@ class StudioSession {
            const std::string& instance = {});
   void broadcast_state();
 
-  const PackRegistry& packs_;
+  PackRegistry& packs_;
   StudioOptions options_;
   std::function<void()> wake_;
+  std::unique_ptr<ComponentWorkshop> workshop_;  // null without a packs folder
+  std::mutex background_mutex_;                  // guards background_ready_ (the build's thread)
+  std::function<void()> background_ready_;
   std::map<StudioOutput*, Peer> peers_;
 
   std::string text_;

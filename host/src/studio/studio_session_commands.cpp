@@ -34,6 +34,10 @@ void StudioSession::dispatch(StudioOutput& from, const json& m) {
       {"bypass", &StudioSession::on_bypass},
       {"inspect", &StudioSession::on_inspect},
       {"watch", &StudioSession::on_watch},
+      {"component_new", &StudioSession::on_component_new},
+      {"component_open", &StudioSession::on_component_open},
+      {"component_check", &StudioSession::on_component_check},
+      {"component_build", &StudioSession::on_component_build},
   };
   const std::string type = m["type"].get<std::string>();
   if (type == "ping") {

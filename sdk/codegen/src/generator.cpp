@@ -346,6 +346,25 @@ void write_state_pointers(std::ostream& h, const DeclaredState& d) {
   if (d.frame) h << "  const morphomap::FrameClock* frame_ = nullptr;\n";
 }
 
+/// The state accessors as the snippet sees them (write_state_accessors declares the same).
+void add_state_scope(std::vector<ScopeName>& scope, const DeclaredState& d) {
+  if (d.gmap || d.gmap_later)
+    scope.push_back({"gmap()", "morphomap::GMap&", "state",
+                     d.gmap ? "the G-map: darts, alpha, sew/unsew, cells, attributes"
+                            : "the G-map this builder makes (set it with context().set_gmap)"});
+  if (d.motion)
+    scope.push_back({"motion()", "const morphomap::MotionSource&", "state",
+                     "the moving points: rest and current positions of each frame"});
+  if (d.clusters)
+    scope.push_back(
+        {"clusters()", std::string(d.clusters_type) + "&", "state", "clusters of {points, cells}"});
+  if (d.frame)
+    scope.push_back({"frame()", "const morphomap::FrameClock&", "state",
+                     "the frame being computed and the first and last frames"});
+  scope.push_back({"context()", "morphomap::Context&", "sdk",
+                   "everything else: the state, the map's attributes, the run's folders"});
+}
+
 /// The header: the generated base class the author's class derives from.
 std::string generated_header(const SpecFile& s, const std::string& ns) {
   const ComponentSpec& spec = s.spec;
@@ -515,6 +534,18 @@ void write_if_changed(const std::filesystem::path& file, const std::string& text
   }
   std::filesystem::create_directories(file.parent_path());
   write_atomically(file, text);
+}
+
+std::vector<ScopeName> snippet_scope(const SpecFile& s) {
+  std::vector<ScopeName> scope;
+  for (const auto& p : s.spec.params)
+    scope.push_back({"param." + p.name, param_cpp(p.type), "param", p.doc});
+  for (const auto& p : s.spec.inlets)
+    scope.push_back({"in." + p.name, "const " + port_cpp(s, p.type) + "&", "inlet", p.doc});
+  for (const auto& p : s.spec.outlets)
+    scope.push_back({"out." + p.name, port_cpp(s, p.type) + "&", "outlet", p.doc});
+  add_state_scope(scope, declared_state(s.spec));
+  return scope;
 }
 
 }  // namespace morphomap::codegen

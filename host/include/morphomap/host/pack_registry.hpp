@@ -2,6 +2,7 @@
 // Finds and loads component packs from directories, refusing the ones that cannot work here.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -47,6 +48,16 @@ class PackRegistry {
 
   /// Search order: each --plugins DIR, then MORPHOMAP_PLUGIN_PATH (':'-separated), then the
   /// installed default beside the executable (<prefix>/lib/morphomap/packs).
+  /// Loads `file` as a new version of the pack it contains, built while this host runs (the
+  /// studio's component editor): a loaded pack of that name is replaced when `may_replace(it)`
+  /// says so, else the file is refused as a duplicate. Models made before keep the old version
+  /// (they hold it), so its library is unmapped only when the last of them is gone. `file` is
+  /// mapped from a private copy, so that a later build at the same path is a new library.
+  /// Returns the pack's name, or throws std::runtime_error with the loader's message; on a throw
+  /// nothing changed.
+  std::string load_new_version(const std::filesystem::path& file,
+                               const std::function<bool(const LoadedPack&)>& may_replace);
+
   static std::vector<std::filesystem::path> search_path(
       const std::vector<std::filesystem::path>& plugin_dirs);
 
@@ -61,6 +72,11 @@ class PackRegistry {
   const std::vector<std::string>& diagnostics() const { return diagnostics_; }
 
  private:
+  /// The pack in `file`, loaded and checked against this host, or nullptr with `why` filled in
+  /// (and `name` when the header could be read).
+  static std::shared_ptr<LoadedPack> open_pack(const std::filesystem::path& file,
+                                               const std::filesystem::path& load_from,
+                                               std::string& name, std::string& why);
   /// Records why `file` was skipped (in diagnostics, and by pack name when it is known); false.
   bool refuse(const std::string& pack, const std::string& why);
   /// Why a pack with this header cannot work in this host (ABI, compiler), or empty.
@@ -69,6 +85,7 @@ class PackRegistry {
   std::map<std::string, std::shared_ptr<LoadedPack>> packs_;
   std::map<std::string, std::string> refused_;  // pack name -> why its file was skipped
   std::vector<std::string> diagnostics_;
+  unsigned loaded_copies_ = 0;  // load_new_version's private copies, for unique names
 };
 
 }  // namespace morphomap::host

@@ -27,6 +27,18 @@ struct GeneratedComponent {
 };
 GeneratedComponent generate_component(const SpecFile& spec, const std::string& pack);
 
+/// A name the snippet of a spec can use in execute(): what the generated base declares.
+struct ScopeName {
+  std::string name;      // "param.gain", "in.cells", "out.count", "gmap()", "context()"
+  std::string cpp_type;  // "double", "const morphomap::Cells&", "morphomap::GMap&"
+  std::string kind;      // "param", "inlet", "outlet", "state" or "sdk"
+  std::string doc;
+};
+/// Every name in scope in the snippet's execute for this spec, in the order of the generated
+/// header: the parameters, inlets and outlets, then the state accessors and context(). The studio's
+/// snippet editor lists them; writing-a-component.md describes the same.
+std::vector<ScopeName> snippet_scope(const SpecFile& spec);
+
 /// The pack's registration unit: includes every component header and defines the pack.
 std::string generate_pack(const std::string& pack, const std::string& version,
                           const std::vector<SpecFile>& specs);
