@@ -35,6 +35,7 @@ add_custom_command(
   WORKING_DIRECTORY "${studio_src}"
   DEPENDS "${studio_stamp_dir}/npm-ci.stamp" ${studio_sources} "${studio_src}/index.html"
           "${studio_src}/build.mjs" "${studio_src}/tsconfig.json"
+          "${PROJECT_SOURCE_DIR}/component_specs/spec.schema.json"
   COMMENT "studio: type check (tsc, strict) and bundle (esbuild)"
   VERBATIM)
 add_custom_target(morphomap_studio_assets ALL

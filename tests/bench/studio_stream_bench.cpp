@@ -39,8 +39,8 @@ class CountingPage : public StudioOutput {
   std::size_t bytes_last = 0;
 };
 
-const PackRegistry& packs() {
-  static const PackRegistry registry = [] {
+PackRegistry& packs() {
+  static PackRegistry registry = [] {
     PackRegistry r;
     r.add_directory(MORPHOMAP_BENCH_CORE_PACK_DIR);
     return r;

@@ -34,12 +34,13 @@ export function copyExample(name) {
 }
 
 /**
- * Starts `morphomap studio MODEL --port 0 --no-open --out OUT` and waits for its first stdout
+ * Starts `morphomap studio MODEL --port 0 --no-open --out OUT` (`bin`: another morphomap, an
+ * installed one) and waits for its first stdout
  * line, `studio: http://127.0.0.1:PORT/?token=TOKEN`. stop() kills it (also call it on failure).
  */
-export async function startStudio(model, { out = tempDir("morphomap-studio-out-"), extraArgs = [], timeoutMs = 60000 } = {}) {
+export async function startStudio(model, { out = tempDir("morphomap-studio-out-"), extraArgs = [], timeoutMs = 60000, bin = morphomapBin } = {}) {
   const args = ["studio", ...(model ? [model] : []), "--port", "0", "--no-open", "--out", out, ...extraArgs];
-  const proc = spawn(morphomapBin, args, { stdio: ["ignore", "pipe", "pipe"] });
+  const proc = spawn(bin, args, { stdio: ["ignore", "pipe", "pipe"] });
   // killed with the test (a ctest timeout, Ctrl+C): the server goes too
   const killChild = () => { try { proc.kill("SIGKILL"); } catch { /* gone */ } };
   process.once("exit", killChild);

@@ -143,6 +143,62 @@ TEST(PackRegistry, ADuplicatePackNameIsSkipped) {
   EXPECT_THAT(r.diagnostics().back(), HasSubstr("duplicates the one already loaded"));
 }
 
+// The studio's component editor loads each build of a pack as a new version.
+fs::path testpack_file() {
+  return fs::path(MORPHOMAP_TEST_TEST_PACK_DIR) / "morphomap_pack_testpack.so";
+}
+
+TEST(PackRegistry, ANewVersionOfAPackIsRefusedUnlessItMayReplaceTheLoadedOne) {
+  PackRegistry r;
+  ASSERT_TRUE(r.add_file(testpack_file())) << ::testing::PrintToString(r.diagnostics());
+  const LoadedPack* before = r.find_pack("testpack");
+  try {
+    r.load_new_version(testpack_file(), [](const LoadedPack&) { return false; });
+    FAIL() << "a second testpack was loaded over the first";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("has the name of the one loaded from"));
+    EXPECT_THAT(e.what(), HasSubstr("give the new pack another name"));
+  }
+  EXPECT_EQ(r.find_pack("testpack"), before);  // nothing changed
+}
+
+TEST(PackRegistry, ANewVersionIsMappedAnewAndModelsMadeBeforeKeepTheOldOne) {
+  PackRegistry r;
+  ASSERT_TRUE(r.add_file(testpack_file()));
+  std::string why;
+  const ResolvedComponent old = r.resolve("testpack.Counter", &why);
+  ASSERT_NE(old.entry, nullptr) << why;
+  const PackHeader* old_header = old.pack->header;
+  EXPECT_EQ(r.load_new_version(testpack_file(), [](const LoadedPack&) { return true; }),
+            "testpack");
+  const LoadedPack* now = r.find_pack("testpack");
+  ASSERT_NE(now, nullptr);
+  // the same file loaded again is another mapping (the loader would hand back the old one for
+  // the same path), so a rebuilt library's code is the new code
+  EXPECT_NE(now->header, old_header);
+  EXPECT_EQ(now->file, testpack_file());
+  // what was resolved before still works: its library stays mapped while it is held
+  EXPECT_EQ(old.pack->header, old_header);
+  EXPECT_EQ(std::string(old.entry->spec.name), "Counter");
+  EXPECT_NE(r.resolve("testpack.Counter", &why).entry, old.entry);
+}
+
+TEST(PackRegistry, ANewVersionRefusedForItsAbiChangesNothing) {
+  PackRegistry r;
+  ASSERT_TRUE(r.add_file(testpack_file()));
+  const auto count = r.packs().size();
+  try {
+    r.load_new_version(fs::path(MORPHOMAP_TEST_BAD_PACK_DIR) / "morphomap_test_pack_wrong_abi.so",
+                       [](const LoadedPack&) { return true; });
+    FAIL() << "a pack of another ABI was loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("pack 'wrongabi'"));
+    EXPECT_THAT(e.what(), HasSubstr("rebuild the pack"));
+  }
+  EXPECT_EQ(r.packs().size(), count);
+  EXPECT_EQ(r.find_pack("wrongabi"), nullptr);
+}
+
 TEST(Model, ReportsEveryProblemWithItsPointer) {
   const auto dir = temp_dir("bad_model");
   const auto file = write_model(dir, R"({

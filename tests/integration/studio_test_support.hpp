@@ -187,8 +187,8 @@ struct PageGeometry {
   }
 };
 
-inline const PackRegistry& studio_packs() {
-  static const PackRegistry registry = [] {
+inline PackRegistry& studio_packs() {
+  static PackRegistry registry = [] {
     PackRegistry r;
     r.add_directory(MORPHOMAP_TEST_PACK_DIR);
     r.add_directory(MORPHOMAP_TEST_TEST_PACK_DIR);

@@ -45,7 +45,7 @@ struct StudioOutput {
 struct StudioOptions {
   std::filesystem::path model_file;  // empty: a new model, not saved yet
   std::filesystem::path output_dir;  // of the runs
-  std::filesystem::path packs_dir;   // the component editor's pack folders; empty: no editor
+  std::filesystem::path packs_dir = {};  // the component editor's pack folders; empty: no editor
 };
 
 class StudioSession {

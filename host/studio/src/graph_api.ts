@@ -43,6 +43,8 @@ export interface GraphPane {
   setModel(doc: ModelDoc, structure: Structure | null): void;
   /** The run's state after a step, a frame or a command. */
   setRun(run: RunView): void;
+  /** The component types changed (a pack built in the component editor was loaded). */
+  setSpecs(specs: ComponentSpec[]): void;
   /** Select and bring into view (from the log or the editor). */
   reveal(instance: string): void;
   destroy(): void;

@@ -4,10 +4,11 @@
 import { RunPacer, RUN_REFRESH_MS } from "./run_pacer";
 import "./studio.css";
 import { Connection } from "./connection";
-import type { ComponentSpec, Granularity, HelloMessage, ModelMessage, ServerMessage, StateMessage, Structure, ValueSummary } from "./protocol";
+import type { ComponentSpec, ComponentsMessage, Granularity, HelloMessage, ModelMessage, ServerMessage, StateMessage, Structure, ValueSummary } from "./protocol";
 import type { GraphHost, GraphPane, ModelDoc, RunView } from "./graph_api";
 import { createGraphPane } from "./graph/index";
 import { EditorPane } from "./editor_pane";
+import { ComponentEditorPane } from "./component_editor_pane";
 import { View3dPane } from "./view3d_pane";
 import { LogPane } from "./log_pane";
 import { InspectorPane } from "./inspector_pane";
@@ -31,11 +32,20 @@ function mark(name: string): void {
   if (timing[name] === undefined) timing[name] = performance.now();
 }
 
+/** Every port type the loaded components use, sorted (the spec editor completes with them). */
+function portTypesOf(specs: readonly ComponentSpec[]): string[] {
+  const types = new Set<string>();
+  for (const s of specs) for (const p of [...s.inlets, ...s.outlets]) types.add(p.type);
+  return [...types].sort();
+}
+
 class Studio {
   private readonly specs = new SpecIndex();
   private readonly toolbar: Toolbar;
   private readonly banner: ConflictBanner;
   private readonly editor: EditorPane;
+  private readonly components: ComponentEditorPane;
+  private editorTab: (name: "model" | "components") => void;
   private view3dPane: View3dPane | null = null;
   /** The 3D view is built after the socket's first messages are handled (its WebGL context takes a while). */
   private get view3d(): View3dPane {
@@ -92,7 +102,26 @@ class Studio {
     });
     this.banner = new ConflictBanner(byId("banner"));
     mark("toolbar");
-    this.editor = new EditorPane(byId("editor"), this.specs, {
+    const editorPane = byId("editor");
+    const editorTabs = editorPane.appendChild(el("div", { class: "pane-bar tabs" }));
+    const modelTab = editorTabs.appendChild(el("button", { class: "tab", "data-testid": "tab-model" }, "Model"));
+    const componentsTab = editorTabs.appendChild(el("button", { class: "tab", "data-testid": "tab-components" }, "Components"));
+    const modelBody = editorPane.appendChild(el("div", { class: "editor-body" }));
+    const componentsBody = editorPane.appendChild(el("div", { class: "editor-body" }));
+    this.editorTab = (name) => {
+      modelBody.hidden = name !== "model";
+      componentsBody.hidden = name !== "components";
+      modelTab.classList.toggle("active", name === "model");
+      componentsTab.classList.toggle("active", name === "components");
+    };
+    modelTab.onclick = () => this.editorTab("model");
+    componentsTab.onclick = () => this.editorTab("components");
+    this.editorTab("model");
+    this.components = new ComponentEditorPane(componentsBody, {
+      send: (msg) => this.send(msg),
+      log: (level, text) => this.log.add({ level, text }),
+    });
+    this.editor = new EditorPane(modelBody, this.specs, {
       edited: (text) => this.send({ type: "edit", text }),
       dirtyChanged: (dirty) => this.toolbar.setFile(this.fileName(), dirty),
       cursorInstance: (inst) => {
@@ -241,6 +270,16 @@ class Studio {
       }
       case "file_changed":
         return this.onFileChanged(m.text, m.disk_revision);
+      case "component_source":
+        this.components.showSource(m);
+        this.editorTab("components");
+        return;
+      case "component_scope":
+        return this.components.showScope(m);
+      case "build_result":
+        return this.components.buildResult(m);
+      case "components":
+        return this.onComponents(m);
       case "reply":
         return;
     }
@@ -256,8 +295,21 @@ class Studio {
     document.title = `${this.fileName() || "new model"} — MorphoMap Studio`;
     for (const p of m.pack_problems ?? []) this.log.add({ level: "warning", text: `pack: ${p}` });
     if (!this.graph) this.createGraph(m.components);
+    else this.graph.setSpecs(m.components);
+    if (m.workshop) this.components.setWorkshop(m.workshop);
+    this.components.setPortTypes(portTypesOf(m.components));
     this.firstModel = !reconnect;
     if (reconnect) this.log.add({ level: "info", text: "reconnected" });
+  }
+
+  /** A pack built in the component editor was loaded (or the packs folder changed). */
+  private onComponents(m: ComponentsMessage): void {
+    if (this.hello) this.hello = { ...this.hello, components: m.components, workshop: m.workshop };
+    this.specs.set(m.components);
+    this.graph?.setSpecs(m.components);
+    this.components.setWorkshop(m.workshop);
+    this.components.setPortTypes(portTypesOf(m.components));
+    if (this.selected) this.select(this.selected, false);
   }
 
   private createGraph(specs: ComponentSpec[]): void {
@@ -468,6 +520,7 @@ class Studio {
     for (const [k, get] of Object.entries(getters)) Object.defineProperty(api, k, { get, enumerable: true, configurable: true });
     api["reload"] = () => self.reload();
     api["editor"] = this.editor;
+    api["components"] = this.components;
     Object.defineProperty(api, "view3d", { get: () => self.view3d, enumerable: false, configurable: true });
     this.markGraphReady = () => {
       api["graphReady"] = true;

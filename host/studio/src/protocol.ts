@@ -104,7 +104,75 @@ export type ClientMessage =
   | { type: "bypass"; id?: number; instance: string; enabled: boolean }
   | { type: "inspect"; id?: number; instance: string; outlet: string }
   | { type: "watch"; id?: number; outlets: string[] }
-  | { type: "ping"; id?: number };
+  | { type: "ping"; id?: number }
+  | { type: "component_new"; id?: number; pack: string; name: string; family: string }
+  | { type: "component_open"; id?: number; pack: string; name: string }
+  | { type: "component_check"; id?: number; pack: string; name: string; spec: string }
+  | { type: "component_build"; id?: number; pack: string; name?: string; spec?: string; snippet?: string };
+
+// ---- the component editor ----
+/** A problem of a pack build or a spec; file relative to the pack's folder. */
+export interface BuildDiagnostic {
+  file: string;
+  line: number;
+  column: number;
+  severity: "error" | "warning" | "note";
+  message: string;
+}
+/** A name the snippet's execute can use. */
+export interface ScopeName {
+  name: string;
+  cpp_type: string;
+  kind: "param" | "inlet" | "outlet" | "state" | "sdk";
+  doc: string;
+}
+export interface WorkshopComponent {
+  pack: string;
+  name: string;
+  spec_file: string;
+  snippet_file: string;
+  loaded: boolean;
+}
+export interface Workshop {
+  packs_dir: string;
+  building: boolean;
+  components: WorkshopComponent[];
+}
+export interface ComponentSourceMessage {
+  type: "component_source";
+  id?: number;
+  pack: string;
+  name: string;
+  spec_file: string;
+  snippet_file: string;
+  spec_format: "xml" | "json";
+  spec: string;
+  snippet: string;
+  scope: ScopeName[];
+  problems: BuildDiagnostic[];
+}
+export interface ComponentScopeMessage {
+  type: "component_scope";
+  id?: number;
+  pack: string;
+  name: string;
+  scope: ScopeName[];
+  problems: BuildDiagnostic[];
+}
+export interface BuildResultMessage {
+  type: "build_result";
+  pack: string;
+  ok: boolean;
+  seconds: number;
+  diagnostics: BuildDiagnostic[];
+  failure?: string;
+  output?: string;
+}
+export interface ComponentsMessage {
+  type: "components";
+  components: ComponentSpec[];
+  workshop: Workshop;
+}
 
 // ---- server -> client ----
 export interface HelloMessage {
@@ -115,6 +183,7 @@ export interface HelloMessage {
   output_dir: string;
   components: ComponentSpec[];
   pack_problems?: string[];
+  workshop?: Workshop;
 }
 export interface ModelMessage {
   type: "model";
@@ -177,4 +246,8 @@ export type ServerMessage =
   | RunErrorMessage
   | { type: "outlet_value"; id?: number; value: ValueSummary }
   | { type: "file_changed"; text: string; disk_revision: number }
-  | { type: "saved"; id?: number; file: string; backup?: string; disk_revision: number };
+  | { type: "saved"; id?: number; file: string; backup?: string; disk_revision: number }
+  | ComponentSourceMessage
+  | ComponentScopeMessage
+  | BuildResultMessage
+  | ComponentsMessage;

@@ -11,12 +11,17 @@ import { GraphView } from "./GraphView";
 export const createGraphPane: CreateGraphPane = (container, specs, host) => {
   const store = new PaneStore();
   const root = createRoot(container);
-  root.render(
-    <ReactFlowProvider>
-      <GraphView store={store} specs={specs} host={host} />
-    </ReactFlowProvider>,
-  );
+  const render = (list: typeof specs) =>
+    root.render(
+      <ReactFlowProvider>
+        <GraphView store={store} specs={list} host={host} />
+      </ReactFlowProvider>,
+    );
+  render(specs);
   return {
+    setSpecs(list) {
+      render(list);
+    },
     setModel(doc, structure) {
       store.update({ doc, structure });
     },
