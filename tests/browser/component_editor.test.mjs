@@ -4,7 +4,8 @@
 // component created in the page, a compile error shown at its snippet line, fixed, built and
 // loaded; the model becomes valid and runs with the new code, then a rebuild with other code
 // restarts it from frame 0 with that code. Every WebSocket frame is checked against the
-// protocol's schema.
+// protocol's schema. MORPHOMAP_COMPONENT_SCREENSHOT=PREFIX writes PREFIX-error.png (the compile
+// error at its line) and PREFIX-run.png (the model run with the built component).
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { execFileSync } from "node:child_process";
@@ -46,6 +47,13 @@ async function inspectCount(page, check) {
   assert.ok(check.last.outlet_value, "an outlet_value for probe.count");
   await page.locator('[data-testid="outlet-value"]').waitFor({ timeout: 10000 });
   return Number(check.last.outlet_value.value.first[0]);
+}
+
+async function screenshot(page, name) {
+  const prefix = process.env.MORPHOMAP_COMPONENT_SCREENSHOT;
+  if (!prefix) return;
+  await page.screenshot({ path: `${prefix}-${name}.png` });
+  console.log(`component editor screenshot: ${prefix}-${name}.png`);
 }
 
 async function runToTheEnd(page) {
@@ -114,6 +122,7 @@ test("component editor: create, a compile error at its line, fix, build, load, r
     assert.ok(atLine, `an error at the snippet's line ${brokenLine}: ${JSON.stringify(problems)}`);
     assert.match(atLine.message, /gian/);
     await page.locator('[data-testid="snippet-editor"] .cm-lintRange-error').first().waitFor({ timeout: 5000 });
+    await screenshot(page, "error");
     assert.equal(fs.readFileSync(snippetFile, "utf8"), broken, "Build saved the snippet as edited");
     assert.ok(!fs.existsSync(path.join(dir, "packs/lab/build/morphomap_pack_lab.so")), "no library after a failed build");
     assert.equal(await page.evaluate(() => window.__studio.valid), false, "the model still waits for lab");
@@ -130,6 +139,7 @@ test("component editor: create, a compile error at its line, fix, build, load, r
     await runToTheEnd(page);
     const darts = check.last.frame_done.darts;
     assert.equal(await inspectCount(page, check), darts * 3);
+    await screenshot(page, "run");
 
     // other code, rebuilt: the model restarts from frame 0 and runs with it
     const doubled = scaffold.replace("* param.gain", "* param.gain * 2.0");

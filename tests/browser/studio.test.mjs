@@ -125,7 +125,7 @@ test("studio on fabric_tearing: boxes, parameters, stepping, 3D view, diagnostic
     assert.ok(diag, `a diagnostic with validate's message: ${JSON.stringify(diags)} vs ${validateOut}`);
     assert.equal(diag.line, sel.line, `diagnostic on the threshold's line: ${JSON.stringify(diag)}`);
     // shown in the text: the marked range's tooltip carries the message
-    const mark = page.locator(".cm-lintRange-error").first();
+    const mark = page.locator('[data-testid="tab-body-model"] .cm-lintRange-error').first();
     await mark.hover();
     const tip = page.locator(".cm-tooltip-lint");
     await tip.waitFor({ timeout: 5000 });
@@ -136,7 +136,7 @@ test("studio on fabric_tearing: boxes, parameters, stepping, 3D view, diagnostic
     assert.match(await run.getAttribute("title"), /cannot run: .*problem/);
 
     // save (Ctrl+S) with the error, then reload: the file has it, a .bak exists, the editor shows it
-    await page.locator(".cm-content").click();
+    await page.locator('[data-testid="tab-body-model"] .cm-content').click();
     await page.keyboard.press("Control+s");
     await waitInPage(page, () => !window.__studio.dirty, undefined, { what: "saved (the dirty mark gone)" });
     const onDisk = fs.readFileSync(modelFile, "utf8");

@@ -6,6 +6,9 @@ foreach(t morphomap_test_pack_wrong_abi morphomap_test_not_a_pack)
     LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/bad_packs")
   target_link_libraries(${t} PRIVATE morphomap_sdk)
 endforeach()
+add_library(morphomap_test_unresolved_pack MODULE unresolved_symbol_pack.cpp)
+set_target_properties(morphomap_test_unresolved_pack PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/unresolved_packs")
 
 # A pack made of specs during the test build: ports, optional inlets, a throwing component.
 file(GLOB test_pack_specs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_pack/*.xml" "${CMAKE_CURRENT_SOURCE_DIR}/test_pack/*.json")
@@ -21,12 +24,13 @@ set(MORPHOMAP_PACK_INSTALL_DIR "${MORPHOMAP_PACK_INSTALL_DIR_SAVED}")
 set(MORPHOMAP_PACK_OUTPUT_DIR "${core_pack_dir}")
 
 morphomap_add_test(host_tests SOURCES host_test.cpp ports_test.cpp LINK morphomap_engine)
-add_dependencies(host_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack morphomap_test_pack_wrong_abi morphomap_test_not_a_pack morphomap_pack_stampedabi)
+add_dependencies(host_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack morphomap_test_pack_wrong_abi morphomap_test_not_a_pack morphomap_pack_stampedabi morphomap_test_unresolved_pack)
 target_compile_definitions(host_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
   MORPHOMAP_TEST_BAD_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_packs"
   MORPHOMAP_TEST_STAMPED_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/stamped_packs"
+  MORPHOMAP_TEST_UNRESOLVED_PACK="${CMAKE_CURRENT_BINARY_DIR}/unresolved_packs/morphomap_test_unresolved_pack.so"
   MORPHOMAP_TEST_SMOKE_MODEL="${PROJECT_SOURCE_DIR}/examples/smoke/model.json")
 
 # The tearing cloth end to end (issue 7): the example's scene and model through the core pack.

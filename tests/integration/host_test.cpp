@@ -199,6 +199,21 @@ TEST(PackRegistry, ANewVersionRefusedForItsAbiChangesNothing) {
   EXPECT_EQ(r.find_pack("wrongabi"), nullptr);
 }
 
+TEST(PackRegistry, ANewVersionWithAMissingSymbolIsRefusedWithTheLoadersMessage) {
+  PackRegistry r;
+  ASSERT_TRUE(r.add_file(testpack_file()));
+  const LoadedPack* before = r.find_pack("testpack");
+  try {
+    r.load_new_version(MORPHOMAP_TEST_UNRESOLVED_PACK, [](const LoadedPack&) { return true; });
+    FAIL() << "a library with an unresolved symbol was loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cannot be loaded"));
+    EXPECT_THAT(e.what(), HasSubstr("morphomap_test_symbol_defined_nowhere"));  // the loader's
+    EXPECT_THAT(e.what(), HasSubstr("morphomap_test_unresolved_pack.so"));
+  }
+  EXPECT_EQ(r.find_pack("testpack"), before);
+}
+
 TEST(Model, ReportsEveryProblemWithItsPointer) {
   const auto dir = temp_dir("bad_model");
   const auto file = write_model(dir, R"({

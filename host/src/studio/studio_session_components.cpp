@@ -1,5 +1,7 @@
 // The component editor's messages (docs/design/0020-component-editor.md): create, open and check
 // a component of the packs folder, build its pack apart, and load what the build made.
+#include <algorithm>
+
 #include "spec_json.hpp"
 #include "studio/studio_session.hpp"
 
@@ -165,15 +167,18 @@ void StudioSession::deliver_background() {
     const std::string& out = build->result.output;
     result["output"] = out.size() > tail ? out.substr(out.size() - tail) : out;
   }
+  broadcast(components_message());  // not building any more, and the new version when loaded
   broadcast(result);
   if (!loaded) {
-    log("error", "build of pack " + build->pack +
-                     " failed: " + result["failure"].get<std::string>() + " (" +
-                     std::to_string(build->result.diagnostics.size()) + " problems)");
-    broadcast(components_message());
+    const auto& d = build->result.diagnostics;
+    const auto first =
+        std::find_if(d.begin(), d.end(), [](const auto& p) { return p.severity == "error"; });
+    log("error",
+        "build of pack " + build->pack + " failed: " +
+            (first != d.end() ? format_diagnostic(*first) : result["failure"].get<std::string>()) +
+            (d.size() > 1 ? " (and " + std::to_string(d.size() - 1) + " more)" : ""));
     return;
   }
-  broadcast(components_message());
   // every model is checked again (one that named the pack before it existed becomes valid); one
   // that uses the pack restarts from frame 0 with the new code, and shows it
   const bool uses = model_uses_pack(text_, build->pack);

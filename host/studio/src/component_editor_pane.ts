@@ -153,8 +153,10 @@ export class ComponentEditorPane {
 
   // ---- from the server ----
   setWorkshop(w: Workshop): void {
+    const wasBuilding = Boolean(this.workshop?.building || this.pendingBuild);
     this.workshop = w;
     if (!w.building) this.pendingBuild = null;
+    if (wasBuilding && !w.building && this.status.textContent === "building…") this.status.textContent = "";
     this.refreshBar();
   }
 
@@ -189,8 +191,10 @@ export class ComponentEditorPane {
   buildResult(m: BuildResultMessage): void {
     this.lastBuild = m;
     this.pendingBuild = null;
+    if (this.workshop) this.workshop = { ...this.workshop, building: false };
     if (this.open?.pack === m.pack) this.place(m.diagnostics, "build", m.ok ? "" : m.failure ?? "the build failed", m.output);
-    this.status.textContent = m.ok ? `built and loaded in ${m.seconds.toFixed(1)} s` : `build failed (${m.diagnostics.filter((d) => d.severity === "error").length} errors)`;
+    const errors = m.diagnostics.filter((d) => d.severity === "error").length;
+    this.status.textContent = m.ok ? `built and loaded in ${m.seconds.toFixed(1)} s` : `build failed (${errors} error${errors === 1 ? "" : "s"})`;
     this.status.className = `component-status ${m.ok ? "ok" : "failed"}`;
     this.refreshBar();
   }

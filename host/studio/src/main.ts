@@ -17,6 +17,7 @@ import { Toolbar } from "./toolbar";
 import { ConflictBanner } from "./conflict_banner";
 import { SpecIndex } from "./model_assist";
 import { makeSplitter } from "./layout";
+import { makeTabs } from "./tabs";
 import { el } from "./dom";
 import type { GeometryFrame } from "./geometry_frame";
 
@@ -102,26 +103,13 @@ class Studio {
     });
     this.banner = new ConflictBanner(byId("banner"));
     mark("toolbar");
-    const editorPane = byId("editor");
-    const editorTabs = editorPane.appendChild(el("div", { class: "pane-bar tabs" }));
-    const modelTab = editorTabs.appendChild(el("button", { class: "tab", "data-testid": "tab-model" }, "Model"));
-    const componentsTab = editorTabs.appendChild(el("button", { class: "tab", "data-testid": "tab-components" }, "Components"));
-    const modelBody = editorPane.appendChild(el("div", { class: "editor-body" }));
-    const componentsBody = editorPane.appendChild(el("div", { class: "editor-body" }));
-    this.editorTab = (name) => {
-      modelBody.hidden = name !== "model";
-      componentsBody.hidden = name !== "components";
-      modelTab.classList.toggle("active", name === "model");
-      componentsTab.classList.toggle("active", name === "components");
-    };
-    modelTab.onclick = () => this.editorTab("model");
-    componentsTab.onclick = () => this.editorTab("components");
-    this.editorTab("model");
-    this.components = new ComponentEditorPane(componentsBody, {
+    const editorTabs = makeTabs(byId("editor"), { model: "Model", components: "Components" }, "editor-body");
+    this.editorTab = (name) => editorTabs.show(name);
+    this.components = new ComponentEditorPane(editorTabs.body("components"), {
       send: (msg) => this.send(msg),
       log: (level, text) => this.log.add({ level, text }),
     });
-    this.editor = new EditorPane(modelBody, this.specs, {
+    this.editor = new EditorPane(editorTabs.body("model"), this.specs, {
       edited: (text) => this.send({ type: "edit", text }),
       dirtyChanged: (dirty) => this.toolbar.setFile(this.fileName(), dirty),
       cursorInstance: (inst) => {
@@ -134,26 +122,13 @@ class Studio {
       revealBox: (i) => this.graph?.reveal(i),
       revealPointer: (p) => this.editor.revealPointer(p),
     });
-    const side = byId("side-top");
-    const tabs = side.appendChild(el("div", { class: "pane-bar tabs" }));
-    const paramsTab = tabs.appendChild(el("button", { class: "tab", "data-testid": "tab-params" }, "Parameters"));
-    const inspTab = tabs.appendChild(el("button", { class: "tab", "data-testid": "tab-inspector" }, "Inspector"));
-    const paramsBody = side.appendChild(el("div", { class: "tab-body" }));
-    const inspBody = side.appendChild(el("div", { class: "tab-body" }));
-    this.sideTab = (name) => {
-      paramsBody.hidden = name !== "params";
-      inspBody.hidden = name !== "inspector";
-      paramsTab.classList.toggle("active", name === "params");
-      inspTab.classList.toggle("active", name === "inspector");
-    };
-    paramsTab.onclick = () => this.sideTab("params");
-    inspTab.onclick = () => this.sideTab("inspector");
-    this.sideTab("params");
-    this.params = new ParamsPane(paramsBody, (instance, param, value) => {
+    const sideTabs = makeTabs(byId("side-top"), { params: "Parameters", inspector: "Inspector" }, "tab-body");
+    this.sideTab = (name) => sideTabs.show(name);
+    this.params = new ParamsPane(sideTabs.body("params"), (instance, param, value) => {
       this.editor.flush();
       this.send({ type: "set_param", instance, param, value });
     });
-    this.inspector = new InspectorPane(inspBody);
+    this.inspector = new InspectorPane(sideTabs.body("inspector"));
 
     makeSplitter("top", byId("split-top"), byId("editor"), byId("top"), "row", 38);
     makeSplitter("rows", byId("split-rows"), byId("top"), byId("main"), "column", 55);
