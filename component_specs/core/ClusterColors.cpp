@@ -15,13 +15,11 @@ void ClusterColors::execute(const Params& param, const Inlets& /*in*/, Outlets& 
   if (gmap().dimension() < 2)
     throw ComponentError("a " + std::to_string(gmap().dimension()) +
                          "-map has no faces to colour (2-maps and 3-maps only)");
-  if (param.by != "cluster" && param.by != "component")
-    throw ComponentError("by '" + param.by + "': expected cluster or component");
   auto color = gmap().has_attribute(2, kColorAttribute)
                    ? gmap().attribute<glm::vec3>(2, kColorAttribute)
                    : gmap().add_attribute<glm::vec3>(2, kColorAttribute);
   const unsigned dim = clusters().cell_dimension();
-  const bool by_cluster = param.by == "cluster" && !clusters().empty() && dim >= 1 &&
+  const bool by_cluster = param.by == By::cluster && !clusters().empty() && dim >= 1 &&
                           dim <= gmap().dimension() && gmap().has_cell_ids(dim);
   if (by_cluster) {
     const auto unclustered = static_cast<std::uint32_t>(clusters().size());

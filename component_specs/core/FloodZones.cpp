@@ -13,15 +13,12 @@ class FloodZones final : public FloodZonesBase {
 void FloodZones::execute(const Params& param, const Inlets& /*in*/, Outlets& out) {
   const unsigned dim = clustered_cell_dimension(gmap(), param.dimension);
   const long long f = clustering_frame(motion(), frame(), param.frame);
-  if (param.falloff != "geometric" && param.falloff != "topological")
-    throw ComponentError("falloff \"" + param.falloff +
-                         "\": expected \"geometric\" or \"topological\"");
   const FrameView points = motion().frame(static_cast<std::uint32_t>(f));
   if (points.empty()) throw ComponentError("the motion has no points to make zones of");
   ZoneOptions options;
   options.dimension = dim;
   options.falloff =
-      param.falloff == "geometric" ? ZoneFalloff::geometric : ZoneFalloff::topological;
+      param.falloff == Falloff::geometric ? ZoneFalloff::geometric : ZoneFalloff::topological;
   if (param.zone_size > 0) {
     options.zone_size = static_cast<std::size_t>(param.zone_size);
   } else {

@@ -22,18 +22,11 @@ class GroupFlood final : public GroupFloodBase {
 
 void GroupFlood::execute(const Params& param, const Inlets& /*in*/, Outlets& out) {
   const unsigned dim = clustered_cell_dimension(gmap(), param.dimension);
-  if (param.mode != "flood" && param.mode != "nearest")
-    throw ComponentError("mode \"" + param.mode + "\": expected \"flood\" or \"nearest\"");
   const long long f = clustering_frame(motion(), frame(), param.frame);
   // The groups, in the order given (empty: every group of the motion, in its order).
   std::vector<const PointGroup*> groups;
   {
-    std::stringstream names(param.groups);
-    std::string name;
-    while (std::getline(names, name, ',')) {
-      name.erase(0, name.find_first_not_of(' '));
-      name.erase(name.find_last_not_of(' ') + 1);
-      if (name.empty()) continue;
+    for (const std::string& name : param.groups) {
       const PointGroup* found = nullptr;
       for (const auto& g : motion().groups())
         if (g.name == name) found = &g;
@@ -45,7 +38,7 @@ void GroupFlood::execute(const Params& param, const Inlets& /*in*/, Outlets& out
       }
       groups.push_back(found);
     }
-    if (param.groups.find_first_not_of(" ,") == std::string::npos)
+    if (param.groups.empty())  // every group of the motion
       for (const auto& g : motion().groups()) groups.push_back(&g);
   }
   if (groups.empty())
@@ -68,7 +61,7 @@ void GroupFlood::execute(const Params& param, const Inlets& /*in*/, Outlets& out
     const glm::vec3 d = a - b;
     return d.x * d.x + d.y * d.y + d.z * d.z;
   };
-  if (param.mode == "nearest") {
+  if (param.mode == Mode::nearest) {
     // each cell joins the group of its nearest point (ties: the group listed first)
     for (std::size_t c = 0; c < cells; ++c) {
       if (!live[c]) continue;

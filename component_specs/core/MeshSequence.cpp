@@ -24,9 +24,8 @@ class MeshSequence final : public MeshSequenceBase {
 };
 
 void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
-  const std::string& ext = param.format;
-  if (ext != "obj" && ext != "ply" && ext != "off" && ext != "stl")
-    throw ComponentError("format '" + ext + "': expected obj, ply, off or stl");
+  static const char* const kExtensions[] = {"obj", "ply", "off", "stl"};  // Format's order
+  const std::string ext = kExtensions[static_cast<int>(param.format)];
   const bool same_topology = extraction_ && built_from_.matches(gmap());
   if (!extraction_) {
     MeshExportOptions options;

@@ -1,39 +1,19 @@
 #include "PointPairDistances.generated.hpp"
 
 #include <algorithm>
-#include <cctype>
 
 namespace morphomap_pack_core {
 
 namespace {
 
-// "a-b c-d, e-f": AFS point index pairs, separated by spaces or commas.
-morphomap::PointPairs parse_point_pairs(const std::string& text) {
+// The parameter's pairs as the motion's point pairs (indices at least 0, the spec's min).
+morphomap::PointPairs point_pairs_of(const std::vector<morphomap::IntPair>& given) {
   morphomap::PointPairs pairs;
-  std::size_t i = 0;
-  const auto skip = [&] {
-    while (i < text.size() && (std::isspace(static_cast<unsigned char>(text[i])) || text[i] == ','))
-      ++i;
-  };
-  const auto number = [&](const char* what) {
-    const std::size_t start = i;
-    std::uint64_t value = 0;
-    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])) &&
-           value <= 0xffffffffu)
-      value = value * 10 + static_cast<std::uint64_t>(text[i++] - '0');
-    if (i == start || value > 0xffffffffu)
-      throw morphomap::ComponentError("pairs '" + text + "': expected " + what +
-                                      " (a point index) at character " + std::to_string(start) +
-                                      ", as in \"0-1 5-6\"");
-    return static_cast<std::uint32_t>(value);
-  };
-  for (skip(); i < text.size(); skip()) {
-    const std::uint32_t a = number("the first point of a pair");
-    if (i >= text.size() || text[i] != '-')
-      throw morphomap::ComponentError("pairs '" + text + "': expected '-' at character " +
-                                      std::to_string(i) + ", as in \"0-1 5-6\"");
-    ++i;
-    pairs.push_back({a, number("the second point of a pair")});
+  for (const auto& [a, b] : given) {
+    if (a > 0xffffffffLL || b > 0xffffffffLL)
+      throw morphomap::ComponentError("pairs: [" + std::to_string(a) + ", " + std::to_string(b) +
+                                      "] is not a pair of point indices");
+    pairs.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)});
   }
   return pairs;
 }
@@ -49,19 +29,17 @@ class PointPairDistances final : public PointPairDistancesBase {
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
 
   morphomap::PointPairs from_param_;
-  bool parsed_ = false;
+  bool converted_ = false;
   morphomap::PointPairs sequence_;       // the list `reached_` counts along
   std::vector<std::uint8_t> has_fired_;  // per pair of the list: fired at some frame
   std::size_t reached_ = 0;
 };
 
 void PointPairDistances::execute(const Params& param, const Inlets& in, Outlets& out) {
-  const bool sequence = param.mode == "sequence";
-  if (!sequence && param.mode != "set")
-    throw ComponentError("mode '" + param.mode + "': expected set or sequence");
-  if (!parsed_) {
-    from_param_ = parse_point_pairs(param.pairs);
-    parsed_ = true;
+  const bool sequence = param.mode == Mode::sequence;
+  if (!converted_) {
+    from_param_ = point_pairs_of(param.pairs);
+    converted_ = true;
   }
   const PointPairs& pairs = in.watched.empty() ? from_param_ : in.watched;
   // a new list starts afresh: no pair of it has fired yet
@@ -101,7 +79,8 @@ void PointPairDistances::execute(const Params& param, const Inlets& in, Outlets&
 }
 
 void PointPairDistances::save_state(StateWriter& archive) const {
-  // from_param_ is re-parsed on a fresh instance; what the sequence has reached is real state.
+  // from_param_ is converted again on a fresh instance; what the sequence has reached is real
+  // state.
   archive.write(sequence_);
   archive.write(has_fired_);
   archive.write(static_cast<std::uint64_t>(reached_));

@@ -18,10 +18,7 @@ class RelativeVelocity final : public RelativeVelocityBase {
 };
 
 void RelativeVelocity::execute(const Params& param, const Inlets& in, Outlets& out) {
-  const std::string& measure = param.measure;
-  const bool separation = measure == "separation";
-  if (!separation && measure != "magnitude")
-    throw ComponentError("measure '" + measure + "': expected separation or magnitude");
+  const bool separation = param.measure == Measure::separation;
   const PointPairs& candidates = candidates_.choose(clusters(), in.candidates);
   const auto frames = static_cast<long long>(motion().frames());
   if (frame().current < 0 || frame().current >= frames)

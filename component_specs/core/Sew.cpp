@@ -1,7 +1,5 @@
 #include "Sew.generated.hpp"
 
-#include <sstream>
-
 #include "morphomap/clusters/prune.hpp"
 
 namespace morphomap_pack_core {
@@ -29,9 +27,7 @@ void Sew::execute(const Params& param, const Inlets& in, Outlets& out) {
     throw ComponentError("alpha " + std::to_string(i) + " and created_dimension " +
                          std::to_string(k) + " must be at most the map's dimension, " +
                          std::to_string(gmap().dimension()));
-  const bool skip = param.on_refused == "skip";
-  if (!skip && param.on_refused != "error")
-    throw ComponentError("on_refused '" + param.on_refused + "': expected error or skip");
+  const bool skip = param.on_refused == OnRefused::skip;
   out.created.dimension = k;
   out.created.darts.clear();
   out.sewn.clear();
@@ -41,22 +37,12 @@ void Sew::execute(const Params& param, const Inlets& in, Outlets& out) {
   if (pairs_.size() % 2)
     throw ComponentError("the darts inlet holds " + std::to_string(pairs_.size()) +
                          " darts: expected pairs (d, e), an even count");
-  {
-    std::istringstream text(param.pairs);
-    long long value = 0;
-    std::size_t given = 0;
-    while (text >> value) {
-      if (value < 0 || value >= static_cast<long long>(kNoDart))
-        throw ComponentError("pairs: " + std::to_string(value) + " is not a dart index");
-      pairs_.push_back(static_cast<Dart>(value));
-      ++given;
-    }
-    if (!text.eof())
-      throw ComponentError("pairs '" + param.pairs +
-                           "': expected dart indices separated by spaces");
-    if (given % 2)
-      throw ComponentError("pairs: " + std::to_string(given) +
-                           " dart indices: expected pairs (d, e), an even count");
+  for (const auto& [d, e] : param.pairs) {  // at least 0 (the spec's min); a dart of the map?
+    for (const auto dart : {d, e})
+      if (dart >= static_cast<std::int64_t>(kNoDart))
+        throw ComponentError("pairs: " + std::to_string(dart) + " is not a dart index");
+    pairs_.push_back(static_cast<Dart>(d));
+    pairs_.push_back(static_cast<Dart>(e));
   }
   if (pairs_.empty()) return;
   // error mode refuses the whole batch before touching the map: a copy takes the sews first, since

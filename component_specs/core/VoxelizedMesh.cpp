@@ -20,21 +20,14 @@ void VoxelizedMesh::execute(const Params& param, const Inlets& /*in*/, Outlets& 
   options.resolution = static_cast<unsigned>(param.resolution);
   options.voxel_size = static_cast<float>(param.voxel_size);
   options.largest_component_only = param.largest_component_only;
-  if (param.inside_test == "ray_parity")
-    options.test = InsideTest::ray_parity;
-  else if (param.inside_test == "winding_number")
-    options.test = InsideTest::winding_number;
-  else
-    throw ComponentError("inside_test '" + param.inside_test +
-                         "': expected ray_parity or winding_number");
-  if (param.method != "surface" && param.method != "soup")
-    throw ComponentError("method '" + param.method +
-                         "': expected surface (a closed manifold mesh) or soup (any closed "
-                         "triangle soup, e.g. a scanned mesh with non-manifold edges)");
+  // InsideTest here is the parameter's enum; the SDK's is morphomap::InsideTest
+  options.test = param.inside_test == InsideTest::ray_parity
+                     ? morphomap::InsideTest::ray_parity
+                     : morphomap::InsideTest::winding_number;
   SurfaceBuildOptions build;
   build.weld_equal_positions = param.weld_equal_positions;
   try {
-    if (param.method == "soup")
+    if (param.method == Method::soup)
       context().set_gmap(voxelize_soup_file(file->second, options));
     else
       context().set_gmap(voxelize_mesh_file(file->second, options, build));

@@ -3,8 +3,8 @@
   <param name="input" type="string" default="mesh" doc="the name of the model input holding the closed mesh file"/>
   <param name="resolution" type="int" default="32" min="1" max="4096" doc="voxels along the longest side of the bounding box"/>
   <param name="voxel_size" type="real" default="0" min="0" doc="when positive, the voxel edge length instead of resolution"/>
-  <param name="inside_test" type="string" default="ray_parity" doc="ray_parity (fast) or winding_number (every triangle per voxel; a cross-check)"/>
-  <param name="method" type="string" default="surface" doc="surface (the file must be a manifold closed surface, refused otherwise) or soup (the file's faces as a triangle soup: any number of faces per edge, orientations may disagree, duplicated faces count once; for scanned meshes such as the Stanford dragon)"/>
+  <param name="inside_test" type="enum" values="ray_parity winding_number" default="ray_parity" doc="ray_parity (fast) or winding_number (every triangle per voxel; a cross-check)"/>
+  <param name="method" type="enum" values="surface soup" default="surface" doc="surface (the file must be a manifold closed surface, refused otherwise) or soup (the file's faces as a triangle soup: any number of faces per edge, orientations may disagree, duplicated faces count once; for scanned meshes such as the Stanford dragon)"/>
   <param name="largest_component_only" type="bool" default="false" doc="keep only the largest set of face-connected voxels (thin parts of a coarse scan come out as islands or touch along an edge only)"/>
   <param name="weld_equal_positions" type="bool" default="false" doc="treat vertices with exactly equal positions as one (soups that repeat corners)"/>
   <state writes="gmap"/>

@@ -23,6 +23,11 @@ std::string cell(const std::string& text) {
 }
 
 std::string range_of(const ParamSpec& p) {
+  if (p.type == ParamType::enumeration) {
+    std::string names;
+    for (const auto& c : p.choices) names += (names.empty() ? "`" : ", `") + c + "`";
+    return "one of " + names;
+  }
   if (p.min && p.max) return format_number(*p.min) + " … " + format_number(*p.max);
   if (p.min) return "≥ " + format_number(*p.min);
   if (p.max) return "≤ " + format_number(*p.max);

@@ -27,6 +27,77 @@ std::string join_diagnostics(const std::string& file, const std::vector<Diagnost
   return out.str();
 }
 
+/// A JSON array whose every entry `fits`.
+bool array_of(const json& v, bool (json::*fits)() const) {
+  return v.is_array() &&
+         std::all_of(v.begin(), v.end(), [&](const json& x) { return (x.*fits)(); });
+}
+
+/// The JSON value as a parameter value of `type`, or nothing when it is not one.
+std::optional<ParamValue> param_value(ParamType type, const json& v) {
+  switch (type) {
+    case ParamType::boolean:
+      if (v.is_boolean()) return v.get<bool>();
+      break;
+    case ParamType::integer:
+      if (v.is_number_integer()) return v.get<std::int64_t>();
+      break;
+    case ParamType::real:
+      if (v.is_number()) return v.get<double>();
+      break;
+    case ParamType::string:
+    case ParamType::enumeration:
+      if (v.is_string()) return v.get<std::string>();
+      break;
+    case ParamType::vec3:
+      if (v.size() == 3 && array_of(v, &json::is_number))
+        return glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+      break;
+    case ParamType::ints:
+      if (array_of(v, &json::is_number_integer)) return v.get<std::vector<std::int64_t>>();
+      break;
+    case ParamType::reals:
+      if (array_of(v, &json::is_number)) return v.get<std::vector<double>>();
+      break;
+    case ParamType::strings:
+      if (array_of(v, &json::is_string)) return v.get<std::vector<std::string>>();
+      break;
+    case ParamType::pairs:
+      if (v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) {
+            return x.size() == 2 && array_of(x, &json::is_number_integer);
+          }))
+        return v.get<std::vector<IntPair>>();
+      break;
+  }
+  return std::nullopt;
+}
+
+/// What a value of the parameter looks like, for a message.
+std::string expected(const ParamSpec& spec) {
+  switch (spec.type) {
+    case ParamType::enumeration: {
+      std::string names;
+      for (const auto& c : spec.choices) names += (names.empty() ? "" : ", ") + ("\"" + c + "\"");
+      return "one of " + names;
+    }
+    case ParamType::ints:
+      return "ints (a list of integers, [1, 2])";
+    case ParamType::reals:
+      return "reals (a list of numbers, [0.5, 1])";
+    case ParamType::strings:
+      return "strings (a list of strings, [\"a\", \"b\"])";
+    case ParamType::pairs:
+      return "pairs (a list of integer pairs, [[0, 1], [2, 3]])";
+    default:
+      return to_string(spec.type);
+  }
+}
+
+std::string range_text(const ParamSpec& spec) {
+  return "[" + (spec.min ? format_number(*spec.min) : "-inf") + ", " +
+         (spec.max ? format_number(*spec.max) : "+inf") + "]";
+}
+
 class Checker {
  public:
   explicit Checker(std::vector<Diagnostic>& out) : out_(out) {}
@@ -37,43 +108,17 @@ class Checker {
   /// Converts a JSON value to a parameter of the spec's type, or records why not.
   std::optional<ParamValue> param(const std::string& pointer, const ParamSpec& spec,
                                   const json& v) {
-    std::optional<ParamValue> value;
-    switch (spec.type) {
-      case ParamType::boolean:
-        if (v.is_boolean()) value = v.get<bool>();
-        break;
-      case ParamType::integer:
-        if (v.is_number_integer()) value = v.get<std::int64_t>();
-        break;
-      case ParamType::real:
-        if (v.is_number()) value = v.get<double>();
-        break;
-      case ParamType::string:
-        if (v.is_string()) value = v.get<std::string>();
-        break;
-      case ParamType::vec3:
-        if (v.is_array() && v.size() == 3 &&
-            std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
-          value = glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
-        break;
-    }
+    std::optional<ParamValue> value = param_value(spec.type, v);
     if (!value) {
-      fail(pointer, "parameter '" + spec.name + "' expects " + to_string(spec.type) + ", got " +
+      fail(pointer, "parameter '" + spec.name + "' expects " + expected(spec) + ", got " +
                         json_kind(v) + " " + v.dump());
       return std::nullopt;
     }
-    if (spec.type == ParamType::integer || spec.type == ParamType::real) {
-      const double x = spec.type == ParamType::integer
-                           ? static_cast<double>(std::get<std::int64_t>(*value))
-                           : std::get<double>(*value);
-      if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
-        std::ostringstream range;
-        range << "[" << (spec.min ? format_number(*spec.min) : "-inf") << ", "
-              << (spec.max ? format_number(*spec.max) : "+inf") << "]";
-        fail(pointer, "parameter '" + spec.name + "' = " + v.dump() + " is outside its range " +
-                          range.str());
-        return std::nullopt;
-      }
+    if (const std::string why = why_not_a_value(spec, *value); !why.empty()) {
+      const bool range = spec.type == ParamType::integer || spec.type == ParamType::real;
+      fail(pointer, "parameter '" + spec.name + "' = " + v.dump() +
+                        (range ? " is outside its range " + range_text(spec) : ": " + why));
+      return std::nullopt;
     }
     return value;
   }

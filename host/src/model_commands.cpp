@@ -74,6 +74,13 @@ int components(const ComponentArgs& args, const std::vector<fs::path>& plugin_di
   return kOk;
 }
 
+/// "  one of: a, b" for an enum parameter, else "".
+std::string choices_text(const ParamSpec& p) {
+  std::string names;
+  for (const auto& c : p.choices) names += (names.empty() ? "" : ", ") + c;
+  return names.empty() ? "" : "  one of: " + names;
+}
+
 void print_spec(const ResolvedComponent& resolved) {
   const ComponentSpec& spec = resolved.entry->spec;
   std::cout << resolved.pack->name() << "." << spec.name << "  (" << to_string(spec.family)
@@ -82,7 +89,8 @@ void print_spec(const ResolvedComponent& resolved) {
   for (const auto& p : spec.params)
     std::cout << "  param  " << p.name << ": " << to_string(p.type) << " = "
               << to_string(p.default_value) << (p.min ? "  min " + format_number(*p.min) : "")
-              << (p.max ? "  max " + format_number(*p.max) : "") << "  " << p.doc << "\n";
+              << (p.max ? "  max " + format_number(*p.max) : "") << choices_text(p) << "  " << p.doc
+              << "\n";
   for (const auto& p : spec.inlets)
     std::cout << "  inlet  " << p.name << ": " << p.type << (p.optional ? " (optional)" : "")
               << "  " << p.doc << "\n";

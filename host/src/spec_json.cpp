@@ -25,6 +25,7 @@ ojson param_json(const ParamSpec& p, bool nulls) {
     else if (nulls)
       j[key] = nullptr;
   }
+  if (p.type == ParamType::enumeration) j["values"] = p.choices;
   j["doc"] = p.doc;
   return j;
 }

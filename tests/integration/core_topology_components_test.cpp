@@ -239,15 +239,16 @@ TEST(CellsOfCluster, RefusesAClusterThatDoesNotExist) {
 
 // --- Sew and Unsew -----------------------------------------------------------------------------
 
-/// One pair "d e" per interior edge of quad q of a w x h grid, e = alpha_2(d) before any change,
-/// read from a grid built the same way (the builder is deterministic).
+/// One pair [d, e] per interior edge of quad q of a w x h grid, e = alpha_2(d) before any change,
+/// read from a grid built the same way (the builder is deterministic), as a JSON list.
 std::string partners_of_quad(unsigned w, unsigned h, unsigned q) {
   const GMap grid = make_quad_grid(w, h);
   std::string pairs;
   for (Dart d = 8 * q; d < 8 * q + 8; ++d)
     if (!grid.is_free(2, d) && d < grid.alpha(0, d))
-      pairs += std::to_string(d) + " " + std::to_string(grid.alpha(2, d)) + " ";
-  return pairs;
+      pairs += (pairs.empty() ? "[" : ", [") + std::to_string(d) + ", " +
+               std::to_string(grid.alpha(2, d)) + "]";
+  return "[" + pairs + "]";
 }
 
 // Detaching the middle quad of 3 x 3 (Unsew alpha_2 of its 4 edges) gives two components, 4 more
@@ -257,8 +258,8 @@ TEST(Sew, UndoesAnUnsew) {
   const std::string modifiers = R"(,
     "select": { "type": "core.CellsOfCluster", "params": { "cluster": 4, "dimension": 1 } },
     "tear": { "type": "core.Unsew", "inputs": { "cells": "select.cells" } },
-    "sew": { "type": "core.Sew", "params": { "pairs": ")" +
-                                partners_of_quad(3, 3, 4) + R"(" } },
+    "sew": { "type": "core.Sew", "params": { "pairs": )" +
+                                partners_of_quad(3, 3, 4) + R"( } },
     "regroup": { "type": "core.UpdateClusters", "inputs": { "created": "sew.created" } })";
   BuiltMap run = load_run("sew_unsew",
                           nearest_point_model(grid, modifiers,
@@ -291,8 +292,8 @@ TEST(Sew, UndoesAnUnsew) {
 std::string sew_model(const std::string& pairs, const std::string& on_refused) {
   return R"({ "morphomap": 1, "packs": ["core"],
     "components": { "grid": { "type": "core.QuadGrid", "params": { "width": 2, "height": 1 } },
-                    "sew": { "type": "core.Sew", "params": { "pairs": ")" +
-         pairs + R"(", "on_refused": ")" + on_refused + R"(" } } },
+                    "sew": { "type": "core.Sew", "params": { "pairs": [)" +
+         pairs + R"(], "on_refused": ")" + on_refused + R"(" } } },
     "lines": { "initial_geometry": ["grid"], "modification": ["sew"] } })";
 }
 
@@ -311,7 +312,7 @@ TEST(Sew, RefusesWithTheKernelsReasonOrSkips) {
     if (grid.is_free(2, d) && other_border == kNoDart) other_border = d;
   std::string why;
   ASSERT_TRUE(grid.why_not_sewable(2, inner, border).has_value());
-  const std::string refused = std::to_string(inner) + " " + std::to_string(border);
+  const std::string refused = "[" + std::to_string(inner) + ", " + std::to_string(border) + "]";
   {
     BuiltMap run = load_run("sew_refused", sew_model(refused, "error"));
     try {
@@ -325,8 +326,8 @@ TEST(Sew, RefusesWithTheKernelsReasonOrSkips) {
   }
   {
     ASSERT_FALSE(grid.why_not_sewable(2, border, other_border).has_value());
-    BuiltMap run = load_run("sew_skip", sew_model(refused + " " + std::to_string(border) + " " +
-                                                      std::to_string(other_border),
+    BuiltMap run = load_run("sew_skip", sew_model(refused + ", [" + std::to_string(border) + ", " +
+                                                      std::to_string(other_border) + "]",
                                                   "skip"));
     ASSERT_TRUE(run.engine->step());
     EXPECT_EQ(std::any_cast<std::int64_t>(run.engine->outlet("sew", "refused").value), 1);

@@ -286,7 +286,7 @@ TEST(RigidPerCluster, RigidMotionMovesEveryVertexByThatMotion) {
     model << R"({"morphomap": 1, "packs": ["core"], "frames": {"first": 0, "last": 5},
       "components": {
         "grid": {"type": "core.HexGrid", "params": {"width": 4, "height": 3, "depth": 2, "cell_size": 0.5}},
-        "cluster": {"type": "core.GroupFlood", "params": {"groups": "left, right"}},
+        "cluster": {"type": "core.GroupFlood", "params": {"groups": ["left", "right"]}},
         "animate": {"type": "core.RigidPerCluster"}},
       "lines": {"initial_geometry": ["grid"], "initial_clustering": ["cluster"], "animation": ["animate"]}})";
   }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
@@ -22,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::core_packs;
 using test::temp_dir;
+using ::testing::HasSubstr;
 
 /// An AFS of `points` points over `frames` frames at 24 frames per second, point p at frame f
 /// where `where(f, p)` says.
@@ -120,20 +122,17 @@ TEST(RelativeVelocity, ARigidTurnFiresOnlyOnTheMagnitudeOfTheRelativeVelocity) {
   EXPECT_EQ(firing_frames(magnitude, "turn_magnitude"), (std::vector<long long>{1, 2, 3, 4, 5}));
 }
 
+// measure is an enum parameter: an unknown one is refused when the model loads, naming both.
 TEST(RelativeVelocity, AnUnknownMeasureIsRefusedByName) {
   auto motion = motion_of(2, 2, [](std::uint32_t, std::uint32_t p) { return p ? kRight : kLeft; });
-  const Model model = two_quad_model(
-      "measure", R"({"type": "core.RelativeVelocity", "params": {"measure": "speedy"}})", 2,
-      motion);
-  Engine engine(model, RunOptions(temp_dir("measure_run")));
-  engine.initialise();
   try {
-    engine.step();
-    FAIL() << "an unknown measure ran";
-  } catch (const RunError& e) {
-    EXPECT_NE(std::string(e.what()).find("'speedy': expected separation or magnitude"),
-              std::string::npos)
-        << e.what();
+    two_quad_model("measure",
+                   R"({"type": "core.RelativeVelocity", "params": {"measure": "speedy"}})", 2,
+                   motion);
+    FAIL() << "an unknown measure loaded";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/components/sense/params/measure"));
+    EXPECT_THAT(e.what(), HasSubstr("'speedy' is not one of separation, magnitude"));
   }
 }
 
@@ -189,16 +188,15 @@ std::shared_ptr<AnimationFunctionsSet> two_pairs(
 
 Model point_pairs_model(const std::string& name, const std::string& mode, std::uint32_t frames,
                         std::shared_ptr<const MotionSource> motion,
-                        const std::string& pairs = "0-1, 2-3") {
+                        const std::string& pairs = "[[0, 1], [2, 3]]") {
   const auto dir = temp_dir(name);
-  std::ofstream(dir / "model.json")
-      << R"({
+  std::ofstream(dir / "model.json") << R"({
     "morphomap": 1, "packs": ["core"], "frames": {"first": 0, "last": )"
-      << frames - 1 << R"(},
+                                    << frames - 1 << R"(},
     "components": {
       "sense": {"type": "core.PointPairDistances",
-                "params": {"pairs": ")"
-      << pairs << R"(", "mode": ")" << mode << R"(", "threshold": 1.5}}
+                "params": {"pairs": )"
+                                    << pairs << R"(, "mode": ")" << mode << R"(", "threshold": 1.5}}
     },
     "lines": {"modification": ["sense"]}
   })";
@@ -248,19 +246,29 @@ TEST(PointPairDistances, ASequenceFiresInOrderWhereASetFiresEachPairOnItsOwn) {
   }
 }
 
-TEST(PointPairDistances, AMalformedListOfPairsIsRefusedWithWhereAndHow) {
+// The pairs are a list parameter: the model is refused where it says something else, before
+// any frame, with the JSON pointer and what a list of pairs looks like.
+TEST(PointPairDistances, PairsThatAreNotPairsAreRefusedWhenTheModelLoads) {
   auto motion = two_pairs(
       2, [](std::uint32_t) { return false; }, [](std::uint32_t) { return false; });
-  // the engine refers to its model: keep it alive
-  const Model model = point_pairs_model("malformed", "set", 2, motion, "0-1 2:3");
-  Engine engine(model, RunOptions(temp_dir("malformed_run")));
-  engine.initialise();
+  for (const std::string& bad :
+       {std::string("\"0-1 2-3\""), std::string("[[0, 1], [2]]"), std::string("[[0, -1]]")}) {
+    try {
+      point_pairs_model("malformed", "set", 2, motion, bad);
+      FAIL() << "a model with pairs " << bad << " loaded";
+    } catch (const ModelError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("/components/sense/params/pairs")) << e.what();
+      EXPECT_THAT(e.what(), bad == "[[0, -1]]" ? HasSubstr("outside [0, +inf]")
+                                               : HasSubstr("[[0, 1], [2, 3]]"))
+          << e.what();
+    }
+  }
   try {
-    engine.step();
-    FAIL() << "a malformed list ran";
-  } catch (const RunError& e) {
-    EXPECT_NE(std::string(e.what()).find("expected '-' at character 5"), std::string::npos)
-        << e.what();
+    point_pairs_model("bad_mode", "sequnce", 2, motion);
+    FAIL() << "a model with mode 'sequnce' loaded";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/components/sense/params/mode"));
+    EXPECT_THAT(e.what(), HasSubstr("'sequnce' is not one of set, sequence"));
   }
 }
 

@@ -60,6 +60,7 @@ void expect_same(const ComponentSpec& a, const ComponentSpec& b) {
     EXPECT_EQ(a.params[i].min, b.params[i].min);
     EXPECT_EQ(a.params[i].max, b.params[i].max);
     EXPECT_EQ(a.params[i].doc, b.params[i].doc);
+    EXPECT_EQ(a.params[i].choices, b.params[i].choices);
   }
   for (const auto& [pa, pb] :
        {std::pair{&a.inlets, &b.inlets}, std::pair{&a.outlets, &b.outlets}}) {
@@ -255,6 +256,94 @@ struct Bad {
   const char* what;
 };
 
+/// Each case is refused by `read` with a SpecError at its place, saying what it says.
+template <std::size_t N>
+void expect_refused(const Bad (&cases)[N], SpecFile (*read)(const std::string&, const std::string&),
+                    const std::string& file) {
+  for (const auto& c : cases) {
+    try {
+      read(c.text, file);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.where(), c.where) << e.what();
+      EXPECT_THAT(e.what(), HasSubstr(c.what));
+      EXPECT_THAT(e.what(), HasSubstr(file + ":"));
+    }
+  }
+}
+
+const char* kXmlChoices = R"(<component name="Picky" family="io">
+  <param name="on_refused" type="enum" values="error skip" default="skip" doc="what to do"/>
+  <param name="ids" type="ints" default="1 2 3" min="0" doc="ids"/>
+  <param name="weights" type="reals" default="0.5 1" doc="weights"/>
+  <param name="names" type="strings" default="left right" doc="names"/>
+  <param name="pairs" type="pairs" default="0 1 2 3" doc="pairs"/>
+  <param name="none" type="ints" default="" doc="empty"/>
+</component>)";
+
+const char* kJsonChoices = R"({"component": "Picky", "family": "io", "params": [
+  {"name": "on_refused", "type": "enum", "values": ["error", "skip"], "default": "skip", "doc": "what to do"},
+  {"name": "ids", "type": "ints", "default": [1, 2, 3], "min": 0, "doc": "ids"},
+  {"name": "weights", "type": "reals", "default": [0.5, 1], "doc": "weights"},
+  {"name": "names", "type": "strings", "default": ["left", "right"], "doc": "names"},
+  {"name": "pairs", "type": "pairs", "default": [[0, 1], [2, 3]], "doc": "pairs"},
+  {"name": "none", "type": "ints", "default": [], "doc": "empty"}]})";
+
+TEST(SpecReader, EnumAndListParametersAreTheSameInBothForms) {
+  SpecFile x = read_spec_xml(kXmlChoices, "Picky.xml");
+  SpecFile j = read_spec_json(kJsonChoices, "Picky.json");
+  expect_same(x.spec, j.spec);
+  EXPECT_EQ(x.spec.params[0].choices, (std::vector<std::string>{"error", "skip"}));
+  EXPECT_EQ(x.spec.params[0].choices, j.spec.params[0].choices);
+  EXPECT_EQ(std::get<std::vector<IntPair>>(x.spec.params[4].default_value),
+            (std::vector<IntPair>{{0, 1}, {2, 3}}));
+  EXPECT_TRUE(std::get<std::vector<std::int64_t>>(x.spec.params[5].default_value).empty());
+  x.file = j.file = "Picky.spec";
+  const auto gx = generate_component(x, "core");
+  EXPECT_EQ(gx.header, generate_component(j, "core").header);
+  EXPECT_EQ(gx.source, generate_component(j, "core").source);
+  // the enum is a C++ enum named after the parameter; the lists are references, no copies
+  EXPECT_THAT(gx.header, HasSubstr("enum class OnRefused { error, skip };"));
+  EXPECT_THAT(gx.header, HasSubstr("OnRefused on_refused;"));
+  EXPECT_THAT(gx.header, HasSubstr("const std::vector<std::int64_t>& ids;"));
+  EXPECT_THAT(gx.header, HasSubstr("const std::vector<morphomap::IntPair>& pairs;"));
+  EXPECT_THAT(gx.source, HasSubstr("to_on_refused(context.param_string(\"on_refused\"))"));
+  const auto scope = snippet_scope(x);
+  EXPECT_EQ(scope[0].name, "param.on_refused");
+  EXPECT_EQ(scope[0].cpp_type, "OnRefused");
+}
+
+TEST(SpecReader, EnumAndListMistakesNameTheirPlace) {
+  const Bad xml[] = {
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"m\" type=\"enum\" "
+       "default=\"a\"/>\n</component>",
+       "2", "needs the attribute values"},
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"m\" type=\"enum\" values=\"a b\" "
+       "default=\"c\"/>\n</component>",
+       "2", "'c' is not one of a, b"},
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"m\" type=\"enum\" values=\"a or\" "
+       "default=\"a\"/>\n</component>",
+       "2", "'or' is not an identifier that C++ allows"},
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"m\" type=\"string\" values=\"a\" "
+       "default=\"a\"/>\n</component>",
+       "2", "for a parameter of type enum"},
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"p\" type=\"pairs\" "
+       "default=\"0 1 2\"/>\n</component>",
+       "2", "even count"},
+      {"<component name=\"A\" family=\"io\">\n  <param name=\"p\" type=\"ints\" min=\"0\" "
+       "default=\"1 -2\"/>\n</component>",
+       "2", "an entry: -2 is outside [0, +inf]"},
+  };
+  expect_refused(xml, read_spec_xml, "A.xml");
+  const Bad json[] = {
+      {R"({"component": "A", "family": "io", "params": [{"name": "m", "type": "enum", "default": "a"}]})",
+       "/params/0/values", "missing"},
+      {R"({"component": "A", "family": "io", "params": [{"name": "p", "type": "pairs", "default": [[0, 1], [2]]}]})",
+       "/params/0/default", "expected a pairs"},
+  };
+  expect_refused(json, read_spec_json, "A.json");
+}
+
 TEST(SpecReader, MalformedXmlNamesTheLine) {
   const Bad cases[] = {
       {"<component name=\"A\" family=\"sensor\">\n  <param name=\"x\" "
@@ -281,16 +370,7 @@ TEST(SpecReader, MalformedXmlNamesTheLine) {
       {"<component name=\"A\" family=\"io\">\n  <param name=\"x\"\n</component>", "3",
        "not well-formed XML"},
   };
-  for (const auto& c : cases) {
-    try {
-      read_spec_xml(c.text, "A.xml");
-      ADD_FAILURE() << "accepted: " << c.text;
-    } catch (const SpecError& e) {
-      EXPECT_EQ(e.where(), c.where) << e.what();
-      EXPECT_THAT(e.what(), HasSubstr(c.what));
-      EXPECT_THAT(e.what(), HasSubstr("A.xml:"));
-    }
-  }
+  expect_refused(cases, read_spec_xml, "A.xml");
 }
 
 TEST(SpecReader, MalformedJsonNamesThePointer) {
@@ -306,15 +386,7 @@ TEST(SpecReader, MalformedJsonNamesThePointer) {
        "/state/reads/1", "unknown state variable"},
       {R"({"component": "A", "family": "io", "colour": 1})", "/colour", "unknown key"},
   };
-  for (const auto& c : cases) {
-    try {
-      read_spec_json(c.text, "A.json");
-      ADD_FAILURE() << "accepted: " << c.text;
-    } catch (const SpecError& e) {
-      EXPECT_EQ(e.where(), c.where) << e.what();
-      EXPECT_THAT(e.what(), HasSubstr(c.what));
-    }
-  }
+  expect_refused(cases, read_spec_json, "A.json");
 }
 
 }  // namespace

@@ -102,13 +102,38 @@ export class ParamsPane {
         for (const f of fields) f.onchange = () => set(fields.map((x) => Number(x.value) || 0));
         break;
       }
+      case "enum": {
+        const select = control.appendChild(el("select", { "data-testid": `param-${p.name}` })) as HTMLSelectElement;
+        for (const name of p.values ?? []) select.appendChild(el("option", { value: name }, name));
+        select.value = String(current);
+        select.onchange = () => set(select.value);
+        break;
+      }
+      case "ints":
+      case "reals":
+      case "strings":
+      case "pairs": {
+        // a list, written as the model file writes it: [1, 2], ["a"], [[0, 1], [2, 3]]
+        const t = control.appendChild(el("input", { type: "text", class: "param-list", "data-testid": `param-${p.name}` })) as HTMLInputElement;
+        t.value = JSON.stringify(current ?? []);
+        t.onchange = () => {
+          try {
+            const v: unknown = JSON.parse(t.value);
+            t.classList.toggle("out-of-range", !Array.isArray(v));
+            if (Array.isArray(v)) set(v);
+          } catch {
+            t.classList.add("out-of-range");
+          }
+        };
+        break;
+      }
       default: {
         const t = control.appendChild(el("input", { type: "text", "data-testid": `param-${p.name}` })) as HTMLInputElement;
         t.value = typeof current === "string" ? current : JSON.stringify(current ?? "");
         t.onchange = () => set(t.value);
       }
     }
-    const range = p.min != null || p.max != null ? ` · ${p.min ?? "−∞"} … ${p.max ?? "∞"}` : "";
+    const range = p.type === "enum" ? ` · one of ${(p.values ?? []).join(", ")}` : p.min != null || p.max != null ? ` · ${p.min ?? "−∞"} … ${p.max ?? "∞"}` : "";
     row.appendChild(el("div", { class: "param-help" }, `${p.type} · default ${JSON.stringify(p.default)}${range}${isSet ? "" : " (default in use)"}${p.doc ? " — " + p.doc : ""}`));
     label.setAttribute("for", `param-${p.name}`);
     return row;

@@ -45,8 +45,9 @@ export interface ValueSummary {
 
 export interface ParamSpec {
   name: string;
-  type: "bool" | "int" | "real" | "string" | "vec3";
+  type: "bool" | "int" | "real" | "string" | "vec3" | "enum" | "ints" | "reals" | "strings" | "pairs";
   default: unknown;
+  values?: string[]; // enum: the names it may take
   min?: number | null;
   max?: number | null;
   doc: string;

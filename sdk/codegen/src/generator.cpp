@@ -49,8 +49,36 @@ std::string optional_number(const std::optional<double>& v) {
   return v ? number(*v) : "std::nullopt";
 }
 
-std::string param_cpp(ParamType t) {
+/// on_refused -> OnRefused: the C++ enum an enum parameter is read as.
+std::string enum_type_name(const std::string& param) {
+  std::string out;
+  bool upper = true;
+  for (const char c : param) {
+    if (c == '_') {
+      upper = true;
+      continue;
+    }
+    out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+    upper = false;
+  }
+  return out;
+}
+
+const char* param_type_enumerator(ParamType t) {
   switch (t) {
+    case ParamType::ints:
+      return "ints";
+    case ParamType::reals:
+      return "reals";
+    case ParamType::strings:
+      return "strings";
+    default:
+      return "pairs";
+  }
+}
+
+std::string param_cpp(const ParamSpec& p) {
+  switch (p.type) {
     case ParamType::boolean:
       return "bool";
     case ParamType::integer:
@@ -61,24 +89,34 @@ std::string param_cpp(ParamType t) {
       return "std::string";
     case ParamType::vec3:
       return "glm::vec3";
+    case ParamType::enumeration:
+      return enum_type_name(p.name);
+    case ParamType::ints:
+      return "const std::vector<std::int64_t>&";
+    case ParamType::reals:
+      return "const std::vector<double>&";
+    case ParamType::strings:
+      return "const std::vector<std::string>&";
+    case ParamType::pairs:
+      return "const std::vector<morphomap::IntPair>&";
   }
   return "?";
 }
 
-std::string param_getter(ParamType t) {
-  switch (t) {
-    case ParamType::boolean:
-      return "param_bool";
-    case ParamType::integer:
-      return "param_int";
-    case ParamType::real:
-      return "param_real";
-    case ParamType::string:
-      return "param_string";
-    case ParamType::vec3:
-      return "param_vec3";
-  }
-  return "?";
+/// The Context call that reads the parameter (an enum: through its generated conversion).
+std::string param_read(const ParamSpec& p) {
+  static const std::pair<ParamType, const char*> kGetters[] = {
+      {ParamType::boolean, "param_bool"}, {ParamType::integer, "param_int"},
+      {ParamType::real, "param_real"},    {ParamType::string, "param_string"},
+      {ParamType::vec3, "param_vec3"},    {ParamType::ints, "param_ints"},
+      {ParamType::reals, "param_reals"},  {ParamType::strings, "param_strings"},
+      {ParamType::pairs, "param_pairs"},  {ParamType::enumeration, "param_string"}};
+  std::string getter = "?";
+  for (const auto& [type, name] : kGetters)
+    if (type == p.type) getter = name;
+  const std::string read = "context." + getter + "(" + quoted(p.name) + ")";
+  if (p.type != ParamType::enumeration) return read;
+  return "to_" + p.name + "(" + read + ")";
 }
 
 std::string port_cpp(const SpecFile& s, const std::string& type) {
@@ -117,6 +155,23 @@ std::string state_mask(std::uint8_t mask) {
   return out;
 }
 
+template <class T>
+std::string list_literal(const std::vector<T>& v, const std::string& type) {
+  std::string out = "std::vector<" + type + ">{";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ", ";
+    if constexpr (std::is_same_v<T, std::string>)
+      out += quoted(v[i]);
+    else if constexpr (std::is_same_v<T, double>)
+      out += number(v[i]);
+    else if constexpr (std::is_same_v<T, IntPair>)
+      out += "morphomap::IntPair{" + std::to_string(v[i][0]) + ", " + std::to_string(v[i][1]) + "}";
+    else
+      out += "std::int64_t{" + std::to_string(v[i]) + "}";
+  }
+  return out + "}";
+}
+
 std::string default_literal(const ParamSpec& p) {
   return std::visit(
       [](const auto& v) -> std::string {
@@ -129,8 +184,16 @@ std::string default_literal(const ParamSpec& p) {
           return number(v);
         else if constexpr (std::is_same_v<T, std::string>)
           return quoted(v);
-        else
+        else if constexpr (std::is_same_v<T, glm::vec3>)
           return "glm::vec3(" + number(v.x) + "f, " + number(v.y) + "f, " + number(v.z) + "f)";
+        else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>)
+          return list_literal(v, "std::int64_t");
+        else if constexpr (std::is_same_v<T, std::vector<double>>)
+          return list_literal(v, "double");
+        else if constexpr (std::is_same_v<T, std::vector<std::string>>)
+          return list_literal(v, "std::string");
+        else
+          return list_literal(v, "morphomap::IntPair");
       },
       p.default_value);
 }
@@ -311,9 +374,16 @@ void write_header_preamble(std::ostream& h, const SpecFile& s, const std::string
 /// The typed views of one step: Params (by value), Inlets (const references), Outlets.
 void write_port_structs(std::ostream& h, const SpecFile& s) {
   const ComponentSpec& spec = s.spec;
+  for (const auto& p : spec.params) {
+    if (p.type != ParamType::enumeration) continue;
+    h << "  /// The names `" << p.name << "` may take.\n  enum class " << enum_type_name(p.name)
+      << " {";
+    for (std::size_t i = 0; i < p.choices.size(); ++i) h << (i ? ", " : " ") << p.choices[i];
+    h << " };\n";
+  }
   h << "  struct Params {\n";
   for (const auto& p : spec.params)
-    h << "    " << param_cpp(p.type) << " " << p.name << ";  // " << p.doc << "\n";
+    h << "    " << param_cpp(p) << " " << p.name << ";  // " << p.doc << "\n";
   h << "  };\n  struct Inlets {\n";
   for (const auto& p : spec.inlets)
     h << "    const " << port_cpp(s, p.type) << "& " << p.name << ";  // " << p.doc << "\n";
@@ -391,6 +461,10 @@ std::string generated_header(const SpecFile& s, const std::string& ns) {
   h << " protected:\n";
   write_port_structs(h, s);
   h << "  " << base << "() = default;\n";
+  for (const auto& p : spec.params)
+    if (p.type == ParamType::enumeration)
+      h << "  static " << enum_type_name(p.name) << " to_" << p.name
+        << "(const std::string& name);\n";
   h << "  /// The component's work for one step: defined by " << name << ".\n";
   h << "  virtual void execute(const Params& param, const Inlets& in, Outlets& out) = 0;\n\n";
   write_state_accessors(h, state);
@@ -421,6 +495,35 @@ void write_param_declaration(std::ostream& c, const ParamSpec& p) {
       c << "      .param_vec3(" << quoted(p.name) << ", " << default_literal(p) << ", "
         << quoted(p.doc) << ")\n";
       break;
+    case ParamType::enumeration: {
+      c << "      .param_enum(" << quoted(p.name) << ", " << default_literal(p) << ", {";
+      for (std::size_t i = 0; i < p.choices.size(); ++i)
+        c << (i ? ", " : "") << quoted(p.choices[i]);
+      c << "}, " << quoted(p.doc) << ")\n";
+      break;
+    }
+    case ParamType::ints:
+    case ParamType::reals:
+    case ParamType::strings:
+    case ParamType::pairs:
+      c << "      .param_list(" << quoted(p.name)
+        << ", morphomap::ParamType::" << param_type_enumerator(p.type) << ", " << default_literal(p)
+        << ", " << optional_number(p.min) << ", " << optional_number(p.max) << ", " << quoted(p.doc)
+        << ")\n";
+      break;
+  }
+}
+
+/// The conversions of the enum parameters' names (checked when the model loaded) to their enums.
+void write_enum_conversions(std::ostream& c, const ComponentSpec& spec, const std::string& base) {
+  for (const auto& p : spec.params) {
+    if (p.type != ParamType::enumeration) continue;
+    const std::string type = base + "::" + enum_type_name(p.name);
+    c << type << " " << base << "::to_" << p.name << "(const std::string& name) {\n";
+    for (const auto& choice : p.choices)
+      c << "  if (name == " << quoted(choice) << ") return " << type << "::" << choice << ";\n";
+    c << "  throw morphomap::ComponentError(\"parameter '" << p.name
+      << "': '\" + name + \"' is not one of its names\");\n}\n\n";
   }
 }
 
@@ -463,8 +566,7 @@ void write_process_function(std::ostream& c, const SpecFile& s, const std::strin
   c << "void " << base << "::process(morphomap::Context& context) {\n";
   c << "  const Params param{";
   for (std::size_t i = 0; i < spec.params.size(); ++i)
-    c << (i ? ", " : "") << "context." << param_getter(spec.params[i].type) << "("
-      << quoted(spec.params[i].name) << ")";
+    c << (i ? ", " : "") << param_read(spec.params[i]);
   c << "};\n  const Inlets in{";
   for (std::size_t i = 0; i < spec.inlets.size(); ++i)
     c << (i ? ", " : "") << "context.inlet<" << port_cpp(s, spec.inlets[i].type) << ">(" << i
@@ -488,6 +590,7 @@ std::string generated_source(const SpecFile& s, const std::string& ns) {
   c << "// Generated by morphomap-codegen from " << s.file.filename().string() << ". Do not edit.\n"
     << "#include " << quoted(s.spec.name + ".generated.hpp") << "\n\nnamespace " << ns << " {\n\n";
   write_spec_function(c, s.spec, base);
+  write_enum_conversions(c, s.spec, base);
   write_slot_makers(c, s, base);
   write_process_function(c, s, base);
   c << "}  // namespace " << ns << "\n";
@@ -539,7 +642,7 @@ void write_if_changed(const std::filesystem::path& file, const std::string& text
 std::vector<ScopeName> snippet_scope(const SpecFile& s) {
   std::vector<ScopeName> scope;
   for (const auto& p : s.spec.params)
-    scope.push_back({"param." + p.name, param_cpp(p.type), "param", p.doc});
+    scope.push_back({"param." + p.name, param_cpp(p), "param", p.doc});
   for (const auto& p : s.spec.inlets)
     scope.push_back({"in." + p.name, "const " + port_cpp(s, p.type) + "&", "inlet", p.doc});
   for (const auto& p : s.spec.outlets)

@@ -14,9 +14,14 @@ namespace morphomap::codegen {
 
 namespace {
 
+constexpr const char* kParamTypeList =
+    "bool, int, real, string, vec3, enum, ints, reals, strings or pairs";
+
 bool is_identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
 }
 
 std::optional<std::uint8_t> state_bit(const std::string& name) {
@@ -26,6 +31,27 @@ std::optional<std::uint8_t> state_bit(const std::string& name) {
   if (name == "geometry") return kStateGeometry;
   if (name == "frame") return kStateFrame;
   return std::nullopt;
+}
+
+/// An enum's names become C++ enumerators: identifiers, not keywords, each once.
+void check_choices(const SpecFile& s, const ParamSpec& p, const std::string& where) {
+  static const std::vector<std::string> kKeywords = {
+      "and",     "auto",   "bool",   "break",     "case",   "catch",  "char",   "class",   "const",
+      "default", "delete", "do",     "double",    "else",   "enum",   "false",  "float",   "for",
+      "if",      "int",    "long",   "namespace", "new",    "not",    "or",     "private", "public",
+      "return",  "short",  "signed", "sizeof",    "static", "struct", "switch", "this",    "throw",
+      "true",    "try",    "union",  "unsigned",  "using",  "void",   "while",  "xor"};
+  if (p.choices.empty())
+    throw SpecError(s.file.string(), where, "enum '" + p.name + "' lists no names");
+  for (std::size_t i = 0; i < p.choices.size(); ++i) {
+    const std::string& c = p.choices[i];
+    if (!is_identifier(c) || std::find(kKeywords.begin(), kKeywords.end(), c) != kKeywords.end())
+      throw SpecError(s.file.string(), where,
+                      "enum '" + p.name + "': '" + c + "' is not an identifier that C++ allows");
+    if (std::find(p.choices.begin(), p.choices.begin() + static_cast<long>(i), c) !=
+        p.choices.begin() + static_cast<long>(i))
+      throw SpecError(s.file.string(), where, "enum '" + p.name + "': '" + c + "' twice");
+  }
 }
 
 /// Rules shared by both forms; `at(kind, index, field)` names the place for the message.
@@ -43,11 +69,18 @@ void check_spec(const SpecFile& s, Where at) {
     unique(p.name, at("params", i, "name"));
     if (p.min && p.max && *p.min > *p.max)
       throw SpecError(s.file.string(), at("params", i, "min"), "min is greater than max");
+    if (p.type == ParamType::enumeration) check_choices(s, p, at("params", i, "values"));
+    if (p.type != ParamType::integer && p.type != ParamType::real)
+      if (const std::string why = why_not_a_value(p, p.default_value); !why.empty())
+        throw SpecError(s.file.string(), at("params", i, "default"),
+                        "the default of '" + p.name + "': " + why);
     if (p.type == ParamType::integer || p.type == ParamType::real) {
-      const double d = p.type == ParamType::integer ? static_cast<double>(std::get<std::int64_t>(p.default_value))
-                                                    : std::get<double>(p.default_value);
+      const double d = p.type == ParamType::integer
+                           ? static_cast<double>(std::get<std::int64_t>(p.default_value))
+                           : std::get<double>(p.default_value);
       if ((p.min && d < *p.min) || (p.max && d > *p.max))
-        throw SpecError(s.file.string(), at("params", i, "default"), "the default of '" + p.name + "' is outside [min, max]");
+        throw SpecError(s.file.string(), at("params", i, "default"),
+                        "the default of '" + p.name + "' is outside [min, max]");
     }
   }
   seen.clear();
@@ -90,9 +123,14 @@ struct XmlReader {
 
   std::string line(const pugi::xml_node& n) const {
     const auto offset = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, n.offset_debug()));
-    return std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(std::min(offset, text.size())), '\n'));
+    return std::to_string(
+        1 + std::count(text.begin(),
+                       text.begin() + static_cast<std::ptrdiff_t>(std::min(offset, text.size())),
+                       '\n'));
   }
-  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what) const { throw SpecError(file, line(n), what); }
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what) const {
+    throw SpecError(file, line(n), what);
+  }
 
   std::string required(const pugi::xml_node& n, const char* attr) const {
     const auto a = n.attribute(attr);
@@ -110,7 +148,9 @@ struct XmlReader {
   }
   ParamValue value(const pugi::xml_node& n, ParamType type, const std::string& textv) const {
     std::istringstream in(textv);
-    auto bad = [&]() -> ParamValue { fail(n, "default=\"" + textv + "\" is not a " + to_string(type)); };
+    auto bad = [&]() -> ParamValue {
+      fail(n, "default=\"" + textv + "\" is not a " + to_string(type));
+    };
     switch (type) {
       case ParamType::boolean:
         if (textv == "true") return true;
@@ -126,10 +166,35 @@ struct XmlReader {
         if (!(in >> v) || !in.eof()) return bad();
         return v;
       }
-      case ParamType::string: return textv;
+      case ParamType::string:
+      case ParamType::enumeration:
+        return textv;
       case ParamType::vec3: {
         glm::vec3 v;
         if (!(in >> v.x >> v.y >> v.z)) return bad();
+        return v;
+      }
+      case ParamType::ints:
+      case ParamType::pairs: {
+        std::vector<std::int64_t> v;
+        for (long long x; in >> x;) v.push_back(x);
+        if (!in.eof()) return bad();
+        if (type == ParamType::ints) return v;
+        if (v.size() % 2)
+          fail(n, "default=\"" + textv + "\": pairs need an even count of integers");
+        std::vector<IntPair> pairs;
+        for (std::size_t i = 0; i + 1 < v.size(); i += 2) pairs.push_back({v[i], v[i + 1]});
+        return pairs;
+      }
+      case ParamType::reals: {
+        std::vector<double> v;
+        for (double x; in >> x;) v.push_back(x);
+        if (!in.eof()) return bad();
+        return v;
+      }
+      case ParamType::strings: {
+        std::vector<std::string> v;
+        for (std::string x; in >> x;) v.push_back(x);
         return v;
       }
     }
@@ -146,18 +211,26 @@ SpecFile read_spec_xml(const std::string& text, const std::string& file) {
   const auto parsed = doc.load_buffer(text.data(), text.size());
   XmlReader r{text, file};
   if (!parsed) {
-    const auto line = 1 + std::count(text.begin(), text.begin() + std::min<std::ptrdiff_t>(parsed.offset, static_cast<std::ptrdiff_t>(text.size())), '\n');
-    throw SpecError(file, std::to_string(line), std::string("not well-formed XML: ") + parsed.description());
+    const auto line =
+        1 + std::count(text.begin(),
+                       text.begin() + std::min<std::ptrdiff_t>(
+                                          parsed.offset, static_cast<std::ptrdiff_t>(text.size())),
+                       '\n');
+    throw SpecError(file, std::to_string(line),
+                    std::string("not well-formed XML: ") + parsed.description());
   }
   const auto c = doc.child("component");
-  if (!c) throw SpecError(file, "1", "expected a <component name=\"...\" family=\"...\"> root element");
+  if (!c)
+    throw SpecError(file, "1", "expected a <component name=\"...\" family=\"...\"> root element");
   ComponentSpec& spec = out.spec;
   spec.name = r.required(c, "name");
-  if (!is_identifier(spec.name)) r.fail(c, "component name '" + spec.name + "' is not an identifier");
+  if (!is_identifier(spec.name))
+    r.fail(c, "component name '" + spec.name + "' is not an identifier");
   const auto family = family_from_string(r.required(c, "family"));
   if (!family)
     r.fail(c, "unknown family '" + std::string(c.attribute("family").value()) +
-                  "' (expected sensor, global_clusterer, local_clusterer, cell_selector, topological_modifier, animator, control_flow or io)");
+                  "' (expected sensor, global_clusterer, local_clusterer, cell_selector, "
+                  "topological_modifier, animator, control_flow or io)");
   spec.family = *family;
   for (const auto& n : c.children()) {
     if (n.type() != pugi::node_element) continue;
@@ -169,8 +242,16 @@ SpecFile read_spec_xml(const std::string& text, const std::string& file) {
       p.name = r.required(n, "name");
       if (!is_identifier(p.name)) r.fail(n, "parameter name '" + p.name + "' is not an identifier");
       const auto type = param_type_from_string(r.required(n, "type"));
-      if (!type) r.fail(n, "unknown parameter type '" + std::string(n.attribute("type").value()) + "' (expected bool, int, real, string or vec3)");
+      if (!type)
+        r.fail(n, "unknown parameter type '" + std::string(n.attribute("type").value()) +
+                      "' (expected " + kParamTypeList + ")");
       p.type = *type;
+      if (p.type == ParamType::enumeration) {
+        std::istringstream names(r.required(n, "values"));
+        for (std::string name; names >> name;) p.choices.push_back(name);
+      } else if (n.attribute("values")) {
+        r.fail(n, "values=\"...\" is for a parameter of type enum");
+      }
       p.default_value = r.value(n, p.type, r.required(n, "default"));
       p.min = r.number(n, "min");
       p.max = r.number(n, "max");
@@ -179,12 +260,15 @@ SpecFile read_spec_xml(const std::string& text, const std::string& file) {
     } else if (tag == "inlet" || tag == "outlet") {
       PortSpec port;
       port.name = r.required(n, "name");
-      if (!is_identifier(port.name)) r.fail(n, "port name '" + port.name + "' is not an identifier");
+      if (!is_identifier(port.name))
+        r.fail(n, "port name '" + port.name + "' is not an identifier");
       port.type = r.required(n, "type");
       port.doc = n.attribute("doc").value();
       port.optional = n.attribute("optional").as_bool(false);
       if (tag == "outlet" && n.attribute("optional")) r.fail(n, "only inlets can be optional");
-      if (n.attribute("cpp")) out.custom_types.push_back({port.type, n.attribute("cpp").value(), r.required(n, "include")});
+      if (n.attribute("cpp"))
+        out.custom_types.push_back(
+            {port.type, n.attribute("cpp").value(), r.required(n, "include")});
       (tag == "inlet" ? spec.inlets : spec.outlets).push_back(std::move(port));
     } else if (tag == "state") {
       for (const char* attr : {"reads", "writes"}) {
@@ -192,7 +276,9 @@ SpecFile read_spec_xml(const std::string& text, const std::string& file) {
         std::string w;
         while (words >> w) {
           const auto bit = state_bit(w);
-          if (!bit) r.fail(n, "unknown state variable '" + w + "' (expected motion, gmap, clusters, geometry, frame)");
+          if (!bit)
+            r.fail(n, "unknown state variable '" + w +
+                          "' (expected motion, gmap, clusters, geometry, frame)");
           (std::string(attr) == "reads" ? spec.reads : spec.writes) |= *bit;
         }
       }
@@ -202,7 +288,9 @@ SpecFile read_spec_xml(const std::string& text, const std::string& file) {
   }
   // the line of the n-th element of a kind, for the shared checks
   check_spec(out, [&](const char* kind, std::size_t index, const char*) {
-    const std::string tag = std::string(kind) == "params" ? "param" : std::string(kind) == "inlets" ? "inlet" : "outlet";
+    const std::string tag = std::string(kind) == "params"   ? "param"
+                            : std::string(kind) == "inlets" ? "inlet"
+                                                            : "outlet";
     std::size_t k = 0;
     for (const auto& n : c.children(tag.c_str()))
       if (k++ == index) return r.line(n);
@@ -257,17 +345,30 @@ void check_top_level(const JsonReader& r, const json& doc) {
              "unknown key (expected component, family, doc, params, inlets, outlets, state)");
 }
 
+/// A JSON array whose every entry `fits`.
+bool array_of(const json& d, bool (json::*fits)() const) {
+  return d.is_array() &&
+         std::all_of(d.begin(), d.end(), [&](const json& x) { return (x.*fits)(); });
+}
+
 /// A parameter's default, of its type.
 ParamValue json_default(const JsonReader& r, const json& j, ParamType type,
                         const std::string& ptr) {
   if (!j.contains("default")) r.fail(ptr + "/default", "missing (every parameter has a default)");
   const json& d = j["default"];
-  const bool ok = (type == ParamType::boolean && d.is_boolean()) ||
-                  (type == ParamType::integer && d.is_number_integer()) ||
-                  (type == ParamType::real && d.is_number()) ||
-                  (type == ParamType::string && d.is_string()) ||
-                  (type == ParamType::vec3 && d.is_array() && d.size() == 3 &&
-                   std::all_of(d.begin(), d.end(), [](const json& x) { return x.is_number(); }));
+  const bool ok =
+      (type == ParamType::boolean && d.is_boolean()) ||
+      (type == ParamType::integer && d.is_number_integer()) ||
+      (type == ParamType::real && d.is_number()) ||
+      ((type == ParamType::string || type == ParamType::enumeration) && d.is_string()) ||
+      (type == ParamType::vec3 && d.size() == 3 && array_of(d, &json::is_number)) ||
+      (type == ParamType::ints && array_of(d, &json::is_number_integer)) ||
+      (type == ParamType::reals && array_of(d, &json::is_number)) ||
+      (type == ParamType::strings && array_of(d, &json::is_string)) ||
+      (type == ParamType::pairs && d.is_array() &&
+       std::all_of(d.begin(), d.end(), [](const json& x) {
+         return x.size() == 2 && array_of(x, &json::is_number_integer);
+       }));
   if (!ok)
     r.fail(ptr + "/default", std::string("expected a ") + to_string(type) + ", got " + d.dump());
   switch (type) {
@@ -278,9 +379,18 @@ ParamValue json_default(const JsonReader& r, const json& j, ParamType type,
     case ParamType::real:
       return d.get<double>();
     case ParamType::string:
+    case ParamType::enumeration:
       return d.get<std::string>();
     case ParamType::vec3:
       return glm::vec3(d[0].get<float>(), d[1].get<float>(), d[2].get<float>());
+    case ParamType::ints:
+      return d.get<std::vector<std::int64_t>>();
+    case ParamType::reals:
+      return d.get<std::vector<double>>();
+    case ParamType::strings:
+      return d.get<std::vector<std::string>>();
+    case ParamType::pairs:
+      return d.get<std::vector<IntPair>>();
   }
   r.fail(ptr + "/type", "unknown parameter type");
 }
@@ -293,8 +403,17 @@ ParamSpec read_json_param(const JsonReader& r, const json& j, const std::string&
     r.fail(ptr + "/name", "parameter name '" + p.name + "' is not an identifier");
   const auto type = param_type_from_string(r.string_at(j, "type", ptr, true));
   if (!type)
-    r.fail(ptr + "/type", "unknown parameter type (expected bool, int, real, string or vec3)");
+    r.fail(ptr + "/type", std::string("unknown parameter type (expected ") + kParamTypeList + ")");
   p.type = *type;
+  if (j.contains("values")) {
+    if (p.type != ParamType::enumeration)
+      r.fail(ptr + "/values", "values are for a parameter of type enum");
+    if (!array_of(j["values"], &json::is_string))
+      r.fail(ptr + "/values", "expected an array of names");
+    p.choices = j["values"].get<std::vector<std::string>>();
+  } else if (p.type == ParamType::enumeration) {
+    r.fail(ptr + "/values", "missing (an enum parameter lists the names it may take)");
+  }
   p.default_value = json_default(r, j, p.type, ptr);
   for (const char* bound : {"min", "max"})
     if (j.contains(bound)) {

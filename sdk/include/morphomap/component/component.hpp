@@ -68,6 +68,18 @@ class Context {
   double param_real(const std::string& name) const { return get<double>(name); }
   const std::string& param_string(const std::string& name) const { return get<std::string>(name); }
   glm::vec3 param_vec3(const std::string& name) const { return get<glm::vec3>(name); }
+  const std::vector<std::int64_t>& param_ints(const std::string& name) const {
+    return get<std::vector<std::int64_t>>(name);
+  }
+  const std::vector<double>& param_reals(const std::string& name) const {
+    return get<std::vector<double>>(name);
+  }
+  const std::vector<std::string>& param_strings(const std::string& name) const {
+    return get<std::vector<std::string>>(name);
+  }
+  const std::vector<IntPair>& param_pairs(const std::string& name) const {
+    return get<std::vector<IntPair>>(name);
+  }
 
   /// The value on inlet `index` (in spec order), read from the outlet it is wired to.
   template <class T>
