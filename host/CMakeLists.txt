@@ -44,7 +44,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 add_library(morphomap_render STATIC
-  src/render/image.cpp src/render/png.cpp src/render/digit_font.cpp src/render/contact_sheet.cpp
+  src/render/image.cpp src/render/png.cpp src/render/bitmap_font.cpp src/render/contact_sheet.cpp
   src/render/frame_files.cpp src/render/render_mesh.cpp src/render/camera.cpp
   src/render/offscreen_renderer.cpp src/render/render_job.cpp src/render/render_command.cpp
   src/render/gif.cpp src/render/run_renderer.cpp src/render/run_render_flags.cpp)
@@ -54,6 +54,22 @@ target_link_libraries(morphomap_render
   PRIVATE PkgConfig::OSMESA PNG::PNG GIF::GIF nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_render)
 target_link_libraries(morphomap PRIVATE morphomap_render)
+
+# `morphomap sweep` (docs/design/0020-sweeps.md): many runs of one model as processes of this
+# binary, here or as a Slurm job array, and their contact sheet. A library, so tests reach its
+# parts without the command line.
+add_library(morphomap_sweep STATIC
+  src/sweep/sweep_cases.cpp src/sweep/sweep_manifest.cpp src/sweep/sweep_case_run.cpp
+  src/sweep/sweep_local.cpp src/sweep/sweep_slurm.cpp src/sweep/sweep_sheet.cpp
+  src/sweep/sweep_start.cpp)
+find_package(Threads REQUIRED)
+target_include_directories(morphomap_sweep PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(morphomap_sweep
+  PUBLIC morphomap_engine morphomap_render CLI11::CLI11 Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+morphomap_target_warnings(morphomap_sweep)
+target_sources(morphomap PRIVATE src/sweep/sweep_command.cpp)
+target_link_libraries(morphomap PRIVATE morphomap_sweep)
 
 # The model file's JSON Schema: host/schema/model.schema.json is the one source. The loader
 # validates against a copy compiled in (a moved install still has it); editors read the file

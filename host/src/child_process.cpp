@@ -1,5 +1,6 @@
 #include "child_process.hpp"
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -54,7 +55,10 @@ ChildResult run_child(const std::vector<std::string>& argv,
   std::vector<std::string> args = argv, env = environment_with(extra_env);
   auto c_args = c_strings(args), c_env = c_strings(env);
   int fds[2];
-  if (::pipe(fds) != 0) return {-1, std::string("cannot make a pipe: ") + std::strerror(errno)};
+  // close-on-exec, so that a child spawned at the same time by another thread (a sweep's workers)
+  // does not inherit this pipe and keep it open after this child has exited
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    return {-1, std::string("cannot make a pipe: ") + std::strerror(errno)};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[1], 1);

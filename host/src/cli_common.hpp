@@ -21,7 +21,8 @@ enum ExitCode {
   kBadModel = 2,
   kBadInput = 3,
   kComponentFailed = 4,
-  kCheckpoint = 5
+  kCheckpoint = 5,
+  kSweepIncomplete = 6  // a sweep has cases that failed or have not finished
 };
 
 /// Every pack on the search path (--plugins first); each refused file is said on stderr unless

@@ -1,7 +1,8 @@
 // The morphomap command line: each subcommand lives in a file of its own and is one line here.
 //
 // Exit codes (cli_common.hpp): 0 success, 1 usage error, 2 bad model file, 3 bad input data, 4 a
-// component failed, 5 a checkpoint cannot be written or resumed from.
+// component failed, 5 a checkpoint cannot be written or resumed from, 6 a sweep has cases that
+// failed or have not finished.
 #include <CLI/CLI.hpp>
 
 #include "cli_common.hpp"
@@ -14,6 +15,7 @@
 #include "scaffold.hpp"
 #include "studio/studio_command.hpp"
 #include "subcommand.hpp"
+#include "sweep/sweep_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace morphomap::host;
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
   subcommands.push_back(add_motion_command(app));
   subcommands.push_back(add_simulate_command(app));
   subcommands.push_back(add_studio_command(app, plugin_dirs));
+  subcommands.push_back(add_sweep_command(app, plugin_dirs));
 
   CLI11_PARSE(app, argc, argv);
   for (const auto& s : subcommands)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "render/digit_font.hpp"
+#include "render/bitmap_font.hpp"
 
 namespace morphomap::render {
 
