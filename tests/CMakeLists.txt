@@ -17,6 +17,7 @@ if(MORPHOMAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 add_subdirectory(integration)
+add_subdirectory(sweep)     # morphomap sweep, here and through a real Slurm
 add_subdirectory(browser)   # the studio in headless Chromium (label browser)
 
 # The SDK's API reference (target api_reference, sdk/CMakeLists.txt) has what a pack author needs.

@@ -57,14 +57,18 @@ std::vector<std::string> case_command(const SweepManifest& m, const fs::path& di
 
 std::string failure_message(const std::string& output, const fs::path& run_json) {
   if (auto message = run_report_failure(run_json); !message.empty()) return message;
+  // the last "morphomap: ..." line with the indented lines that detail it, else the last line
   std::istringstream lines(output);
-  std::string line, last, last_ours;
+  std::string line, last, ours;
   while (std::getline(lines, line)) {
     if (line.empty()) continue;
     last = line;
-    if (line.starts_with("morphomap")) last_ours = line;
+    if (line.starts_with("morphomap"))
+      ours = line;
+    else if (!ours.empty() && (line[0] == ' ' || line[0] == '\t'))
+      ours += "; " + line.substr(line.find_first_not_of(" \t"));
   }
-  return last_ours.empty() ? last : last_ours;
+  return ours.empty() ? last : ours;
 }
 
 CaseResult run_case(const SweepManifest& m, const fs::path& dir, std::size_t index) {

@@ -74,7 +74,7 @@ int run_case_command(const FolderArgs& a) {
   }
   const CaseResult r = run_case(m, a.dir, a.index);
   std::cout << m.cases[a.index].dir << " " << r.status << " " << r.seconds << " s\n";
-  if (r.status != "ok") std::cerr << "morphomap: " << r.message << "\n";
+  if (r.status != "ok") std::cerr << r.message << "\n";
   return r.exit_code == 0 ? kOk : (r.exit_code > 0 ? r.exit_code : kComponentFailed);
 }
 
