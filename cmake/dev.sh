@@ -62,6 +62,13 @@ case "${1:-}" in
         --size "$size" --color-by "$color" --quiet
       echo "MorphoMap: docs/gallery/$name.png"
     done
+    # the paper's Figure 13 as one sweep (examples/plate_cracks/README.md): a row per threshold
+    out="$here/build/gallery/plate_cracks_sweep"
+    rm -rf "$out"
+    build/bin/morphomap sweep examples/plate_cracks/model.json --vary sense.threshold=1.03,1.06,1.10 \
+      --sheet-frames 0:35:7 --sheet-size 200x130 --out "$out" >/dev/null
+    cp "$out/sheet.png" docs/gallery/plate_cracks_sweep.png
+    echo "MorphoMap: docs/gallery/plate_cracks_sweep.png"
     ;;
   *)
     echo "usage: bash cmake/dev.sh example|test|gallery" >&2

@@ -15,6 +15,7 @@ packages=(
   nodejs chromium                                            # the studio: its front end's build, the browser tests
   clang                                                      # the snippets' syntax check (clang++ -fsyntax-only, as clangd)
   doxygen                                                    # the SDK's API reference (target api_reference)
+  slurm-wlm slurmctld slurmd slurm-client munge              # the sweep's Slurm test: a one-node cluster it starts itself
 )
 # npm: Debian's package, unless the nodejs installed already brings its own (NodeSource's nodejs
 # provides npm and conflicts with Debian's npm package, so asking for both would fail).

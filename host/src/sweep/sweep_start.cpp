@@ -6,6 +6,7 @@
 #include "cli_common.hpp"
 #include "morphomap/io/write_atomically.hpp"
 #include "render/frame_files.hpp"
+#include "render/render_job.hpp"
 #include "sweep/sweep_case_run.hpp"
 #include "sweep/sweep_local.hpp"
 
@@ -59,11 +60,19 @@ void check_same_cases(const StartArgs& a, const SweepManifest& m) {
                           kManifestFile + ") or start another sweep in another --out");
 }
 
-void check_options(const StartArgs& a) {
+void check_options(StartArgs& a) {
   if (a.out.empty()) throw SweepUsageError("give the sweep's folder: --out DIR");
   if (!a.slurm && (a.dry_run || !a.slurm_options.partition.empty() ||
                    !a.slurm_options.time.empty() || !a.slurm_options.mem.empty()))
     throw SweepUsageError("--dry-run, --partition, --time and --mem are for --slurm");
+  if (!a.sheet_size.empty()) {
+    try {
+      std::tie(a.sheet.tile_width, a.sheet.tile_height) = render::parse_size(a.sheet_size);
+    } catch (const std::invalid_argument& e) {
+      throw SweepUsageError(std::string("--sheet-") +
+                            (e.what() + 2));  // "--size ..." as --sheet-size
+    }
+  }
   if (!a.sheet.frames.empty()) {
     try {
       render::parse_frame_range(a.sheet.frames);
@@ -134,6 +143,8 @@ void add_start_options(CLI::App& cmd, StartArgs& a) {
   cmd.add_flag("--dry-run", a.dry_run, "with --slurm: write the batch script, do not submit it");
   cmd.add_option("--sheet-frames", a.sheet.frames,
                  "frames of the contact sheet, A:B:S (default: five spread over the run)");
+  cmd.add_option("--sheet-size", a.sheet_size,
+                 "size WxH of each tile of the contact sheet (default: 240x160)");
   cmd.add_flag("--no-sheet", a.no_sheet, "no contact sheet");
 }
 

@@ -23,6 +23,7 @@ struct StartArgs {
   bool resume = false, slurm = false, dry_run = false, no_sheet = false;
   SlurmOptions slurm_options;
   SheetOptions sheet;
+  std::string sheet_size;  // --sheet-size WxH of a tile
 };
 
 void add_start_options(CLI::App& cmd, StartArgs& args);
