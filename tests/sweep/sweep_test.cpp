@@ -245,6 +245,46 @@ TEST(Sweep, AKilledSweepResumesOnlyTheCasesThatWereNotComplete) {
   EXPECT_THAT(again.output, HasSubstr("0 of 3 case(s) to run"));
 }
 
+// What an array task does, without Slurm: the dry run's script run once per task index, then
+// collect reads the cases' results back into the manifest.
+TEST(Sweep, ADryRunsScriptRunTaskByTaskIsCollected) {
+  const auto dir = temp_dir("dry_run"), out = dir / "sweep";
+  const auto r = morphomap({"sweep", kPlate.string(), "--vary", "sense.threshold=1.06,1.10",
+                            "--out", out.string(), "--slurm", "--dry-run", "--time", "00:05:00",
+                            "--sheet-frames", "0:35:35", "--sheet-size", "64x48"},
+                           dir / "log.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("submit it with: sbatch"));
+  const auto script = read_text(out / "sweep.sbatch");
+  EXPECT_THAT(script, HasSubstr("#SBATCH --array=0-1\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --time=00:05:00\n"));
+  for (const auto& c : read_json(out / "sweep.json").at("cases"))
+    EXPECT_EQ(c.at("status"), "submitted");
+  const auto before = morphomap({"sweep", "collect", out.string()}, dir / "before.txt");
+  EXPECT_EQ(before.exit_code, 6) << "collected before the tasks ran: " << before.output;
+  EXPECT_FALSE(fs::exists(out / "sheet.png")) << "a sheet with no case run";
+  for (const char* task : {"0", "1"}) {
+    const auto command = "SLURM_ARRAY_TASK_ID=" + std::string(task) + " sh '" +
+                         (out / "sweep.sbatch").string() + "' > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << "task " << task;
+  }
+  const auto after = morphomap({"sweep", "collect", out.string()}, dir / "after.txt");
+  EXPECT_EQ(after.exit_code, 0) << after.output;
+  const auto cases = read_json(out / "sweep.json").at("cases");
+  EXPECT_EQ(cases[0].at("status"), "ok");
+  EXPECT_EQ(cases[1].at("status"), "ok");
+  // two rows of two 64 x 48 tiles (frames 0 and 35): wider than two tiles, taller than two
+  const auto png = read_text(out / "sheet.png");
+  ASSERT_GT(png.size(), 24u);
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_GT(be32(16), 2 * 64);
+  EXPECT_GT(be32(20), 2 * 48);
+}
+
 TEST(Sweep, ArgumentsThatMakeNoSweepAreUsageErrors) {
   const auto dir = temp_dir("usage"), out = dir / "sweep";
   const auto no_values =

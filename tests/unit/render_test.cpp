@@ -15,6 +15,7 @@
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/mesh_import.hpp"
 #include "morphomap/topology/grid_builders.hpp"
+#include "render/bitmap_font.hpp"
 #include "render/contact_sheet.hpp"
 #include "render/frame_files.hpp"
 #include "render/offscreen_renderer.hpp"
@@ -347,6 +348,24 @@ TEST(ContactSheet, HasTheExpectedSizeAndLabels) {
         << "label " << labels[static_cast<std::size_t>(i)];
   }
   EXPECT_THROW(make_contact_sheet(tiles, {"1"}, layout), std::invalid_argument);
+}
+
+TEST(BitmapFont, EveryCharacterItDrawsIsItsOwnAndUnknownOnesShowAsABox) {
+  const auto drawn = [](char c) {
+    Image image(kGlyphWidth, kGlyphHeight, {0, 0, 0, 255});
+    draw_text(image, 0, 0, std::string(1, c), 1, {255, 255, 255, 255});
+    return image;
+  };
+  const std::string known = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ-.:=_,()/+";
+  const Image unknown = drawn('#');
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    EXPECT_NE(drawn(known[i]), unknown) << known[i] << " is drawn as the unknown box";
+    EXPECT_GT(count_pixels_not(drawn(known[i]), {0, 0, 0, 255}), 0u) << known[i];
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_NE(drawn(known[i]), drawn(known[j])) << known[i] << " and " << known[j];
+  }
+  EXPECT_EQ(drawn('t'), drawn('T'));  // lower case is drawn as upper case
+  EXPECT_EQ(text_width("sense.threshold=1.03", 2), (20 * 4 - 1) * 2);
 }
 
 TEST(Colors, FaceClusterAndComponent) {

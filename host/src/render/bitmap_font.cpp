@@ -79,7 +79,7 @@ Glyph glyph(char c) {
     case '+':
       return {0, 0b010, 0b111, 0b010, 0};
     default:
-      return {0b111, 0b101, 0b101, 0b101, 0b111};  // unknown: a box
+      return {0b111, 0b111, 0b111, 0b111, 0b111};  // unknown: a filled box, unlike any glyph
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // A built-in 3 x 5 bitmap font for the labels of contact sheets: digits, letters (lower case is
 // drawn as upper case), space and - . : = _ , ( ) / +. Enough for frame numbers and a sweep's
-// "sense.threshold=1.03" without a font library; anything else is drawn as a box so a missing
+// "sense.threshold=1.03" without a font library; anything else is drawn as a filled box so a missing
 // glyph is visible rather than silently dropped.
 
 #include <string_view>

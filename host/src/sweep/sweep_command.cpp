@@ -20,7 +20,7 @@ using namespace sweep;
 struct FolderArgs {
   fs::path dir;
   std::size_t index = 0;
-  SheetOptions sheet;
+  std::string sheet_frames, sheet_size;
   bool no_sheet = false;
 };
 
@@ -59,8 +59,9 @@ int status_command(const FolderArgs& a) {
 int collect_command(const FolderArgs& a) {
   SweepManifest m = read_manifest(a.dir);
   gather_results(m, a.dir);
-  SheetOptions sheet = a.sheet;
-  if (sheet.frames.empty()) sheet.frames = m.sheet_frames;
+  // the sheet the sweep was started with, unless said otherwise here
+  const SheetOptions sheet = sheet_options(a.sheet_frames.empty() ? m.sheet_frames : a.sheet_frames,
+                                           a.sheet_size.empty() ? m.sheet_size : a.sheet_size);
   if (!a.no_sheet) make_sweep_sheet(m, a.dir, sheet, &std::cout);
   return finish_report(m, a.dir);
 }
@@ -92,7 +93,8 @@ void add_folder_commands(CLI::App& sweep_cmd,
         ->check(CLI::ExistingDirectory);
   task->add_option("index", a->index, "the case's index in sweep.json")->required();
   task->group("");  // not for users: the batch script calls it
-  collect->add_option("--sheet-frames", a->sheet.frames, "frames of the sheet, A:B:S");
+  collect->add_option("--sheet-frames", a->sheet_frames, "frames of the sheet, A:B:S");
+  collect->add_option("--sheet-size", a->sheet_size, "size WxH of each tile of the sheet");
   collect->add_flag("--no-sheet", a->no_sheet, "no contact sheet");
   out.emplace_back(status, [a] { return status_command(*a); });
   out.emplace_back(collect, [a] { return collect_command(*a); });

@@ -52,6 +52,7 @@ struct SweepManifest {
   std::filesystem::path binary;  // the morphomap that runs the cases, absolute
   std::vector<std::filesystem::path> plugin_dirs;
   std::string sheet_frames;  // --sheet-frames A:B:S; empty: chosen from the runs
+  std::string sheet_size;    // --sheet-size WxH of a tile; empty: the default
   std::vector<CaseEntry> cases;
   std::string slurm_job_id;  // empty unless submitted
 };

@@ -9,6 +9,7 @@
 #include "render/frame_files.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "render/png.hpp"
+#include "render/render_job.hpp"
 #include "render/render_mesh.hpp"
 
 namespace morphomap::host::sweep {
@@ -94,6 +95,23 @@ Image stack_rows(const std::vector<Image>& rows, const std::vector<std::string>&
 }
 
 }  // namespace
+
+SheetOptions sheet_options(const std::string& frames, const std::string& size) {
+  SheetOptions o;
+  o.frames = frames;
+  try {
+    if (!size.empty()) std::tie(o.tile_width, o.tile_height) = render::parse_size(size);
+  } catch (const std::invalid_argument& e) {
+    throw SweepUsageError(std::string("--sheet-") +
+                          (e.what() + 2));  // "--size ..." as --sheet-size
+  }
+  try {
+    if (!frames.empty()) render::parse_frame_range(frames);
+  } catch (const render::FrameSelectionError& e) {
+    throw SweepUsageError(std::string("--sheet-frames: ") + e.what());
+  }
+  return o;
+}
 
 std::vector<long long> sheet_frame_numbers(const std::vector<long long>& available,
                                            const std::string& frames) {

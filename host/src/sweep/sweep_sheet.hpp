@@ -19,6 +19,9 @@ struct SheetOptions {
   int tile_width = 240, tile_height = 160;
 };
 
+/// --sheet-frames and --sheet-size (WxH) as options; throws SweepUsageError naming the option.
+SheetOptions sheet_options(const std::string& frames, const std::string& size);
+
 /// Writes DIR/sheet.png and returns it; nullopt (and why, on `log`) when no case has frames to
 /// draw. Throws what the renderer throws (a mesh that cannot be read, no OpenGL).
 std::optional<std::filesystem::path> make_sweep_sheet(const SweepManifest& m,

@@ -5,8 +5,6 @@
 
 #include "cli_common.hpp"
 #include "morphomap/io/write_atomically.hpp"
-#include "render/frame_files.hpp"
-#include "render/render_job.hpp"
 #include "sweep/sweep_case_run.hpp"
 #include "sweep/sweep_local.hpp"
 
@@ -37,7 +35,8 @@ SweepManifest new_manifest(const StartArgs& a, const std::vector<fs::path>& plug
   m.model = fs::absolute(a.model).lexically_normal();
   m.binary = fs::read_symlink("/proc/self/exe");
   for (const auto& p : plugin_dirs) m.plugin_dirs.push_back(fs::absolute(p).lexically_normal());
-  m.sheet_frames = a.sheet.frames;
+  m.sheet_frames = a.sheet_frames;
+  m.sheet_size = a.sheet_size;
   const auto cases = cases_from_args(a);
   for (std::size_t i = 0; i < cases.size(); ++i)
     m.cases.push_back({cases[i], case_dir_name(i, cases.size()), {}});
@@ -65,21 +64,7 @@ void check_options(StartArgs& a) {
   if (!a.slurm && (a.dry_run || !a.slurm_options.partition.empty() ||
                    !a.slurm_options.time.empty() || !a.slurm_options.mem.empty()))
     throw SweepUsageError("--dry-run, --partition, --time and --mem are for --slurm");
-  if (!a.sheet_size.empty()) {
-    try {
-      std::tie(a.sheet.tile_width, a.sheet.tile_height) = render::parse_size(a.sheet_size);
-    } catch (const std::invalid_argument& e) {
-      throw SweepUsageError(std::string("--sheet-") +
-                            (e.what() + 2));  // "--size ..." as --sheet-size
-    }
-  }
-  if (!a.sheet.frames.empty()) {
-    try {
-      render::parse_frame_range(a.sheet.frames);
-    } catch (const render::FrameSelectionError& e) {
-      throw SweepUsageError(std::string("--sheet-frames: ") + e.what());
-    }
-  }
+  a.sheet = sheet_options(a.sheet_frames, a.sheet_size);
 }
 
 std::vector<std::size_t> incomplete_cases(const SweepManifest& m, const fs::path& dir) {
@@ -141,7 +126,7 @@ void add_start_options(CLI::App& cmd, StartArgs& a) {
   cmd.add_option("--time", a.slurm_options.time, "Slurm time limit of each case (e.g. 00:30:00)");
   cmd.add_option("--mem", a.slurm_options.mem, "Slurm memory of each case (e.g. 4G)");
   cmd.add_flag("--dry-run", a.dry_run, "with --slurm: write the batch script, do not submit it");
-  cmd.add_option("--sheet-frames", a.sheet.frames,
+  cmd.add_option("--sheet-frames", a.sheet_frames,
                  "frames of the contact sheet, A:B:S (default: five spread over the run)");
   cmd.add_option("--sheet-size", a.sheet_size,
                  "size WxH of each tile of the contact sheet (default: 240x160)");
@@ -155,6 +140,8 @@ int start_sweep(StartArgs& a, const std::vector<fs::path>& plugin_dirs) {
   if (a.resume) {
     m = read_manifest(a.out);
     check_same_cases(a, m);
+    a.sheet = sheet_options(a.sheet_frames.empty() ? m.sheet_frames : a.sheet_frames,
+                            a.sheet_size.empty() ? m.sheet_size : a.sheet_size);
     for (std::size_t i = 0; i < m.cases.size(); ++i)  // a killed sweep's manifest may lag behind
       if (auto r = read_case_result(m, a.out, i)) m.cases[i].result = *r;
     todo = incomplete_cases(m, a.out);

@@ -22,8 +22,8 @@ struct StartArgs {
   unsigned jobs = 0;  // 0: the core count
   bool resume = false, slurm = false, dry_run = false, no_sheet = false;
   SlurmOptions slurm_options;
-  SheetOptions sheet;
-  std::string sheet_size;  // --sheet-size WxH of a tile
+  std::string sheet_frames, sheet_size;  // --sheet-frames A:B:S, --sheet-size WxH
+  SheetOptions sheet;                    // made of them
 };
 
 void add_start_options(CLI::App& cmd, StartArgs& args);
