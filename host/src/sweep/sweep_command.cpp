@@ -1,5 +1,6 @@
 #include "sweep/sweep_command.hpp"
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -74,14 +75,13 @@ int run_case_command(const FolderArgs& a) {
     return kUsage;
   }
   const CaseResult r = run_case(m, a.dir, a.index);
-  std::cout << m.cases[a.index].dir << " " << r.status << " " << r.seconds << " s\n";
+  std::printf("%s %s %.2f s\n", m.cases[a.index].dir.c_str(), r.status.c_str(), r.seconds);
   if (r.status != "ok") std::cerr << r.message << "\n";
   return r.exit_code == 0 ? kOk : (r.exit_code > 0 ? r.exit_code : kComponentFailed);
 }
 
 /// `status DIR`, `collect DIR` and the Slurm task's `run-case DIR INDEX`.
-void add_folder_commands(CLI::App& sweep_cmd,
-                         std::vector<std::pair<CLI::App*, std::function<int()>>>& out) {
+void add_folder_commands(CLI::App& sweep_cmd, std::vector<Subcommand>& out) {
   auto a = std::make_shared<FolderArgs>();
   auto* status = sweep_cmd.add_subcommand("status", "what became of each case of a sweep");
   auto* collect = sweep_cmd.add_subcommand(
@@ -96,9 +96,9 @@ void add_folder_commands(CLI::App& sweep_cmd,
   collect->add_option("--sheet-frames", a->sheet_frames, "frames of the sheet, A:B:S");
   collect->add_option("--sheet-size", a->sheet_size, "size WxH of each tile of the sheet");
   collect->add_flag("--no-sheet", a->no_sheet, "no contact sheet");
-  out.emplace_back(status, [a] { return status_command(*a); });
-  out.emplace_back(collect, [a] { return collect_command(*a); });
-  out.emplace_back(task, [a] { return run_case_command(*a); });
+  out.push_back({status, [a] { return status_command(*a); }});
+  out.push_back({collect, [a] { return collect_command(*a); }});
+  out.push_back({task, [a] { return run_case_command(*a); }});
 }
 
 }  // namespace
@@ -109,14 +109,13 @@ Subcommand add_sweep_command(CLI::App& app, const std::vector<fs::path>& plugin_
       "sweep", "many runs of one model: the cases here N at a time or as a Slurm job array");
   cmd->require_subcommand(0, 1);
   add_start_options(*cmd, *args);
-  auto folder_commands =
-      std::make_shared<std::vector<std::pair<CLI::App*, std::function<int()>>>>();
+  auto folder_commands = std::make_shared<std::vector<Subcommand>>();
   add_folder_commands(*cmd, *folder_commands);
   return {cmd, [args, folder_commands, &plugin_dirs] {
             return with_exit_codes([&] {
               try {
-                for (const auto& [sub, run] : *folder_commands)
-                  if (*sub) return run();
+                for (const auto& sub : *folder_commands)
+                  if (*sub.app) return sub.run();
                 return start_sweep(*args, plugin_dirs);
               } catch (const SweepUsageError& e) {
                 std::cerr << "morphomap sweep: " << e.what() << "\n";
