@@ -55,7 +55,7 @@ target_link_libraries(morphomap_render
 morphomap_target_warnings(morphomap_render)
 target_link_libraries(morphomap PRIVATE morphomap_render)
 
-# `morphomap sweep` (docs/design/0020-sweeps.md): many runs of one model as processes of this
+# `morphomap sweep` (docs/design/0021-sweeps.md): many runs of one model as processes of this
 # binary, here or as a Slurm job array, and their contact sheet. A library, so tests reach its
 # parts without the command line.
 add_library(morphomap_sweep STATIC

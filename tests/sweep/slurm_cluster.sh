@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A one-node Slurm cluster in a temporary folder, for the tests that need a real scheduler
-# (docs/design/0020-sweeps.md says why each setting): munged with its own key and socket,
+# (docs/design/0021-sweeps.md says why each setting): munged with its own key and socket,
 # slurmctld and slurmd on ports of their own, a generated slurm.conf. Source it, then:
 #   slurm_cluster_start DIR   starts everything, exports SLURM_CONF, waits for the node to be idle
 #   slurm_cluster_stop        stops what was started (safe to call twice, and from a trap)
