@@ -111,7 +111,7 @@ void add_start_options(CLI::App& cmd, StartArgs& a) {
   cmd.add_option("--vary", a.vary,
                  "instance.param=V1,V2,...: one case per value, the cartesian product over all "
                  "--vary (repeatable)");
-  cmd.add_option("--seeds", a.seeds, "N cases more per case, --seed-param = 1..N")
+  cmd.add_option("--seeds", a.seeds, "each case N times, with --seed-param = 1, 2, .., N")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--seed-param", a.seed_param, "the instance.param that --seeds sets");
   cmd.add_option("--cases", a.cases_file,
