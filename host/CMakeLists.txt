@@ -114,3 +114,6 @@ morphomap_target_warnings(morphomap_studio)
 # Boost 1.74's headers: the thread_info pointer is checked by the caller).
 set_source_files_properties(src/studio/studio_server.cpp src/studio/studio_command.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")
+
+# `import morphomap` (docs/python.md).
+add_subdirectory(python)
