@@ -19,6 +19,9 @@ endif()
 add_subdirectory(integration)
 add_subdirectory(sweep)     # morphomap sweep, here and through a real Slurm
 add_subdirectory(browser)   # the studio in headless Chromium (label browser)
+if(TARGET morphomap_python)
+  add_subdirectory(python)  # import morphomap (label python)
+endif()
 
 # The SDK's API reference (target api_reference, sdk/CMakeLists.txt) has what a pack author needs.
 find_package(Doxygen QUIET)

@@ -1,0 +1,11 @@
+# `import morphomap` (docs/python.md), run by the Python the module is built for, with the
+# PYTHONPATH docs/python.md documents.
+set(morphomap_python_env
+  "PYTHONPATH=${MORPHOMAP_PYTHON_OUTPUT_DIR}"
+  "MORPHOMAP_PLUGIN_PATH="
+  "MORPHOMAP_TEST_FABRIC=${PROJECT_SOURCE_DIR}/examples/fabric_tearing/model.json"
+  "MORPHOMAP_TEST_TEST_PACKS=${PROJECT_BINARY_DIR}/tests/integration/test_packs"
+  "MORPHOMAP_TEST_CLI=$<TARGET_FILE:morphomap>")
+add_test(NAME python_module
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_module.py)
+set_tests_properties(python_module PROPERTIES ENVIRONMENT "${morphomap_python_env}" LABELS python)
