@@ -16,6 +16,9 @@ packages=(
   clang                                                      # the snippets' syntax check (clang++ -fsyntax-only, as clangd)
   doxygen                                                    # the SDK's API reference (target api_reference)
   slurm-wlm slurmctld slurmd slurm-client munge              # the sweep's Slurm test: a one-node cluster it starts itself
+  python3-dev pybind11-dev python3-numpy                     # import morphomap (host/python, docs/python.md)
+  python3-matplotlib                                         # examples/python: the threshold sweep's plot
+  blender                                                    # the module inside Blender (test python_in_blender)
 )
 # npm: Debian's package, unless the nodejs installed already brings its own (NodeSource's nodejs
 # provides npm and conflicts with Debian's npm package, so asking for both would fail).

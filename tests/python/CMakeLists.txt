@@ -9,3 +9,10 @@ set(morphomap_python_env
 add_test(NAME python_module
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_module.py)
 set_tests_properties(python_module PROPERTIES ENVIRONMENT "${morphomap_python_env}" LABELS python)
+
+# The module in Debian's Blender (it embeds Debian's Python 3.11): skipped where blender is absent.
+add_test(NAME python_in_blender
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_in_blender.py)
+set_tests_properties(python_in_blender PROPERTIES
+  ENVIRONMENT "${morphomap_python_env};MORPHOMAP_PYTHON_DIR=${MORPHOMAP_PYTHON_OUTPUT_DIR}"
+  LABELS python SKIP_RETURN_CODE 77)
