@@ -58,3 +58,13 @@ foreach(name IN LISTS examples_needing_the_dragon)
   set_tests_properties(example_${name}_report PROPERTIES DEPENDS example_${name} SKIP_RETURN_CODE 77
     PASS_REGULAR_EXPRESSION "\"status\": \"ok\"")
 endforeach()
+
+# The Python example (examples/python, docs/python.md): a threshold sweep plotted to a PNG.
+if(TARGET morphomap_python)
+  add_test(NAME example_python_threshold_sweep
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/threshold_sweep.py
+            --out ${CMAKE_CURRENT_BINARY_DIR}/python_threshold_sweep.png)
+  set_tests_properties(example_python_threshold_sweep PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${MORPHOMAP_PYTHON_OUTPUT_DIR};MORPHOMAP_PLUGIN_PATH="
+    PASS_REGULAR_EXPRESSION "wrote .*python_threshold_sweep.png")
+endif()

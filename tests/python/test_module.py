@@ -102,6 +102,20 @@ class Run(unittest.TestCase):
         offsets, indices = run.current.faces
         self.assertEqual(pieces(offsets, indices), 2)
 
+    def test_every_unsewn_link_is_one_more_edge(self):
+        """An alpha_2 unsew splits one edge cell in two: the edge count the frame reports grows by
+        the number of darts core.Unsew reports on its outlet, frame by frame."""
+        run = self.open()
+        edges = None
+        torn = 0
+        for frame in run.frames():
+            unsewn = len(run.outlet("tear", "unsewn"))
+            if edges is not None:
+                self.assertEqual(frame.cells[1] - edges, unsewn, "frame %d" % frame.number)
+            edges = frame.cells[1]
+            torn += unsewn
+        self.assertGreater(torn, 0)
+
     def test_positions_are_a_view_that_keeps_the_run_alive(self):
         run = self.open()
         frame = next(run.frames())
