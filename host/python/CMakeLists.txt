@@ -14,7 +14,8 @@ endif()
 
 set(MORPHOMAP_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/morphomap/python" CACHE INTERNAL "")
 set(MORPHOMAP_PYTHON_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${MORPHOMAP_PYTHON_DIR}" CACHE INTERNAL "")
-pybind11_add_module(morphomap_python MODULE
+# NO_EXTRAS: no LTO (the engine library it links is built without it) and no stripping.
+pybind11_add_module(morphomap_python MODULE NO_EXTRAS
   python_module.cpp python_run.cpp python_arrays.cpp python_errors.cpp)
 set_target_properties(morphomap_python PROPERTIES
   OUTPUT_NAME morphomap
@@ -26,3 +27,5 @@ target_include_directories(morphomap_python PRIVATE "${PROJECT_SOURCE_DIR}/host/
 target_link_libraries(morphomap_python PRIVATE morphomap_engine nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_python)
 install(TARGETS morphomap_python LIBRARY DESTINATION "${MORPHOMAP_PYTHON_DIR}")
+# The Blender add-on ("Tear with MorphoMap"), beside the other shared files.
+install(FILES blender/morphomap_tear.py DESTINATION "${CMAKE_INSTALL_DATADIR}/morphomap/blender")

@@ -4,9 +4,9 @@
 
 #include <span>
 
-#include <glm/vec3.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <glm/vec3.hpp>
 
 #include "morphomap/component/ports.hpp"
 #include "morphomap/geometry/flat_mesh.hpp"

@@ -69,8 +69,8 @@ void register_errors(py::module_& m) {
   model_error_type = add_type(m, "ModelError", error_type,
                               "The model does not load: every problem, each with its JSON "
                               "pointer; .diagnostics is a list of (pointer, message).");
-  run_error_type = add_type(m, "RunError", error_type,
-                            "A component failed: .frame and .instance say where.");
+  run_error_type =
+      add_type(m, "RunError", error_type, "A component failed: .frame and .instance say where.");
   const py::tuple range_bases =
       py::make_tuple(py::handle(error_type), py::handle(PyExc_ValueError));
   frame_range_error_type = add_type(m, "FrameRangeError", range_bases.ptr(),

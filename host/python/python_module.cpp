@@ -49,7 +49,9 @@ py::tuple frame_faces(const Frame& f) {
   return faces_arrays(f.engine_run().faces());
 }
 
-py::tuple frame_cells(const Frame& f) { return py::cast(f.statistics.cells); }
+py::tuple frame_cells(const Frame& f) {
+  return py::cast(f.statistics.cells);
+}
 
 /// run.frames(): each next() runs the rest of the frame in progress or the next whole frame.
 struct FrameIterator {
@@ -79,8 +81,8 @@ py::object outlet(Run& run, const std::string& instance, const std::string& name
   }
 }
 
-py::dict position(const Run& run) {
-  const host::EnginePosition p = const_cast<Run&>(run).engine().position();
+py::dict position(Run& run) {
+  const host::EnginePosition p = run.engine().position();
   py::dict out;
   out["initialised"] = p.initialised;
   out["done"] = p.done;
@@ -132,15 +134,19 @@ void bind_frame(py::module_& m) {
       .def_property_readonly("positions", &frame_positions,
                              "float32 (V, 3), one row per vertex cell id: a read-only view on the "
                              "engine's memory, valid until the run steps again")
-      .def_property_readonly("faces", &frame_faces,
-                             "(offsets, indices), int32: face f is indices[offsets[f]:offsets[f+1]]")
+      .def_property_readonly(
+          "faces", &frame_faces,
+          "(offsets, indices), int32: face f is indices[offsets[f]:offsets[f+1]]")
       .def_property_readonly("cells", &frame_cells,
                              "cells per dimension 0..n, then connected components")
-      .def_property_readonly("components", [](const Frame& f) { return f.statistics.cells.back(); })
+      .def_property_readonly("components",
+                             [](const Frame& f) {
+                               const auto& cells = f.statistics.cells;
+                               return cells.empty() ? std::size_t{0} : cells.back();
+                             })
       .def_property_readonly("darts", [](const Frame& f) { return f.statistics.darts; })
-      .def("__repr__", [](const Frame& f) {
-        return "<morphomap.Frame " + std::to_string(f.number) + ">";
-      });
+      .def("__repr__",
+           [](const Frame& f) { return "<morphomap.Frame " + std::to_string(f.number) + ">"; });
   py::class_<FrameIterator>(m, "FrameIterator")
       .def("__iter__", [](py::object self) { return self; })
       .def("__next__", &FrameIterator::next);
@@ -148,14 +154,15 @@ void bind_frame(py::module_& m) {
 
 void bind_run(py::module_& m) {
   py::class_<Run, std::shared_ptr<Run>>(m, "Run", "A loaded model and the engine that runs it.")
-      .def("frames", [](py::object self) { return FrameIterator{std::move(self)}; },
-           "Steps the engine frame by frame, yielding each Frame.")
+      .def(
+          "frames", [](py::object self) { return FrameIterator{std::move(self)}; },
+          "Steps the engine frame by frame, yielding each Frame.")
       .def("step", &step, py::arg("unit") = "frame", py::arg("line") = py::none(),
            py::arg("component") = py::none(),
            "One frame, line or component; line=NAME runs to the end of that line, component=NAME "
            "until that instance has run. False once the last frame has run.")
-      .def_property_readonly("current", [](py::object self) { return frame_now(self); },
-                             "The state now, as a Frame.")
+      .def_property_readonly(
+          "current", [](py::object self) { return frame_now(self); }, "The state now, as a Frame.")
       .def("outlet", &outlet, py::arg("instance"), py::arg("outlet"),
            "An outlet's current value (a copy): NumPy where it is numeric.")
       .def_property_readonly("position", &position, "What the engine runs next.")

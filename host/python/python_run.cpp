@@ -53,8 +53,8 @@ const host::PackRegistry& registry_for(const std::vector<fs::path>& plugins) {
 }
 
 Run::Run(const fs::path& model_file, const OpenOptions& options)
-    : model_(host::load_model(model_file, registry_for(options.plugins), options.set,
-                              options.inputs)),
+    : model_(
+          host::load_model(model_file, registry_for(options.plugins), options.set, options.inputs)),
       engine_(std::make_unique<host::Engine>(model_, run_options(model_, options))),
       frame_(options.first.value_or(model_.first_frame)) {}
 
@@ -64,9 +64,15 @@ bool Run::after(bool ran) {
   return ran;
 }
 
-bool Run::step_frame() { return after(engine_->step()); }
-bool Run::step_line() { return after(engine_->step_line()); }
-bool Run::step_component() { return after(engine_->step_component()); }
+bool Run::step_frame() {
+  return after(engine_->step());
+}
+bool Run::step_line() {
+  return after(engine_->step_line());
+}
+bool Run::step_component() {
+  return after(engine_->step_component());
+}
 
 bool Run::step_to_end_of_line(const std::string& line) {
   const auto it = model_.lines.find(line);

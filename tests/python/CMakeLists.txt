@@ -14,5 +14,5 @@ set_tests_properties(python_module PROPERTIES ENVIRONMENT "${morphomap_python_en
 add_test(NAME python_in_blender
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_in_blender.py)
 set_tests_properties(python_in_blender PROPERTIES
-  ENVIRONMENT "${morphomap_python_env};MORPHOMAP_PYTHON_DIR=${MORPHOMAP_PYTHON_OUTPUT_DIR}"
+  ENVIRONMENT "${morphomap_python_env};MORPHOMAP_PYTHON_DIR=${MORPHOMAP_PYTHON_OUTPUT_DIR};MORPHOMAP_BLENDER_ADDON=${PROJECT_SOURCE_DIR}/host/python/blender/morphomap_tear.py"
   LABELS python SKIP_RETURN_CODE 77)

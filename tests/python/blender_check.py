@@ -1,7 +1,8 @@
-"""Inside Debian's Blender (blender -b): `import morphomap`, run the fabric example, and make the
-last frame a Blender mesh. Blender ignores PYTHONPATH (unless --python-use-system-env), so the
+"""Inside Debian's Blender (blender -b): `import morphomap`, run the fabric example, make the
+last frame a Blender mesh, then the add-on's "Tear with MorphoMap" on the same model. Blender ignores PYTHONPATH (unless --python-use-system-env), so the
 module's folder comes in MORPHOMAP_PYTHON_DIR. Any exception fails the test through
 --python-exit-code."""
+import importlib.util
 import os
 import sys
 import tempfile
@@ -15,7 +16,11 @@ import morphomap  # noqa: E402
 
 with tempfile.TemporaryDirectory() as out:
     run = morphomap.open(os.environ["MORPHOMAP_TEST_FABRIC"], out=out)
-    numbers = [frame.number for frame in run.frames()]
+    numbers, frame0_vertices = [], None
+    for frame in run.frames():
+        numbers.append(frame.number)
+        if frame.number == 0:
+            frame0_vertices = len(frame.positions)
     assert numbers == list(range(48)), numbers
     last = run.current
     assert last.components == 2, last.cells
@@ -27,6 +32,35 @@ with tempfile.TemporaryDirectory() as out:
     mesh.validate()
     assert len(mesh.polygons) == len(faces), (len(mesh.polygons), len(faces))
     assert len(mesh.vertices) == len(positions)
+
+# The add-on (host/python/blender/morphomap_tear.py): one mesh per frame, swapped on frame change.
+spec = importlib.util.spec_from_file_location("morphomap_tear", os.environ["MORPHOMAP_BLENDER_ADDON"])
+addon = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(addon)
+addon.register()
+with tempfile.TemporaryDirectory() as out:
+    result = bpy.ops.morphomap.tear(model=os.environ["MORPHOMAP_TEST_FABRIC"], out=out)
+assert result == {"FINISHED"}, result
+obj = bpy.data.objects["model"]
+assert len(obj[addon.MESHES_KEY]) == 48
+scene = bpy.context.scene
+scene.frame_set(0)
+assert len(obj.data.vertices) == frame0_vertices, (len(obj.data.vertices), frame0_vertices)
+scene.frame_set(47)
+assert len(obj.data.vertices) == len(positions), (len(obj.data.vertices), len(positions))
+assert len(obj.data.polygons) == len(faces)
+assert np.allclose([v.co[:] for v in obj.data.vertices], positions, atol=1e-6)
+scene.frame_set(200)  # past the end: the last frame is held
+assert len(obj.data.vertices) == len(positions)
+# a model that does not load: the operator reports the engine's located message (an exception
+# in blender -b, where a reported error is raised)
+try:
+    bpy.ops.morphomap.tear(model="/nonexistent/model.json", out=tempfile.gettempdir())
+    raise AssertionError("a missing model was run")
+except RuntimeError as e:
+    assert "/nonexistent/model.json: 1 problem" in str(e), str(e)
+    assert "cannot open the model file" in str(e), str(e)
+
 print("morphomap %s in Blender %s (Python %s): %d frames, %d faces, %d pieces"
       % (morphomap.__version__, bpy.app.version_string, sys.version.split()[0], len(numbers),
          len(faces), last.components))

@@ -155,6 +155,15 @@ class Run(unittest.TestCase):
             sensed += len(pairs)
         self.assertGreater(sensed, 0)
 
+    def test_before_the_first_step_there_is_no_map(self):
+        run = self.open()
+        self.assertFalse(run.position["initialised"])
+        self.assertEqual(run.position["instance"], "simulate")
+        self.assertEqual(run.current.positions.shape, (0, 3))
+        self.assertEqual(run.current.components, 0)
+        with self.assertRaisesRegex(ValueError, "no map yet"):
+            run.current.faces
+
     def test_step_one_component(self):
         run = self.open()
         self.assertTrue(run.step(component="sense"))
