@@ -58,9 +58,9 @@ py::array positions_view(std::span<const glm::vec3> positions, py::handle owner)
   return view;
 }
 
-py::tuple faces_arrays(const FlatMesh& mesh) {
-  return py::make_tuple(convert_1d<std::uint32_t, std::int32_t>(mesh.face_offsets()),
-                        convert_1d<std::uint32_t, std::int32_t>(mesh.corners()));
+py::tuple faces_arrays(const Faces& faces) {
+  return py::make_tuple(convert_1d<std::uint32_t, std::int32_t>(faces.offsets),
+                        convert_1d<std::uint32_t, std::int32_t>(faces.indices));
 }
 
 py::object port_value(const PortSlot& slot) {

@@ -9,7 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "morphomap/component/ports.hpp"
-#include "morphomap/geometry/flat_mesh.hpp"
+#include "python_run.hpp"
 
 namespace morphomap::python {
 
@@ -17,7 +17,7 @@ namespace morphomap::python {
 pybind11::array positions_view(std::span<const glm::vec3> positions, pybind11::handle owner);
 
 /// (offsets, indices), both int32 copies: face f is indices[offsets[f]:offsets[f + 1]].
-pybind11::tuple faces_arrays(const FlatMesh& mesh);
+pybind11::tuple faces_arrays(const Faces& faces);
 
 /// An outlet's value: bool, int, real and string as Python scalars; vec3, ints, reals, darts as
 /// 1-D arrays; point_pairs as an (N, 2) uint32 array; cells as {"dimension", "darts"}. A pack's

@@ -107,18 +107,39 @@ std::vector<glm::vec3>* Run::positions_column() {
   return &gmap->attribute<glm::vec3>(0, "position").column().values();
 }
 
-const FlatMesh& Run::faces() {
+void Run::flatten_2(const GMap& map) {
+  if (flat_built_)
+    flat_.update(map);
+  else
+    flat_.rebuild(map);
+  flat_built_ = true;
+  faces_.offsets.assign(flat_.face_offsets().begin(), flat_.face_offsets().end());
+  faces_.indices.assign(flat_.corners().begin(), flat_.corners().end());
+}
+
+void Run::flatten_3(const GMap& map) {
+  extraction_.rebuild(map);
+  const SurfaceMesh& mesh = extraction_.mesh();
+  const auto cells = extraction_.vertex_cells();  // mesh vertex -> vertex cell id
+  faces_.offsets.assign(1, 0);
+  faces_.indices.clear();
+  for (const auto face : mesh.faces()) {
+    for (const auto v : mesh.fv_range(face))
+      faces_.indices.push_back(cells[static_cast<std::size_t>(v.idx())]);
+    faces_.offsets.push_back(static_cast<std::uint32_t>(faces_.indices.size()));
+  }
+}
+
+const Faces& Run::faces() {
   const auto& gmap = engine_->state().gmap;
   if (!gmap) throw std::invalid_argument("no map yet: the initial lines have not built one");
-  if (gmap->dimension() != 2)
-    throw std::invalid_argument("faces: the map is a " + std::to_string(gmap->dimension()) +
-                                "-map; only a 2-map's faces are flattened here");
-  if (flat_serial_ == ~std::uint64_t{0})
-    flat_.rebuild(*gmap);
-  else if (flat_serial_ != serial_)
-    flat_.update(*gmap);
-  flat_serial_ = serial_;
-  return flat_;
+  if (faces_serial_ == serial_) return faces_;
+  if (gmap->dimension() == 2)
+    flatten_2(*gmap);
+  else
+    flatten_3(*gmap);
+  faces_serial_ = serial_;
+  return faces_;
 }
 
 }  // namespace morphomap::python

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "morphomap/geometry/flat_mesh.hpp"
+#include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
 
@@ -29,6 +30,12 @@ struct OpenOptions {
 /// The packs from each plugin directory, MORPHOMAP_PLUGIN_PATH, then those installed beside the
 /// module; loaded once per list of directories (a model holds the packs it uses).
 const host::PackRegistry& registry_for(const std::vector<std::filesystem::path>& plugins);
+
+/// Polygons over vertex cell ids (the rows of Run::positions_column()): face f has corners
+/// indices[offsets[f] .. offsets[f + 1]).
+struct Faces {
+  std::vector<std::uint32_t> offsets, indices;
+};
 
 class Run {
  public:
@@ -54,19 +61,25 @@ class Run {
   /// The current map's vertex positions, one per vertex cell id (its "position" column); empty
   /// before the map exists. The memory is the engine's: valid until the next step.
   std::vector<glm::vec3>* positions_column();
-  /// The current 2-map's faces (FlatMesh: face offsets and vertex cell ids), rebuilt when the map
-  /// changed since the last call; std::invalid_argument for a 3-map or no map.
-  const FlatMesh& faces();
+  /// The current map's faces, remade when the run stepped since the last call: a 2-map's as
+  /// FlatMesh flattens them (as the studio draws them), a 3-map's boundary as the exporters see
+  /// it (MeshExtraction). std::invalid_argument when there is no map yet.
+  const Faces& faces();
 
  private:
   bool after(bool ran);
+  void flatten_2(const GMap& map);
+  void flatten_3(const GMap& map);
 
   host::Model model_;
   std::unique_ptr<host::Engine> engine_;  // after the model: it refers to it
   std::uint64_t serial_ = 0;
   long long frame_ = 0;
   FlatMesh flat_;
-  std::uint64_t flat_serial_ = ~std::uint64_t{0};
+  bool flat_built_ = false;
+  MeshExtraction extraction_;
+  Faces faces_;
+  std::uint64_t faces_serial_ = ~std::uint64_t{0};
 };
 
 }  // namespace morphomap::python

@@ -13,6 +13,7 @@ import numpy as np
 import morphomap
 
 FABRIC = os.environ["MORPHOMAP_TEST_FABRIC"]
+PLATE = os.path.join(os.path.dirname(FABRIC), "..", "plate_cracks", "model.json")
 TEST_PACKS = os.environ["MORPHOMAP_TEST_TEST_PACKS"]
 CLI = os.environ["MORPHOMAP_TEST_CLI"]
 
@@ -79,20 +80,28 @@ class Run(unittest.TestCase):
         self.assertEqual(numbers, list(range(0, 48)))
         self.assertFalse(run.step())
 
-    def test_positions_and_faces_are_the_exported_meshes(self):
-        """The OBJ files core.MeshSequence writes are an independent reading of the same map."""
-        run = self.open()
+    def check_against_the_exported_meshes(self, run, prefix, numbers):
+        """The OBJ files core.MeshSequence writes are an independent reading of the same map: the
+        faces' centroids, from the positions view indexed by the faces, are theirs."""
         for frame in run.frames():
-            if frame.number not in (0, 30, 47):
+            if frame.number not in numbers:
                 continue
             offsets, indices = frame.faces
             faces = [indices[offsets[f]:offsets[f + 1]] for f in range(len(offsets) - 1)]
             ours = centroids(frame.positions.astype(np.float64), faces)
-            v, f = read_obj(os.path.join(self.out, "cloth_%04d.obj" % frame.number))
+            v, f = read_obj(os.path.join(self.out, "%s_%04d.obj" % (prefix, frame.number)))
             theirs = centroids(v, f)
             self.assertEqual(len(ours), len(theirs))
             gaps = np.linalg.norm(ours[:, None, :] - theirs[None, :, :], axis=2).min(axis=1)
             self.assertLess(gaps.max(), 1e-5, "frame %d" % frame.number)
+
+    def test_a_2_maps_positions_and_faces_are_the_exported_meshes(self):
+        self.check_against_the_exported_meshes(self.open(), "cloth", (0, 30, 47))
+
+    def test_a_3_maps_boundary_faces_are_the_exported_meshes(self):
+        run = morphomap.open(PLATE, out=self.out)
+        self.check_against_the_exported_meshes(run, "plate", (0, 35))
+        self.assertGreater(run.current.components, 1)  # it cracked
 
     def test_the_cloth_tears_into_two_pieces(self):
         run = self.open()
@@ -193,6 +202,12 @@ class Errors(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
+    def write_model(self, name, text):
+        model = os.path.join(self.tmp.name, name)
+        with open(model, "w") as f:
+            f.write(text)
+        return model
+
     def check_like_the_command_line(self, error, model, *args):
         cli = subprocess.run([CLI, "run", model, "--quiet", "--out", self.tmp.name, *args],
                              capture_output=True, text=True)
@@ -200,11 +215,9 @@ class Errors(unittest.TestCase):
         self.assertIn(str(error), cli.stderr)
 
     def test_a_model_error_names_the_json_pointer_as_the_command_line_does(self):
-        model = os.path.join(self.tmp.name, "bad.json")
-        with open(model, "w") as f:
-            f.write('{"morphomap": 1, "packs": ["core"], "components": {"grid": {"type":'
-                    ' "core.QuadGrid", "params": {"width": -1}}},'
-                    ' "lines": {"initial_geometry": ["grid"]}}')
+        model = self.write_model(
+            "bad.json", '{"morphomap": 1, "packs": ["core"], "components": {"grid": {"type":'
+            ' "core.QuadGrid", "params": {"width": -1}}}, "lines": {"initial_geometry": ["grid"]}}')
         with self.assertRaises(morphomap.ModelError) as caught:
             morphomap.open(model, out=self.tmp.name)
         pointers = [p for p, _ in caught.exception.diagnostics]
@@ -219,11 +232,10 @@ class Errors(unittest.TestCase):
         self.check_like_the_command_line(caught.exception, FABRIC, "--set", "sense.threshold=-2")
 
     def test_a_component_error_names_the_frame_and_the_instance(self):
-        model = os.path.join(self.tmp.name, "thrower.json")
-        with open(model, "w") as f:
-            f.write('{"morphomap": 1, "packs": ["testpack"], "frames": {"first": 0, "last": 5},'
-                    ' "components": {"boom": {"type": "testpack.Thrower", "params": {"at": 3}}},'
-                    ' "lines": {"export": ["boom"]}}')
+        model = self.write_model(
+            "thrower.json", '{"morphomap": 1, "packs": ["testpack"], "frames": {"first": 0,'
+            ' "last": 5}, "components": {"boom": {"type": "testpack.Thrower", "params": {"at": 3}}},'
+            ' "lines": {"export": ["boom"]}}')
         run = morphomap.open(model, plugins=[TEST_PACKS], out=self.tmp.name)
         with self.assertRaises(morphomap.RunError) as caught:
             for _ in run.frames():
