@@ -1,5 +1,5 @@
 // `import morphomap`: open a model, step its engine and read its state as NumPy arrays
-// (docs/python.md; docs/design/0021-python-module.md).
+// (docs/python.md; docs/design/0022-python-module.md).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
