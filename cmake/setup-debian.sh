@@ -12,6 +12,7 @@ packages=(
   libcgal-dev                                                # tests and benchmarks only (the oracle)
   libosmesa6-dev libgl-dev libpng-dev libgif-dev             # morphomap render (offscreen OpenGL, PNG, GIF)
   libvalijson-dev                                            # the model file's JSON Schema (header-only)
+  libsqlite3-dev                                             # the library of process lines (one SQLite file)
   nodejs chromium                                            # the studio: its front end's build, the browser tests
   clang                                                      # the snippets' syntax check (clang++ -fsyntax-only, as clangd)
   doxygen                                                    # the SDK's API reference (target api_reference)

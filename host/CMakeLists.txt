@@ -23,9 +23,21 @@ target_link_libraries(morphomap_engine
   PRIVATE nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_engine)
 
-add_executable(morphomap src/main.cpp src/cli_common.cpp src/run_command.cpp src/model_commands.cpp
+# The library of process lines and models (docs/design/0020-library.md): one SQLite file through
+# Debian's libsqlite3. A library of its own, so the tests drive the store without the command.
+find_package(SQLite3 REQUIRED)
+add_library(morphomap_library STATIC
+  src/library/sqlite_db.cpp src/library/entry.cpp src/library/library_store.cpp
+  src/library/line_walk.cpp src/library/entry_extraction.cpp src/library/entry_insertion.cpp
+  src/library/library_bundle.cpp src/library/line_references.cpp src/library/entry_text.cpp)
+target_include_directories(morphomap_library PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(morphomap_library
+  PUBLIC morphomap_engine nlohmann_json::nlohmann_json SQLite::SQLite3)
+morphomap_target_warnings(morphomap_library)
+
+add_executable(morphomap src/main.cpp src/library/library_command.cpp src/cli_common.cpp src/run_command.cpp src/model_commands.cpp
   src/pack_command.cpp src/motion_cli.cpp src/component_reference.cpp)
-target_link_libraries(morphomap PRIVATE morphomap_engine morphomap_studio CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(morphomap PRIVATE morphomap_engine morphomap_library morphomap_studio CLI11::CLI11 nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap)
 # docs/components/reference.md from the shipped packs' specs; the test component_reference checks
 # it is up to date

@@ -413,6 +413,8 @@ void Engine::write_run_report(const std::string& status, const RunError* failure
         report["packs"][name] = s->pack->version();
         break;
       }
+  for (const auto& l : model_.library_lines)  // which version of which entry each line ran
+    report["library"][l.line] = {{"entry", l.entry}, {"version", l.version}, {"hash", l.hash}};
   auto& frames = report["frames"];
   frames = nlohmann::ordered_json::array();
   for (const auto& r : records_) {

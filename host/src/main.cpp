@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_common.hpp"
+#include "library/library_command.hpp"
 #include "model_commands.hpp"
 #include "morphomap/version.hpp"
 #include "motion_cli.hpp"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   subcommands.push_back(add_simulate_command(app));
   subcommands.push_back(add_studio_command(app, plugin_dirs));
   subcommands.push_back(add_sweep_command(app, plugin_dirs));
+  subcommands.push_back(add_library_command(app, plugin_dirs));
 
   CLI11_PARSE(app, argc, argv);
   for (const auto& s : subcommands)

@@ -540,12 +540,54 @@ void Loader::apply_overrides() {
 
 }  // namespace
 
+namespace {
+
+LineResolver& line_resolver() {
+  static LineResolver resolver;
+  return resolver;
+}
+
+bool has_line_references(const json& doc) {
+  const auto lines = doc.find("lines");
+  if (lines == doc.end() || !lines->is_object()) return false;
+  return std::any_of(lines->begin(), lines->end(), [](const json& l) { return l.is_string(); });
+}
+
+/// The document with its "ENTRY@VERSION" lines written out by the installed resolver; throws
+/// ModelError with the resolver's problems (the rest of the model depends on those lines).
+json resolve_line_references(json doc, const std::string& where, const PackRegistry& packs,
+                             std::vector<LibraryLine>& resolved) {
+  if (!has_line_references(doc)) return doc;
+  if (!line_resolver()) {
+    std::vector<Diagnostic> problems;
+    for (const auto& [line, steps] : doc["lines"].items())
+      if (steps.is_string())
+        problems.push_back({pointer_below("/lines", line),
+                            "a line given as \"ENTRY@VERSION\" needs the library of the "
+                            "morphomap command; write the line out as an array of steps"});
+    throw ModelError(where, std::move(problems));
+  }
+  ResolvedLines out = line_resolver()(doc.dump(), packs);
+  if (!out.problems.empty()) throw ModelError(where, std::move(out.problems));
+  resolved = std::move(out.lines);
+  return read_document(out.text, where);
+}
+
+}  // namespace
+
+void set_line_resolver(LineResolver resolver) {
+  line_resolver() = std::move(resolver);
+}
+
 Model load_model_text(const std::string& text, const std::filesystem::path& file,
                       const PackRegistry& packs, const ParamOverrides& overrides,
                       const InputOverrides& inputs) {
   const std::string where = file.empty() ? std::string("(new model)") : file.string();
-  const json doc = read_document(text, where);
-  return Loader(doc, file, where, packs, overrides, inputs).load();
+  std::vector<LibraryLine> library_lines;
+  const json doc = resolve_line_references(read_document(text, where), where, packs, library_lines);
+  Model model = Loader(doc, file, where, packs, overrides, inputs).load();
+  model.library_lines = std::move(library_lines);
+  return model;
 }
 
 Model load_model(const std::filesystem::path& file, const PackRegistry& packs,

@@ -3,7 +3,9 @@
 // lines they run in. Loading checks everything it can before any frame runs and reports every
 // problem at once, each with the JSON pointer where it is.
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -57,6 +59,14 @@ struct Instance {
   std::vector<std::optional<Source>> inputs;
 };
 
+/// A line the model gives as "ENTRY@VERSION" and the library entry it was resolved to; run.json
+/// records them.
+struct LibraryLine {
+  std::string line, entry;
+  std::int64_t version = 0;
+  std::string hash;  // the entry's content hash
+};
+
 struct Model {
   std::filesystem::path file;
   std::vector<std::string> packs;
@@ -69,7 +79,22 @@ struct Model {
   std::map<std::string, std::filesystem::path>
       inputs;                                  // "inputs", resolved against the model's folder
   std::shared_ptr<const MotionSource> motion;  // inputs["motion"], opened (mapped) at load
+  std::vector<LibraryLine> library_lines;      // lines given as "ENTRY@VERSION", resolved
 };
+
+/// A model document (JSON text) whose lines given as "ENTRY@VERSION" are written out from the
+/// library, with what each resolved to, or the problems (at /lines/NAME) that stopped it.
+struct ResolvedLines {
+  std::string text;
+  std::vector<LibraryLine> lines;
+  std::vector<Diagnostic> problems;
+};
+using LineResolver =
+    std::function<ResolvedLines(const std::string& model_text, const PackRegistry& packs)>;
+
+/// Installs what resolves "ENTRY@VERSION" lines (the command's library, library/): the engine
+/// itself does not know where a library is. Without one such a line is a problem of the model.
+void set_line_resolver(LineResolver resolver);
 
 /// Parameter overrides from the command line: "instance.param" -> text of a JSON value.
 using ParamOverrides = std::vector<std::pair<std::string, std::string>>;
