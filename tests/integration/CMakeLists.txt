@@ -123,3 +123,13 @@ target_compile_definitions(cli_tests PRIVATE
   MORPHOMAP_TEST_BAD_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_packs"
   MORPHOMAP_TEST_CORE_SPEC_DIR="${PROJECT_SOURCE_DIR}/component_specs/core"
   MORPHOMAP_TEST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# The library of process lines and models (issue 17): the command end to end, and the store, the
+# bundles and insertion through their API.
+morphomap_add_test(library_tests SOURCES library_cli_test.cpp library_store_test.cpp
+  LINK morphomap_library nlohmann_json::nlohmann_json)
+add_dependencies(library_tests morphomap morphomap_pack_core morphomap_pack_physics)
+target_compile_definitions(library_tests PRIVATE
+  MORPHOMAP_TEST_BINARY="$<TARGET_FILE:morphomap>"
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
