@@ -182,3 +182,28 @@ TEST(LibraryCli, ASaveKilledInItsTransactionLeavesEveryEarlierVersion) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(LibraryCli, TheStarterBundleImportsAndMatchesTheExamplesLines) {
+  const auto dir = scratch("starter");
+  const std::string lib = (dir / "lib.sqlite").string();
+  const fs::path starter = fs::path(MORPHOMAP_TEST_EXAMPLES_DIR) / "library" / "starter.bundle.json";
+  auto r = run_morphomap({"--library", lib, "library", "import", starter.string()}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("imported 4, skipped 0"));
+  // each entry is what its example's line saves to today (make_starter.sh writes it again)
+  const std::string fresh = (dir / "fresh.sqlite").string();
+  for (const auto& e : json::parse(read_text(starter))["entries"]) {
+    const fs::path model = fs::path(MORPHOMAP_TEST_EXAMPLES_DIR).parent_path() /
+                           e["source"]["model"].get<std::string>();
+    r = run_morphomap({"--library", fresh, "library", "save", model.string(), "--line",
+                       e["source"]["line"].get<std::string>(), "--as", "now"},
+                      dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("hash " + e["hash"].get<std::string>()))
+        << e["name"] << " is out of date: run examples/library/make_starter.sh";
+  }
+}
+
+}  // namespace
