@@ -123,6 +123,19 @@ Entry entry_from_json(const json& j, const std::string& pointer,
   return e;
 }
 
+std::string describe_in_port(const json& port) {
+  std::string readers;
+  for (const auto& place : port.at("to"))
+    readers += (readers.empty() ? "" : ", ") +
+               (place.contains("step")
+                    ? "the block condition at steps" + place.at("step").get<std::string>()
+                    : place.at("component").get<std::string>() + "." +
+                          place.at("inlet").get<std::string>());
+  const json& type = port.contains("type") ? port.at("type") : json("?");
+  return port.at("name").get<std::string>() + " (" + type.get<std::string>() + "), read by " +
+         readers;
+}
+
 std::string entry_label(const std::string& name, std::int64_t version) {
   return name + "@" + std::to_string(version);
 }

@@ -36,6 +36,10 @@ nlohmann::json entry_json(const Entry& entry);
 Entry entry_from_json(const nlohmann::json& j, const std::string& pointer,
                       std::vector<std::string>& problems);
 
+/// An "in" port of a line entry and who reads it: "sense.pairs (point_pairs), read by
+/// probe.pairs, the block condition at steps/1/if".
+std::string describe_in_port(const nlohmann::json& port);
+
 /// "name@3"
 std::string entry_label(const std::string& name, std::int64_t version);
 

@@ -64,16 +64,6 @@ void wire_port(json& content, const json& port, const std::string& source,
   }
 }
 
-std::string readers_of(const json& port) {
-  std::string out;
-  for (const auto& place : port["to"])
-    out += (out.empty() ? "" : ", ") +
-           (place.contains("step")
-                ? "the block condition at steps" + place["step"].get<std::string>()
-                : place["component"].get<std::string>() + "." + place["inlet"].get<std::string>());
-  return out;
-}
-
 /// Wires every "in" port: as asked, else to the outlet of the same name when the model has its
 /// instance; the others are reported and keep the name they had.
 void wire_ports(json& content, const ordered_json& model, const Entry& entry,
@@ -84,8 +74,7 @@ void wire_ports(json& content, const ordered_json& model, const Entry& entry,
     const auto asked = request.wires.find(name);
     std::string source = asked != request.wires.end() ? asked->second : name;
     if (asked == request.wires.end() && !model["components"].contains(instance_of(name))) {
-      report.left.push_back(name + " (" + port.value("type", "?") + "), read by " +
-                            readers_of(port));
+      report.left.push_back(describe_in_port(port));
       continue;
     }
     wire_port(content, port, source, names);

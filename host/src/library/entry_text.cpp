@@ -15,14 +15,7 @@ std::string first_line(const std::string& text, std::size_t width) {
 
 void print_ports(const json& ports, std::ostream& out) {
   for (const auto& p : ports.value("in", json::array())) {
-    out << "  in   " << p["name"].get<std::string>() << " (" << p.value("type", "?") << ") -> ";
-    std::string to;
-    for (const auto& place : p["to"])
-      to += (to.empty() ? "" : ", ") +
-            (place.contains("step")
-                 ? "steps" + place["step"].get<std::string>()
-                 : place["component"].get<std::string>() + "." + place["inlet"].get<std::string>());
-    out << to << "\n";
+    out << "  in   " << describe_in_port(p) << "\n";
   }
   for (const auto& p : ports.value("out", json::array()))
     out << "  out  " << p["name"].get<std::string>() << " (" << p.value("type", "?")

@@ -288,8 +288,12 @@ Subcommand add_library_command(CLI::App& app, const std::vector<fs::path>& plugi
   add_actions(*lib, a, plugin_dirs, *actions);
   return {lib, [actions] {
             return with_exit_codes([&] {
-              for (const auto& [cmd, action] : *actions)
-                if (*cmd) return action();
+              try {
+                for (const auto& [cmd, action] : *actions)
+                  if (*cmd) return action();
+              } catch (const CLI::ValidationError& e) {  // a malformed ENTRY@VERSION, --wire
+                std::cerr << "morphomap library: " << e.what() << "\n";
+              }
               return int{kUsage};
             });
           }};
