@@ -207,3 +207,40 @@ TEST(LibraryCli, TheStarterBundleImportsAndMatchesTheExamplesLines) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(LibraryCli, ListSearchesTypesAndDiffSaysWhatChangedWhere) {
+  const auto dir = scratch("list_diff");
+  const std::string lib = (dir / "lib.sqlite").string();
+  json model = json::parse(read_text(kFabric / "model.json"));
+  fs::copy_file(kFabric / "scene.json", dir / "scene.json");
+  model["components"]["sense"]["params"]["threshold"] = 1.5;
+  write_text(dir / "softer.json", model.dump(2));
+  for (const fs::path& m : {kFabric / "model.json", dir / "softer.json"})
+    ASSERT_EQ(run_morphomap({"--library", lib, "library", "save", m.string(), "--line",
+                             "modification", "--as", "tear", "--doc", "cloth"},
+                            dir)
+                  .exit_code,
+              0);
+  ASSERT_EQ(run_morphomap({"--library", lib, "library", "save", (kFabric / "model.json").string(),
+                           "--line", "animation", "--as", "follow"},
+                          dir)
+                .exit_code,
+            0);
+  auto r = run_morphomap({"--library", lib, "library", "list", "unsew"}, dir);
+  EXPECT_THAT(r.out, HasSubstr("tear@2  line  (2 versions)  cloth"));
+  EXPECT_THAT(r.out, Not(HasSubstr("follow")));
+  r = run_morphomap({"--library", lib, "library", "diff", "tear@1", "tear@2"}, dir);
+  EXPECT_THAT(r.out, HasSubstr("~ /content/components/sense/params/threshold: 1.25 -> 1.5"));
+  EXPECT_THAT(r.out, HasSubstr("~ /hash: "));
+  EXPECT_THAT(r.out, HasSubstr("~ /source/model: "));
+  r = run_morphomap({"--library", lib, "library", "show", "tear@3"}, dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_THAT(r.err, HasSubstr("no entry tear@3 (its versions: 1, 2)"));
+  r = run_morphomap({"--library", lib, "library", "show", "tear@x"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("expected ENTRY or ENTRY@VERSION"));
+}
+
+}  // namespace
