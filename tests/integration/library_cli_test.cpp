@@ -188,7 +188,8 @@ namespace {
 TEST(LibraryCli, TheStarterBundleImportsAndMatchesTheExamplesLines) {
   const auto dir = scratch("starter");
   const std::string lib = (dir / "lib.sqlite").string();
-  const fs::path starter = fs::path(MORPHOMAP_TEST_EXAMPLES_DIR) / "library" / "starter.bundle.json";
+  const fs::path starter =
+      fs::path(MORPHOMAP_TEST_EXAMPLES_DIR) / "library" / "starter.bundle.json";
   auto r = run_morphomap({"--library", lib, "library", "import", starter.string()}, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("imported 4, skipped 0"));
