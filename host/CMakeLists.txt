@@ -23,7 +23,7 @@ target_link_libraries(morphomap_engine
   PRIVATE nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap_engine)
 
-# The library of process lines and models (docs/design/0020-library.md): one SQLite file through
+# The library of process lines and models (docs/design/0021-library.md): one SQLite file through
 # Debian's libsqlite3. A library of its own, so the tests drive the store without the command.
 find_package(SQLite3 REQUIRED)
 add_library(morphomap_library STATIC
