@@ -3,7 +3,7 @@
 // the studio and command-line calls share one file; every save and every import is one
 // transaction, so a killed process leaves every earlier version whole; a schema version with
 // migrations; a file that is not a MorphoMap library is refused with a message that says what it
-// is (docs/design/0021-library.md).
+// is (docs/design/0023-library.md).
 
 #include <cstdint>
 #include <filesystem>
