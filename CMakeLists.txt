@@ -24,6 +24,7 @@ include(GNUInstallDirs)
 include(MorphoMapCcache)
 include(MorphoMapWarnings)
 include(MorphoMapSanitizers)
+include(MorphoMapFuzz)
 
 # The build tree mirrors the install tree, so the host finds its packs the same way in both:
 # <prefix>/bin/morphomap and <prefix>/lib/morphomap/packs/*.so
@@ -57,6 +58,9 @@ if(MORPHOMAP_BUILD_TESTS)
   if(MORPHOMAP_BUILD_EXAMPLES)
     add_subdirectory(examples)
   endif()
+endif()
+if(MORPHOMAP_FUZZ AND NOT MORPHOMAP_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)  # the fuzz targets alone (their tree builds no other test)
 endif()
 
 # --- install + package config for out-of-tree packs ----------------------------

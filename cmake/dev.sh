@@ -2,11 +2,14 @@
 # The README's two commands:
 #   bash cmake/dev.sh example   set up, build (Release) and run the main example
 #   bash cmake/dev.sh test      set up, build and run the whole test suite (ctest)
-# and one for maintainers:
+# and two for maintainers:
 #   bash cmake/dev.sh gallery   run every example of cmake/gallery.list, rewrite docs/gallery/*.png
+#   bash cmake/dev.sh fuzz [SECONDS]  build the fuzz targets (clang, build-fuzz/) and run each for
+#                               SECONDS (default 300); findings in build-fuzz/findings/<target>/
 # Environment: MORPHOMAP_WERROR=ON (warnings are errors), MORPHOMAP_ALSO_SANITIZE=ON
-# (a second build under AddressSanitizer + UndefinedBehaviorSanitizer, tests run again),
-# MORPHOMAP_JOBS (parallel jobs, default: all cores).
+# (a second build under AddressSanitizer + UndefinedBehaviorSanitizer, tests run again, then every
+# fuzz target for MORPHOMAP_FUZZ_SECONDS, default 20), MORPHOMAP_JOBS (parallel jobs, default: all
+# cores).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
@@ -18,6 +21,43 @@ configure() { # build-dir, extra cmake args...
   local dir=$1; shift
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DMORPHOMAP_WERROR="$werror" "$@" >"$dir.configure.log" 2>&1 ||
     { cat "$dir.configure.log" >&2; echo "MorphoMap: CMake configuration failed (log: $dir.configure.log)" >&2; exit 1; }
+}
+
+fuzz_targets=(pc2 mdd csv mesh_obj mesh_off mesh_ply mesh_stl spec_xml spec_json gmap model checkpoint studio)
+
+# The libFuzzer targets of tests/fuzz (docs/design/0020-fuzzing.md) in build-fuzz/, with clang.
+fuzz_build() {
+  CC=clang-14 CXX=clang++-14 configure build-fuzz -DCMAKE_BUILD_TYPE=Fuzz -DMORPHOMAP_FUZZ=ON \
+    -DMORPHOMAP_BUILD_TESTS=OFF -DMORPHOMAP_BUILD_BENCHMARKS=OFF -DMORPHOMAP_WERROR=OFF
+  cmake --build build-fuzz -j "$jobs" --target morphomap_fuzzers
+}
+
+# Each target for $1 seconds from the kept corpus (new inputs go to build-fuzz/corpus/<target>);
+# a crash, leak, timeout or broken contract leaves its input in build-fuzz/findings/<target>/.
+fuzz_run() {
+  local seconds=$1 failed=() t
+  for t in "${fuzz_targets[@]}"; do
+    local work="build-fuzz/corpus/$t" findings="build-fuzz/findings/$t" dict=()
+    mkdir -p "$work" "$findings"
+    [[ -f "tests/fuzz/dictionaries/$t.dict" ]] && dict=(-dict="tests/fuzz/dictionaries/$t.dict")
+    echo "MorphoMap: fuzzing $t for ${seconds}s"
+    if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
+        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0" \
+        "build-fuzz/fuzz/fuzz_$t" "$work" "tests/fuzz/corpus/$t" "${dict[@]}" \
+        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+        -artifact_prefix="$findings/" -print_final_stats=1 >"build-fuzz/fuzz-$t.log" 2>&1; then
+      tail -n 40 "build-fuzz/fuzz-$t.log" >&2
+      failed+=("$t")
+    fi
+    grep -E '^(stat::number_of_executed_units|stat::new_units_added)' "build-fuzz/fuzz-$t.log" |
+      tr '\n' ' ' && echo
+  done
+  if [[ ${#failed[@]} -ne 0 ]]; then
+    echo "MorphoMap: fuzzing found problems in: ${failed[*]} (inputs in build-fuzz/findings/;" \
+         "reproduce with build-fuzz/fuzz/fuzz_<target> FILE)" >&2
+    return 1
+  fi
 }
 
 case "${1:-}" in
@@ -44,7 +84,15 @@ case "${1:-}" in
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0" \
         ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE no-sanitize
+      echo "MorphoMap: every fuzz target for ${MORPHOMAP_FUZZ_SECONDS:-20} s"
+      fuzz_build
+      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}"
     fi
+    ;;
+  fuzz)
+    bash cmake/setup-debian.sh
+    fuzz_build
+    fuzz_run "${2:-300}"
     ;;
   gallery)
     bash cmake/setup-debian.sh
@@ -71,7 +119,7 @@ case "${1:-}" in
     echo "MorphoMap: docs/gallery/plate_cracks_sweep.png"
     ;;
   *)
-    echo "usage: bash cmake/dev.sh example|test|gallery" >&2
+    echo "usage: bash cmake/dev.sh example|test|gallery|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

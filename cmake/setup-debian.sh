@@ -20,6 +20,7 @@ packages=(
   python3-dev pybind11-dev python3-numpy                     # import morphomap (host/python, docs/python.md)
   python3-matplotlib                                         # examples/python: the threshold sweep's plot
   blender                                                    # the module inside Blender (test python_in_blender)
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev               # the fuzz targets (tests/fuzz, build-fuzz/)
 )
 # npm: Debian's package, unless the nodejs installed already brings its own (NodeSource's nodejs
 # provides npm and conflicts with Debian's npm package, so asking for both would fail).

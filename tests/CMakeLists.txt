@@ -18,6 +18,7 @@ if(MORPHOMAP_BUILD_BENCHMARKS)
 endif()
 add_subdirectory(integration)
 add_subdirectory(sweep)     # morphomap sweep, here and through a real Slurm
+add_subdirectory(fuzz)      # the fuzz targets' corpus and regression inputs (and the fuzzers themselves)
 add_subdirectory(browser)   # the studio in headless Chromium (label browser)
 if(TARGET morphomap_python)
   add_subdirectory(python)  # import morphomap (label python)
