@@ -137,6 +137,10 @@ class CsvReader {
     std::uint32_t v = 0;
     const auto [ptr, ec] = std::from_chars(line.data() + pos, line.data() + line.size(), v);
     if (ec != std::errc{}) fail(at + pos, std::string("expected ") + what);
+    // The counts are the largest index + 1, and a count is 32 bits: the top index has no count.
+    if (v == std::numeric_limits<std::uint32_t>::max())
+      fail(at + pos, std::string(what) + " of " + std::to_string(v) +
+                         " is too large; expected at most " + std::to_string(v - 1));
     pos = static_cast<std::size_t>(ptr - line.data());
     comma(line, pos, at);
     return v;
