@@ -260,6 +260,7 @@ std::vector<std::uint32_t> read_free_darts(Reader& r, std::span<const Dart> alph
 /// recycled ids.
 void read_cell_ids(Reader& r, detail::CellLevel& l, const std::string& where,
                    std::span<const Dart> alpha0, std::uint64_t capacity) {
+  const std::uint64_t capacity_at = r.offset();
   l.id_capacity = r.u32("the id capacity of the " + where);
   const std::uint64_t free_at = r.offset();
   const std::uint64_t free_count = r.u64("the free id count of the " + where);
@@ -267,6 +268,14 @@ void read_cell_ids(Reader& r, detail::CellLevel& l, const std::string& where,
     r.fail(std::to_string(free_count) + " free ids for the " + where +
                ": expected at most the id capacity " + std::to_string(l.id_capacity),
            free_at);
+  // Every id is a cell's (of a dart or more) or free, so a valid map's id capacity is at most the
+  // darts plus the free ids, both backed by bytes of the file: checked before anything the size
+  // of the id capacity is allocated (4 bytes of file could otherwise claim 2^32 ids).
+  if (l.id_capacity > capacity + free_count)
+    r.fail("id capacity " + std::to_string(l.id_capacity) + " of the " + where +
+               ": expected at most the " + std::to_string(capacity) + " dart slots plus the " +
+               std::to_string(free_count) + " free ids (every id belongs to a cell or is free)",
+           capacity_at);
   const std::uint64_t ids_at = r.offset();
   l.cell_of = r.u32s(capacity, "the " + where + " ids of " + std::to_string(capacity) + " darts");
   for (std::size_t d = 0; d < l.cell_of.size(); ++d) {
