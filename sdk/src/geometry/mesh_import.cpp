@@ -4,6 +4,7 @@
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 
 #include "face_darts.hpp"
+#include "mesh_header_counts.hpp"
 #include "openmesh_io.hpp"
 
 namespace morphomap {
@@ -130,6 +131,7 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
   if (!geometry_detail::openmesh_reads(file))
     throw MeshImportError(name + ": OpenMesh has no reader for the extension '" + ext +
                           "' (use .obj, .off, .ply or .stl)");
+  geometry_detail::check_header_counts(file);
   PolygonSoup soup;
   soup.source = name;
   SoupImporter importer(soup);

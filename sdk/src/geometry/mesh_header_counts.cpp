@@ -1,0 +1,104 @@
+#include "mesh_header_counts.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "morphomap/geometry/polygon_soup.hpp"
+
+namespace morphomap::geometry_detail {
+
+namespace {
+
+// A header is short; a PLY's comments are not worth reading past this.
+constexpr std::size_t kHeaderBytes = 1 << 16;
+
+struct Claim {
+  std::string element;
+  unsigned long long count = 0;
+};
+
+bool all_digits(const std::string& s) {
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+/// A count in decimal; one of more than 18 digits saturates (no file is that large).
+unsigned long long count_of(const std::string& digits) {
+  return digits.size() > 18 ? 1ull << 62 : std::stoull(digits);
+}
+
+std::string lower_extension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+std::string head_of(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(kHeaderBytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head;
+}
+
+/// ASCII OFF: the keyword ([ST][C][N][4][n]OFF), n's dimension, then the vertex and face counts,
+/// comment lines (#) skipped. Binary OFF holds its counts in binary: nothing read here.
+std::vector<Claim> off_claims(const std::string& head) {
+  std::istringstream in(head);
+  std::string keyword;
+  if (!(in >> keyword) || keyword.find("OFF") == std::string::npos ||
+      head.find("BINARY") != std::string::npos)
+    return {};
+  std::vector<unsigned long long> numbers;
+  const std::size_t wanted = keyword.find('n') != std::string::npos ? 3 : 2;
+  for (std::string token; numbers.size() < wanted && in >> token;) {
+    if (token[0] == '#') {
+      std::getline(in, token);
+      continue;
+    }
+    if (!all_digits(token)) return {};
+    numbers.push_back(count_of(token));
+  }
+  if (numbers.size() < wanted) return {};
+  return {{"vertices", numbers[wanted - 2]}, {"faces", numbers[wanted - 1]}};
+}
+
+/// PLY: every `element NAME COUNT` line of the header.
+std::vector<Claim> ply_claims(const std::string& head) {
+  std::istringstream in(head);
+  std::vector<Claim> claims;
+  for (std::string line; std::getline(in, line) && line.rfind("end_header", 0) != 0;) {
+    std::istringstream words(line);
+    std::string word, name, count;
+    if (!(words >> word >> name >> count) || word != "element") continue;
+    if (all_digits(count)) claims.push_back({name, count_of(count)});
+  }
+  return claims;
+}
+
+}  // namespace
+
+void check_header_counts(const std::filesystem::path& file) {
+  const std::string ext = lower_extension(file);
+  if (ext != ".off" && ext != ".ply") return;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) return;  // OpenMesh says why it cannot read it
+  const std::string head = head_of(file);
+  const auto claims = ext == ".off" ? off_claims(head) : ply_claims(head);
+  unsigned long long total = 0;  // of counts each at most 2^62: no overflow
+  for (const auto& c : claims) {
+    total += c.count;
+    if (total > size)
+      throw MeshImportError(file.string() + ": the header claims " + std::to_string(c.count) + " " +
+                            c.element + ", more elements than the file's " + std::to_string(size) +
+                            " bytes can hold (one byte each at least): a broken or hostile header");
+  }
+}
+
+}  // namespace morphomap::geometry_detail
