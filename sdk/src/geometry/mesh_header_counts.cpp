@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "morphomap/geometry/polygon_soup.hpp"
+#include "ply_lists.hpp"
 
 namespace morphomap::geometry_detail {
 
@@ -81,14 +83,18 @@ std::vector<Claim> ply_claims(const std::string& head) {
   return claims;
 }
 
+std::uint64_t file_size_or_zero(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  return ec ? 0 : size;
+}
+
 }  // namespace
 
 void check_header_counts(const std::filesystem::path& file) {
   const std::string ext = lower_extension(file);
   if (ext != ".off" && ext != ".ply") return;
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(file, ec);
-  if (ec) return;  // OpenMesh says why it cannot read it
+  const auto size = file_size_or_zero(file);  // 0 when unreadable: OpenMesh says why
   const std::string head = head_of(file);
   const auto claims = ext == ".off" ? off_claims(head) : ply_claims(head);
   unsigned long long total = 0;  // of counts each at most 2^62: no overflow
@@ -99,6 +105,7 @@ void check_header_counts(const std::filesystem::path& file) {
                             c.element + ", more elements than the file's " + std::to_string(size) +
                             " bytes can hold (one byte each at least): a broken or hostile header");
   }
+  if (ext == ".ply") check_ply_lists(file);
 }
 
 }  // namespace morphomap::geometry_detail

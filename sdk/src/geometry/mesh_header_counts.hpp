@@ -10,8 +10,8 @@
 namespace morphomap::geometry_detail {
 
 /// Throws MeshImportError naming the file, the element and its claimed count when an OFF or PLY
-/// header claims more elements than the file has bytes; other formats, and headers it cannot
-/// read (left to OpenMesh to refuse), pass.
+/// header claims more elements than the file has bytes, then checks a PLY's lists
+/// (check_ply_lists); other formats, and headers it cannot read (left to OpenMesh to refuse), pass.
 void check_header_counts(const std::filesystem::path& file);
 
 }  // namespace morphomap::geometry_detail
