@@ -100,6 +100,15 @@ class StateReader {
           value.push_back(std::move(element));
         }
       }
+    } else if constexpr (std::is_same_v<T, bool>) {
+      // A bool is one byte, 0 or 1: any other byte copied into a bool is undefined behaviour.
+      const std::uint8_t byte = read<std::uint8_t>();
+      if (byte > 1)
+        throw SerializationError(source_ + ": byte " + std::to_string(offset_ - 1) + " is " +
+                                     std::to_string(byte) +
+                                     ", expected a bool (0 or 1): a corrupt or foreign file",
+                                 offset_ - 1);
+      value = byte == 1;
     } else {
       static_assert(std::is_trivially_copyable_v<T>, "StateReader::read: see StateWriter::write");
       std::memcpy(&value, take(sizeof(T)), sizeof(T));
