@@ -3,6 +3,7 @@
 #include "model_migration.hpp"
 #include "model_schema.hpp"
 #include "morphomap/host/model_graph.hpp"
+#include "morphomap/io/json_depth.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -159,6 +160,10 @@ namespace {
 /// The model text parsed, migrated to the current schema version; throws ModelError when it is
 /// not a JSON object or cannot be migrated (nothing else can be checked then).
 json read_document(const std::string& text, const std::string& where) {
+  if (const auto at = json_too_deep_at(text); at != std::string::npos)
+    throw ModelError(where,
+                     {{"", "byte " + std::to_string(at) + ": nested deeper than " +
+                               std::to_string(kMaxJsonDepth) + " levels, more than any model"}});
   json doc;
   try {
     doc = json::parse(text);

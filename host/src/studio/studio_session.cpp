@@ -1,5 +1,6 @@
 #include "studio/studio_session.hpp"
 
+#include "morphomap/io/json_depth.hpp"
 #include "morphomap/version.hpp"
 #include "spec_json.hpp"
 #include "studio/model_structure.hpp"
@@ -80,6 +81,12 @@ void StudioSession::detach(StudioOutput& out) {
 }
 
 void StudioSession::handle(StudioOutput& from, std::string_view text) {
+  if (const auto at = json_too_deep_at(text); at != std::string_view::npos) {
+    error(from, nullptr,
+          "the message nests deeper than " + std::to_string(kMaxJsonDepth) + " levels (byte " +
+              std::to_string(at) + "): no message of the protocol does");
+    return;
+  }
   json m;
   try {
     m = json::parse(text);

@@ -9,6 +9,7 @@
 #include <pugixml.hpp>
 
 #include "morphomap/component/ports.hpp"
+#include "morphomap/io/json_depth.hpp"
 
 namespace morphomap::codegen {
 
@@ -325,6 +326,9 @@ struct JsonReader {
 };
 
 json parse_spec_json(const std::string& text, const std::string& file) {
+  if (const auto at = json_too_deep_at(text); at != std::string::npos)
+    throw SpecError(file, "byte " + std::to_string(at),
+                    "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels, more than any spec");
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {

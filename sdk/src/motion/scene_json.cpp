@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "morphomap/io/json_depth.hpp"
 #include "morphomap/motion/scene_builders.hpp"
 
 namespace morphomap {
@@ -438,6 +439,10 @@ class SceneReader {
 }  // namespace
 
 MassInteractionScene parse_scene(std::string_view text, const std::string& source) {
+  if (const auto at = json_too_deep_at(text); at != std::string_view::npos)
+    throw SceneError(source + ": byte " + std::to_string(at) + ": nested deeper than " +
+                         std::to_string(kMaxJsonDepth) + " levels, more than any scene",
+                     "");
   json doc;
   try {
     doc = json::parse(text);
