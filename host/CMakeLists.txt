@@ -109,18 +109,24 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${morphomap_prot
 file(READ "${morphomap_protocol_schema}" MORPHOMAP_PROTOCOL_SCHEMA_TEXT)
 configure_file(src/studio/protocol_schema_text.cpp.in
   "${CMAKE_CURRENT_BINARY_DIR}/protocol_schema_text.cpp" @ONLY)
-add_library(morphomap_studio STATIC
+# The session (the protocol, apart from any socket; what the fuzz target drives) and the server
+# around it (Boost.Beast, the command), two libraries: the fuzz build needs only the first.
+add_library(morphomap_studio_session STATIC
   src/studio/studio_protocol.cpp src/studio/outlet_summary.cpp src/studio/frame_geometry.cpp
   src/studio/model_structure.cpp src/studio/studio_files.cpp src/studio/studio_session.cpp
   src/studio/studio_session_commands.cpp src/studio/studio_session_run.cpp
   src/studio/studio_session_components.cpp src/studio/component_workshop.cpp src/scaffold.cpp
-  src/studio/studio_http.cpp src/studio/studio_server.cpp src/studio/studio_command.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/protocol_schema_text.cpp")
-target_include_directories(morphomap_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_include_directories(morphomap_studio SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")
-target_link_libraries(morphomap_studio
-  PUBLIC morphomap_engine nlohmann_json::nlohmann_json Boost::headers Threads::Threads CLI11::CLI11
+target_include_directories(morphomap_studio_session PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_include_directories(morphomap_studio_session SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")
+target_link_libraries(morphomap_studio_session
+  PUBLIC morphomap_engine nlohmann_json::nlohmann_json Boost::headers Threads::Threads
   morphomap_codegen_lib)
+morphomap_target_warnings(morphomap_studio_session)
+add_library(morphomap_studio STATIC
+  src/studio/studio_http.cpp src/studio/studio_server.cpp src/studio/studio_command.cpp)
+target_link_libraries(morphomap_studio
+  PUBLIC morphomap_studio_session CLI11::CLI11)
 morphomap_target_warnings(morphomap_studio)
 # Asio's scheduler, inlined into our code, trips GCC 12's -Wnull-dereference (a false positive in
 # Boost 1.74's headers: the thread_info pointer is checked by the caller).

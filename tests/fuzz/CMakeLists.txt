@@ -21,7 +21,7 @@ set(fuzz_source_studio targets/studio_target.cpp)
 
 add_library(morphomap_fuzz_support STATIC fuzz_target.cpp host_fixture.cpp)
 target_include_directories(morphomap_fuzz_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(morphomap_fuzz_support PUBLIC morphomap_studio morphomap_codegen_lib)
+target_link_libraries(morphomap_fuzz_support PUBLIC morphomap_studio_session morphomap_codegen_lib)
 target_compile_definitions(morphomap_fuzz_support PRIVATE
   MORPHOMAP_FUZZ_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_FUZZ_SMALL_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/small_model.json"
