@@ -4,8 +4,8 @@
 
 namespace morphomap::fuzz {
 
-const host::PackRegistry& core_packs() {
-  static const host::PackRegistry packs = [] {
+host::PackRegistry& core_packs() {
+  static host::PackRegistry packs = [] {
     host::PackRegistry r;
     r.add_directory(MORPHOMAP_FUZZ_PACK_DIR);
     for (const char* pack : {"core", "physics"})

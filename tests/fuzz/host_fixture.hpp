@@ -10,7 +10,9 @@
 namespace morphomap::fuzz {
 
 /// The built-in flow pack and the build's core and physics packs; throws when one is missing.
-const host::PackRegistry& core_packs();
+/// Not const: a studio session takes it so (its component editor, off in the fuzz target, adds
+/// packs).
+host::PackRegistry& core_packs();
 
 /// tests/fuzz/small_model.json: a 4 x 3 quad grid torn and waved over four frames.
 std::filesystem::path small_model_file();
