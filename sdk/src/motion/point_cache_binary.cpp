@@ -184,6 +184,7 @@ void check_finite(const float* values, const CacheLayout& layout, std::uint32_t 
 void decode_frame(std::span<const std::byte> bytes, const CacheLayout& layout, std::uint32_t f,
                   float* out, const std::string& source) {
   const std::size_t n = std::size_t{layout.info.points} * 3;
+  if (n == 0) return;
   const std::byte* src = bytes.data() + layout.data_offset + std::uint64_t{f} * n * 4;
   std::memcpy(out, src, n * 4);
   const bool swap = layout.big_endian == (std::endian::native == std::endian::little);
@@ -209,6 +210,9 @@ namespace {
 AnimationFunctionsSet read_layout(std::span<const std::byte> bytes,
                                   const detail::CacheLayout& layout, const std::string& source) {
   AnimationFunctionsSet afs(layout.info);
+  // A cache of no points has nothing to decode (and its frames no buffer: memcpy to null is
+  // undefined even for 0 bytes), however many frames its 32 bytes claim.
+  if (layout.info.points == 0) return afs;
   for (std::uint32_t f = 0; f < layout.info.frames; ++f)
     detail::decode_frame(bytes, layout, f, afs.mutable_frame(f).data(), source);
   return afs;
