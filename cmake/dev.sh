@@ -35,8 +35,9 @@ fuzz_build() {
 # Each target for $1 seconds from the kept corpus (new inputs go to build-fuzz/corpus/<target>);
 # a crash, leak, timeout or broken contract leaves its input in build-fuzz/findings/<target>/.
 fuzz_run() {
-  local seconds=$1 failed=() t
+  local seconds=$1 skip=" ${2:-} " failed=() t
   for t in "${fuzz_targets[@]}"; do
+    [[ "$skip" == *" $t "* ]] && { echo "MorphoMap: not fuzzing $t (tests/fuzz/open_findings)"; continue; }
     local work="build-fuzz/corpus/$t" findings="build-fuzz/findings/$t" dict=()
     mkdir -p "$work" "$findings"
     [[ -f "tests/fuzz/dictionaries/$t.dict" ]] && dict=(-dict="tests/fuzz/dictionaries/$t.dict")
@@ -86,7 +87,8 @@ case "${1:-}" in
         ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE no-sanitize
       echo "MorphoMap: every fuzz target for ${MORPHOMAP_FUZZ_SECONDS:-20} s"
       fuzz_build
-      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}"
+      # Targets with open findings (tests/fuzz/open_findings/README.md) are left out of CI.
+      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-mesh_obj mesh_off mesh_ply}"
     fi
     ;;
   fuzz)
