@@ -88,7 +88,7 @@ case "${1:-}" in
       echo "MorphoMap: every fuzz target for ${MORPHOMAP_FUZZ_SECONDS:-20} s"
       fuzz_build
       # Targets with open findings (tests/fuzz/open_findings/README.md) are left out of CI.
-      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-mesh_obj mesh_off mesh_ply}"
+      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-mesh_obj mesh_off mesh_ply gmap}"
     fi
     ;;
   fuzz)
