@@ -269,12 +269,20 @@ void StudioSession::check_outlet(const std::string& outlet) const {
 
 // --- messages
 
+namespace {
+/// A message as text. An error message may quote what a page sent (a parser's message shows the
+/// bytes it stopped at): bytes that are not UTF-8 become U+FFFD instead of throwing from dump().
+std::string message_text(const json& m) {
+  return m.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+}  // namespace
+
 void StudioSession::send(StudioOutput& to, const json& m) {
-  to.text(m.dump());
+  to.text(message_text(m));
 }
 
 void StudioSession::broadcast(const json& m) {
-  const std::string text = m.dump();
+  const std::string text = message_text(m);
   for (auto& [out, peer] : peers_) out->text(text);
 }
 
