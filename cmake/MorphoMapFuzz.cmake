@@ -1,4 +1,4 @@
-# MORPHOMAP_FUZZ=ON: the libFuzzer targets of tests/fuzz (docs/design/0021-fuzzing.md). Clang only
+# MORPHOMAP_FUZZ=ON: the libFuzzer targets of tests/fuzz (docs/design/0024-fuzzing.md). Clang only
 # (libFuzzer is clang's); every target of the build, packs included, gets the fuzzer's coverage
 # instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer, so the core pack a target
 # loads shares their runtimes. Configured in a tree of its own (build-fuzz/, by cmake/dev.sh):

@@ -25,7 +25,7 @@ configure() { # build-dir, extra cmake args...
 
 fuzz_targets=(pc2 mdd csv mesh_obj mesh_off mesh_ply mesh_stl spec_xml spec_json gmap model checkpoint studio)
 
-# The libFuzzer targets of tests/fuzz (docs/design/0021-fuzzing.md) in build-fuzz/, with clang.
+# The libFuzzer targets of tests/fuzz (docs/design/0024-fuzzing.md) in build-fuzz/, with clang.
 fuzz_build() {
   CC=clang-14 CXX=clang++-14 configure build-fuzz -DCMAKE_BUILD_TYPE=Fuzz -DMORPHOMAP_FUZZ=ON \
     -DMORPHOMAP_BUILD_TESTS=OFF -DMORPHOMAP_BUILD_BENCHMARKS=OFF -DMORPHOMAP_WERROR=OFF

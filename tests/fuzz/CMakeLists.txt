@@ -1,4 +1,4 @@
-# tests/fuzz (docs/design/0021-fuzzing.md): one libFuzzer target per reader, built with clang under
+# tests/fuzz (docs/design/0024-fuzzing.md): one libFuzzer target per reader, built with clang under
 # AddressSanitizer + UndefinedBehaviorSanitizer when MORPHOMAP_FUZZ is ON (its own build tree,
 # build-fuzz/: bash cmake/dev.sh fuzz), and in the ordinary build a test that feeds the kept corpus
 # and every regression input to the same target functions.

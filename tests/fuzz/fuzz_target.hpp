@@ -1,5 +1,5 @@
 #pragma once
-// The contract every fuzz target checks (docs/design/0021-fuzzing.md): an entry point given any
+// The contract every fuzz target checks (docs/design/0024-fuzzing.md): an entry point given any
 // bytes either returns a value that passes its own validation (Verdict::accepted) or throws its
 // documented error type with a message (Verdict::refused). Anything else is a finding: a crash,
 // a sanitizer report, a hang, a leak, another exception type, or a value that fails validation
