@@ -19,8 +19,9 @@ void AddPrimitive::execute(const Params& param, const Inlets& /*in*/, Outlets& /
   }
   if (current->dimension() != shape.dimension())
     throw ComponentError("the map is a " + std::to_string(current->dimension()) + "-map but this " +
-                         param.shape + " is a " + std::to_string(shape.dimension()) +
-                         "-map: set volume to " + (current->dimension() == 3 ? "true" : "false"));
+                         primitive_shape_name(param.shape) + " is a " +
+                         std::to_string(shape.dimension()) + "-map: set volume to " +
+                         (current->dimension() == 3 ? "true" : "false"));
   append_map(*current, shape);
 }
 

@@ -239,7 +239,9 @@ TEST(Primitive, RefusesAnUnknownShapeAndImpossibleRadii) {
     build_map("prim_bad", R"({ "type": "core.Primitive", "params": { "shape": "sphere" } })");
     FAIL();
   } catch (const std::exception& e) {
-    EXPECT_THAT(e.what(), HasSubstr("expected box, bar, torus or cone"));
+    // shape is an enum parameter: refused when the model loads, at its pointer
+    EXPECT_THAT(e.what(), HasSubstr("params/shape"));
+    EXPECT_THAT(e.what(), HasSubstr("'sphere' is not one of box, bar, torus, cone"));
   }
   try {
     build_map("prim_radii", R"({ "type": "core.Primitive",

@@ -15,10 +15,27 @@
 
 namespace morphomap {
 
+/// The name of a primitive's shape: `Shape` is a component's generated enum of the parameter
+/// `shape` (values box, bar, torus, cone; each component has its own).
+template <class Shape>
+std::string primitive_shape_name(Shape shape) {
+  switch (shape) {
+    case Shape::box:
+      return "box";
+    case Shape::bar:
+      return "bar";
+    case Shape::torus:
+      return "torus";
+    case Shape::cone:
+      return "cone";
+  }
+  return "?";
+}
+
 /// The primitive `param` names: a 3-map of the solid when param.volume, else a 2-map of its
 /// surface. `Params` is a generated component's parameter struct with the fields above (a template
-/// because each component has its own struct). Throws ComponentError on an unknown shape or
-/// options the builders refuse.
+/// because each component has its own struct; `shape` its enum box, bar, torus, cone). Throws
+/// ComponentError on options the builders refuse.
 template <class Params>
 GMap make_primitive_shape(const Params& param) {
   // 0 for a count means the builder's own default
@@ -26,9 +43,10 @@ GMap make_primitive_shape(const Params& param) {
     return value > 0 ? static_cast<unsigned>(value) : shape_default;
   };
   const bool volume = param.volume;
-  const std::string& shape = param.shape;
+  using Shape = decltype(param.shape);
+  const Shape shape = param.shape;
   try {
-    if (shape == "box") {
+    if (shape == Shape::box) {
       BoxOptions box;
       box.width = static_cast<unsigned>(param.cells_x);
       box.height = static_cast<unsigned>(param.cells_y);
@@ -37,7 +55,7 @@ GMap make_primitive_shape(const Params& param) {
       box.origin = param.origin;
       return volume ? make_box_volume(box) : make_box_surface(box);
     }
-    if (shape == "bar") {
+    if (shape == Shape::bar) {
       BarOptions bar;
       bar.length = static_cast<float>(param.length);
       bar.thickness = static_cast<float>(param.thickness);
@@ -46,7 +64,7 @@ GMap make_primitive_shape(const Params& param) {
       bar.origin = param.origin;
       return volume ? make_bar_volume(bar) : make_bar_surface(bar);
     }
-    if (shape == "torus") {
+    if (shape == Shape::torus) {
       TorusOptions torus;
       torus.major_radius = static_cast<float>(param.major_radius);
       torus.minor_radius = static_cast<float>(param.minor_radius);
@@ -56,7 +74,7 @@ GMap make_primitive_shape(const Params& param) {
       torus.center = param.origin;
       return volume ? make_torus_volume(torus) : make_torus_surface(torus);
     }
-    if (shape == "cone") {
+    if (shape == Shape::cone) {
       ConeOptions cone;
       cone.radius = static_cast<float>(param.radius);
       cone.height = static_cast<float>(param.cone_height);
@@ -66,11 +84,12 @@ GMap make_primitive_shape(const Params& param) {
       return volume ? make_cone_volume(cone) : make_cone_surface(cone);
     }
   } catch (const std::invalid_argument& e) {
-    throw ComponentError(std::string(e.what()) + " (shape " + shape + ")");
+    throw ComponentError(std::string(e.what()) + " (shape " + primitive_shape_name(shape) + ")");
   } catch (const MeshImportError& e) {
     throw ComponentError(e.what());
   }
-  throw ComponentError("shape '" + shape + "': expected box, bar, torus or cone");
+  throw ComponentError("shape " + std::to_string(static_cast<int>(shape)) +
+                       ": not one of box, bar, torus, cone");  // the spec lists only these
 }
 
 }  // namespace morphomap
