@@ -115,12 +115,20 @@ void write_pack_cmakelists(const fs::path& root, const std::string& pack,
               written);
 }
 
-std::vector<fs::path> scaffold_component(const ScaffoldRequest& r) {
-  if (!std::regex_match(r.pack, std::regex("[a-z][a-z0-9_]*")))
-    throw std::runtime_error("pack name '" + r.pack +
+void check_pack_name(const std::string& pack) {
+  if (!std::regex_match(pack, std::regex("[a-z][a-z0-9_]*")))
+    throw std::runtime_error("pack name '" + pack +
                              "': lower case letters, digits and _, starting with a letter");
-  if (!std::regex_match(r.name, std::regex("[A-Z][A-Za-z0-9]*")))
-    throw std::runtime_error("component name '" + r.name + "': an UpperCamelCase identifier");
+}
+
+void check_component_name(const std::string& name) {
+  if (!std::regex_match(name, std::regex("[A-Z][A-Za-z0-9]*")))
+    throw std::runtime_error("component name '" + name + "': an UpperCamelCase identifier");
+}
+
+std::vector<fs::path> scaffold_component(const ScaffoldRequest& r) {
+  check_pack_name(r.pack);
+  check_component_name(r.name);
   if (!family_from_string(r.family))
     throw std::runtime_error(
         "family '" + r.family +

@@ -17,6 +17,11 @@ struct ScaffoldRequest {
   std::filesystem::path root = ".";
 };
 
+/// Throw std::runtime_error unless the name is a pack name (lower_case) or a component name
+/// (UpperCamelCase): the names become folders and files.
+void check_pack_name(const std::string& pack);
+void check_component_name(const std::string& name);
+
 /// Writes root/component_specs/<pack>/<name>.{xml|json,cpp}, and the pack's CMakeLists.txt when
 /// it has none (plugins/<pack>/ in a MorphoMap checkout, root/ for a pack of one's own).
 /// Never overwrites a file. Returns the files written; throws std::runtime_error with the reason.

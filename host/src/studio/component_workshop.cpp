@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <regex>
 #include <stdexcept>
 
 #include "morphomap/codegen/spec_reader.hpp"
@@ -16,13 +15,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The names `new-component` accepts; checked here too since they become paths.
+// The names `new-component` accepts, checked here too since they become paths.
 void check_names(const std::string& pack, const std::string& name) {
-  if (!std::regex_match(pack, std::regex("[a-z][a-z0-9_]*")))
-    throw std::invalid_argument("pack name '" + pack +
-                                "': lower case letters, digits and _, starting with a letter");
-  if (!name.empty() && !std::regex_match(name, std::regex("[A-Z][A-Za-z0-9]*")))
-    throw std::invalid_argument("component name '" + name + "': an UpperCamelCase identifier");
+  try {
+    check_pack_name(pack);
+    if (!name.empty()) check_component_name(name);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());  // the request's fault
+  }
 }
 
 BuildDiagnostic spec_problem(const std::string& file, int line, const std::string& message) {
