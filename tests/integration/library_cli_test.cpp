@@ -195,7 +195,9 @@ TEST(LibraryCli, TheStarterBundleImportsAndMatchesTheExamplesLines) {
   EXPECT_THAT(r.out, HasSubstr("imported 4, skipped 0"));
   // each entry is what its example's line saves to today (make_starter.sh writes it again)
   const std::string fresh = (dir / "fresh.sqlite").string();
-  for (const auto& e : json::parse(read_text(starter))["entries"]) {
+  // kept in a variable: a range-for over ["entries"] of a temporary would read freed memory
+  const json bundle = json::parse(read_text(starter));
+  for (const auto& e : bundle["entries"]) {
     const fs::path model = fs::path(MORPHOMAP_TEST_EXAMPLES_DIR).parent_path() /
                            e["source"]["model"].get<std::string>();
     r = run_morphomap({"--library", fresh, "library", "save", model.string(), "--line",

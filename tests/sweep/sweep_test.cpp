@@ -258,8 +258,9 @@ TEST(Sweep, ADryRunsScriptRunTaskByTaskIsCollected) {
   const auto script = read_text(out / "sweep.sbatch");
   EXPECT_THAT(script, HasSubstr("#SBATCH --array=0-1\n"));
   EXPECT_THAT(script, HasSubstr("#SBATCH --time=00:05:00\n"));
-  for (const auto& c : read_json(out / "sweep.json").at("cases"))
-    EXPECT_EQ(c.at("status"), "submitted");
+  // kept in a variable: a range-for over .at() of a temporary would read freed memory
+  const auto submitted = read_json(out / "sweep.json");
+  for (const auto& c : submitted.at("cases")) EXPECT_EQ(c.at("status"), "submitted");
   const auto before = morphomap({"sweep", "collect", out.string()}, dir / "before.txt");
   EXPECT_EQ(before.exit_code, 6) << "collected before the tasks ran: " << before.output;
   EXPECT_FALSE(fs::exists(out / "sheet.png")) << "a sheet with no case run";
