@@ -8,6 +8,13 @@ set(MORPHOMAP_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,u
 option(MORPHOMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MORPHOMAP_BUILD_BENCHMARKS "Build the Google Benchmark binaries under tests/bench" ON)
 option(MORPHOMAP_BUILD_EXAMPLES "Register the examples as tests" ON)
+# A cold build is mostly the same headers parsed again per source (85,000 lines for a small sdk
+# file): batches of sources compiled as one cut that (docs/design/0025-build-time.md).
+option(MORPHOMAP_UNITY_BUILD "Compile each target's sources in batches (quicker cold builds)" ON)
+if(MORPHOMAP_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 12)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  g++ cmake make ccache pkg-config
+  g++ cmake make ninja-build ccache pkg-config
   libboost-dev libboost-filesystem-dev libboost-graph-dev   # Boost.DLL, Boost.Graph
   nlohmann-json3-dev libglm-dev libopenmesh-dev libpugixml-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev                 # tests and benchmarks
@@ -20,7 +20,7 @@ packages=(
   python3-dev pybind11-dev python3-numpy                     # import morphomap (host/python, docs/python.md)
   python3-matplotlib                                         # examples/python: the threshold sweep's plot
   blender                                                    # the module inside Blender (test python_in_blender)
-  clang-14 libfuzzer-14-dev libclang-rt-14-dev               # the fuzz targets (tests/fuzz, build-fuzz/)
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev               # the sanitized tree and fuzz targets (build-asan/)
 )
 # npm: Debian's package, unless the nodejs installed already brings its own (NodeSource's nodejs
 # provides npm and conflicts with Debian's npm package, so asking for both would fail).

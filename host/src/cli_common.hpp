@@ -9,21 +9,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "exit_codes.hpp"
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/pack_registry.hpp"
 
 namespace morphomap::host {
-
-/// The command's exit codes (README: "Exit codes").
-enum ExitCode {
-  kOk = 0,
-  kUsage = 1,
-  kBadModel = 2,
-  kBadInput = 3,
-  kComponentFailed = 4,
-  kCheckpoint = 5,
-  kSweepIncomplete = 6  // a sweep has cases that failed or have not finished
-};
 
 /// Every pack on the search path (--plugins first); each refused file is said on stderr unless
 /// `quiet`.

@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "exit_codes.hpp"
 #include "morphomap/motion/mass_interaction.hpp"
 #include "morphomap/motion/point_cache.hpp"
 #include "morphomap/motion/scene_json.hpp"
@@ -25,9 +26,6 @@ namespace morphomap::host {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr int kOk = 0;
-constexpr int kBadInput = 3;
 
 struct MotionSummary {
   glm::vec3 low{std::numeric_limits<float>::infinity()};

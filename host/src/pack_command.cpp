@@ -59,8 +59,8 @@ int run_new(PackArgs& a) {
   return kOk;
 }
 
-void print_result(const PackBuildResult& r, bool json) {
-  if (json) {
+void print_result(const PackBuildResult& r, bool as_json) {
+  if (as_json) {
     std::cout << diagnostics_json(r.diagnostics) << "\n";
   } else {
     for (const auto& d : r.diagnostics) std::cout << format_diagnostic(d) << "\n";

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the geometry tests: a scratch directory per test and small file writers.
+// Helpers shared by the geometry tests: a scratch directory per test, small file writers, counts.
 
 #include <gtest/gtest.h>
 
@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "morphomap/topology/gmap.hpp"
+#include "morphomap/topology/traversal.hpp"
 
 namespace morphomap::test {
 
@@ -38,5 +41,12 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// How many darts of `m` are free at index `i`.
+inline std::size_t free_darts(const GMap& m, unsigned i) {
+  std::size_t n = 0;
+  foreach_dart(m, [&](Dart d) { n += m.is_free(i, d) ? 1 : 0; });
+  return n;
+}
 
 }  // namespace morphomap::test

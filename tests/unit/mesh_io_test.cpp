@@ -20,6 +20,7 @@
 namespace morphomap {
 namespace {
 
+using test::free_darts;
 using test::TempDir;
 using ::testing::HasSubstr;
 
@@ -100,12 +101,6 @@ std::string quad_strip_obj() {
     out += "f " + std::to_string(x + 1) + " " + std::to_string(x + 2) + " " +
            std::to_string(x + 6) + " " + std::to_string(x + 5) + "\n";
   return out;
-}
-
-std::size_t free_darts(const GMap& m, unsigned i) {
-  std::size_t n = 0;
-  foreach_dart(m, [&](Dart d) { n += m.is_free(i, d) ? 1 : 0; });
-  return n;
 }
 
 void expect_cube(const GMap& m) {

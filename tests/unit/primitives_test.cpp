@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "geometry_test_support.hpp"
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/primitives.hpp"
 #include "morphomap/topology/grid_builders.hpp"
@@ -18,13 +19,8 @@
 namespace morphomap {
 namespace {
 
+using test::free_darts;
 using ::testing::HasSubstr;
-
-std::size_t free_darts(const GMap& m, unsigned i) {
-  std::size_t n = 0;
-  foreach_dart(m, [&](Dart d) { n += m.is_free(i, d) ? 1 : 0; });
-  return n;
-}
 
 long long euler(const GMap& m) {
   const auto components = euler_characteristics(m);

@@ -2,15 +2,13 @@
 
 #include <iostream>
 
+#include "exit_codes.hpp"
 #include "render/frame_files.hpp"
 #include "render/png.hpp"
 #include "render/render_job.hpp"
 
 namespace morphomap::host {
 namespace {
-
-// The exit codes of main.cpp: 1 usage, 3 bad input data (files, meshes, camera, rendering).
-constexpr int kOk = 0, kUsage = 1, kBadInput = 3;
 
 struct RenderArgs {
   std::vector<std::filesystem::path> inputs;

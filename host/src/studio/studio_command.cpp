@@ -11,15 +11,13 @@
 
 #include <boost/asio/signal_set.hpp>
 
+#include "exit_codes.hpp"
 #include "studio/studio_server.hpp"
 
 namespace morphomap::host {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The exit codes of main.cpp: 1 usage (cannot listen), 3 bad input data (the model file).
-constexpr int kOk = 0, kUsage = 1, kBadInput = 3;
 
 struct StudioArgs {
   fs::path model;

@@ -20,4 +20,9 @@ std::string check_client_message(const nlohmann::json& message);
 /// Likewise for a server message (the tests check everything the server sends).
 std::string check_server_message(const nlohmann::json& message);
 
+/// The request's "id", which its reply carries back (null when it has none).
+inline nlohmann::json request_id(const nlohmann::json& message) {
+  return message.contains("id") ? message["id"] : nlohmann::json();
+}
+
 }  // namespace morphomap::host::studio

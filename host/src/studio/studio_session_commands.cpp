@@ -5,19 +5,12 @@
 #include "studio/outlet_summary.hpp"
 
 #include "studio/studio_files.hpp"
+#include "studio/studio_protocol.hpp"
 #include "studio/studio_session.hpp"
 
 namespace morphomap::host::studio {
 
 using nlohmann::json;
-
-namespace {
-
-json id_of(const json& m) {
-  return m.contains("id") ? m["id"] : json();
-}
-
-}  // namespace
 
 void StudioSession::dispatch(StudioOutput& from, const json& m) {
   using Handler = void (StudioSession::*)(StudioOutput&, const json&);
@@ -41,60 +34,62 @@ void StudioSession::dispatch(StudioOutput& from, const json& m) {
   };
   const std::string type = m["type"].get<std::string>();
   if (type == "ping") {
-    reply(from, id_of(m));
+    reply(from, request_id(m));
     return;
   }
   const auto it = kHandlers.find(type);
   if (it == kHandlers.end()) {  // in the schema but not here: a server older than its schema
-    error(from, id_of(m), "'" + type + "' is not implemented by this server");
+    error(from, request_id(m), "'" + type + "' is not implemented by this server");
     return;
   }
   (this->*(it->second))(from, m);
 }
 
 void StudioSession::on_edit(StudioOutput& from, const json& m) {
-  set_text(m["text"].get<std::string>(), &from, false, id_of(m));
-  reply(from, id_of(m));
+  set_text(m["text"].get<std::string>(), &from, false, request_id(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_run(StudioOutput& from, const json& m) {
   if (status_ == Status::done) reset_engine();  // run again, from frame 0
   if (!engine_) {
-    error(from, id_of(m), "run: the model has problems (see the model message): fix them first");
+    error(from, request_id(m),
+          "run: the model has problems (see the model message): fix them first");
     return;
   }
   if (status_ == Status::failed) {
-    error(from, id_of(m), "run: the run failed; restart it (from frame 0) to run again");
+    error(from, request_id(m), "run: the run failed; restart it (from frame 0) to run again");
     return;
   }
   start(Unit::frame, -1, nullptr, json());
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_pause(StudioOutput& from, const json& m) {
   if (running_) stop(Status::paused, "pause");
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_step(StudioOutput& from, const json& m) {
   if (!engine_) {
-    error(from, id_of(m), "step: the model has problems (see the model message): fix them first");
+    error(from, request_id(m),
+          "step: the model has problems (see the model message): fix them first");
     return;
   }
   if (status_ == Status::failed || status_ == Status::done) {
-    error(from, id_of(m),
+    error(from, request_id(m),
           std::string("step: the run ") + (status_ == Status::done ? "is done" : "failed") +
               "; restart it to step from frame 0");
     return;
   }
   const std::string g = m["granularity"].get<std::string>();
   const Unit unit = g == "component" ? Unit::component : g == "line" ? Unit::line : Unit::frame;
-  start(unit, m.value("count", 1LL), &from, id_of(m));  // replied when the steps are done
+  start(unit, m.value("count", 1LL), &from, request_id(m));  // replied when the steps are done
 }
 
 void StudioSession::on_restart(StudioOutput& from, const json& m) {
   if (!model_) {
-    error(from, id_of(m), "restart: the model has problems (see the model message): fix them");
+    error(from, request_id(m), "restart: the model has problems (see the model message): fix them");
     return;
   }
   finish_request();
@@ -104,7 +99,7 @@ void StudioSession::on_restart(StudioOutput& from, const json& m) {
     start(Unit::frame, -1, nullptr, json());
   else
     broadcast_state();
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_set_param(StudioOutput& from, const json& m) {
@@ -120,9 +115,9 @@ void StudioSession::on_set_param(StudioOutput& from, const json& m) {
   if (decl.contains("params") && !decl["params"].is_object())
     throw std::invalid_argument("/components/" + instance + "/params is not an object");
   decl["params"][m["param"].get<std::string>()] = nlohmann::ordered_json::parse(m["value"].dump());
-  set_text(doc.dump(2) + "\n", &from, true, id_of(m));
+  set_text(doc.dump(2) + "\n", &from, true, request_id(m));
   if (engine_) start(Unit::frame, -1, nullptr, json());  // level 1: see it at once, from frame 0
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_save(StudioOutput& from, const json& m) {
@@ -155,11 +150,11 @@ void StudioSession::on_save(StudioOutput& from, const json& m) {
   ++disk_revision_;
   json saved{{"type", "saved"}, {"file", target.string()}, {"disk_revision", disk_revision_}};
   if (!backup.empty()) saved["backup"] = backup.string();
-  if (!id_of(m).is_null()) saved["id"] = id_of(m);
+  if (!request_id(m).is_null()) saved["id"] = request_id(m);
   send(from, saved);
   if (!same_file) options_.model_file = target;  // its folder is where inputs are now
   if (!same_file || text != text_) set_text(text, &from, false, json());
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_reload(StudioOutput& from, const json& m) {
@@ -170,8 +165,8 @@ void StudioSession::on_reload(StudioOutput& from, const json& m) {
   if (!disk_text_ || *disk_text_ != *text) ++disk_revision_;
   disk_text_ = *text;
   finish_request();
-  set_text(*text, &from, true, id_of(m));
-  reply(from, id_of(m));
+  set_text(*text, &from, true, request_id(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_breakpoint(StudioOutput& from, const json& m) {
@@ -190,7 +185,7 @@ void StudioSession::on_breakpoint(StudioOutput& from, const json& m) {
     breakpoints_[instance] = std::move(b);
   }
   broadcast_state();
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_bypass(StudioOutput& from, const json& m) {
@@ -204,7 +199,7 @@ void StudioSession::on_bypass(StudioOutput& from, const json& m) {
   else
     bypassed_.erase(instance);
   broadcast_state();
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_inspect(StudioOutput& from, const json& m) {
@@ -214,9 +209,9 @@ void StudioSession::on_inspect(StudioOutput& from, const json& m) {
   const PortSlot& slot =
       engine_->outlet(m["instance"].get<std::string>(), m["outlet"].get<std::string>());
   json answer{{"type", "outlet_value"}, {"value", summarize(name, slot)}};
-  if (!id_of(m).is_null()) answer["id"] = id_of(m);
+  if (!request_id(m).is_null()) answer["id"] = request_id(m);
   send(from, answer);
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_watch(StudioOutput& from, const json& m) {
@@ -224,7 +219,7 @@ void StudioSession::on_watch(StudioOutput& from, const json& m) {
   for (const auto& o : outlets) check_outlet(o);
   watches_ = std::move(outlets);
   watch_fingerprints_.clear();
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 }  // namespace morphomap::host::studio

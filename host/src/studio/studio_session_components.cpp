@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "spec_json.hpp"
+#include "studio/studio_protocol.hpp"
 #include "studio/studio_session.hpp"
 
 namespace morphomap::host::studio {
@@ -10,10 +11,6 @@ namespace morphomap::host::studio {
 using nlohmann::json;
 
 namespace {
-
-json id_of(const json& m) {
-  return m.contains("id") ? m["id"] : json();
-}
 
 json build_problems_json(const std::vector<BuildDiagnostic>& diagnostics) {
   return json::parse(host::diagnostics_json(diagnostics));  // as `pack build --json` prints them
@@ -83,20 +80,20 @@ void StudioSession::on_component_new(StudioOutput& from, const json& m) {
   const ComponentSource source = workshop().create(
       m["pack"].get<std::string>(), m["name"].get<std::string>(), m["family"].get<std::string>());
   json answer = component_source_message(source);
-  if (!id_of(m).is_null()) answer["id"] = id_of(m);
+  if (!request_id(m).is_null()) answer["id"] = request_id(m);
   send(from, answer);
   log("info", "created " + source.component.pack + "." + source.component.name + ": " +
                   source.component.spec_file.string() + " and its snippet");
   broadcast(components_message());
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_component_open(StudioOutput& from, const json& m) {
   json answer = component_source_message(
       workshop().open(m["pack"].get<std::string>(), m["name"].get<std::string>()));
-  if (!id_of(m).is_null()) answer["id"] = id_of(m);
+  if (!request_id(m).is_null()) answer["id"] = request_id(m);
   send(from, answer);
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_component_check(StudioOutput& from, const json& m) {
@@ -108,9 +105,9 @@ void StudioSession::on_component_check(StudioOutput& from, const json& m) {
               {"name", source.component.name},
               {"scope", scope_json(check.scope)},
               {"problems", build_problems_json(check.problems)}};
-  if (!id_of(m).is_null()) answer["id"] = id_of(m);
+  if (!request_id(m).is_null()) answer["id"] = request_id(m);
   send(from, answer);
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::on_component_build(StudioOutput& from, const json& m) {
@@ -126,7 +123,7 @@ void StudioSession::on_component_build(StudioOutput& from, const json& m) {
   });
   log("info", "building pack " + pack + " (" + w.pack_dir(pack).string() + ")");
   broadcast(components_message());  // "building": the pages disable their build buttons
-  reply(from, id_of(m));
+  reply(from, request_id(m));
 }
 
 void StudioSession::set_background_ready(std::function<void()> ready) {

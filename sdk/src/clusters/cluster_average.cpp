@@ -12,8 +12,8 @@
 namespace morphomap {
 
 namespace {
-constexpr std::size_t kGrain = 4096;
-constexpr std::size_t kChunk = 16384;  // vertex ids listed by one task in a full listing
+constexpr std::size_t kAverageGrain = 4096;
+constexpr std::size_t kListingChunk = 16384;  // vertex ids listed by one task in a full listing
 
 /// The points vertex cell `v` (from dart `start`) follows, ascending, appended to `out`.
 void list_vertex(const GMap& map, const Clusters& clusters, Dart start,
@@ -36,7 +36,7 @@ void list_vertex(const GMap& map, const Clusters& clusters, Dart start,
 
 void ClusterAverageCache::list_all(const GMap& map, const Clusters& clusters) {
   const std::size_t ids = vertices_.size();
-  const std::size_t chunks = (ids + kChunk - 1) / kChunk;
+  const std::size_t chunks = (ids + kListingChunk - 1) / kListingChunk;
   // each fixed chunk of vertex ids lists alone, then the chunks are laid end to end in order
   std::vector<std::vector<std::uint32_t>> lists(chunks);
   start_.resize(ids);
@@ -46,8 +46,8 @@ void ClusterAverageCache::list_all(const GMap& map, const Clusters& clusters) {
                       std::vector<std::uint32_t> faces_seen;
                       for (std::size_t c = r.begin(); c != r.end(); ++c) {
                         auto& out = lists[c];
-                        const std::size_t end = std::min(ids, (c + 1) * kChunk);
-                        for (std::size_t v = c * kChunk; v < end; ++v) {
+                        const std::size_t end = std::min(ids, (c + 1) * kListingChunk);
+                        for (std::size_t v = c * kListingChunk; v < end; ++v) {
                           const Dart start = vertices_.dart_of(map, static_cast<std::uint32_t>(v));
                           if (start == kNoDart) {
                             count_[v] = kUnused;
@@ -69,8 +69,8 @@ void ClusterAverageCache::list_all(const GMap& map, const Clusters& clusters) {
                       for (std::size_t c = r.begin(); c != r.end(); ++c) {
                         std::copy(lists[c].begin(), lists[c].end(),
                                   points_.begin() + static_cast<std::ptrdiff_t>(base[c]));
-                        const std::size_t end = std::min(ids, (c + 1) * kChunk);
-                        for (std::size_t v = c * kChunk; v < end; ++v)
+                        const std::size_t end = std::min(ids, (c + 1) * kListingChunk);
+                        for (std::size_t v = c * kListingChunk; v < end; ++v)
                           if (count_[v] != kUnused)
                             start_[v] += static_cast<std::uint32_t>(base[c]);
                       }
@@ -121,7 +121,7 @@ void cluster_average_positions(const GMap& map, const Clusters& clusters, const 
   const std::uint32_t n = std::min(now.size(), then.size());
   auto& displacement = cache.displacement();
   displacement.resize(n);
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, kGrain),
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, kAverageGrain),
                     [&](const tbb::blocked_range<std::uint32_t>& r) {
                       for (std::uint32_t p = r.begin(); p != r.end(); ++p)
                         displacement[p] = glm::dvec3(now[p]) - glm::dvec3(then[p]);
@@ -133,7 +133,7 @@ void cluster_average_positions(const GMap& map, const Clusters& clusters, const 
                                 " vertex cells but " + std::to_string(rest.size()) +
                                 " rest positions and " + std::to_string(positions.size()) +
                                 " positions");
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices, kGrain),
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices, kAverageGrain),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t vc = r.begin(); vc != r.end(); ++vc) {
                         const auto v = static_cast<std::uint32_t>(vc);

@@ -335,13 +335,13 @@ void cell_adjacency(GMap& map, unsigned dim, std::vector<std::uint32_t>& offsets
 void neighbour_point_pairs(const Clusters& clusters, std::vector<PointPair>& out) {
   // fixed chunks of neighbour pairs, counted then written in parallel: the same array with any
   // number of threads (sensors rebuild it on every frame that tears)
-  constexpr std::size_t kChunk = 16384;
+  constexpr std::size_t kDartChunk = 16384;
   const std::span<const ClusterPair> pairs = clusters.neighbours();
-  const std::size_t chunks = (pairs.size() + kChunk - 1) / kChunk;
+  const std::size_t chunks = (pairs.size() + kDartChunk - 1) / kDartChunk;
   std::vector<std::size_t> start(chunks + 1, 0);
   const auto each_pair = [&](std::size_t c, auto&& f) {
-    const std::size_t end = std::min(pairs.size(), (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < end; ++i)
+    const std::size_t end = std::min(pairs.size(), (c + 1) * kDartChunk);
+    for (std::size_t i = c * kDartChunk; i < end; ++i)
       for (const std::uint32_t a : clusters.points(pairs[i].a))
         for (const std::uint32_t b : clusters.points(pairs[i].b))
           if (a != b) f(a, b);

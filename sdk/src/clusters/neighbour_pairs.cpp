@@ -8,22 +8,22 @@
 namespace morphomap::clusters_detail {
 
 namespace {
-constexpr std::size_t kChunk = 65536;
+constexpr std::size_t kPairChunk = 65536;
 }  // namespace
 
 void sorted_neighbour_pairs(const GMap& map, const Clusters& clusters,
                             std::vector<ClusterPair>& pairs) {
   const unsigned d = clusters.cell_dimension();
   const std::size_t n = map.capacity();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  const std::size_t chunks = (n + kPairChunk - 1) / kPairChunk;
   // each fixed chunk of darts collects its pairs alone, so the collection is the same bytes
   // whatever the threads
   std::vector<std::vector<ClusterPair>> found(chunks);
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t c = r.begin(); c != r.end(); ++c) {
-          const std::size_t end = std::min(n, (c + 1) * kChunk);
-          for (std::size_t i = c * kChunk; i < end; ++i) {
+          const std::size_t end = std::min(n, (c + 1) * kPairChunk);
+          for (std::size_t i = c * kPairChunk; i < end; ++i) {
             const auto x = static_cast<Dart>(i);
             if (!map.is_alive(x)) continue;
             const Dart y = map.alpha(d, x);

@@ -12,7 +12,7 @@ namespace morphomap {
 
 namespace {
 // Big enough that a task's overhead is noise, small enough for two cores to balance a frame.
-constexpr std::size_t kChunk = 16384;
+constexpr std::size_t kStretchChunk = 16384;
 constexpr std::uint32_t kBadPair = ~std::uint32_t{0};
 }  // namespace
 
@@ -21,7 +21,7 @@ double sense_stretched_pairs(const FrameView& now, const FrameView& rest,
                              const PairStretchOptions& options, std::vector<PointPair>& sensed,
                              PairStretchScratch& scratch) {
   const std::size_t count = candidates.size();
-  const std::size_t chunks = (count + kChunk - 1) / kChunk;
+  const std::size_t chunks = (count + kStretchChunk - 1) / kStretchChunk;
   scratch.chunk_counts.assign(chunks, 0);
   scratch.chunk_largest.assign(chunks, 0.0f);
   scratch.flags.resize(count);
@@ -31,10 +31,10 @@ double sense_stretched_pairs(const FrameView& now, const FrameView& rest,
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t c = r.begin(); c != r.end(); ++c) {
-                        const std::size_t end = std::min(count, (c + 1) * kChunk);
+                        const std::size_t end = std::min(count, (c + 1) * kStretchChunk);
                         std::uint32_t selected = 0;
                         float largest = 0.0f;
-                        for (std::size_t i = c * kChunk; i < end; ++i) {
+                        for (std::size_t i = c * kStretchChunk; i < end; ++i) {
                           const auto [a, b] = candidates[i];
                           if (a >= points || b >= points) {
                             selected = kBadPair;  // reported below, in candidate order
@@ -61,7 +61,7 @@ double sense_stretched_pairs(const FrameView& now, const FrameView& rest,
   for (std::size_t c = 0; c < chunks; ++c) {
     const std::uint32_t n = scratch.chunk_counts[c];
     if (n == kBadPair) {
-      for (std::size_t i = c * kChunk;; ++i)
+      for (std::size_t i = c * kStretchChunk;; ++i)
         if (candidates[i].a >= points || candidates[i].b >= points)
           throw std::out_of_range("pair " + std::to_string(i) + " (" +
                                   std::to_string(candidates[i].a) + ", " +
@@ -77,8 +77,8 @@ double sense_stretched_pairs(const FrameView& now, const FrameView& rest,
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t c = r.begin(); c != r.end(); ++c) {
                         std::size_t out = scratch.chunk_counts[c];
-                        const std::size_t end = std::min(count, (c + 1) * kChunk);
-                        for (std::size_t i = c * kChunk; i < end; ++i)
+                        const std::size_t end = std::min(count, (c + 1) * kStretchChunk);
+                        for (std::size_t i = c * kStretchChunk; i < end; ++i)
                           if (scratch.flags[i]) sensed[out++] = candidates[i];
                       }
                     });

@@ -11,7 +11,7 @@
 namespace morphomap {
 
 namespace {
-constexpr std::size_t kChunk = 65536;
+constexpr std::size_t kSharedChunk = 65536;
 
 /// The smallest dart of x's (d-1)-cell that alpha_d sews: where the cell is reported.
 Dart smallest_sewn_dart(const GMap& m, unsigned d, Dart x) {
@@ -80,15 +80,15 @@ void shared_cells(GMap& map, const Clusters& clusters, std::span<const ClusterPa
   };
   const GMap& m = map;
   const std::size_t n = m.capacity();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  const std::size_t chunks = (n + kSharedChunk - 1) / kSharedChunk;
   scratch.chunk_darts.resize(chunks);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t c = r.begin(); c != r.end(); ++c) {
                         auto& out = scratch.chunk_darts[c];
                         out.clear();
-                        const std::size_t end = std::min(n, (c + 1) * kChunk);
-                        for (std::size_t i = c * kChunk; i < end; ++i) {
+                        const std::size_t end = std::min(n, (c + 1) * kSharedChunk);
+                        for (std::size_t i = c * kSharedChunk; i < end; ++i) {
                           const auto x = static_cast<Dart>(i);
                           if (!m.is_alive(x)) continue;
                           const Dart y = m.alpha(d, x);

@@ -12,7 +12,7 @@
 namespace morphomap {
 
 namespace {
-constexpr std::size_t kGrain = 1024;  // vertices per task
+constexpr std::size_t kZoneGrain = 1024;  // vertices per task
 }
 
 bool VertexZones::update(const GMap& map, const Clusters& clusters) {
@@ -108,7 +108,7 @@ void blend_cluster_average(const VertexZones& zones, const Clusters& clusters,
     if (count > 1) cluster_displacement[k] = sum / static_cast<double>(count);
     has[k] = count > 0;
   }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, zones.vertex_count(), kGrain),
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, zones.vertex_count(), kZoneGrain),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t i = r.begin(); i != r.end(); ++i) {
                         const std::uint32_t vc = zones.vertex(i);
@@ -148,7 +148,7 @@ void blend_inverse_distance(const VertexZones& zones, const Clusters& clusters,
     return std::pow(d2, half_power);
   };
   tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, zones.vertex_count(), kGrain),
+      tbb::blocked_range<std::size_t>(0, zones.vertex_count(), kZoneGrain),
       [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
           const std::uint32_t vc = zones.vertex(i);

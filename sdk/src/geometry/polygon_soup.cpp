@@ -15,7 +15,7 @@ using geometry_detail::EdgeSide;
 using geometry_detail::face_of_corner;
 using geometry_detail::kUnassigned;
 
-constexpr const char* kIndexNote = " (indices count from 0 in file order)";
+constexpr const char* kPolygonIndexNote = " (indices count from 0 in file order)";
 
 [[noreturn]] void refuse(const PolygonSoup& soup, const std::string& what) {
   throw MeshImportError(soup.source + ": " + what);
@@ -75,19 +75,19 @@ std::vector<std::uint32_t> checked_vertices(const PolygonSoup& soup,
     const std::string name = "face " + std::to_string(f);
     if (face.size() < 3)
       refuse(soup, name + " has " + std::to_string(face.size()) +
-                       " corners; a polygon needs at least 3" + kIndexNote);
+                       " corners; a polygon needs at least 3" + kPolygonIndexNote);
     const std::size_t first = soup.face_offsets[f];
     for (std::size_t j = 0; j < face.size(); ++j) {
       if (face[j] >= nv)
         refuse(soup, name + " refers to vertex " + std::to_string(face[j]) + " but the mesh has " +
-                         std::to_string(nv) + " vertices" + kIndexNote);
+                         std::to_string(nv) + " vertices" + kPolygonIndexNote);
       out[first + j] = canonical[face[j]];
     }
     for (std::size_t j = 0; j < face.size(); ++j)
       for (std::size_t k = j + 1; k < face.size(); ++k)
         if (out[first + j] == out[first + k])
           refuse(soup, name + " visits " + vertex_name(soup, out[first + j]) +
-                           " twice; a face must go through distinct vertices" + kIndexNote);
+                           " twice; a face must go through distinct vertices" + kPolygonIndexNote);
   }
   return out;
 }
@@ -123,7 +123,7 @@ void sew_edges(const PolygonSoup& soup, GMap& map, std::span<const std::uint32_t
       refuse(soup, "non-manifold edge between " + vertex_name(soup, a) + " and " +
                        vertex_name(soup, b) + ": shared by " + std::to_string(j - i) + " faces (" +
                        list_faces(faces) + "); a surface edge belongs to at most two faces" +
-                       kIndexNote);
+                       kPolygonIndexNote);
     }
     i = j;
   }
@@ -152,7 +152,7 @@ void sew_edges(const PolygonSoup& soup, GMap& map, std::span<const std::uint32_t
                    std::to_string(fans.size()) + " separate fans (faces " + groups +
                    "); a surface vertex needs a single fan of faces (a disc, or a half-disc on the "
                    "boundary); SurfaceBuildOptions::split_nonmanifold_vertices splits it instead" +
-                   kIndexNote);
+                   kPolygonIndexNote);
 }
 
 }  // namespace

@@ -44,10 +44,10 @@ using geometry_detail::EdgeSide;
 using geometry_detail::face_of_corner;
 using geometry_detail::kUnassigned;
 
-constexpr const char* kIndexNote = " (indices count from 0)";
+constexpr const char* kPolyhedronIndexNote = " (indices count from 0)";
 
 [[noreturn]] void refuse(const PolyhedronSoup& soup, const std::string& what) {
-  throw MeshImportError(soup.source + ": " + what + kIndexNote);
+  throw MeshImportError(soup.source + ": " + what + kPolyhedronIndexNote);
 }
 
 std::string vertex_name(const PolyhedronSoup& soup, std::uint32_t v) {

@@ -8,16 +8,14 @@
 
 #include "morphomap/geometry/primitives.hpp"
 
+#include "turn_angle.hpp"
+
 namespace morphomap {
 
 namespace {
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
-}
-
-float angle(unsigned i, unsigned n) {
-  return 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(n);
 }
 
 }  // namespace
@@ -109,7 +107,8 @@ PolygonSoup torus_polygons(const TorusOptions& o) {
   soup.source = "torus";
   for (unsigned i = 0; i < U; ++i)
     for (unsigned j = 0; j < V; ++j) {
-      const float theta = angle(i, U), phi = angle(j, V);
+      const float theta = geometry_detail::turn_angle(i, U),
+                  phi = geometry_detail::turn_angle(j, V);
       const float ring = o.major_radius + o.minor_radius * std::cos(phi);
       soup.add_vertex(o.center + glm::vec3(ring * std::cos(theta), ring * std::sin(theta),
                                            o.minor_radius * std::sin(phi)));
@@ -137,7 +136,7 @@ PolygonSoup cone_polygons(const ConeOptions& o) {
   for (unsigned r = 0; r < R; ++r) {
     const float t = static_cast<float>(r) / static_cast<float>(R);
     for (unsigned j = 0; j < S; ++j) {
-      const float a = angle(j, S);
+      const float a = geometry_detail::turn_angle(j, S);
       soup.add_vertex(o.base_center + glm::vec3(o.radius * (1.0f - t) * std::cos(a),
                                                 o.radius * (1.0f - t) * std::sin(a), o.height * t));
     }

@@ -7,15 +7,9 @@
 #include "morphomap/geometry/primitives.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 
+#include "turn_angle.hpp"
+
 namespace morphomap {
-
-namespace {
-
-float angle(unsigned i, unsigned n) {
-  return 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(n);
-}
-
-}  // namespace
 
 GMap make_box_volume(const BoxOptions& o) {
   if (o.width == 0 || o.height == 0 || o.depth == 0)
@@ -47,7 +41,7 @@ PolyhedronSoup torus_polyhedra(const TorusOptions& o) {
   soup.source = "torus volume";
   // slice u holds a side x side grid of points: a radially, b vertically
   for (unsigned u = 0; u < U; ++u) {
-    const float theta = angle(u, U);
+    const float theta = geometry_detail::turn_angle(u, U);
     for (unsigned b = 0; b < side; ++b)
       for (unsigned a = 0; a < side; ++a) {
         const float rho = o.major_radius - o.minor_radius +
@@ -86,7 +80,7 @@ PolyhedronSoup cone_polyhedra(const ConeOptions& o) {
     const float t = static_cast<float>(r) / static_cast<float>(R);
     soup.add_vertex(o.base_center + glm::vec3(0.0f, 0.0f, o.height * t));
     for (unsigned j = 0; j < S; ++j) {
-      const float a = angle(j, S);
+      const float a = geometry_detail::turn_angle(j, S);
       soup.add_vertex(o.base_center + glm::vec3(o.radius * (1.0f - t) * std::cos(a),
                                                 o.radius * (1.0f - t) * std::sin(a), o.height * t));
     }

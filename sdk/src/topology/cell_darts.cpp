@@ -13,7 +13,7 @@
 namespace morphomap {
 
 namespace {
-constexpr std::size_t kGrain = 16384;
+constexpr std::size_t kCellGrain = 16384;
 }  // namespace
 
 void CellDarts::recompute(const GMap& map) {
@@ -22,7 +22,8 @@ void CellDarts::recompute(const GMap& map) {
   darts_.assign(cells, kNoDart);
   // the minimum is the same whatever order the threads write in
   tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+      tbb::blocked_range<std::size_t>(0, n, kCellGrain),
+      [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
           const auto x = static_cast<Dart>(i);
           if (!map.is_alive(x)) continue;

@@ -13,13 +13,13 @@ namespace morphomap {
 
 namespace {
 
-constexpr std::size_t kGrain = 1 << 16;
+constexpr std::size_t kCensusGrain = 1 << 16;
 
 // Sums f(d) over the darts; integer sums, so the total is the same whatever the split.
 template <class F>
 std::size_t sum_over_darts(std::size_t n, F&& f) {
   return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, n, kGrain), std::size_t{0},
+      tbb::blocked_range<std::size_t>(0, n, kCensusGrain), std::size_t{0},
       [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) sum += f(static_cast<Dart>(i));
         return sum;
@@ -37,7 +37,7 @@ class ConcurrentForest {
 
   void reset(std::size_t nodes) {
     parent_.resize(nodes);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes, kGrain),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes, kCensusGrain),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t i = r.begin(); i != r.end(); ++i)
                           parent_[i] = static_cast<std::uint32_t>(i);
@@ -135,7 +135,7 @@ std::size_t count_by_union_find(const GMap& m, OrbitMask mask, std::vector<std::
   const auto name_nodes = [&] {
     if (!labels) return;
     labels->resize(parent.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, parent.size(), kGrain),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, parent.size(), kCensusGrain),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t i = r.begin(); i != r.end(); ++i)
                           (*labels)[i] = forest.root(static_cast<std::uint32_t>(i));

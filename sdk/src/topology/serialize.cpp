@@ -122,6 +122,17 @@ class Reader {
                std::to_string(left()) + " bytes are left",
            pos_);
   }
+  /// `count` items of `size` bytes each; a count whose byte size does not even fit in 64 bits is
+  /// refused as truncated too (count * size would wrap around and pass the check).
+  void need_items(std::uint64_t count, std::uint64_t size, const std::string& what) const {
+    if (count <= left() / size) return;
+    const bool wraps = count > std::numeric_limits<std::uint64_t>::max() / size;
+    fail("truncated: expected " + what + " (" +
+             (wraps ? std::to_string(count) + " x " + std::to_string(size)
+                    : std::to_string(count * size)) +
+             " bytes) but only " + std::to_string(left()) + " bytes are left",
+         pos_);
+  }
   const std::byte* take(std::uint64_t n, const std::string& what) {
     need(n, what);
     const std::byte* p = bytes_.data() + pos_;
@@ -144,7 +155,7 @@ class Reader {
   }
   /// count u32 values; the size is checked against the input before anything is allocated
   std::vector<std::uint32_t> u32s(std::uint64_t count, const std::string& what) {
-    if (count > left() / 4) need(count * 4, what);
+    need_items(count, 4, what);
     const std::byte* p = take(count * 4, what);
     std::vector<std::uint32_t> v(count);
     if (count != 0) std::memcpy(v.data(), p, count * 4);
@@ -330,7 +341,7 @@ void read_column(Reader& r, detail::CellLevel& l, const std::string& where, std:
                (dart_level ? "dart slot" : "cell id"),
            values_at);
   const std::string what = std::to_string(count) + " values of attribute '" + name + "'";
-  if (count > r.left() / value_size) r.need(count * value_size, what);
+  r.need_items(count, value_size, what);
   const std::byte* data = r.take(count * value_size, what);
   try {
     l.columns.push_back(t->make(name, static_cast<MergePolicy>(policy), data, count));
