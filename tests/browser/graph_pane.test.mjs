@@ -133,6 +133,7 @@ test("graph pane on fabric_tearing: lanes, boxes, ports, type-checked connection
     const conditional = () => (check.last.state?.breakpoints ?? []).find((b) => b.instance === "tear");
     while (!conditional()?.condition && Date.now() < deadline) await new Promise((r) => setTimeout(r, 100));
     assert.deepEqual(conditional(), { instance: "tear", enabled: true, condition: { outlet: "sense.pairs", measure: "size", op: ">", value: 0 } });
+    await show(page, "tear"); // the condition widened the box: centred again, its badge clear of the palette
     await page.locator(`${g}[data-testid="bp-tear"]`).click({ modifiers: ["Shift"] });
 
     await fit(page);
