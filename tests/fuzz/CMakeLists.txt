@@ -1,7 +1,7 @@
 # tests/fuzz (docs/design/0024-fuzzing.md): one libFuzzer target per reader, built with clang under
-# AddressSanitizer + UndefinedBehaviorSanitizer when MORPHOMAP_FUZZ is ON (its own build tree,
-# build-fuzz/: bash cmake/dev.sh fuzz), and in the ordinary build a test that feeds the kept corpus
-# and every regression input to the same target functions.
+# AddressSanitizer + UndefinedBehaviorSanitizer when MORPHOMAP_FUZZ is ON (the sanitized tree,
+# build-asan/: bash cmake/dev.sh fuzz), and in every build with tests a test that feeds the kept
+# corpus and every regression input to the same target functions.
 
 # name -> the source that registers it
 set(morphomap_fuzz_targets
@@ -40,7 +40,8 @@ if(MORPHOMAP_FUZZ)
     morphomap_target_warnings(fuzz_${name})
     add_dependencies(morphomap_fuzzers fuzz_${name})
   endforeach()
-else()
+endif()
+if(MORPHOMAP_BUILD_TESTS)
   list(TRANSFORM morphomap_fuzz_targets PREPEND "fuzz_source_" OUTPUT_VARIABLE source_vars)
   set(target_sources "")
   foreach(v IN LISTS source_vars)
