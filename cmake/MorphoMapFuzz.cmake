@@ -1,8 +1,8 @@
 # MORPHOMAP_FUZZ=ON: the libFuzzer targets of tests/fuzz (docs/design/0024-fuzzing.md). Clang only
 # (libFuzzer is clang's); every target of the build, packs included, gets the fuzzer's coverage
 # instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer, so the core pack a target
-# loads shares their runtimes. Configured in a tree of its own (build-fuzz/, by cmake/dev.sh):
-# the ordinary g++ builds are untouched.
+# loads shares their runtimes. Configured in a tree of its own (build-asan/, by cmake/dev.sh),
+# where the tests are built too and run under the same sanitizers: the g++ build is untouched.
 option(MORPHOMAP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; its own build tree)" OFF)
 if(MORPHOMAP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

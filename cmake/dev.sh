@@ -4,11 +4,12 @@
 #   bash cmake/dev.sh test      set up, build and run the whole test suite (ctest)
 # and two for maintainers:
 #   bash cmake/dev.sh gallery   run every example of cmake/gallery.list, rewrite docs/gallery/*.png
-#   bash cmake/dev.sh fuzz [SECONDS]  build the fuzz targets (clang, build-fuzz/) and run each for
-#                               SECONDS (default 300); findings in build-fuzz/findings/<target>/
+#   bash cmake/dev.sh fuzz [SECONDS]  build the fuzz targets (clang, build-asan/) and run each for
+#                               SECONDS (default 300); findings in build-asan/findings/<target>/
 # Environment: MORPHOMAP_WERROR=ON (warnings are errors), MORPHOMAP_ALSO_SANITIZE=ON
-# (a second build under AddressSanitizer + UndefinedBehaviorSanitizer, tests run again, then every
-# fuzz target for MORPHOMAP_FUZZ_SECONDS, default 20), MORPHOMAP_JOBS (parallel jobs, default: all
+# (a second build, with clang, under AddressSanitizer + UndefinedBehaviorSanitizer: the kernel's and
+# the readers' tests run again, then every fuzz target for MORPHOMAP_FUZZ_SECONDS, default 20;
+# =all builds and runs every test there), MORPHOMAP_JOBS (parallel jobs, default: all
 # cores).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -17,46 +18,55 @@ jobs=${MORPHOMAP_JOBS:-$(nproc)}
 werror=${MORPHOMAP_WERROR:-OFF}
 main_example=${MORPHOMAP_EXAMPLE:-fabric_tearing}
 
+generator=()
+command -v ninja >/dev/null && generator=(-G Ninja)
+
 configure() { # build-dir, extra cmake args...
   local dir=$1; shift
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DMORPHOMAP_WERROR="$werror" "$@" >"$dir.configure.log" 2>&1 ||
+  # A tree made by another generator stays with it (CMake refuses to switch in place).
+  local gen=("${generator[@]}")
+  [[ -f "$dir/CMakeCache.txt" ]] && gen=()
+  cmake -S . -B "$dir" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DMORPHOMAP_WERROR="$werror" "$@" \
+    >"$dir.configure.log" 2>&1 ||
     { cat "$dir.configure.log" >&2; echo "MorphoMap: CMake configuration failed (log: $dir.configure.log)" >&2; exit 1; }
 }
 
 fuzz_targets=(pc2 mdd csv mesh_obj mesh_off mesh_ply mesh_stl spec_xml spec_json gmap model checkpoint studio)
 
-# The libFuzzer targets of tests/fuzz (docs/design/0024-fuzzing.md) in build-fuzz/, with clang.
-fuzz_build() {
-  CC=clang-14 CXX=clang++-14 configure build-fuzz -DCMAKE_BUILD_TYPE=Fuzz -DMORPHOMAP_FUZZ=ON \
-    -DMORPHOMAP_BUILD_TESTS=OFF -DMORPHOMAP_BUILD_BENCHMARKS=OFF -DMORPHOMAP_WERROR=OFF
-  cmake --build build-fuzz -j "$jobs" --target morphomap_fuzzers
+# The sanitized tree, build-asan/ (docs/design/0025-build-time.md): clang with AddressSanitizer,
+# UndefinedBehaviorSanitizer and the fuzzer's coverage, so one build serves both the tests run
+# again under the sanitizers and the libFuzzer targets of tests/fuzz (docs/design/0024-fuzzing.md).
+# Warnings are the g++ build's business.
+sanitized_configure() {
+  CC=clang-14 CXX=clang++-14 configure build-asan -DCMAKE_BUILD_TYPE=Fuzz -DMORPHOMAP_FUZZ=ON \
+    -DMORPHOMAP_BUILD_BENCHMARKS=OFF -DMORPHOMAP_BUILD_PYTHON=OFF -DMORPHOMAP_WERROR=OFF "$@"
 }
 
-# Each target for $1 seconds from the kept corpus (new inputs go to build-fuzz/corpus/<target>);
-# a crash, leak, timeout or broken contract leaves its input in build-fuzz/findings/<target>/.
+# Each target for $1 seconds from the kept corpus (new inputs go to build-asan/corpus/<target>);
+# a crash, leak, timeout or broken contract leaves its input in build-asan/findings/<target>/.
 fuzz_run() {
   local seconds=$1 skip=" ${2:-} " failed=() t
   for t in "${fuzz_targets[@]}"; do
     [[ "$skip" == *" $t "* ]] && { echo "MorphoMap: not fuzzing $t (tests/fuzz/open_findings)"; continue; }
-    local work="build-fuzz/corpus/$t" findings="build-fuzz/findings/$t" dict=()
+    local work="build-asan/corpus/$t" findings="build-asan/findings/$t" dict=()
     mkdir -p "$work" "$findings"
     [[ -f "tests/fuzz/dictionaries/$t.dict" ]] && dict=(-dict="tests/fuzz/dictionaries/$t.dict")
     echo "MorphoMap: fuzzing $t for ${seconds}s"
     if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0" \
-        "build-fuzz/fuzz/fuzz_$t" "$work" "tests/fuzz/corpus/$t" "${dict[@]}" \
+        "build-asan/fuzz/fuzz_$t" "$work" "tests/fuzz/corpus/$t" "${dict[@]}" \
         -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-        -artifact_prefix="$findings/" -print_final_stats=1 >"build-fuzz/fuzz-$t.log" 2>&1; then
-      tail -n 40 "build-fuzz/fuzz-$t.log" >&2
+        -artifact_prefix="$findings/" -print_final_stats=1 >"build-asan/fuzz-$t.log" 2>&1; then
+      tail -n 40 "build-asan/fuzz-$t.log" >&2
       failed+=("$t")
     fi
-    grep -E '^(stat::number_of_executed_units|stat::new_units_added)' "build-fuzz/fuzz-$t.log" |
+    grep -E '^(stat::number_of_executed_units|stat::new_units_added)' "build-asan/fuzz-$t.log" |
       tr '\n' ' ' && echo
   done
   if [[ ${#failed[@]} -ne 0 ]]; then
-    echo "MorphoMap: fuzzing found problems in: ${failed[*]} (inputs in build-fuzz/findings/;" \
-         "reproduce with build-fuzz/fuzz/fuzz_<target> FILE)" >&2
+    echo "MorphoMap: fuzzing found problems in: ${failed[*]} (inputs in build-asan/findings/;" \
+         "reproduce with build-asan/fuzz/fuzz_<target> FILE)" >&2
     return 1
   fi
 }
@@ -77,23 +87,31 @@ case "${1:-}" in
     configure build
     cmake --build build -j "$jobs"
     ctest --test-dir build --output-on-failure -j "$jobs"
-    if [[ "${MORPHOMAP_ALSO_SANITIZE:-OFF}" == ON ]]; then
-      echo "MorphoMap: the tests once more under AddressSanitizer + UndefinedBehaviorSanitizer"
-      configure build-asan -DMORPHOMAP_SANITIZE=address,undefined -DMORPHOMAP_BUILD_BENCHMARKS=OFF \
-        -DCMAKE_BUILD_TYPE=RelWithDebInfo
-      cmake --build build-asan -j "$jobs"
+    sanitize=${MORPHOMAP_ALSO_SANITIZE:-OFF}
+    if [[ "$sanitize" == ON || "$sanitize" == all ]]; then
+      sanitized_configure
+      # ON: the kernel's and the readers' tests (label sanitized) and the fuzzers; all: every test.
+      if [[ "$sanitize" == all ]]; then
+        echo "MorphoMap: every test once more under AddressSanitizer + UndefinedBehaviorSanitizer"
+        cmake --build build-asan -j "$jobs"
+        select=(-LE no-sanitize)
+      else
+        echo "MorphoMap: the kernel's and the readers' tests under AddressSanitizer + UBSan"
+        cmake --build build-asan -j "$jobs" --target morphomap_sanitized_tests morphomap_fuzzers
+        select=(-L sanitized)
+      fi
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0" \
-        ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE no-sanitize
+        ctest --test-dir build-asan --output-on-failure -j "$jobs" "${select[@]}"
       echo "MorphoMap: every fuzz target for ${MORPHOMAP_FUZZ_SECONDS:-20} s"
-      fuzz_build
       # Targets with open findings (tests/fuzz/open_findings/README.md) are left out of CI.
-      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-mesh_obj mesh_off mesh_ply gmap}"
+      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-mesh_obj mesh_off mesh_ply}"
     fi
     ;;
   fuzz)
     bash cmake/setup-debian.sh
-    fuzz_build
+    sanitized_configure
+    cmake --build build-asan -j "$jobs" --target morphomap_fuzzers
     fuzz_run "${2:-300}"
     ;;
   gallery)

@@ -3,6 +3,9 @@ include(GoogleTest)
 
 # morphomap_add_test(NAME SOURCES... [LINK ...] [LABELS ...]): one GoogleTest binary, its tests
 # discovered when ctest runs (not at build time, so a sanitized build stays quick).
+# Label "sanitized": the tests CI runs again in the sanitized tree (cmake/dev.sh; the kernel, the
+# readers and the fuzz targets' kept inputs), built there by the target morphomap_sanitized_tests.
+add_custom_target(morphomap_sanitized_tests)
 function(morphomap_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;LINK;LABELS")
   add_executable(${name} ${ARG_SOURCES})
@@ -10,6 +13,9 @@ function(morphomap_add_test name)
   morphomap_target_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${ARG_LABELS}")
+  if("sanitized" IN_LIST ARG_LABELS)
+    add_dependencies(morphomap_sanitized_tests ${name})
+  endif()
 endfunction()
 
 add_subdirectory(unit)
@@ -40,13 +46,15 @@ add_test(NAME component_reference
           -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/components/reference.md -DMODE=check
           -P ${PROJECT_SOURCE_DIR}/cmake/component_reference.cmake)
 
-# A pack built out of tree against the installed SDK, loaded beside the built-in packs.
+# A pack built out of tree against the installed SDK, loaded beside the built-in packs. Both install
+# tests build with the system's g++ and (pack_config_check) clang, against the install of this tree:
+# the sanitized tree (clang, instrumented) is not what they check ("no-sanitize").
 add_test(NAME third_party_pack
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/third_party_pack
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/third_party_pack
           -P ${CMAKE_CURRENT_SOURCE_DIR}/third_party_pack/run_test.cmake)
-set_tests_properties(third_party_pack PROPERTIES LABELS "install" RUN_SERIAL ON)
+set_tests_properties(third_party_pack PROPERTIES LABELS "install;no-sanitize" RUN_SERIAL ON)
 
 # find_package(MorphoMap) refuses a pack project of another compiler or C++ standard at configure
 # time (the host would refuse the pack at load time).
@@ -57,5 +65,5 @@ if(MORPHOMAP_CLANGXX)
             -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/pack_config_check
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pack_config_check -DCLANGXX=${MORPHOMAP_CLANGXX}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/pack_config_check/run_test.cmake)
-  set_tests_properties(pack_config_check PROPERTIES LABELS "install" RUN_SERIAL ON)
+  set_tests_properties(pack_config_check PROPERTIES LABELS "install;no-sanitize" RUN_SERIAL ON)
 endif()

@@ -2,6 +2,10 @@
 # Debian's Python (/usr/bin/python3), the one Debian's Blender embeds, not whichever python comes
 # first on PATH. Built into <build>/lib/morphomap/python, as it is installed under <prefix>: the
 # module finds the packs at ../packs in both (PYTHONPATH=<build>/lib/morphomap/python).
+option(MORPHOMAP_BUILD_PYTHON "Build the Python module (import morphomap)" ON)
+if(NOT MORPHOMAP_BUILD_PYTHON)
+  return()  # the sanitized tree: a Python interpreter would need the sanitizer runtime preloaded
+endif()
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 endif()

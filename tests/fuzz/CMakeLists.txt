@@ -50,7 +50,7 @@ if(MORPHOMAP_BUILD_TESTS)
   list(REMOVE_DUPLICATES target_sources)
   string(JOIN "," target_names ${morphomap_fuzz_targets})
   morphomap_add_test(fuzz_regression_tests SOURCES regression_test.cpp ${target_sources}
-    LINK morphomap_fuzz_support)
+    LINK morphomap_fuzz_support LABELS sanitized)
   target_compile_definitions(fuzz_regression_tests PRIVATE
     MORPHOMAP_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}" MORPHOMAP_FUZZ_TARGET_NAMES="${target_names}")
 endif()

@@ -1,11 +1,11 @@
 morphomap_add_test(topology_tests
   SOURCES gmap_test.cpp grid_builders_test.cpp topology_properties_test.cpp topology_traversal_test.cpp
   validity_test.cpp
-  LINK TBB::tbb)
+  LINK TBB::tbb LABELS sanitized)
 
 morphomap_add_test(geometry_tests
   SOURCES mesh_io_test.cpp primitives_test.cpp serialize_test.cpp soup_voxelizer_test.cpp
-  write_atomically_test.cpp json_depth_test.cpp)
+  write_atomically_test.cpp json_depth_test.cpp LABELS sanitized)
 
 # CGAL's Generalized_map as an independent oracle (tests and benchmarks only).
 find_package(CGAL QUIET)
@@ -39,13 +39,13 @@ add_test(NAME snippet_persistence_rule
 set_tests_properties(snippet_persistence_rule PROPERTIES LABELS no-sanitize)
 find_package(ZLIB REQUIRED)  # the render tests read PNGs back with a decoder of their own
 morphomap_add_test(render_tests SOURCES render_test.cpp run_render_test.cpp LINK morphomap_render GIF::GIF ZLIB::ZLIB)
-morphomap_add_test(motion_tests SOURCES motion_test.cpp simulator_test.cpp LINK TBB::tbb)
+morphomap_add_test(motion_tests SOURCES motion_test.cpp simulator_test.cpp LINK TBB::tbb LABELS sanitized)
 add_test(NAME motion_cli_info COMMAND morphomap motion info ${CMAKE_CURRENT_SOURCE_DIR}/motion_data/two_points.csv --json)
 set_tests_properties(motion_cli_info PROPERTIES PASS_REGULAR_EXPRESSION "\"points\": 2,[^}]*\"frames\": 2,[^}]*\"dimension\": 2")
-morphomap_add_test(clusters_tests SOURCES clusters_test.cpp)
-morphomap_add_test(split_tests SOURCES split_test.cpp append_test.cpp)
+morphomap_add_test(clusters_tests SOURCES clusters_test.cpp LABELS sanitized)
+morphomap_add_test(split_tests SOURCES split_test.cpp append_test.cpp LABELS sanitized)
 morphomap_add_test(rigid_fit_tests SOURCES rigid_fit_test.cpp)
-morphomap_add_test(remove_cells_tests SOURCES remove_cells_test.cpp prune_test.cpp)
+morphomap_add_test(remove_cells_tests SOURCES remove_cells_test.cpp prune_test.cpp LABELS sanitized)
 
 # The SDK's data-parallel per-frame routines against plain oracles (issue 10).
 morphomap_add_test(frame_kernels_tests SOURCES frame_kernels_test.cpp LINK TBB::tbb)
@@ -60,7 +60,7 @@ morphomap_add_test(census_tests SOURCES census_test.cpp LINK TBB::tbb)
 morphomap_add_test(animation_frames_tests SOURCES animation_frames_test.cpp)
 
 # The change journal of the G-map kernel and the caches that update locally from it.
-morphomap_add_test(journal_tests SOURCES journal_test.cpp LINK TBB::tbb)
+morphomap_add_test(journal_tests SOURCES journal_test.cpp LINK TBB::tbb LABELS sanitized)
 
 # `morphomap pack build`'s reading of gcc, clang, morphomap-codegen and CMake messages (issue 23).
 morphomap_add_test(build_diagnostics_tests SOURCES build_diagnostics_test.cpp

@@ -59,9 +59,11 @@ void check_mapped_agrees(Bytes bytes, const char* name,
         const auto theirs_frame = in_memory->frame(f);
         const auto mine = frame.raw();
         const auto theirs = theirs_frame.raw();
-        require(mine.size() == theirs.size() &&
-                    std::memcmp(mine.data(), theirs.data(), mine.size_bytes()) == 0,
-                "frame " + std::to_string(f) + " differs between the mapped and in-memory reads");
+        // (memcmp of an empty frame's null data is undefined, even for 0 bytes)
+        require(
+            mine.size() == theirs.size() &&
+                (mine.empty() || std::memcmp(mine.data(), theirs.data(), mine.size_bytes()) == 0),
+            "frame " + std::to_string(f) + " differs between the mapped and in-memory reads");
       }
     }
   } catch (const MotionFormatError& e) {
