@@ -167,7 +167,7 @@ json read_document(const std::string& text, const std::string& where) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 2e308
     throw ModelError(where, {{"", std::string("not valid JSON: ") + e.what()}});
   }
   if (!doc.is_object()) throw ModelError(where, {{"", "a model is a JSON object"}});

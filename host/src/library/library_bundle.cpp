@@ -31,7 +31,7 @@ json parse_bundle(const std::filesystem::path& file) {
   text << in.rdbuf();
   try {
     return json::parse(text.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 2e308
     refuse(file, {std::string("/: not valid JSON: ") + e.what()});
   }
 }

@@ -180,7 +180,7 @@ int insert(const LibraryArgs& a) {
   ordered_json model;
   try {
     model = ordered_json::parse(read_text(a.model));
-  } catch (const ordered_json::parse_error& err) {
+  } catch (const ordered_json::exception& err) {  // parse_error, or out_of_range (2e308)
     throw ModelError(a.model.string(), {{"", std::string("not valid JSON: ") + err.what()}});
   }
   const InsertReport report = insert_entry(model, e, {a.line, a.prefix, parse_wires(a.wires)});

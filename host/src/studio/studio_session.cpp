@@ -90,7 +90,7 @@ void StudioSession::handle(StudioOutput& from, std::string_view text) {
   json m;
   try {
     m = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 2e308
     error(from, nullptr, std::string("the message is not valid JSON: ") + e.what());
     return;
   }

@@ -80,7 +80,7 @@ std::vector<SweepCase> cases_from_file(const std::filesystem::path& file) {
   nlohmann::ordered_json doc;
   try {
     doc = nlohmann::ordered_json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range (2e308)
     throw SweepUsageError("--cases " + file.string() + ": not JSON: " + e.what());
   }
   if (!doc.is_array() || doc.empty())

@@ -327,13 +327,16 @@ struct JsonReader {
 
 json parse_spec_json(const std::string& text, const std::string& file) {
   if (const auto at = json_too_deep_at(text); at != std::string::npos)
-    throw SpecError(file, "byte " + std::to_string(at),
-                    "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels, more than any spec");
+    throw SpecError(
+        file, "byte " + std::to_string(at),
+        "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels, more than any spec");
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
     throw SpecError(file, "byte " + std::to_string(e.byte),
                     std::string("not valid JSON: ") + e.what());
+  } catch (const json::out_of_range& e) {  // a number it cannot hold, such as 2e308
+    throw SpecError(file, "a number", std::string("not valid JSON: ") + e.what());
   }
 }
 

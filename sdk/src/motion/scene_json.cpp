@@ -449,6 +449,8 @@ MassInteractionScene parse_scene(std::string_view text, const std::string& sourc
   } catch (const json::parse_error& e) {
     throw SceneError(source + ": not valid JSON: byte " + std::to_string(e.byte) + ": " + e.what(),
                      "");
+  } catch (const json::out_of_range& e) {  // a number it cannot hold, such as 2e308
+    throw SceneError(source + ": not valid JSON: " + e.what(), "");
   }
   return SceneReader(source).read(doc);
 }
