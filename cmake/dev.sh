@@ -44,8 +44,9 @@ sanitized_configure() {
 
 # Each target for $1 seconds from the kept corpus (new inputs go to build-asan/corpus/<target>);
 # a crash, leak, timeout or broken contract leaves its input in build-asan/findings/<target>/.
-fuzz_run() {
-  local seconds=$1 skip=" ${2:-} " failed=() t
+fuzz_run() { # seconds, targets to skip, seed (empty: libFuzzer picks one)
+  local seconds=$1 skip=" ${2:-} " failed=() t seed=()
+  [[ -n "${3:-}" ]] && seed=(-seed="$3")
   for t in "${fuzz_targets[@]}"; do
     [[ "$skip" == *" $t "* ]] && { echo "MorphoMap: not fuzzing $t (tests/fuzz/open_findings)"; continue; }
     local work="build-asan/corpus/$t" findings="build-asan/findings/$t" dict=()
@@ -56,7 +57,7 @@ fuzz_run() {
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0" \
         "build-asan/fuzz/fuzz_$t" "$work" "tests/fuzz/corpus/$t" "${dict[@]}" \
-        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 "${seed[@]}" \
         -artifact_prefix="$findings/" -print_final_stats=1 >"build-asan/fuzz-$t.log" 2>&1; then
       tail -n 40 "build-asan/fuzz-$t.log" >&2
       failed+=("$t")
@@ -105,7 +106,9 @@ case "${1:-}" in
         ctest --test-dir build-asan --output-on-failure -j "$jobs" "${select[@]}"
       echo "MorphoMap: every fuzz target for ${MORPHOMAP_FUZZ_SECONDS:-20} s"
       # Targets with open findings (tests/fuzz/open_findings/README.md) are left out of CI.
-      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-mesh_obj mesh_off mesh_ply}"
+      # A fixed seed: what CI finds, the next run finds again (dev.sh fuzz explores afresh).
+      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-mesh_off mesh_ply}" \
+        "${MORPHOMAP_FUZZ_SEED-1}"
     fi
     ;;
   fuzz)

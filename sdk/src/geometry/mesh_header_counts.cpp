@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "morphomap/geometry/polygon_soup.hpp"
+#include "openmesh_io.hpp"
 #include "ply_lists.hpp"
 
 namespace morphomap::geometry_detail {
@@ -31,13 +32,6 @@ bool all_digits(const std::string& s) {
 /// A count in decimal; one of more than 18 digits saturates (no file is that large).
 unsigned long long count_of(const std::string& digits) {
   return digits.size() > 18 ? 1ull << 62 : std::stoull(digits);
-}
-
-std::string lower_extension(const std::filesystem::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
 }
 
 std::string head_of(const std::filesystem::path& file) {

@@ -5,6 +5,7 @@
 
 #include "face_darts.hpp"
 #include "mesh_header_counts.hpp"
+#include "obj_reader.hpp"
 #include "openmesh_io.hpp"
 
 namespace morphomap {
@@ -131,6 +132,7 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
   if (!geometry_detail::openmesh_reads(file))
     throw MeshImportError(name + ": OpenMesh has no reader for the extension '" + ext +
                           "' (use .obj, .off, .ply or .stl)");
+  if (geometry_detail::lower_extension(file) == ".obj") return geometry_detail::read_obj_file(file);
   geometry_detail::check_header_counts(file);
   PolygonSoup soup;
   soup.source = name;

@@ -8,16 +8,20 @@
 
 namespace morphomap::geometry_detail {
 
+std::string lower_extension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
 namespace {
 
 // The filter strings list every registered extension as "*.ext " (e.g. "All files ( *.obj *.off
 // )").
 bool listed(const std::string& filters, const std::filesystem::path& file) {
-  std::string ext = file.extension().string();
-  if (ext.size() < 2) return false;
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return filters.find("*" + ext + " ") != std::string::npos;
+  const std::string ext = lower_extension(file);
+  return ext.size() >= 2 && filters.find("*" + ext + " ") != std::string::npos;
 }
 
 }  // namespace

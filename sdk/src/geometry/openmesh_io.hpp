@@ -6,6 +6,8 @@
 
 namespace morphomap::geometry_detail {
 
+/// The file's extension in lower case, with its dot (".obj").
+std::string lower_extension(const std::filesystem::path& file);
 /// Whether OpenMesh registered a reader / writer for the file's extension. (IOManager::can_read
 /// cannot tell: the OFF and PLY readers decide by opening a file named "dummy.<ext>".)
 bool openmesh_reads(const std::filesystem::path& file);

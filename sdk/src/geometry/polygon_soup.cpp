@@ -155,6 +155,30 @@ void sew_edges(const PolygonSoup& soup, GMap& map, std::span<const std::uint32_t
                    kPolygonIndexNote);
 }
 
+/// Dart 2c sits at corner c's vertex, dart 2c + 1 at the next corner's (face_darts.hpp): each gets
+/// that corner's texture coordinate and normal.
+template <class T>
+void copy_per_corner(const PolygonSoup& soup, const std::vector<T>& per_corner,
+                     std::vector<T>& per_dart) {
+  per_dart.resize(2 * per_corner.size());
+  for (std::size_t f = 0; f < soup.face_count(); ++f) {
+    const std::uint32_t first = soup.face_offsets[f], end = soup.face_offsets[f + 1];
+    for (std::uint32_t c = first; c < end; ++c) {
+      per_dart[2 * c] = per_corner[c];
+      per_dart[2 * c + 1] = per_corner[c + 1 < end ? c + 1 : first];
+    }
+  }
+}
+
+void add_corner_attributes(const PolygonSoup& soup, GMap& map) {
+  if (soup.corner_uvs.size() == soup.face_vertices.size() && !soup.corner_uvs.empty())
+    copy_per_corner(soup, soup.corner_uvs,
+                    map.add_attribute<glm::vec2>(kDartLevel, kUvAttribute).column().values());
+  if (soup.corner_normals.size() == soup.face_vertices.size() && !soup.corner_normals.empty())
+    copy_per_corner(soup, soup.corner_normals,
+                    map.add_attribute<glm::vec3>(kDartLevel, kNormalAttribute).column().values());
+}
+
 }  // namespace
 
 GMap make_surface_from_polygons(const PolygonSoup& soup, const SurfaceBuildOptions& options,
@@ -198,6 +222,12 @@ GMap make_surface_from_polygons(const PolygonSoup& soup, const SurfaceBuildOptio
   map.adopt_cell_ids(kVertex, cells);
   map.add_attribute<glm::vec3>(kVertex, kPositionAttribute).column().values() =
       std::move(cell_position);
+  auto& source_vertex =
+      map.add_attribute<std::uint32_t>(kVertex, kSourceVertexAttribute).column().values();
+  source_vertex.resize(cells);
+  for (std::size_t d = 0; d < dart_vertex.size(); ++d)
+    source_vertex[map.cell_id(kVertex, static_cast<Dart>(d))] = dart_vertex[d];
+  add_corner_attributes(soup, map);
 
   if (!soup.face_colors.empty()) {
     auto& face_of = map.cell_ids_for_building(kFace);

@@ -1,5 +1,5 @@
-// The mesh importers (OpenMesh's readers into a polygon soup, then the 2-map builder), one target
-// per format: an accepted mesh is a valid G-map with a face or more.
+// The mesh importers (MorphoMap's OBJ reader, OpenMesh's for the others, into a polygon soup, then
+// the 2-map builder), one target per format: an accepted mesh is a valid G-map with a face or more.
 #include "fuzz_target.hpp"
 #include "morphomap/geometry/mesh_import.hpp"
 

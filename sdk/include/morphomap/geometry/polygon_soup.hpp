@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -19,6 +20,16 @@ namespace morphomap {
 
 /// The name of the face colour attribute (glm::vec3, or glm::vec4 when the source has alpha).
 inline const std::string kColorAttribute = "color";
+/// Per dart, the texture coordinate (glm::vec2) and the normal (glm::vec3) of the face corner it
+/// sits at: a dart belongs to one face and one vertex, so an unsew that splits the vertex leaves
+/// each lip with the values of its own faces' corners.
+inline const std::string kUvAttribute = "uv";
+inline const std::string kNormalAttribute = "normal";
+/// Per vertex cell (std::uint32_t), the index of the source's vertex it came from (file order), so
+/// point i of a cache of that mesh can be matched to it; the pieces of a split vertex share it.
+inline const std::string kSourceVertexAttribute = "source_vertex";
+/// A face of a soup without a material (PolygonSoup::face_materials).
+inline constexpr std::uint32_t kNoMaterial = 0xffffffffu;
 
 /// Raised when a surface cannot become a 2-map; the message names the source, the element
 /// (indices and positions) and the rule it breaks.
@@ -35,6 +46,14 @@ struct PolygonSoup {
   std::vector<std::uint32_t> face_vertices;
   /// Empty, or one RGBA colour (components in [0, 1]) per face.
   std::vector<glm::vec4> face_colors;
+  /// Empty, or one per corner (aligned with face_vertices): texture coordinates and normals (OBJ
+  /// vt and vn; a corner without one in a file that has some gets zeros).
+  std::vector<glm::vec2> corner_uvs;
+  std::vector<glm::vec3> corner_normals;
+  /// Empty, or one per face: an index into material_names, or kNoMaterial.
+  std::vector<std::uint32_t> face_materials;
+  std::vector<std::string> material_names;
+  std::string material_library;  // OBJ mtllib, as the file names it
 
   std::size_t face_count() const { return face_offsets.size() - 1; }
   std::span<const std::uint32_t> face(std::size_t f) const {
@@ -75,8 +94,9 @@ struct SurfaceBuildReport {
 };
 
 /// A 2-map of the soup: 2k darts per k-gon, alpha_2 sewn across every edge with two faces, one
-/// vertex cell per vertex (per fan), the "position" attribute on vertices and, if the soup has
-/// colours, a "color" attribute on faces (vec3, or vec4 when some alpha is not 1).
+/// vertex cell per vertex (per fan), the "position" and "source_vertex" attributes on vertices,
+/// "uv" and "normal" on darts when the soup has them per corner and, if the soup has colours, a
+/// "color" attribute on faces (vec3, or vec4 when some alpha is not 1).
 /// Refuses (MeshImportError): faces with fewer than 3 corners, out-of-range indices, a face that
 /// visits a vertex twice, an edge with more than two faces, a vertex with several fans.
 GMap make_surface_from_polygons(const PolygonSoup& soup, const SurfaceBuildOptions& options = {},

@@ -1,0 +1,177 @@
+// Wavefront OBJ read into a polygon soup by MorphoMap itself, not OpenMesh: the soup keeps what a
+// user's mesh carries through a tear (per-corner texture coordinates and normals), every vertex in
+// file order, and a malformed line is refused with its line number instead of reaching an
+// assertion inside OpenMesh's reader (tests/fuzz: `f /21 3/1 7/1`).
+#include "obj_reader.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <string_view>
+
+namespace morphomap::geometry_detail {
+
+namespace {
+
+class ObjLines {
+ public:
+  ObjLines(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+
+  bool next() {
+    if (pos_ >= text_.size()) return false;
+    const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
+    line_ = text_.substr(pos_, end - pos_);
+    if (const auto hash = line_.find('#'); hash != std::string_view::npos)
+      line_ = line_.substr(0, hash);
+    if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
+    pos_ = end + 1;
+    ++number_;
+    return true;
+  }
+  /// The next word of the line ("" at its end).
+  std::string_view word() {
+    std::size_t b = 0;
+    while (b < line_.size() && (line_[b] == ' ' || line_[b] == '\t')) ++b;
+    std::size_t e = b;
+    while (e < line_.size() && line_[e] != ' ' && line_[e] != '\t') ++e;
+    const std::string_view w = line_.substr(b, e - b);
+    line_ = line_.substr(e);
+    return w;
+  }
+  float number(const char* what) {
+    const std::string_view w = word();
+    float v = 0.0f;
+    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (w.empty() || ec != std::errc() || end != w.data() + w.size() || !std::isfinite(v))
+      fail("expected " + std::string(what) + " as a finite number, found '" + std::string(w) + "'");
+    return v;
+  }
+  /// The rest of the line without surrounding blanks (a material or group name).
+  std::string_view rest() {
+    std::string_view r = line_;
+    while (!r.empty() && (r.front() == ' ' || r.front() == '\t')) r.remove_prefix(1);
+    while (!r.empty() && (r.back() == ' ' || r.back() == '\t')) r.remove_suffix(1);
+    line_ = {};
+    return r;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw MeshImportError(source_ + ":" + std::to_string(number_) + ": " + what);
+  }
+
+ private:
+  std::string_view text_, line_;
+  const std::string& source_;
+  std::size_t pos_ = 0, number_ = 0;
+};
+
+/// An OBJ index (1-based, or negative: counted back from the last element read so far) as a
+/// 0-based index below `count`.
+std::uint32_t resolve(ObjLines& lines, std::string_view text, std::size_t count, const char* what,
+                      std::string_view corner) {
+  long long i = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), i);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || i == 0)
+    lines.fail("face corner '" + std::string(corner) + "': expected a " + what +
+               " index (1-based, or negative from the last), found '" + std::string(text) + "'");
+  const long long zero_based = i > 0 ? i - 1 : static_cast<long long>(count) + i;
+  if (zero_based < 0 || static_cast<unsigned long long>(zero_based) >= count)
+    lines.fail("face corner '" + std::string(corner) + "': " + what + " " + std::to_string(i) +
+               " does not exist (" + std::to_string(count) + " read so far)");
+  return static_cast<std::uint32_t>(zero_based);
+}
+
+struct ObjState {
+  std::vector<glm::vec2> uvs;
+  std::vector<glm::vec3> normals;
+  bool corners_with_uv = false, corners_with_normal = false;
+};
+
+void read_face(ObjLines& lines, PolygonSoup& soup, ObjState& s) {
+  std::size_t corners = 0;
+  for (std::string_view corner = lines.word(); !corner.empty(); corner = lines.word()) {
+    const std::size_t slash = corner.find('/');
+    const std::string_view v = corner.substr(0, slash);
+    soup.face_vertices.push_back(resolve(lines, v, soup.positions.size(), "vertex", corner));
+    std::string_view t, n;
+    if (slash != std::string_view::npos) {
+      const std::string_view tail = corner.substr(slash + 1);
+      const std::size_t second = tail.find('/');
+      t = tail.substr(0, second);
+      if (second != std::string_view::npos) n = tail.substr(second + 1);
+    }
+    soup.corner_uvs.push_back(
+        t.empty() ? glm::vec2(0.0f) : s.uvs[resolve(lines, t, s.uvs.size(), "texture", corner)]);
+    soup.corner_normals.push_back(
+        n.empty() ? glm::vec3(0.0f)
+                  : s.normals[resolve(lines, n, s.normals.size(), "normal", corner)]);
+    s.corners_with_uv = s.corners_with_uv || !t.empty();
+    s.corners_with_normal = s.corners_with_normal || !n.empty();
+    ++corners;
+  }
+  if (corners < 3)
+    lines.fail("a face needs at least 3 corners, this one has " + std::to_string(corners));
+  soup.face_offsets.push_back(static_cast<std::uint32_t>(soup.face_vertices.size()));
+}
+
+std::uint32_t name_index(std::vector<std::string>& names, std::string_view name) {
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return static_cast<std::uint32_t>(k);
+  names.emplace_back(name);
+  return static_cast<std::uint32_t>(names.size() - 1);
+}
+
+}  // namespace
+
+PolygonSoup read_obj_soup(std::string_view text, const std::string& source) {
+  PolygonSoup soup;
+  soup.source = source;
+  ObjState state;
+  ObjLines lines(text, source);
+  std::uint32_t material = kNoMaterial;
+  while (lines.next()) {
+    const std::string_view keyword = lines.word();
+    if (keyword == "v") {
+      const float x = lines.number("x"), y = lines.number("y"), z = lines.number("z");
+      soup.positions.emplace_back(x, y, z);  // a w or a vertex colour after them is not kept
+    } else if (keyword == "vt") {
+      const float u = lines.number("u");
+      const std::string_view v = lines.word();
+      float value = 0.0f;
+      if (!v.empty() && (std::from_chars(v.data(), v.data() + v.size(), value).ec != std::errc() ||
+                         !std::isfinite(value)))
+        lines.fail("expected v as a finite number, found '" + std::string(v) + "'");
+      state.uvs.emplace_back(u, value);
+    } else if (keyword == "vn") {
+      const float x = lines.number("x"), y = lines.number("y"), z = lines.number("z");
+      state.normals.emplace_back(x, y, z);
+    } else if (keyword == "f") {
+      read_face(lines, soup, state);
+      if (material != kNoMaterial || !soup.face_materials.empty()) {
+        soup.face_materials.resize(soup.face_count() - 1, kNoMaterial);
+        soup.face_materials.push_back(material);
+      }
+    } else if (keyword == "usemtl") {
+      material = name_index(soup.material_names, lines.rest());
+    } else if (keyword == "mtllib") {
+      soup.material_library = std::string(lines.rest());
+    }
+    // o, g, s, l, p and unknown keywords carry nothing a surface keeps
+  }
+  if (!soup.face_materials.empty()) soup.face_materials.resize(soup.face_count(), kNoMaterial);
+  if (!state.corners_with_uv) soup.corner_uvs.clear();
+  if (!state.corners_with_normal) soup.corner_normals.clear();
+  if (soup.face_count() == 0) throw MeshImportError(source + ": the file has no face");
+  return soup;
+}
+
+PolygonSoup read_obj_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) throw MeshImportError(file.string() + ": cannot be opened");
+  std::string text(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  if (!in.read(text.data(), static_cast<std::streamsize>(text.size())))
+    throw MeshImportError(file.string() + ": cannot be read");
+  return read_obj_soup(text, file.string());
+}
+
+}  // namespace morphomap::geometry_detail
