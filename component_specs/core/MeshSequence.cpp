@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "morphomap/geometry/mesh_export.hpp"
+#include "morphomap/geometry/obj_text.hpp"
 #include "morphomap/io/write_atomically.hpp"
 #include "morphomap/topology/topology_stamp.hpp"
 
@@ -21,6 +22,7 @@ class MeshSequence final : public MeshSequenceBase {
 
   std::optional<MeshExtraction> extraction_;  // made by the first run, with the run's options
   TopologyStamp built_from_;                  // the topology the extraction holds
+  ObjText obj_text_;                          // OBJ formatting buffers, kept between frames
 };
 
 void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
@@ -43,8 +45,12 @@ void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /
     char number[32];
     std::snprintf(number, sizeof number, "_%04lld", frame().current);
     const auto path = context().output_dir() / (param.prefix + number + "." + ext);
-    write_atomically_via(
-        path, [&](const std::filesystem::path& tmp) { write_mesh_file(extraction, tmp); });
+    if (param.format == Format::obj) {
+      write_obj_file(extraction, &gmap(), path, obj_text_);
+    } else {
+      write_atomically_via(
+          path, [&](const std::filesystem::path& tmp) { write_mesh_file(extraction, tmp); });
+    }
   } catch (const MeshExportError& e) {
     throw ComponentError(e.what());
   }

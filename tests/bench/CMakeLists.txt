@@ -67,6 +67,16 @@ add_test(NAME studio_stream_bench_smoke
 set_tests_properties(studio_stream_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 
+# export_bench (issue 22): one frame of an n x n cloth written as OBJ, by ObjText and by OpenMesh's
+# writer. Smoke run: n = 64 only.
+add_executable(export_bench export_bench.cpp)
+target_link_libraries(export_bench PRIVATE morphomap_sdk benchmark::benchmark)
+morphomap_target_warnings(export_bench)
+add_test(NAME export_bench_smoke
+  COMMAND export_bench "--benchmark_filter=/64" --benchmark_min_time=0)
+set_tests_properties(export_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
 if(NOT CGAL_FOUND)
   message(WARNING "CGAL not found: gmap_bench (MorphoMap vs CGAL) is not built (cmake/setup-debian.sh installs libcgal-dev)")
   return()

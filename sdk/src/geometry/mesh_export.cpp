@@ -8,6 +8,7 @@
 
 #include "column_lookup.hpp"
 #include "face_darts.hpp"
+#include "morphomap/geometry/obj_text.hpp"
 #include "morphomap/geometry/polygon_soup.hpp"
 #include "morphomap/topology/traversal.hpp"
 #include "openmesh_io.hpp"
@@ -190,6 +191,8 @@ void MeshExtraction::build_mesh(const GMap& map) {
 
   QuietOpenMesh quiet;
   duplicated_ = 0;
+  corner_offsets_.assign(1, 0);
+  corner_vertices_.clear();
   for (const Dart p : face_darts_) {
     corners_.clear();
     bool repeated = false;
@@ -218,6 +221,8 @@ void MeshExtraction::build_mesh(const GMap& map) {
         throw MeshExportError("mesh export: OpenMesh refused face of dart " + std::to_string(p) +
                               " even with vertices of its own");
     }
+    for (const auto v : corners_) corner_vertices_.push_back(static_cast<std::uint32_t>(v.idx()));
+    corner_offsets_.push_back(static_cast<std::uint32_t>(corner_vertices_.size()));
     if (colors_ == ColorKind::rgba) {
       const glm::vec4 c = (*rgba)[map.cell_id(kFace, p)];
       mesh_.set_color(f, SurfaceMesh::Color(c.r, c.g, c.b, c.a));
@@ -241,8 +246,14 @@ void MeshExtraction::refresh_positions(const GMap& map) {
   }
 }
 
-void write_mesh_file(const MeshExtraction& extraction, const std::filesystem::path& file) {
+void write_mesh_file(const MeshExtraction& extraction, const std::filesystem::path& file,
+                     const GMap* map) {
   const std::string name = file.string();
+  if (file.extension() == ".obj") {
+    ObjText text;
+    write_obj_file(extraction, map, file, text);
+    return;
+  }
   OpenMesh::IO::Options options;
   if (extraction.has_colors()) {
     options += OpenMesh::IO::Options::FaceColor;
@@ -264,7 +275,7 @@ void export_surface_mesh(const GMap& map, const std::filesystem::path& file,
                          const MeshExportOptions& options) {
   MeshExtraction extraction(options);
   extraction.rebuild(map);
-  write_mesh_file(extraction, file);
+  write_mesh_file(extraction, file, &map);
 }
 
 }  // namespace morphomap

@@ -44,6 +44,16 @@ class MeshExtraction {
   /// Mesh face f -> the dart it came from: a dart of the exported side of the 2-cell, positive in
   /// the chosen orientation; the face's corners are the darts (alpha_1 alpha_0)^k of it.
   std::span<const Dart> face_darts() const { return face_darts_; }
+  /// Mesh face f's vertices in the order of its darts from face_darts()[f] (the order a file
+  /// lists them in, so per-corner values of the darts line up with them).
+  std::span<const std::uint32_t> face_corners(std::size_t f) const {
+    return std::span<const std::uint32_t>(corner_vertices_)
+        .subspan(corner_offsets_[f], corner_offsets_[f + 1] - corner_offsets_[f]);
+  }
+  /// The first corner of face f in the numbering of all faces' corners (face_corners one after
+  /// the other); corner_count() in all.
+  std::size_t first_corner(std::size_t f) const { return corner_offsets_[f]; }
+  std::size_t corner_count() const { return corner_vertices_.size(); }
   /// Mesh vertex i -> its vertex cell id.
   std::span<const std::uint32_t> vertex_cells() const { return vertex_cells_; }
   /// Extra mesh vertices made for faces OpenMesh refused to join to their neighbours (a face that
@@ -71,6 +81,7 @@ class MeshExtraction {
   std::vector<std::uint8_t> exported_;  // per dart: on an exported face
   std::vector<Dart> queue_;
   std::vector<OpenMesh::VertexHandle> corners_;
+  std::vector<std::uint32_t> corner_offsets_{0}, corner_vertices_;
   std::size_t duplicated_ = 0;
   std::size_t open_faces_ = 0;
   ColorKind colors_ = ColorKind::none;
@@ -82,9 +93,12 @@ class MeshExportError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Writes the extraction's mesh through OpenMesh's writer for the extension (.obj, .off, .ply,
-/// .stl), with face colours when it has them (OBJ puts them in a .mtl beside the file).
-void write_mesh_file(const MeshExtraction& extraction, const std::filesystem::path& file);
+/// Writes the extraction's mesh to a file of the extension's format with face colours when it has
+/// them: .obj by ObjText (the colours in a .mtl beside the file; with `map`, the map the extraction
+/// was built or refreshed from, also its darts' "uv" and "normal" as vt and vn), .off, .ply and
+/// .stl through OpenMesh's writers.
+void write_mesh_file(const MeshExtraction& extraction, const std::filesystem::path& file,
+                     const GMap* map = nullptr);
 /// Extraction + write in one call.
 void export_surface_mesh(const GMap& map, const std::filesystem::path& file,
                          const MeshExportOptions& options = {});

@@ -1,0 +1,204 @@
+#include "morphomap/geometry/obj_text.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
+#include <fstream>
+#include <unordered_map>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "column_lookup.hpp"
+#include "morphomap/geometry/polygon_soup.hpp"
+#include "morphomap/io/number_text.hpp"
+#include "morphomap/io/write_atomically.hpp"
+
+namespace morphomap {
+
+namespace {
+
+constexpr std::size_t kObjChunk = 8192;  // vertices or faces formatted by one task
+
+void append_material(std::string& out, std::uint32_t m) {
+  out += "usemtl color_";
+  append_number(out, m);
+  out += '\n';
+}
+
+using ColorBits = std::array<std::uint32_t, 4>;
+
+struct ColorBitsHash {
+  std::size_t operator()(const ColorBits& c) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const std::uint32_t v : c) h = (h ^ v) * 1099511628211ull;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+ColorBits bits_of(const SurfaceMesh::Color& c) {
+  return {std::bit_cast<std::uint32_t>(c[0]), std::bit_cast<std::uint32_t>(c[1]),
+          std::bit_cast<std::uint32_t>(c[2]), std::bit_cast<std::uint32_t>(c[3])};
+}
+
+/// Formats items [0, count) in chunks on TBB's threads, then joins them in order into `out`.
+template <class Format>
+void format_in_chunks(std::vector<std::string>& chunks, std::size_t count, std::string& out,
+                      Format format) {
+  const std::size_t n = (count + kObjChunk - 1) / kObjChunk;
+  if (chunks.size() < n) chunks.resize(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t c = r.begin(); c != r.end(); ++c) {
+                        chunks[c].clear();
+                        format(chunks[c], c * kObjChunk, std::min(count, (c + 1) * kObjChunk));
+                      }
+                    });
+  for (std::size_t c = 0; c < n; ++c) out += chunks[c];
+}
+
+}  // namespace
+
+// The darts of every face corner, in the extraction's corner order, when the map has values on
+// them: a face's corners are its darts (alpha_1 alpha_0)^k from its face dart.
+ObjText::CornerValues ObjText::corner_values(const MeshExtraction& extraction, const GMap* map) {
+  CornerValues values;
+  if (!map) return values;
+  const auto* uvs = geometry_detail::find_typed_column<glm::vec2>(*map, kDartLevel, kUvAttribute);
+  const auto* normals =
+      geometry_detail::find_typed_column<glm::vec3>(*map, kDartLevel, kNormalAttribute);
+  if (!uvs && !normals) return values;
+  corner_darts_.resize(extraction.corner_count());
+  const auto faces = extraction.face_darts();
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    Dart x = faces[f];
+    for (std::size_t c = extraction.first_corner(f); c < extraction.first_corner(f + 1); ++c) {
+      corner_darts_[c] = x;
+      x = map->alpha(1, map->alpha(0, x));
+    }
+  }
+  values.uvs = uvs ? &uvs->values() : nullptr;
+  values.normals = normals ? &normals->values() : nullptr;
+  return values;
+}
+
+std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
+                              std::string_view material_library) {
+  const SurfaceMesh& mesh = extraction.mesh();
+  const bool colors = extraction.has_colors() && mesh.has_face_colors();
+  text_.clear();
+  mtl_.clear();
+  text_ += "# MorphoMap: ";
+  append_number(text_, mesh.n_vertices());
+  text_ += " vertices, ";
+  append_number(text_, mesh.n_faces());
+  text_ += " faces\n";
+
+  material_of_face_.clear();
+  if (colors) {
+    text_ += "mtllib ";
+    text_.append(material_library);
+    text_ += '\n';
+    std::unordered_map<ColorBits, std::uint32_t, ColorBitsHash> materials;
+    material_of_face_.resize(mesh.n_faces());
+    for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+      const auto& color = mesh.color(OpenMesh::FaceHandle(static_cast<int>(f)));
+      const auto [it, added] =
+          materials.try_emplace(bits_of(color), static_cast<std::uint32_t>(materials.size()));
+      material_of_face_[f] = it->second;
+      if (!added) continue;
+      mtl_ += "newmtl color_";
+      append_number(mtl_, it->second);
+      mtl_ += "\nKd ";
+      for (int k = 0; k < 3; ++k) {
+        append_number(mtl_, color[k]);
+        mtl_ += k < 2 ? ' ' : '\n';
+      }
+      mtl_ += "d ";
+      append_number(mtl_, extraction.colors_have_alpha() ? color[3] : 1.0f);
+      mtl_ += '\n';
+    }
+  }
+
+  format_in_chunks(chunks_, mesh.n_vertices(), text_,
+                   [&](std::string& out, std::size_t begin, std::size_t end) {
+                     for (std::size_t v = begin; v < end; ++v) {
+                       const auto& p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)));
+                       out += "v ";
+                       append_number(out, p[0]);
+                       out += ' ';
+                       append_number(out, p[1]);
+                       out += ' ';
+                       append_number(out, p[2]);
+                       out += '\n';
+                     }
+                   });
+  const CornerValues corners = corner_values(extraction, map);
+  format_in_chunks(chunks_, corners.uvs ? extraction.corner_count() : 0, text_,
+                   [&](std::string& out, std::size_t begin, std::size_t end) {
+                     for (std::size_t c = begin; c < end; ++c) {
+                       const glm::vec2 uv = (*corners.uvs)[corner_darts_[c]];
+                       out += "vt ";
+                       append_number(out, uv.x);
+                       out += ' ';
+                       append_number(out, uv.y);
+                       out += '\n';
+                     }
+                   });
+  format_in_chunks(chunks_, corners.normals ? extraction.corner_count() : 0, text_,
+                   [&](std::string& out, std::size_t begin, std::size_t end) {
+                     for (std::size_t c = begin; c < end; ++c) {
+                       const glm::vec3 n = (*corners.normals)[corner_darts_[c]];
+                       out += "vn ";
+                       append_number(out, n.x);
+                       out += ' ';
+                       append_number(out, n.y);
+                       out += ' ';
+                       append_number(out, n.z);
+                       out += '\n';
+                     }
+                   });
+  format_in_chunks(chunks_, mesh.n_faces(), text_,
+                   [&](std::string& out, std::size_t begin, std::size_t end) {
+                     for (std::size_t f = begin; f < end; ++f) {
+                       // a material line where the face's colour differs from the face before it
+                       if (colors && (f == 0 || material_of_face_[f] != material_of_face_[f - 1]))
+                         append_material(out, material_of_face_[f]);
+                       out += 'f';
+                       std::size_t corner = extraction.first_corner(f) + 1;
+                       for (const std::uint32_t v : extraction.face_corners(f)) {
+                         out += ' ';
+                         append_number(out, std::size_t{v} + 1);
+                         if (corners.uvs || corners.normals) out += '/';
+                         if (corners.uvs) append_number(out, corner);
+                         if (corners.normals) {
+                           out += '/';
+                           append_number(out, corner);
+                         }
+                         ++corner;
+                       }
+                       out += '\n';
+                     }
+                   });
+  return text_;
+}
+
+void write_obj_file(const MeshExtraction& extraction, const GMap* map,
+                    const std::filesystem::path& file, ObjText& text) {
+  const std::filesystem::path mtl_file = std::filesystem::path(file).replace_extension(".mtl");
+  const std::string_view obj = text.obj(extraction, map, mtl_file.filename().string());
+  auto write = [](const std::filesystem::path& path, std::string_view bytes) {
+    write_atomically(path, [&](std::ostream& out) {
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    });
+  };
+  try {
+    if (!text.mtl().empty()) write(mtl_file, text.mtl());
+    write(file, obj);
+  } catch (const std::exception& e) {
+    throw MeshExportError(file.string() + ": " + e.what());
+  }
+}
+
+}  // namespace morphomap
