@@ -291,6 +291,27 @@ TEST(MeshImport, UnreadableFilesNameTheFile) {
   }
 }
 
+TEST(MeshImport, AnOffHeaderWithoutReadableCountsIsRefusedBeforeOpenMeshReadsIt) {
+  TempDir dir;
+  const std::pair<const char*, const char*> cases[] = {
+      {"COFF#3)1vvvv \xc5---  1 2\n", "not an OFF header: expected the keyword"},
+      {"OFF\n8 six 12\n", "expected the vertex and face counts after OFF, found 'six'"},
+      {"nOFF\n3 4\n", "the vertex and face counts after nOFF are missing"},
+  };
+  for (const auto& [text, message] : cases) {
+    SCOPED_TRACE(text);
+    try {
+      import_surface_mesh(dir.write("bad.off", text));
+      ADD_FAILURE() << "accepted";
+    } catch (const MeshImportError& e) {
+      EXPECT_THAT(std::string(e.what()), HasSubstr(message));
+      EXPECT_THAT(std::string(e.what()), HasSubstr("bad.off"));
+    }
+  }
+  // the counts on the line after the keyword, as usual, still pass
+  expect_cube(import_surface_mesh(dir.write("cube.off", cube_off())));
+}
+
 TEST(MeshImport, FromAnOpenMeshMeshInMemory) {
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;  // default traits: other than SurfaceMesh on purpose
   std::vector<OpenMesh::VertexHandle> v;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdint>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -43,13 +44,22 @@ std::string head_of(const std::filesystem::path& file) {
 }
 
 /// ASCII OFF: the keyword ([ST][C][N][4][n]OFF), n's dimension, then the vertex and face counts,
-/// comment lines (#) skipped. Binary OFF holds its counts in binary: nothing read here.
-std::vector<Claim> off_claims(const std::string& head) {
+/// comment lines (#) skipped. Binary OFF holds its counts in binary: nothing read here. A header
+/// that names OFF but whose keyword or counts cannot be read is refused here: OpenMesh's reader
+/// goes on from such a header with counts it never read (and ran out of memory on one, found by
+/// fuzzing).
+std::vector<Claim> off_claims(const std::string& head, const std::string& name) {
   std::istringstream in(head);
   std::string keyword;
   if (!(in >> keyword) || keyword.find("OFF") == std::string::npos ||
       head.find("BINARY") != std::string::npos)
     return {};
+  static const std::regex kKeyword("(ST)?C?N?4?n?OFF");
+  auto refuse = [&](const std::string& what) {
+    throw MeshImportError(name + ": not an OFF header: " + what);
+  };
+  if (!std::regex_match(keyword, kKeyword))
+    refuse("expected the keyword [ST][C][N][4][n]OFF, found '" + keyword.substr(0, 40) + "'");
   std::vector<unsigned long long> numbers;
   const std::size_t wanted = keyword.find('n') != std::string::npos ? 3 : 2;
   for (std::string token; numbers.size() < wanted && in >> token;) {
@@ -57,10 +67,14 @@ std::vector<Claim> off_claims(const std::string& head) {
       std::getline(in, token);
       continue;
     }
-    if (!all_digits(token)) return {};
+    if (!all_digits(token))
+      refuse("expected " + std::string(wanted == 3 ? "the dimension, then " : "") +
+             "the vertex and face counts after " + keyword + ", found '" + token.substr(0, 40) +
+             "'");
     numbers.push_back(count_of(token));
   }
-  if (numbers.size() < wanted) return {};
+  if (numbers.size() < wanted)
+    refuse("the vertex and face counts after " + keyword + " are missing");
   return {{"vertices", numbers[wanted - 2]}, {"faces", numbers[wanted - 1]}};
 }
 
@@ -90,7 +104,7 @@ void check_header_counts(const std::filesystem::path& file) {
   if (ext != ".off" && ext != ".ply") return;
   const auto size = file_size_or_zero(file);  // 0 when unreadable: OpenMesh says why
   const std::string head = head_of(file);
-  const auto claims = ext == ".off" ? off_claims(head) : ply_claims(head);
+  const auto claims = ext == ".off" ? off_claims(head, file.string()) : ply_claims(head);
   unsigned long long total = 0;  // of counts each at most 2^62: no overflow
   for (const auto& c : claims) {
     total += c.count;
