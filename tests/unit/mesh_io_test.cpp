@@ -312,6 +312,28 @@ TEST(MeshImport, AnOffHeaderWithoutReadableCountsIsRefusedBeforeOpenMeshReadsIt)
   expect_cube(import_surface_mesh(dir.write("cube.off", cube_off())));
 }
 
+TEST(MeshImport, APlyHeaderIsCheckedLineByLineBeforeOpenMeshReadsIt) {
+  TempDir dir;
+  const std::string start = "ply\nformat ascii 1.0\nelement vertex 8\n";
+  const std::pair<std::string, const char*> cases[] = {
+      {start + "property float x\n", "line 4: the header has no end_header line"},
+      {start + "prply\nend_header\n", "line 4: 'prply' is not a header keyword"},
+      {start + "element face six\nend_header\n", "line 4: expected 'element NAME COUNT'"},
+      {"plx\nend_header\n", "line 1: expected 'ply'"},
+  };
+  for (const auto& [text, message] : cases) {
+    SCOPED_TRACE(text);
+    try {
+      import_surface_mesh(dir.write("bad.ply", text));
+      ADD_FAILURE() << "accepted";
+    } catch (const MeshImportError& e) {
+      EXPECT_THAT(std::string(e.what()), HasSubstr(message));
+      EXPECT_THAT(std::string(e.what()), HasSubstr("bad.ply"));
+    }
+  }
+  expect_cube(import_surface_mesh(dir.write("cube.ply", cube_ply_with_colors())));
+}
+
 TEST(MeshImport, FromAnOpenMeshMeshInMemory) {
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;  // default traits: other than SurfaceMesh on purpose
   std::vector<OpenMesh::VertexHandle> v;

@@ -79,16 +79,45 @@ std::vector<Claim> off_claims(const std::string& head, const std::string& name) 
 }
 
 /// PLY: every `element NAME COUNT` line of the header.
-std::vector<Claim> ply_claims(const std::string& head) {
+[[noreturn]] void refuse_ply(const std::string& name, std::size_t line, const std::string& what) {
+  throw MeshImportError(name + ": PLY header line " + std::to_string(line) + ": " + what);
+}
+
+/// The header is checked line by line against the format's keywords, and must end (end_header)
+/// within its first 64 KiB: OpenMesh's reader spent over 10 s on a 208-byte file without one
+/// (found by fuzzing).
+std::vector<Claim> ply_claims(const std::string& head, const std::string& name) {
   std::istringstream in(head);
   std::vector<Claim> claims;
-  for (std::string line; std::getline(in, line) && line.rfind("end_header", 0) != 0;) {
+  std::size_t number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
-    std::string word, name, count;
-    if (!(words >> word >> name >> count) || word != "element") continue;
-    if (all_digits(count)) claims.push_back({name, count_of(count)});
+    std::string word;
+    words >> word;
+    if (word.empty()) continue;  // not in the format, but harmless
+    if (number == 1) {
+      if (word != "ply") refuse_ply(name, 1, "expected 'ply', found '" + line.substr(0, 40) + "'");
+      continue;
+    }
+    if (word == "end_header") return claims;
+    if (word == "element") {
+      std::string element, count;
+      if (!(words >> element >> count) || !all_digits(count))
+        refuse_ply(name, number,
+                   "expected 'element NAME COUNT', found '" + line.substr(0, 60) + "'");
+      claims.push_back({element, count_of(count)});
+    } else if (word != "format" && word != "property" && word != "comment" && word != "obj_info") {
+      refuse_ply(name, number,
+                 "'" + word.substr(0, 40) +
+                     "' is not a header keyword (format, element, property, comment, "
+                     "obj_info, end_header)");
+    }
   }
-  return claims;
+  refuse_ply(name, number,
+             "the header has no end_header line in the file's first " +
+                 std::to_string(kHeaderBytes) + " bytes");
 }
 
 std::uint64_t file_size_or_zero(const std::filesystem::path& file) {
@@ -104,7 +133,8 @@ void check_header_counts(const std::filesystem::path& file) {
   if (ext != ".off" && ext != ".ply") return;
   const auto size = file_size_or_zero(file);  // 0 when unreadable: OpenMesh says why
   const std::string head = head_of(file);
-  const auto claims = ext == ".off" ? off_claims(head, file.string()) : ply_claims(head);
+  const auto claims =
+      ext == ".off" ? off_claims(head, file.string()) : ply_claims(head, file.string());
   unsigned long long total = 0;  // of counts each at most 2^62: no overflow
   for (const auto& c : claims) {
     total += c.count;
