@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the geometry tests: a scratch directory per test, small file writers, counts.
+// Helpers shared by the geometry tests: a scratch directory per test, small file writers, counts,
+// the importer's refusals.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "morphomap/geometry/mesh_import.hpp"
 #include "morphomap/topology/gmap.hpp"
 #include "morphomap/topology/traversal.hpp"
 
@@ -47,6 +49,20 @@ inline std::size_t free_darts(const GMap& m, unsigned i) {
   std::size_t n = 0;
   foreach_dart(m, [&](Dart d) { n += m.is_free(i, d) ? 1 : 0; });
   return n;
+}
+
+/// import_surface_mesh refuses `text`, written to `file` in `dir`, with MeshImportError naming the
+/// file and containing `message`.
+inline void expect_import_refused(const TempDir& dir, const std::string& file,
+                                  const std::string& text, const std::string& message) {
+  SCOPED_TRACE(text);
+  try {
+    import_surface_mesh(dir.write(file, text));
+    ADD_FAILURE() << "accepted";
+  } catch (const MeshImportError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace morphomap::test

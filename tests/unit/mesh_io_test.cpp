@@ -298,16 +298,8 @@ TEST(MeshImport, AnOffHeaderWithoutReadableCountsIsRefusedBeforeOpenMeshReadsIt)
       {"OFF\n8 six 12\n", "expected the vertex and face counts after OFF, found 'six'"},
       {"nOFF\n3 4\n", "the vertex and face counts after nOFF are missing"},
   };
-  for (const auto& [text, message] : cases) {
-    SCOPED_TRACE(text);
-    try {
-      import_surface_mesh(dir.write("bad.off", text));
-      ADD_FAILURE() << "accepted";
-    } catch (const MeshImportError& e) {
-      EXPECT_THAT(std::string(e.what()), HasSubstr(message));
-      EXPECT_THAT(std::string(e.what()), HasSubstr("bad.off"));
-    }
-  }
+  for (const auto& [text, message] : cases)
+    test::expect_import_refused(dir, "bad.off", text, message);
   // the counts on the line after the keyword, as usual, still pass
   expect_cube(import_surface_mesh(dir.write("cube.off", cube_off())));
 }
@@ -321,16 +313,8 @@ TEST(MeshImport, APlyHeaderIsCheckedLineByLineBeforeOpenMeshReadsIt) {
       {start + "element face six\nend_header\n", "line 4: expected 'element NAME COUNT'"},
       {"plx\nend_header\n", "line 1: expected 'ply'"},
   };
-  for (const auto& [text, message] : cases) {
-    SCOPED_TRACE(text);
-    try {
-      import_surface_mesh(dir.write("bad.ply", text));
-      ADD_FAILURE() << "accepted";
-    } catch (const MeshImportError& e) {
-      EXPECT_THAT(std::string(e.what()), HasSubstr(message));
-      EXPECT_THAT(std::string(e.what()), HasSubstr("bad.ply"));
-    }
-  }
+  for (const auto& [text, message] : cases)
+    test::expect_import_refused(dir, "bad.ply", text, message);
   expect_cube(import_surface_mesh(dir.write("cube.ply", cube_ply_with_colors())));
 }
 

@@ -122,16 +122,8 @@ TEST(ObjReader, MalformedLinesAreRefusedWithTheirLineNumber) {
       {"v 0 0 0\nv 1 0 0\nf 1 2\n", ":3: a face needs at least 3 corners, this one has 2"},
       {"v 0 0 0\n", "the file has no face"},
   };
-  for (const auto& [text, message] : cases) {
-    SCOPED_TRACE(text);
-    try {
-      import_surface_mesh(dir.write("bad.obj", text));
-      ADD_FAILURE() << "accepted";
-    } catch (const MeshImportError& e) {
-      EXPECT_THAT(e.what(), HasSubstr(message));
-      EXPECT_THAT(e.what(), HasSubstr("bad.obj"));
-    }
-  }
+  for (const auto& [text, message] : cases)
+    test::expect_import_refused(dir, "bad.obj", text, message);
   // negative indices count back from the last vertex read
   GMap m =
       import_surface_mesh(dir.write("relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n"));
