@@ -116,12 +116,13 @@ add_library(morphomap_studio_session STATIC
   src/studio/model_structure.cpp src/studio/studio_files.cpp src/studio/studio_session.cpp
   src/studio/studio_session_commands.cpp src/studio/studio_session_run.cpp
   src/studio/studio_session_components.cpp src/studio/component_workshop.cpp src/scaffold.cpp
+  src/studio/studio_library.cpp src/studio/studio_session_library.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/protocol_schema_text.cpp")
 target_include_directories(morphomap_studio_session PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_include_directories(morphomap_studio_session SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")
 target_link_libraries(morphomap_studio_session
-  PUBLIC morphomap_engine nlohmann_json::nlohmann_json Boost::headers Threads::Threads
-  morphomap_codegen_lib)
+  PUBLIC morphomap_engine morphomap_library nlohmann_json::nlohmann_json Boost::headers
+  Threads::Threads morphomap_codegen_lib)
 morphomap_target_warnings(morphomap_studio_session)
 add_library(morphomap_studio STATIC
   src/studio/studio_http.cpp src/studio/studio_server.cpp src/studio/studio_command.cpp)

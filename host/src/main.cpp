@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   // DIR` as well as `--plugins DIR run MODEL`; the subcommands inherit this when they are added
   app.fallthrough();
 
+  const LibraryFile library_file = add_library_option(app);
   std::vector<Subcommand> subcommands;
   subcommands.push_back(add_run_command(app, plugin_dirs));
   for (auto& s : add_model_commands(app, plugin_dirs)) subcommands.push_back(std::move(s));
@@ -41,9 +42,9 @@ int main(int argc, char** argv) {
   subcommands.push_back(add_render_command(app));
   subcommands.push_back(add_motion_command(app));
   subcommands.push_back(add_simulate_command(app));
-  subcommands.push_back(add_studio_command(app, plugin_dirs));
+  subcommands.push_back(add_studio_command(app, plugin_dirs, library_file));
   subcommands.push_back(add_sweep_command(app, plugin_dirs));
-  subcommands.push_back(add_library_command(app, plugin_dirs));
+  subcommands.push_back(add_library_command(app, plugin_dirs, library_file));
 
   CLI11_PARSE(app, argc, argv);
   for (const auto& s : subcommands)

@@ -101,7 +101,7 @@ target_compile_definitions(model_schema_tests PRIVATE
 # The studio's server (issue 25): the session driven without sockets, the server over a real one
 # on 127.0.0.1; every message the server sends is checked against the protocol's schema.
 morphomap_add_test(studio_server_tests SOURCES studio_session_test.cpp studio_server_test.cpp
-  studio_components_test.cpp
+  studio_components_test.cpp studio_library_test.cpp
   LINK morphomap_studio nlohmann_json::nlohmann_json)
 add_dependencies(studio_server_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack)
 target_include_directories(studio_server_tests SYSTEM PRIVATE "${VALIJSON_INCLUDE_DIR}")

@@ -138,6 +138,42 @@ TEST(LibraryStore, AFileThatIsNotALibraryIsRefusedSayingWhatItIs) {
   }
 }
 
+TEST(LibraryStore, ASchemaOneLibraryIsMigratedKeepingItsEntriesAsPublished) {
+  const auto dir = scratch("migrate");
+  const fs::path file = dir / "old.sqlite";
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  const Entry old = two_step_line();
+  // schema version 1 as the first MorphoMap with a library wrote it
+  const std::string v1 =
+      "CREATE TABLE entries (name TEXT NOT NULL, version INTEGER NOT NULL CHECK (version >= 1),"
+      " kind TEXT NOT NULL CHECK (kind IN ('line', 'model')), doc TEXT NOT NULL,"
+      " author TEXT NOT NULL, created TEXT NOT NULL, packs TEXT NOT NULL, content TEXT NOT NULL,"
+      " hash TEXT NOT NULL, source_model TEXT NOT NULL, source_line TEXT NOT NULL,"
+      " types TEXT NOT NULL, PRIMARY KEY (name, version));"
+      "INSERT INTO entries VALUES ('cutter', 1, 'line', '', 'test', '2026-01-01T00:00:00Z', '" +
+      old.packs.dump() + "', '" + old.content.dump() + "', '" + old.hash +
+      "', '/nowhere/model.json', '', 'core.SharedCells core.Unsew');"
+      "PRAGMA user_version = 1; PRAGMA application_id = 1296911426;";
+  ASSERT_EQ(sqlite3_exec(db, v1.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+
+  Library library(file, false);
+  const auto listed = library.search("");
+  ASSERT_EQ(listed.size(), 1u);
+  EXPECT_FALSE(listed[0].draft);
+  EXPECT_EQ(listed[0].hash, old.hash);
+  Entry draft = two_step_line();
+  draft.draft = true;
+  draft.content["components"]["cut"]["params"] = {{"alpha", 1}};
+  EXPECT_EQ(library.save(draft), 2);
+  EXPECT_EQ(library.search("").size(), 1u);  // drafts only when asked
+  EXPECT_EQ(library.search("", true).size(), 2u);
+  EXPECT_EQ(library.find("cutter", std::nullopt)->version, 1);  // the newest published one
+  EXPECT_EQ(library.newest_draft("cutter")->version, 2);
+  EXPECT_EQ(library.integrity_check(), "ok");
+}
+
 TEST(LibraryStore, ADamagedLibraryIsAMessageNotACrash) {
   const auto dir = scratch("damaged");
   const fs::path file = dir / "lib.sqlite";

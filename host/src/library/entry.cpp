@@ -1,6 +1,9 @@
 #include "library/entry.hpp"
 
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <set>
 
 namespace morphomap::host::library {
@@ -30,11 +33,20 @@ std::string component_types(const Entry& entry) {
 }
 
 json entry_json(const Entry& e) {
-  return {{"name", e.name},     {"version", e.version},
-          {"kind", e.kind},     {"doc", e.doc},
-          {"author", e.author}, {"created", e.created},
-          {"packs", e.packs},   {"content", e.content},
-          {"hash", e.hash},     {"source", {{"model", e.source_model}, {"line", e.source_line}}}};
+  json j = {{"name", e.name},     {"version", e.version},
+            {"kind", e.kind},     {"doc", e.doc},
+            {"author", e.author}, {"created", e.created},
+            {"packs", e.packs},   {"content", e.content},
+            {"hash", e.hash},     {"source", {{"model", e.source_model}, {"line", e.source_line}}}};
+  if (e.draft) j["draft"] = true;  // absent for a published entry: bundles of before read alike
+  return j;
+}
+
+json entry_summary_json(const Entry& e) {
+  json j = entry_json(e);
+  j.erase("content");
+  j["types"] = component_types(e);
+  return j;
 }
 
 namespace {
@@ -117,6 +129,10 @@ Entry entry_from_json(const json& j, const std::string& pointer,
       source.is_object() ? text_at(source, "model", pointer + "/source", problems) : "";
   e.source_line =
       source.is_object() ? text_at(source, "line", pointer + "/source", problems, false) : "";
+  if (const auto d = j.find("draft"); d != j.end() && !d->is_boolean())
+    problems.push_back(pointer + "/draft: expected true or false, got " + d->dump());
+  else
+    e.draft = d != j.end() && d->get<bool>();
   if (problems.size() == before && content_hash(e.kind, e.content) != e.hash)
     problems.push_back(pointer + "/hash: " + e.hash + " is not the hash of the content (" +
                        content_hash(e.kind, e.content) + "): the entry was changed or damaged");
@@ -134,6 +150,21 @@ std::string describe_in_port(const json& port) {
   const json& type = port.contains("type") ? port.at("type") : json("?");
   return port.at("name").get<std::string>() + " (" + type.get<std::string>() + "), read by " +
          readers;
+}
+
+std::string default_author() {
+  for (const char* var : {"MORPHOMAP_AUTHOR", "USER", "LOGNAME"})
+    if (const char* v = std::getenv(var); v && *v) return v;
+  return "unknown";
+}
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
 }
 
 std::string entry_label(const std::string& name, std::int64_t version) {

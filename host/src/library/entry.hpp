@@ -20,6 +20,7 @@ struct Entry {
   nlohmann::json content;                           // entry_content.md: steps, components, ports
   std::string hash;                                 // of kind and content (content_hash)
   std::string source_model, source_line;            // where it was saved from
+  bool draft = false;  // saved by the studio as the line was edited, not published
 };
 
 /// FNV-1a (64 bits, hex) over the kind and the canonical text of the content: the same line
@@ -31,6 +32,9 @@ std::string component_types(const Entry& entry);
 
 nlohmann::json entry_json(const Entry& entry);
 
+/// entry_json without the content, with the component types: a row of `library list --json`.
+nlohmann::json entry_summary_json(const Entry& entry);
+
 /// Reads an entry's JSON form; every problem is appended to `problems` as "POINTER: what", with
 /// `pointer` the entry's place (a bundle's "/entries/3"). Checks the hash against the content.
 Entry entry_from_json(const nlohmann::json& j, const std::string& pointer,
@@ -39,6 +43,12 @@ Entry entry_from_json(const nlohmann::json& j, const std::string& pointer,
 /// An "in" port of a line entry and who reads it: "sense.pairs (point_pairs), read by
 /// probe.pairs, the block condition at steps/1/if".
 std::string describe_in_port(const nlohmann::json& port);
+
+/// Who saves: MORPHOMAP_AUTHOR, else USER, else LOGNAME, else "unknown".
+std::string default_author();
+
+/// Now, UTC, as entries record it ("2026-12-24T19:46:14Z").
+std::string utc_now();
 
 /// "name@3"
 std::string entry_label(const std::string& name, std::int64_t version);

@@ -96,4 +96,24 @@ json packs_needed(const json& content, const PackRegistry& packs) {
   return out;
 }
 
+Entry make_entry(const json& doc, const Model& model, const PackRegistry& packs,
+                 const EntryRequest& request) {
+  Entry e;
+  e.name = request.name;
+  e.kind = request.line.empty() ? "model" : "line";
+  e.content = request.line.empty() ? model_content(doc) : line_content(doc, model, request.line);
+  e.doc = !request.doc.empty() || !request.line.empty() ? request.doc : doc.value("doc", "");
+  e.author = request.author.empty() ? default_author() : request.author;
+  e.created = utc_now();
+  e.packs = packs_needed(e.content, packs);
+  e.source_model =
+      request.source_model.empty()
+          ? std::string()
+          : std::filesystem::absolute(request.source_model).lexically_normal().string();
+  e.source_line = request.line;
+  e.draft = request.draft;
+  e.hash = content_hash(e.kind, e.content);
+  return e;
+}
+
 }  // namespace morphomap::host::library

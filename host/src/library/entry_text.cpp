@@ -59,14 +59,15 @@ void print_list(const std::vector<Entry>& every_version, std::ostream& out) {
   }
   for (const auto& [name, row] : newest) {
     const Entry& e = *row.first;
-    out << entry_label(name, e.version) << "  " << e.kind << "  (" << row.second
-        << (row.second == 1 ? " version" : " versions") << ")  " << first_line(e.doc, 60) << "  ["
-        << component_types(e) << "]\n";
+    out << entry_label(name, e.version) << "  " << e.kind << (e.draft ? " draft" : "") << "  ("
+        << row.second << (row.second == 1 ? " version" : " versions") << ")  "
+        << first_line(e.doc, 60) << "  [" << component_types(e) << "]\n";
   }
 }
 
 void print_entry(const Entry& e, std::ostream& out) {
-  out << entry_label(e.name, e.version) << "  (" << e.kind << ", hash " << e.hash << ")\n";
+  out << entry_label(e.name, e.version) << "  (" << e.kind << (e.draft ? ", a draft" : "")
+      << ", hash " << e.hash << ")\n";
   if (!e.doc.empty()) out << "  " << e.doc << "\n";
   out << "author: " << e.author << "\ncreated: " << e.created << "\nfrom: " << e.source_model
       << (e.source_line.empty() ? "" : ", line " + e.source_line) << "\npacks:";

@@ -31,12 +31,11 @@ using nlohmann::ordered_json;
 using namespace library;
 
 struct LibraryArgs {
-  fs::path library;  // --library (empty: MORPHOMAP_LIBRARY or the default)
+  LibraryFile file;  // --library, else MORPHOMAP_LIBRARY, else the default
   fs::path model, output, bundle;
   std::string line, as, doc, author, prefix, text;
   std::vector<std::string> entries, wires;
-  bool json = false;
-  fs::path file() const { return library.empty() ? default_library_file() : library; }
+  bool json = false, drafts = false;
 };
 
 /// "name" or "name@3"; a usage error otherwise.
@@ -67,22 +66,6 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
-std::string now_utc() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-std::string author_of(const LibraryArgs& a) {
-  if (!a.author.empty()) return a.author;
-  for (const char* var : {"MORPHOMAP_AUTHOR", "USER", "LOGNAME"})
-    if (const char* v = std::getenv(var); v && *v) return v;
-  return "unknown";
-}
-
 int save(const LibraryArgs& a, const std::vector<fs::path>& plugin_dirs) {
   parse_reference(a.as);
   if (a.as.find('@') != std::string::npos)
@@ -90,16 +73,7 @@ int save(const LibraryArgs& a, const std::vector<fs::path>& plugin_dirs) {
   const PackRegistry packs = load_packs(plugin_dirs, false);
   const Model model = load_model(a.model, packs);  // only a valid model is saved
   const json doc = json::parse(read_text(a.model));
-  Entry e;
-  e.name = a.as;
-  e.kind = a.line.empty() ? "model" : "line";
-  e.content = a.line.empty() ? model_content(doc) : line_content(doc, model, a.line);
-  e.doc = !a.doc.empty() || !a.line.empty() ? a.doc : doc.value("doc", "");
-  e.author = author_of(a);
-  e.created = now_utc();
-  e.packs = packs_needed(e.content, packs);
-  e.source_model = fs::absolute(a.model).lexically_normal().string();
-  e.source_line = a.line;
+  Entry e = make_entry(doc, model, packs, {a.as, a.line, a.doc, a.author, a.model});
   Library library(a.file(), true);
   library.save(e);
   std::cout << "saved " << entry_label(e.name, e.version) << " (" << e.kind << ", hash " << e.hash
@@ -107,23 +81,16 @@ int save(const LibraryArgs& a, const std::vector<fs::path>& plugin_dirs) {
   return kOk;
 }
 
-json summary_json(const Entry& e) {
-  json j = entry_json(e);
-  j.erase("content");
-  j["types"] = component_types(e);
-  return j;
-}
-
 int list(const LibraryArgs& a) {
   if (!fs::exists(a.file()) && !a.json) {
     std::cout << a.file().string() << ": empty (no library yet)\n";
     return kOk;
   }
-  const auto found =
-      fs::exists(a.file()) ? Library(a.file(), false).search(a.text) : std::vector<Entry>{};
+  const auto found = fs::exists(a.file()) ? Library(a.file(), false).search(a.text, a.drafts)
+                                          : std::vector<Entry>{};
   if (a.json) {
     json out = json::array();
-    for (const auto& e : found) out.push_back(summary_json(e));
+    for (const auto& e : found) out.push_back(entry_summary_json(e));
     std::cout << out.dump(2) << "\n";
   } else {
     print_list(found, std::cout);
@@ -239,6 +206,7 @@ void add_actions(CLI::App& lib, const std::shared_ptr<LibraryArgs>& a,
   auto* list_cmd = lib.add_subcommand("list", "list the entries; TEXT searches names, docs, types");
   list_cmd->add_option("TEXT", a->text, "a word of a name, a doc or a component type");
   list_cmd->add_flag("--json", a->json, "every version, machine-readable");
+  list_cmd->add_flag("--drafts", a->drafts, "the studio's draft versions too");
   actions.emplace_back(list_cmd, [a] { return list(*a); });
 
   auto* show_cmd = lib.add_subcommand("show", "print one entry (its newest version by default)");
@@ -275,13 +243,21 @@ void add_actions(CLI::App& lib, const std::shared_ptr<LibraryArgs>& a,
 
 }  // namespace
 
-Subcommand add_library_command(CLI::App& app, const std::vector<fs::path>& plugin_dirs) {
-  auto a = std::make_shared<LibraryArgs>();
-  app.add_option("--library", a->library,
+LibraryFile add_library_option(CLI::App& app) {
+  auto chosen = std::make_shared<fs::path>();
+  app.add_option("--library", *chosen,
                  "the library file (default: MORPHOMAP_LIBRARY, else "
                  "$XDG_DATA_HOME/morphomap/library.sqlite); before or after the subcommand")
       ->allow_extra_args(false);
-  install_line_resolver([a] { return a->file(); });
+  LibraryFile file = [chosen] { return chosen->empty() ? default_library_file() : *chosen; };
+  install_line_resolver(file);
+  return file;
+}
+
+Subcommand add_library_command(CLI::App& app, const std::vector<fs::path>& plugin_dirs,
+                               LibraryFile library_file) {
+  auto a = std::make_shared<LibraryArgs>();
+  a->file = std::move(library_file);
   auto* lib = app.add_subcommand("library", "the library of process lines and models (SQLite)");
   lib->require_subcommand(1);
   auto actions = std::make_shared<std::vector<std::pair<CLI::App*, Action>>>();

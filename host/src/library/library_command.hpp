@@ -4,13 +4,22 @@
 // model loader resolve lines given as "ENTRY@VERSION" (line_references.hpp).
 
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "subcommand.hpp"
 
 namespace morphomap::host {
 
-Subcommand add_library_command(CLI::App& app,
-                               const std::vector<std::filesystem::path>& plugin_dirs);
+/// Where the library is, once the command line is parsed: --library, else MORPHOMAP_LIBRARY, else
+/// the default (library_store.hpp).
+using LibraryFile = std::function<std::filesystem::path()>;
+
+/// Adds `--library FILE` to `app` and makes every model loaded from now on resolve its
+/// "ENTRY@VERSION" lines in that library.
+LibraryFile add_library_option(CLI::App& app);
+
+Subcommand add_library_command(CLI::App& app, const std::vector<std::filesystem::path>& plugin_dirs,
+                               LibraryFile library_file);
 
 }  // namespace morphomap::host

@@ -25,10 +25,14 @@ const std::vector<std::string> kMigrations = {
     " packs TEXT NOT NULL, content TEXT NOT NULL, hash TEXT NOT NULL,"
     " source_model TEXT NOT NULL, source_line TEXT NOT NULL, types TEXT NOT NULL,"
     " PRIMARY KEY (name, version))",
+    // 1 -> 2: the studio's draft versions, saved as the user edits a line (kept apart from the
+    // published ones: list, show and insert by name take the newest published version)
+    "ALTER TABLE entries ADD COLUMN draft INTEGER NOT NULL DEFAULT 0",
 };
 
 constexpr const char* kColumns =
-    "name, version, kind, doc, author, created, packs, content, hash, source_model, source_line";
+    "name, version, kind, doc, author, created, packs, content, hash, source_model, source_line, "
+    "draft";
 
 /// A test hook: a save that finds this variable creates the file it names and waits there,
 /// inside its transaction, to be killed (the test that a killed save loses nothing).
@@ -98,10 +102,11 @@ void Library::migrate() {
 
 void Library::insert(const Entry& e) {
   Statement s(*db_, std::string("INSERT INTO entries (") + kColumns +
-                        ", types) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                        ", types) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   s.bind(1, e.name).bind(2, e.version).bind(3, e.kind).bind(4, e.doc).bind(5, e.author);
   s.bind(6, e.created).bind(7, e.packs.dump()).bind(8, e.content.dump()).bind(9, e.hash);
-  s.bind(10, e.source_model).bind(11, e.source_line).bind(12, component_types(e));
+  s.bind(10, e.source_model).bind(11, e.source_line).bind(12, std::int64_t{e.draft ? 1 : 0});
+  s.bind(13, component_types(e));
   s.step();
 }
 
@@ -142,6 +147,7 @@ std::vector<Entry> Library::rows(const std::string& where, const std::vector<std
     e.hash = s.text(8);
     e.source_model = s.text(9);
     e.source_line = s.text(10);
+    e.draft = s.integer(11) != 0;
     out.push_back(std::move(e));
   }
   return out;
@@ -149,7 +155,7 @@ std::vector<Entry> Library::rows(const std::string& where, const std::vector<std
 
 std::optional<Entry> Library::find(const std::string& name, std::optional<std::int64_t> version) {
   auto found = version ? rows("WHERE name = ? AND version = ?", {name, std::to_string(*version)})
-                       : rows("WHERE name = ? ORDER BY version DESC LIMIT 1", {name});
+                       : rows("WHERE name = ? ORDER BY draft, version DESC LIMIT 1", {name});
   if (found.empty()) return std::nullopt;
   return std::move(found.front());
 }
@@ -162,11 +168,18 @@ std::vector<std::int64_t> Library::versions(const std::string& name) {
   return out;
 }
 
-std::vector<Entry> Library::search(const std::string& text) {
+std::vector<Entry> Library::search(const std::string& text, bool with_drafts) {
   return rows(
-      "WHERE instr(lower(name), lower(?1)) OR instr(lower(doc), lower(?1)) OR "
-      "instr(lower(types), lower(?1)) OR ?1 = '' ORDER BY name, version",
-      {text});
+      "WHERE (instr(lower(name), lower(?1)) OR instr(lower(doc), lower(?1)) OR "
+      "instr(lower(types), lower(?1)) OR ?1 = '') AND (draft = 0 OR ?2 = '1') "
+      "ORDER BY name, version",
+      {text, with_drafts ? "1" : "0"});
+}
+
+std::optional<Entry> Library::newest_draft(const std::string& name) {
+  auto found = rows("WHERE name = ? AND draft = 1 ORDER BY version DESC LIMIT 1", {name});
+  if (found.empty()) return std::nullopt;
+  return std::move(found.front());
 }
 
 ImportResult Library::import(const std::vector<Entry>& entries) {

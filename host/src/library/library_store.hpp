@@ -18,7 +18,7 @@
 namespace morphomap::host::library {
 
 /// The library schema version this host writes; older files are migrated when opened.
-inline constexpr std::int64_t kLibrarySchemaVersion = 1;
+inline constexpr std::int64_t kLibrarySchemaVersion = 2;
 
 /// MORPHOMAP_LIBRARY, else $XDG_DATA_HOME/morphomap/library.sqlite, else
 /// ~/.local/share/morphomap/library.sqlite.
@@ -36,12 +36,15 @@ class Library {
 
   /// Adds `entry` as the next version of its name (one more than the last); sets and returns it.
   std::int64_t save(Entry& entry);
-  /// One version, or the newest when `version` is empty.
+  /// One version, or, when `version` is empty, the newest published one (the newest draft when
+  /// the name has only drafts).
   std::optional<Entry> find(const std::string& name, std::optional<std::int64_t> version);
   std::vector<std::int64_t> versions(const std::string& name);
   /// Every version whose name, doc or component types contain `text` (all when it is empty),
-  /// by name then version.
-  std::vector<Entry> search(const std::string& text);
+  /// by name then version; drafts only `with_drafts`.
+  std::vector<Entry> search(const std::string& text, bool with_drafts = false);
+  /// The newest draft version of `name`, if it has one.
+  std::optional<Entry> newest_draft(const std::string& name);
   /// Adds entries with their own versions in one transaction. One already there with the same
   /// hash is skipped; one with another hash refuses the whole import (LibraryError, both hashes).
   ImportResult import(const std::vector<Entry>& entries);

@@ -85,6 +85,21 @@ ResolvedLines resolve_line_references(const std::string& model_text, const PackR
   return out;
 }
 
+LibraryLine write_out_line(ordered_json& doc, const std::string& line, const PackRegistry& packs,
+                           const std::filesystem::path& library_file) {
+  const auto lines = doc.find("lines");
+  if (lines == doc.end() || !lines->is_object() || !lines->contains(line) ||
+      !(*lines)[line].is_string())
+    throw LibraryError("the model's line '" + line + "' does not name a library entry");
+  std::unique_ptr<Library> library;
+  ResolvedLines out;
+  const std::string reference = (*lines)[line].get<std::string>();
+  if (const std::string why = resolve_one(doc, line, reference, packs, library, library_file, out);
+      !why.empty())
+    throw LibraryError(why);
+  return out.lines.front();
+}
+
 void install_line_resolver(std::function<std::filesystem::path()> library_file) {
   set_line_resolver([library_file](const std::string& text, const PackRegistry& packs) {
     return resolve_line_references(text, packs, library_file());

@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "morphomap/host/model.hpp"
 
 namespace morphomap::host::library {
@@ -16,6 +18,12 @@ namespace morphomap::host::library {
 /// it needs that is not loaded, a component name the model has too, a port left unwired.
 ResolvedLines resolve_line_references(const std::string& model_text, const PackRegistry& packs,
                                       const std::filesystem::path& library_file);
+
+/// Writes out the line `line` of `doc`, given there as "ENTRY@VERSION", from the library in
+/// `library_file` (as resolve_line_references does, into the document itself); returns what
+/// recorded it. Throws LibraryError saying why when it cannot.
+LibraryLine write_out_line(nlohmann::ordered_json& doc, const std::string& line,
+                           const PackRegistry& packs, const std::filesystem::path& library_file);
 
 /// Installs resolve_line_references for every model loaded from now on (set_line_resolver), with
 /// the library `library_file()` names when a model needs it.

@@ -23,7 +23,7 @@ struct StudioArgs {
   fs::path model;
   unsigned short port = 0;
   std::string listen;
-  bool no_open = false;
+  bool no_open = false, no_library = false;
   fs::path out, assets, packs_dir;
 };
 
@@ -95,7 +95,8 @@ void load_workshop_builds(PackRegistry& packs, const fs::path& packs_dir) {
   }
 }
 
-int run(const StudioArgs& a, const std::vector<fs::path>& plugin_dirs) {
+int run(const StudioArgs& a, const std::vector<fs::path>& plugin_dirs,
+        const LibraryFile& library_file) {
   PackRegistry packs = load_packs(plugin_dirs);
   studio::StudioOptions options;
   if (!a.model.empty()) options.model_file = fs::absolute(a.model).lexically_normal();
@@ -105,6 +106,7 @@ int run(const StudioArgs& a, const std::vector<fs::path>& plugin_dirs) {
                                                 : options.model_file.parent_path() / "packs")
           .lexically_normal();
   load_workshop_builds(packs, options.packs_dir);
+  options.library_file = a.no_library ? fs::path() : fs::absolute(library_file());
   options.output_dir =
       fs::absolute(!a.out.empty() ? a.out
                    : options.model_file.empty()
@@ -159,7 +161,8 @@ int run(const StudioArgs& a, const std::vector<fs::path>& plugin_dirs) {
 
 }  // namespace
 
-Subcommand add_studio_command(CLI::App& app, const std::vector<fs::path>& plugin_dirs) {
+Subcommand add_studio_command(CLI::App& app, const std::vector<fs::path>& plugin_dirs,
+                              LibraryFile library_file) {
   auto args = std::make_shared<StudioArgs>();
   auto* cmd = app.add_subcommand(
       "studio", "edit, run and inspect a model in the browser (a local web server)");
@@ -177,7 +180,12 @@ Subcommand add_studio_command(CLI::App& app, const std::vector<fs::path>& plugin
   cmd->add_option("--assets", args->assets,
                   "the front end's folder (default: MORPHOMAP_STUDIO_ASSETS, else "
                   "../share/morphomap/studio beside the executable)");
-  return {cmd, [args, &plugin_dirs] { return run(*args, plugin_dirs); }};
+  cmd->add_flag("--no-library", args->no_library,
+                "no library pane and no drafts (the library is --library, MORPHOMAP_LIBRARY or "
+                "the default)");
+  return {cmd, [args, &plugin_dirs, library_file = std::move(library_file)] {
+            return run(*args, plugin_dirs, library_file);
+          }};
 }
 
 }  // namespace morphomap::host

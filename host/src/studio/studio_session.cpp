@@ -40,7 +40,9 @@ json problems_json(const std::vector<Diagnostic>& problems) {
 }  // namespace
 
 StudioSession::StudioSession(PackRegistry& packs, StudioOptions options)
-    : packs_(packs), options_(std::move(options)) {
+    : packs_(packs),
+      options_(std::move(options)),
+      library_(options_.library_file, options_.model_file) {
   if (!options_.packs_dir.empty())
     workshop_ = std::make_unique<ComponentWorkshop>(options_.packs_dir);
   if (options_.model_file.empty()) {
@@ -70,6 +72,10 @@ void StudioSession::attach(StudioOutput& out) {
              {"components", json::parse(all_specs_json(packs_).dump())},
              {"pack_problems", packs_.diagnostics()}};
   if (workshop_) hello["workshop"] = components_message()["workshop"];
+  if (library_.enabled()) {
+    hello["library"] = library_.file().string();
+    hello["draft_prefix"] = library_.draft_prefix();
+  }
   send(out, hello);
   send(out, model_message(true));
   send(out, state_message());
@@ -166,6 +172,7 @@ void StudioSession::load() {
     status_ = Status::invalid;
     reason_ = "edit";
   }
+  save_drafts();
 }
 
 void StudioSession::reset_engine() {

@@ -29,6 +29,7 @@
 #include "morphomap/host/pack_registry.hpp"
 #include "studio/component_workshop.hpp"
 #include "studio/frame_geometry.hpp"
+#include "studio/studio_library.hpp"
 
 namespace morphomap::host::studio {
 
@@ -43,9 +44,10 @@ struct StudioOutput {
 };
 
 struct StudioOptions {
-  std::filesystem::path model_file;  // empty: a new model, not saved yet
-  std::filesystem::path output_dir;  // of the runs
-  std::filesystem::path packs_dir = {};  // the component editor's pack folders; empty: no editor
+  std::filesystem::path model_file;         // empty: a new model, not saved yet
+  std::filesystem::path output_dir;         // of the runs
+  std::filesystem::path packs_dir = {};     // the component editor's pack folders; empty: no editor
+  std::filesystem::path library_file = {};  // the library pane's and the drafts'; empty: none
 };
 
 class StudioSession {
@@ -135,6 +137,17 @@ class StudioSession {
   /// The same text loaded again with the packs there are now.
   void revalidate();
 
+  // the library pane (studio_session_library.cpp)
+  void on_library_list(StudioOutput& from, const nlohmann::json& m);
+  void on_library_show(StudioOutput& from, const nlohmann::json& m);
+  void on_library_insert(StudioOutput& from, const nlohmann::json& m);
+  void on_library_publish(StudioOutput& from, const nlohmann::json& m);
+  void on_library_write_out(StudioOutput& from, const nlohmann::json& m);
+  /// A draft version of each line the last change edited (the first valid model: remembered).
+  void save_drafts();
+  /// Writes out, in `doc`, the line naming a library entry that has `instance`; false if none.
+  bool write_out_line_of(nlohmann::ordered_json& doc, const std::string& instance);
+
   // the model and the engine (studio_session.cpp)
   /// A new model text: loaded, then a model message to every page (with the text to all but
   /// `from`, and to `from` too when `echo`), then the state.
@@ -182,7 +195,8 @@ class StudioSession {
   StudioOptions options_;
   std::function<void()> wake_;
   std::unique_ptr<ComponentWorkshop> workshop_;  // null without a packs folder
-  std::mutex background_mutex_;                  // guards background_ready_ (the build's thread)
+  StudioLibrary library_;
+  std::mutex background_mutex_;  // guards background_ready_ (the build's thread)
   std::function<void()> background_ready_;
   std::map<StudioOutput*, Peer> peers_;
 

@@ -31,6 +31,11 @@ void StudioSession::dispatch(StudioOutput& from, const json& m) {
       {"component_open", &StudioSession::on_component_open},
       {"component_check", &StudioSession::on_component_check},
       {"component_build", &StudioSession::on_component_build},
+      {"library_list", &StudioSession::on_library_list},
+      {"library_show", &StudioSession::on_library_show},
+      {"library_insert", &StudioSession::on_library_insert},
+      {"library_publish", &StudioSession::on_library_publish},
+      {"library_write_out", &StudioSession::on_library_write_out},
   };
   const std::string type = m["type"].get<std::string>();
   if (type == "ping") {
@@ -108,6 +113,9 @@ void StudioSession::on_set_param(StudioOutput& from, const json& m) {
     throw std::invalid_argument("the model text is not a JSON object; fix it in the editor first");
   const std::string instance = m["instance"].get<std::string>();
   auto components = doc.find("components");
+  if ((components == doc.end() || !components->is_object() || !components->contains(instance)) &&
+      write_out_line_of(doc, instance))  // level 1 on a line that names a library entry
+    components = doc.find("components");
   if (components == doc.end() || !components->is_object() || !components->contains(instance) ||
       !(*components)[instance].is_object())
     throw std::invalid_argument("no component instance '" + instance + "' under /components");
@@ -152,7 +160,10 @@ void StudioSession::on_save(StudioOutput& from, const json& m) {
   if (!backup.empty()) saved["backup"] = backup.string();
   if (!request_id(m).is_null()) saved["id"] = request_id(m);
   send(from, saved);
-  if (!same_file) options_.model_file = target;  // its folder is where inputs are now
+  if (!same_file) {  // its folder is where inputs are now, its name what drafts are named after
+    options_.model_file = target;
+    library_.set_model_file(target);
+  }
   if (!same_file || text != text_) set_text(text, &from, false, json());
   reply(from, request_id(m));
 }

@@ -13,6 +13,7 @@ import { View3dPane } from "./view3d_pane";
 import { LogPane } from "./log_pane";
 import { InspectorPane } from "./inspector_pane";
 import { ParamsPane } from "./params_pane";
+import { LibraryPane, type ModelLines } from "./library_pane";
 import { Toolbar } from "./toolbar";
 import { ConflictBanner } from "./conflict_banner";
 import { SpecIndex } from "./model_assist";
@@ -40,6 +41,13 @@ function portTypesOf(specs: readonly ComponentSpec[]): string[] {
   return [...types].sort();
 }
 
+/** Each line of the model: the library entry it names ("ENTRY@VERSION"), or null (its own steps). */
+function modelLines(doc: ModelDoc): ModelLines {
+  const out: ModelLines = {};
+  for (const [name, steps] of Object.entries((doc.lines ?? {}) as Record<string, unknown>)) out[name] = typeof steps === "string" ? steps : null;
+  return out;
+}
+
 class Studio {
   private readonly specs = new SpecIndex();
   private readonly toolbar: Toolbar;
@@ -59,6 +67,7 @@ class Studio {
   private readonly log: LogPane;
   private readonly inspector: InspectorPane;
   private readonly params: ParamsPane;
+  private readonly library: LibraryPane;
   private readonly conn: Connection;
   private graph: GraphPane | null = null;
   private hello: HelloMessage | null = null;
@@ -79,7 +88,7 @@ class Studio {
   private watchList: string[] = [];
   private watchSent = "";
   private graphReadyAt: number | null = null;
-  private sideTab: (name: "params" | "inspector") => void;
+  private sideTab: (name: "params" | "inspector" | "library") => void;
 
   constructor() {
     // the socket first: the server's hello is on its way while the panes are built (its
@@ -122,13 +131,14 @@ class Studio {
       revealBox: (i) => this.graph?.reveal(i),
       revealPointer: (p) => this.editor.revealPointer(p),
     });
-    const sideTabs = makeTabs(byId("side-top"), { params: "Parameters", inspector: "Inspector" }, "tab-body");
+    const sideTabs = makeTabs(byId("side-top"), { params: "Parameters", inspector: "Inspector", library: "Library" }, "tab-body");
     this.sideTab = (name) => sideTabs.show(name);
     this.params = new ParamsPane(sideTabs.body("params"), (instance, param, value) => {
       this.editor.flush();
       this.send({ type: "set_param", instance, param, value });
     });
     this.inspector = new InspectorPane(sideTabs.body("inspector"));
+    this.library = new LibraryPane(sideTabs.body("library"), { send: (msg) => this.send(msg), flush: () => this.editor.flush() });
 
     makeSplitter("top", byId("split-top"), byId("editor"), byId("top"), "row", 38);
     makeSplitter("rows", byId("split-rows"), byId("top"), byId("main"), "column", 55);
@@ -255,6 +265,14 @@ class Studio {
         return this.components.buildResult(m);
       case "components":
         return this.onComponents(m);
+      case "library_entries":
+        return this.library.entries(m);
+      case "library_entry":
+        this.library.shown(m.entry);
+        this.sideTab("library");
+        return;
+      case "library_saved":
+        return this.library.saved(m);
       case "reply":
         return;
     }
@@ -273,6 +291,7 @@ class Studio {
     else this.graph.setSpecs(m.components);
     if (m.workshop) this.components.setWorkshop(m.workshop);
     this.components.setPortTypes(portTypesOf(m.components));
+    this.library.setLibrary(m.library, m.draft_prefix ?? "");
     this.firstModel = !reconnect;
     if (reconnect) this.log.add({ level: "info", text: "reconnected" });
   }
@@ -357,6 +376,7 @@ class Studio {
     }
     if (doc) {
       this.lastDoc = doc;
+      this.library.setModelLines(modelLines(doc));
       this.graph?.setModel(doc, m.valid ? (m.structure ?? this.structure) : null);
       this.watchGraphReady();
       this.sendWatch();
@@ -496,6 +516,7 @@ class Studio {
     api["reload"] = () => self.reload();
     api["editor"] = this.editor;
     api["components"] = this.components;
+    api["library"] = this.library;
     Object.defineProperty(api, "view3d", { get: () => self.view3d, enumerable: false, configurable: true });
     this.markGraphReady = () => {
       api["graphReady"] = true;

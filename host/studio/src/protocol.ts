@@ -109,7 +109,61 @@ export type ClientMessage =
   | { type: "component_new"; id?: number; pack: string; name: string; family: string }
   | { type: "component_open"; id?: number; pack: string; name: string }
   | { type: "component_check"; id?: number; pack: string; name: string; spec: string }
-  | { type: "component_build"; id?: number; pack: string; name?: string; spec?: string; snippet?: string };
+  | { type: "component_build"; id?: number; pack: string; name?: string; spec?: string; snippet?: string }
+  | { type: "library_list"; id?: number; text?: string; drafts?: boolean }
+  | { type: "library_show"; id?: number; name: string; version?: number }
+  | { type: "library_insert"; id?: number; name: string; version?: number; line: string; prefix?: string }
+  | { type: "library_publish"; id?: number; line: string; name: string; doc?: string }
+  | { type: "library_write_out"; id?: number; line: string };
+
+// ---- the library ----
+/** What every entry row carries (as `morphomap library list --json` prints it). */
+export interface LibraryEntryFields {
+  name: string;
+  version: number;
+  kind: "line" | "model";
+  doc: string;
+  author: string;
+  created: string;
+  packs: Record<string, string>;
+  hash: string;
+  source: { model: string; line: string };
+  draft?: boolean;
+}
+export interface LibraryEntryRow extends LibraryEntryFields {
+  types: string;
+  draft: boolean;
+  ports: { in: string[]; out: string[] };
+}
+/** A line entry's port read from outside ("grid.cells") and who reads it. */
+export interface LibraryInPort {
+  name: string;
+  type: string;
+  to: ({ component: string; inlet: string } | { step: string })[];
+}
+export interface LibraryLineContent {
+  steps: unknown[];
+  components: Record<string, { type?: string; params?: Record<string, unknown>; inputs?: Record<string, string> }>;
+  ports: { in: LibraryInPort[]; out: { name: string; type?: string }[] };
+}
+export interface LibraryEntry extends LibraryEntryFields {
+  content: Record<string, unknown>;
+}
+export interface LibraryEntriesMessage {
+  type: "library_entries";
+  id?: number;
+  library: string;
+  entries: LibraryEntryRow[];
+}
+export interface LibraryEntryMessage {
+  type: "library_entry";
+  id?: number;
+  entry: LibraryEntry;
+}
+export interface LibrarySavedMessage {
+  type: "library_saved";
+  entries: { name: string; version: number; hash: string; draft: boolean }[];
+}
 
 // ---- the component editor ----
 /** A problem of a pack build or a spec; file relative to the pack's folder. */
@@ -185,6 +239,8 @@ export interface HelloMessage {
   components: ComponentSpec[];
   pack_problems?: string[];
   workshop?: Workshop;
+  library?: string;
+  draft_prefix?: string;
 }
 export interface ModelMessage {
   type: "model";
@@ -251,4 +307,7 @@ export type ServerMessage =
   | ComponentSourceMessage
   | ComponentScopeMessage
   | BuildResultMessage
-  | ComponentsMessage;
+  | ComponentsMessage
+  | LibraryEntriesMessage
+  | LibraryEntryMessage
+  | LibrarySavedMessage;
