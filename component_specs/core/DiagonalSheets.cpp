@@ -88,7 +88,7 @@ void DiagonalSheets::execute(const Params& param, const Inlets& /*in*/, Outlets&
         if (x == kNoDart)
           throw ComponentError("the hexahedron of dart " + std::to_string(d) +
                                " lost its cut loop");
-      out.faces.darts.push_back(split_volume(gmap(), loop));
+      out.faces.darts.push_back(split_volume(gmap(), loop).face.dart);
       out.volumes.darts.push_back(gmap().alpha(3, out.faces.darts.back()));
     } catch (const TopologyError& e) {
       throw ComponentError("hexahedron of dart " + std::to_string(d) + ": " + e.what());

@@ -1,5 +1,7 @@
 #include "Sew.generated.hpp"
 
+#include <unordered_map>
+
 #include "morphomap/clusters/prune.hpp"
 
 namespace morphomap_pack_core {
@@ -12,9 +14,9 @@ class Sew final : public SewBase {
  private:
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
 
-  std::vector<morphomap::Dart> pairs_;   // d0 e0 d1 e1 ...: the batch, in order
-  std::vector<morphomap::Dart> sewn_e_;  // per pair sewn: its e
-  std::vector<std::uint32_t> e_cell_;    // per pair sewn: e's cell of the clusters' dimension
+  std::vector<morphomap::Dart> pairs_;                      // d0 e0 d1 e1 ...: the batch, in order
+  std::vector<morphomap::CellMerge> merges_;                // of the clusters' dimension, in order
+  std::unordered_map<std::uint32_t, std::uint32_t> final_;  // merged-away cell -> where it ended
   std::vector<std::pair<std::uint32_t, std::uint32_t>>
       joins_;  // (surviving cell, merged-away cell)
   std::vector<std::uint8_t> reported_;
@@ -60,28 +62,30 @@ void Sew::execute(const Params& param, const Inlets& in, Outlets& out) {
   const bool follow = !clusters().empty() && clusters().cell_dimension() <= gmap().dimension() &&
                       gmap().has_cell_ids(clusters().cell_dimension());
   const unsigned cd = follow ? clusters().cell_dimension() : 0;
-  sewn_e_.clear();
-  e_cell_.clear();
+  merges_.clear();
   for (std::size_t p = 0; p < pairs_.size(); p += 2) {
     const Dart d = pairs_[p], e = pairs_[p + 1];
-    const std::uint32_t e_cell = follow && gmap().is_alive(e) ? gmap().cell_id(cd, e) : 0;
     std::string why;
     if (!gmap().try_sew(i, d, e, &why)) {
       if (out.refused++ == 0) out.first_refusal = why;
       continue;
     }
     out.sewn.push_back(d);
-    sewn_e_.push_back(e);
-    e_cell_.push_back(e_cell);
+    if (follow)
+      for (const CellMerge& m : gmap().last_merges())
+        if (m.dimension == cd) merges_.push_back(m);
   }
   if (out.sewn.empty()) return;
-  if (follow) {
-    // a cell merged away (e's cell, now carrying d's id) passes its clusters to the cell it merged
-    // into; cells sewn without merging (faces sewn along alpha_2) keep their own
+  if (follow && !merges_.empty()) {
+    // a cell merged away passes its clusters to the cell it ended in after the whole batch (a
+    // later sew may merge that one further); cells sewn without merging keep their own
     joins_.clear();
-    for (std::size_t s = 0; s < sewn_e_.size(); ++s) {
-      const std::uint32_t now = gmap().cell_id(cd, sewn_e_[s]);
-      if (now != e_cell_[s]) joins_.emplace_back(now, e_cell_[s]);
+    final_.clear();
+    for (auto m = merges_.rbegin(); m != merges_.rend(); ++m) {
+      const auto later = final_.find(m->kept);
+      const std::uint32_t end = later == final_.end() ? m->kept : later->second;
+      final_[m->gone] = end;
+      joins_.emplace_back(end, m->gone);
     }
     clusters().inherit(joins_);
     prune_dead_cells(clusters(), gmap());

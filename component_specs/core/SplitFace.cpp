@@ -33,7 +33,7 @@ void SplitFace::execute(const Params& /*param*/, const Inlets& in, Outlets& out)
   foreach_cell(gmap(), kFace, [&](Dart x) { face_existed_[gmap().cell_id(kFace, x)] = 1; });
   for (std::size_t i = 0; i < in.pairs.size(); i += 2) {
     try {
-      out.edges.darts.push_back(split_face(gmap(), in.pairs[i], in.pairs[i + 1]));
+      out.edges.darts.push_back(split_face(gmap(), in.pairs[i], in.pairs[i + 1]).edge.dart);
     } catch (const TopologyError& e) {
       throw ComponentError("cut " + std::to_string(i / 2) + ": " + e.what());
     }

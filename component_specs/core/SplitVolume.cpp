@@ -35,7 +35,7 @@ void SplitVolume::execute(const Params& param, const Inlets& in, Outlets& out) {
   const std::span<const Dart> all(in.loops);
   for (std::size_t i = 0; i < all.size(); i += length) {
     try {
-      out.faces.darts.push_back(split_volume(gmap(), all.subspan(i, length)));
+      out.faces.darts.push_back(split_volume(gmap(), all.subspan(i, length)).face.dart);
     } catch (const TopologyError& e) {
       throw ComponentError("loop " + std::to_string(i / length) + ": " + e.what());
     }

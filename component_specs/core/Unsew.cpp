@@ -1,19 +1,18 @@
 #include "Unsew.generated.hpp"
 
-#include <algorithm>
+#include "morphomap/topology/cell_changes.hpp"
 
 namespace morphomap_pack_core {
 
 class Unsew final : public UnsewBase {
  public:
-  // existed_, touched_ and created_ are scratch, refilled by every run.
+  // splits_ is scratch, refilled by every run.
   static constexpr Persistence persistence_kind = Persistence::stateless;
 
  private:
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
 
-  std::vector<std::uint8_t> existed_;  // per cell id of created_dimension: in use before the batch
-  std::vector<morphomap::Dart> touched_, created_;  // darts of the unsewn links; created cells
+  std::vector<morphomap::CellSplit> splits_;  // what the batch's unsews split, in order
 };
 
 void Unsew::execute(const Params& param, const Inlets& in, Outlets& out) {
@@ -27,60 +26,17 @@ void Unsew::execute(const Params& param, const Inlets& in, Outlets& out) {
   out.created.darts.clear();
   out.unsewn.clear();
   if (in.cells.darts.empty()) return;
-  gmap().enable_cell_ids(k);
-  const std::size_t ids_before = gmap().cell_id_capacity(k);
-  if (gmap().cell_id_count(k) == ids_before) {
-    // No recycled id to hand out: every cell the batch creates gets an id >= ids_before, and each
-    // piece of a split cell holds a dart of an unsewn link, so only those darts are looked at.
-    touched_.clear();
-    for (const Dart x : in.cells.darts) {
-      if (!gmap().is_alive(x))
-        throw ComponentError("dart " + std::to_string(x) + " is not in the map");
-      if (gmap().is_free(i, x)) continue;
-      foreach_dart_of_orbit(gmap(), x, gmap().sew_mask(i), [&](Dart y) {
-        touched_.push_back(y);
-        touched_.push_back(gmap().alpha(i, y));
-      });
-      gmap().unsew(i, x);
-      out.unsewn.push_back(x);
-    }
-    created_.clear();
-    existed_.assign(gmap().cell_id_capacity(k) - ids_before, 0);  // here: new ids already walked
-    for (const Dart y : touched_) {
-      const std::uint32_t c = gmap().cell_id(k, y);
-      if (c < ids_before || existed_[c - ids_before]) continue;
-      existed_[c - ids_before] = 1;
-      Dart smallest = y;
-      foreach_dart_of_cell(gmap(), k, y, [&](Dart z) { smallest = std::min(smallest, z); });
-      created_.push_back(smallest);
-    }
-    std::sort(created_.begin(), created_.end());
-    created_.erase(std::unique(created_.begin(), created_.end()), created_.end());
-    out.created.darts.assign(created_.begin(), created_.end());
-    return;
-  }
-  // otherwise: which ids were in use, by a scan before and after the batch
-  existed_.assign(ids_before, 0);
-  const std::size_t before = gmap().capacity();
-  for (Dart x = 0; x < before; ++x)
-    if (gmap().is_alive(x)) existed_[gmap().cell_id(k, x)] = 1;
+  gmap().enable_cell_ids(k);  // so that the kernel reports the k-cells it splits
+  splits_.clear();
   for (const Dart x : in.cells.darts) {
     if (!gmap().is_alive(x))
       throw ComponentError("dart " + std::to_string(x) + " is not in the map");
     if (gmap().is_free(i, x)) continue;
-    gmap().unsew(i, x);
+    const auto split = gmap().unsew(i, x);
+    splits_.insert(splits_.end(), split.begin(), split.end());
     out.unsewn.push_back(x);
   }
-  if (out.unsewn.empty()) return;
-  existed_.resize(gmap().cell_id_capacity(k), 0);
-  const std::size_t n = gmap().capacity();
-  for (Dart x = 0; x < n; ++x) {
-    if (!gmap().is_alive(x)) continue;
-    const std::uint32_t c = gmap().cell_id(k, x);
-    if (existed_[c]) continue;
-    existed_[c] = 1;  // reported: its smallest dart
-    out.created.darts.push_back(x);
-  }
+  cells_of_splits(gmap(), k, splits_, SplitPieces::split_off, out.created.darts);
 }
 
 }  // namespace morphomap_pack_core

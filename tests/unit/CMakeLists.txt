@@ -1,6 +1,6 @@
 morphomap_add_test(topology_tests
   SOURCES gmap_test.cpp grid_builders_test.cpp topology_properties_test.cpp topology_traversal_test.cpp
-  validity_test.cpp
+  validity_test.cpp cell_changes_test.cpp
   LINK TBB::tbb LABELS sanitized)
 
 morphomap_add_test(geometry_tests

@@ -169,12 +169,12 @@ TEST(Journal, OldMarksGiveNothingOnceTheJournalPassesItsBound) {
     const JournalMark start = m.journal_mark();
     bool sewn = true;
     for (std::size_t records = 0; records < bound; records += 2, sewn = !sewn)
-      sewn ? m.unsew(2, d) : m.sew(2, d, e);  // two links each
+      sewn ? (void)m.unsew(2, d) : (void)m.sew(2, d, e);  // two links each
     const auto full = m.changes_since(start);
     ASSERT_TRUE(full.has_value());
     EXPECT_EQ(full->size(), bound);
     const JournalMark late = m.journal_mark();
-    sewn ? m.unsew(2, d) : m.sew(2, d, e);
+    sewn ? (void)m.unsew(2, d) : (void)m.sew(2, d, e);
     EXPECT_FALSE(m.changes_since(start).has_value());
     // the oldest half went, not the recent changes: a mark taken lately still reads its tail
     const auto since = m.changes_since(late);
@@ -182,7 +182,7 @@ TEST(Journal, OldMarksGiveNothingOnceTheJournalPassesItsBound) {
     EXPECT_EQ(since->size(), 2u);
     const JournalMark fresh = m.journal_mark();
     sewn = !sewn;
-    sewn ? m.unsew(2, d) : m.sew(2, d, e);
+    sewn ? (void)m.unsew(2, d) : (void)m.sew(2, d, e);
     EXPECT_EQ(tail(m, fresh).size(), 2u);
   }
 }

@@ -45,7 +45,8 @@ TEST(SplitFace, QuadDiagonalAddsOneEdgeAndOneFace) {
   const Predicate any = [](const glm::vec3&) { return true; };
   const Dart d1 = dart_on(m, {0, 0, 0}, {1, 0, 0}, any);
   const Dart d2 = dart_on(m, {1, 1, 0}, {0, 1, 0}, any);
-  const Dart a = split_face(m, d1, d2);
+  const FaceCut cut = split_face(m, d1, d2);
+  const Dart a = cut.edge.dart;
   ASSERT_TRUE(m.is_valid()) << m.validate().message;
   const auto after = counts(m);
   EXPECT_EQ(m.dart_count(), darts + 4);
@@ -53,6 +54,10 @@ TEST(SplitFace, QuadDiagonalAddsOneEdgeAndOneFace) {
   EXPECT_EQ(after[kEdge], before[kEdge] + 1);
   EXPECT_EQ(after[kFace], before[kFace] + 1);
   EXPECT_EQ(m.alpha(1, a), d1);
+  // what it returns: the edge on d1's side, and the other of the two faces
+  EXPECT_TRUE(same_orbit(m, a, d1, cell_mask(2, kFace)));
+  EXPECT_TRUE(m.is_alive(cut.face.dart));
+  EXPECT_FALSE(same_cell(m, cut.face, Face{d1}));
   // the new edge joins (0,0) and (1,1), and each new face is a triangle
   auto pos = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
   EXPECT_EQ(pos[a], glm::vec3(0, 0, 0));
@@ -116,7 +121,10 @@ TEST(SplitVolume, DiagonalLoopCutsACubeIntoTwoPrisms) {
   ASSERT_TRUE(m.is_valid()) << m.validate().message;
   const auto before = counts(m);
   const std::size_t darts = m.dart_count();
-  const Dart f = split_volume(m, cut.loop);
+  const VolumeCut made = split_volume(m, cut.loop);
+  const Dart f = made.face.dart;
+  ASSERT_TRUE(m.is_alive(made.volume.dart));
+  EXPECT_FALSE(same_cell(m, Volume{f}, made.volume));  // two volumes either side
   ASSERT_TRUE(m.is_valid()) << m.validate().message;
   const auto after = counts(m);
   EXPECT_EQ(m.dart_count(), darts + 16);
@@ -160,7 +168,7 @@ TEST(SplitVolume, VolumeAttributeIsCopiedToTheNewVolume) {
   DiagonalCut cut;
   auto tag = cut.m.add_attribute<std::int32_t>(kVolume, "tag");
   tag[cut.loop[0]] = 7;
-  const Dart f = split_volume(cut.m, cut.loop);
+  const Dart f = split_volume(cut.m, cut.loop).face.dart;
   EXPECT_EQ(tag[f], 7);
   EXPECT_EQ(tag[cut.m.alpha(3, f)], 7);
   EXPECT_NE(cut.m.cell_id(kVolume, f), cut.m.cell_id(kVolume, cut.m.alpha(3, f)));

@@ -14,6 +14,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "morphomap/topology/cells.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 #include "morphomap/topology/marker.hpp"
 #include "morphomap/topology/traversal.hpp"
@@ -539,6 +540,35 @@ TEST(Markers, TwoThreadsTraversingOneConstGridAgreeWithSequentialRuns) {
     EXPECT_EQ(b[k], expected) << "thread 2, pass " << k;
   }
   EXPECT_EQ(marked_count(grid), 0u);
+}
+
+}  // namespace
+}  // namespace morphomap
+
+namespace morphomap {
+namespace {
+
+TEST(TypedCells, WalkTheSameCellsAsTheRunTimeForm) {
+  const GMap m = make_quad_grid(4, 3);
+  std::vector<Dart> typed, plain;
+  foreach_cell<Face>(m, [&](Face f) { typed.push_back(f.dart); });
+  foreach_cell(m, kFace, [&](Dart d) { plain.push_back(d); });
+  EXPECT_EQ(typed, plain);
+  EXPECT_EQ(count<Vertex>(m), 20u);
+  EXPECT_EQ(count<Edge>(m), 31u);
+  EXPECT_EQ(count<Face>(m), 12u);
+  foreach_cell<Face>(m, [&](Face f) {
+    std::size_t corners = 0;
+    foreach_incident<Vertex>(m, f, [&](Vertex) { ++corners; });
+    EXPECT_EQ(corners, 4u);
+  });
+  std::size_t visited = 0;  // a bool result stops the walk
+  foreach_cell<Vertex>(m, [&](Vertex) { return ++visited < 3; });
+  EXPECT_EQ(visited, 3u);
+  const AnyCell any = Face{plain[0]};
+  EXPECT_EQ(any.dimension, kFace);
+  EXPECT_TRUE(same_cell(m, Face{plain[0]}, Face{m.alpha(0, plain[0])}));
+  EXPECT_FALSE(same_cell(m, Face{plain[0]}, Face{plain[1]}));
 }
 
 }  // namespace

@@ -41,12 +41,13 @@ RemovedCells remove_cells(GMap& map, unsigned dim, std::span<const Dart> cells) 
   };
   // cut every alpha_dim link that leaves a cell, to a removed neighbour too: the darts of an
   // orbit of sew_mask(dim) are all linked the same way (inside their cell or out), one unsew each
+  RemovedCells removed;
   for (const auto& [x, cell] : owner) {
     if (map.is_free(dim, x) || cell_of(map.alpha(dim, x)) == cell) continue;
-    map.unsew(dim, x);
+    const auto splits = map.unsew(dim, x);
+    removed.splits.insert(removed.splits.end(), splits.begin(), splits.end());
   }
   // each cell is now a connected component of its own
-  RemovedCells removed;
   removed.cells = firsts.size();
   removed.darts = owner.size();
   for (const Dart d : firsts) map.remove_connected_component(d);

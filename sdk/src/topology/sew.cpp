@@ -138,17 +138,20 @@ bool GMap::try_sew(unsigned i, Dart d, Dart e, std::string* why) {
     raw_link(i, x, y);
     record({x, y, static_cast<std::uint8_t>(i), true});
   }
+  last_splits_.clear();
+  last_merges_.clear();
   merge_cells_after_sew(i, pairs);
   ++events_.sews;
   return true;
 }
 
-void GMap::sew(unsigned i, Dart d, Dart e) {
+std::span<const CellMerge> GMap::sew(unsigned i, Dart d, Dart e) {
   std::string why;
   if (!try_sew(i, d, e, &why)) throw TopologyError(why);
+  return last_merges_;
 }
 
-void GMap::unsew(unsigned i, Dart d) {
+std::span<const CellSplit> GMap::unsew(unsigned i, Dart d) {
   if (i > dimension_)
     throw TopologyError("unsew(" + std::to_string(i) + ", " + std::to_string(d) + "): alpha_" +
                         std::to_string(i) + " does not exist in a " + std::to_string(dimension_) +
@@ -173,8 +176,11 @@ void GMap::unsew(unsigned i, Dart d) {
     raw_unlink(i, x);
     record({x, y, static_cast<std::uint8_t>(i), false});
   }
+  last_splits_.clear();
+  last_merges_.clear();
   split_cells_after_unsew(i, pairs);
   ++events_.unsews;
+  return last_splits_;
 }
 
 void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart, Dart>>& pairs) {
@@ -196,11 +202,14 @@ void GMap::split_cells_after_unsew(unsigned i, const std::vector<std::pair<Dart,
       if (seen->is_marked(z)) return;
       const std::uint32_t old = l.cell_of[z];
       std::uint32_t id = old;
-      if (std::find(kept.begin(), kept.end(), old) == kept.end()) {
-        kept.push_back(old);
+      const auto claimed =
+          std::find_if(kept.begin(), kept.end(), [old](const auto& k) { return k.first == old; });
+      if (claimed == kept.end()) {
+        kept.emplace_back(old, z);
       } else {
         id = new_cell_id(j);
         for (auto& c : l.columns) c->copy(old, id);
+        last_splits_.push_back({j, old, id, claimed->second, z});
       }
       if (path_or_cycle)
         foreach_dart_of_orbit(*this, z, mask, [&](Dart x) {
@@ -262,8 +271,14 @@ void GMap::merge_cells_after_sew(unsigned i, const std::vector<std::pair<Dart, D
       }
       if (second == first && others.empty()) continue;
       for (auto& c : l.columns) c->merge_all(first, second, others);
-      if (second != first) free_cell_id(j, second);
-      for (const auto id : others) free_cell_id(j, id);
+      if (second != first) {
+        free_cell_id(j, second);
+        last_merges_.push_back({j, first, second, x});
+      }
+      for (const auto id : others) {
+        free_cell_id(j, id);
+        last_merges_.push_back({j, first, id, x});
+      }
     }
   }
 }

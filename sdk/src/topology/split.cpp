@@ -52,7 +52,7 @@ class PositionKeeper {
 
 }  // namespace
 
-Dart split_face(GMap& map, Dart d1, Dart d2) {
+FaceCut split_face(GMap& map, Dart d1, Dart d2) {
   const unsigned n = map.dimension();
   if (n < 2 || n > 3)
     refuse("split_face: needs a 2-map or a 3-map, this map has dimension " + std::to_string(n));
@@ -108,7 +108,7 @@ Dart split_face(GMap& map, Dart d1, Dart d2) {
   map.sew(1, d1_other, b);
   map.sew(1, e_other, b_end);
   positions.restore();
-  return a;
+  return {Edge{a}, Face{map.alpha(2, a)}};  // the edge's other side lies in the other face
 }
 
 namespace {
@@ -226,7 +226,7 @@ Dart insert_dividing_face(GMap& map, std::span<const Dart> x_side, std::span<con
 
 }  // namespace
 
-Dart split_volume(GMap& map, std::span<const Dart> loop) {
+VolumeCut split_volume(GMap& map, std::span<const Dart> loop) {
   const unsigned n = map.dimension();
   if (n != 3) refuse("split_volume: needs a 3-map, this map has dimension " + std::to_string(n));
   const std::size_t k = loop.size();
@@ -244,7 +244,8 @@ Dart split_volume(GMap& map, std::span<const Dart> loop) {
     endpoint[2 * i + 1] = map.alpha(0, x_side[i]);
   }
   const std::vector<std::size_t> partner = pair_endpoints(map, endpoint);
-  return insert_dividing_face(map, x_side, y_side, endpoint, partner);
+  const Dart face = insert_dividing_face(map, x_side, y_side, endpoint, partner);
+  return {Face{face}, Volume{map.alpha(3, face)}};  // the new face's two sides face the two volumes
 }
 
 }  // namespace morphomap

@@ -105,6 +105,22 @@ struct LinkChange {
   bool linked = false;
 };
 
+/// A cell an unsew split off: at `dimension`, the piece holding `dart` became the new cell `id`,
+/// and the piece holding `from_dart` kept the id `from` of the cell it was part of.
+struct CellSplit {
+  std::uint32_t dimension = 0;
+  std::uint32_t from = 0, id = 0;
+  Dart from_dart = kNoDart, dart = kNoDart;
+};
+
+/// Cells a sew merged: at `dimension`, the cell `gone` joined the cell `kept` (which holds
+/// `dart`); `gone`'s id was freed.
+struct CellMerge {
+  std::uint32_t dimension = 0;
+  std::uint32_t kept = 0, gone = 0;
+  Dart dart = kNoDart;
+};
+
 /// A place in a map's change journal (GMap::journal_mark()). The epoch names one history of one
 /// map: no two maps, and no two histories of a map broken by an untracked change, share it.
 struct JournalMark {
@@ -183,14 +199,20 @@ class GMap {
   /// (attribute values by each column's MergePolicy: the merged cell that holds d keeps the id of
   /// d's cell, "second" is e's cell; any other merged cell is the first pair of darts reaching it,
   /// and a sew that folds more than two cells into one merges them all, see merge_all). Throws
-  /// TopologyError, touching nothing, when the sew is impossible.
-  void sew(unsigned i, Dart d, Dart e);
-  /// Same as sew, but returns false with the reason instead of throwing.
+  /// TopologyError, touching nothing, when the sew is impossible. Returns the merges it made in
+  /// the numbered dimensions (a view valid until the map's next sew or unsew; may be ignored).
+  std::span<const CellMerge> sew(unsigned i, Dart d, Dart e);
+  /// Same as sew, but returns false with the reason instead of throwing; its merges are then
+  /// last_merges().
   bool try_sew(unsigned i, Dart d, Dart e, std::string* why = nullptr);
   /// Unlinks alpha_i over the orbit of d (the same involutions as sew) and splits the cells this
   /// disconnects: every new cell receives a copy of the attribute values of the cell it came from.
-  /// Throws TopologyError if d is free for alpha_i.
-  void unsew(unsigned i, Dart d);
+  /// Throws TopologyError if d is free for alpha_i. Returns the cells it split off in the
+  /// numbered dimensions (a view valid until the map's next sew or unsew; may be ignored).
+  std::span<const CellSplit> unsew(unsigned i, Dart d);
+  /// What the last sew merged, the last unsew split (empty after the other operation).
+  std::span<const CellMerge> last_merges() const { return last_merges_; }
+  std::span<const CellSplit> last_splits() const { return last_splits_; }
 
   /// The involutions sew/unsew(i, ...) act over: every alpha but alpha_{i-1}, alpha_i, alpha_{i+1}.
   OrbitMask sew_mask(unsigned i) const;
@@ -309,7 +331,9 @@ class GMap {
   // unsew's scratch (not part of the map's value: copies start without it)
   std::vector<Dart> scratch_orbit_;
   std::vector<std::pair<Dart, Dart>> scratch_link_pairs_;
-  std::vector<std::uint32_t> scratch_kept_;
+  std::vector<std::pair<std::uint32_t, Dart>> scratch_kept_;  // old id, a dart of its piece
+  std::vector<CellSplit> last_splits_;
+  std::vector<CellMerge> last_merges_;
 };
 
 }  // namespace morphomap

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include "morphomap/topology/gmap.hpp"
 
@@ -12,6 +13,9 @@ namespace morphomap {
 struct RemovedCells {
   std::size_t cells = 0;  // distinct cells removed
   std::size_t darts = 0;  // darts removed with them
+  /// What the unsews that cut the cells loose split, in order (the pieces that were then
+  /// removed included): cells_of_splits() tells which cells of a dimension are new or changed.
+  std::vector<CellSplit> splits;
 };
 
 /// Removes the `dim`-cells of `cells` (one dart each; several darts of one cell remove it once).

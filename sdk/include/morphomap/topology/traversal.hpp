@@ -17,9 +17,9 @@
 namespace morphomap {
 
 namespace detail {
-template <class F>
-bool call_continue(F& f, Dart d) {
-  if constexpr (std::is_same_v<std::invoke_result_t<F&, Dart>, bool>) {
+template <class F, class T>
+bool call_continue(F& f, T d) {  // a dart, or a typed cell (cells.hpp)
+  if constexpr (std::is_same_v<std::invoke_result_t<F&, T>, bool>) {
     return f(d);
   } else {
     f(d);
