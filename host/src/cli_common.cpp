@@ -50,7 +50,7 @@ int with_exit_codes(const std::function<int()>& body) {
     return kBadModel;
   } catch (const RunError& e) {
     std::cerr << "morphomap: " << e.what() << "\n";
-    return kComponentFailed;
+    return e.input_mismatch() ? kBadInput : kComponentFailed;
   } catch (const FrameRangeError& e) {
     std::cerr << "morphomap: " << e.what() << "\n";
     return kUsage;

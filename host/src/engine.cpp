@@ -135,7 +135,8 @@ void Engine::run_component() {
   } catch (const std::exception& e) {
     throw RunError(state_.frame.current, name,
                    "frame " + std::to_string(state_.frame.current) + ", line " + line +
-                       ", component '" + name + "' (" + s.instance->type + "): " + e.what());
+                       ", component '" + name + "' (" + s.instance->type + "): " + e.what(),
+                   dynamic_cast<const InputMismatchError*>(&e) != nullptr);
   }
   if (options_.check && state_.gmap &&
       s.instance->component.entry->spec.family == Family::topological_modifier) {

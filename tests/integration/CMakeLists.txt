@@ -114,7 +114,7 @@ target_compile_definitions(studio_server_tests PRIVATE
   MORPHOMAP_TEST_PROTOCOL_SCHEMA="${PROJECT_SOURCE_DIR}/host/studio/protocol.schema.json")
 
 # The command's messages as a user sees them, the built binary run with arguments (issue 23).
-morphomap_add_test(cli_tests SOURCES cli_test.cpp LINK morphomap_codegen_lib nlohmann_json::nlohmann_json)
+morphomap_add_test(cli_tests SOURCES cli_test.cpp own_mesh_test.cpp LINK morphomap_codegen_lib nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests morphomap morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack
   morphomap_test_pack_wrong_abi)
 target_compile_definitions(cli_tests PRIVATE

@@ -15,65 +15,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_test_support.hpp"
 #include "morphomap/codegen/generator.hpp"
 #include "morphomap/codegen/spec_reader.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using namespace cli_test;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-fs::path temp_dir(const std::string& name) {
-  const auto dir =
-      fs::temp_directory_path() / ("morphomap_cli_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-fs::path write_file(const fs::path& file, const std::string& text) {
-  std::ofstream(file) << text;
-  return file;
-}
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-/// Runs `program` with `args`, its stdout and stderr into files of `scratch`, and waits for it.
-CliResult run_program(const std::string& program, const std::vector<std::string>& args,
-                      const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  std::vector<std::string> all{program};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::dup2(::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
-    ::dup2(::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
-}
-
-/// `morphomap ARGS...` with the default plugin path only (the core and physics packs beside it).
-CliResult morphomap(const std::vector<std::string>& args, const fs::path& scratch) {
-  return run_program(MORPHOMAP_TEST_BINARY, args, scratch);
-}
 
 // A model that needs the test pack, which is only found through --plugins.
 constexpr const char* kTestPackModel = R"({
@@ -86,7 +37,7 @@ TEST(Cli, PluginsIsTakenBeforeOrAfterTheSubcommand) {
   const auto dir = temp_dir("plugins");
   const std::string model = write_file(dir / "model.json", kTestPackModel).string();
   const std::string out = (dir / "out").string(), packs = MORPHOMAP_TEST_TEST_PACK_DIR;
-  const auto without = morphomap({"run", model, "--quiet", "--out", out}, dir);
+  const auto without = run_morphomap({"run", model, "--quiet", "--out", out}, dir);
   EXPECT_EQ(without.exit_code, 2) << "the test pack should only be found through --plugins";
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"--plugins", packs, "run", model, "--quiet", "--out", out},
@@ -95,7 +46,7 @@ TEST(Cli, PluginsIsTakenBeforeOrAfterTheSubcommand) {
            {"run", model, "--quiet", "--plugins", "/no/such/dir", "--plugins", packs, "--out", out},
            {"validate", model, "--plugins", packs},
            {"describe", "testpack.Tick", "--plugins", packs}}) {
-    const auto r = morphomap(args, dir);
+    const auto r = run_morphomap(args, dir);
     EXPECT_EQ(r.exit_code, 0) << ::testing::PrintToString(args) << "\n" << r.err;
     EXPECT_THAT(r.err, Not(HasSubstr("not expected"))) << ::testing::PrintToString(args);
   }
@@ -110,7 +61,7 @@ TEST(Cli, AModelCheckSaysWhyAPackWasRefusedEvenWhenQuiet) {
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"run", model, "--quiet", "--plugins", MORPHOMAP_TEST_BAD_PACK_DIR},
            {"validate", model, "--plugins", MORPHOMAP_TEST_BAD_PACK_DIR}}) {
-    const auto r = morphomap(args, dir);
+    const auto r = run_morphomap(args, dir);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_THAT(r.err, HasSubstr("/packs/0: pack 'wrongabi' was found on the plugin path but not "
                                  "loaded: pack 'wrongabi' ("));
@@ -127,7 +78,7 @@ TEST(Cli, DescribeJsonIsTheSpecsOwnJsonForm) {
   for (const auto& entry : fs::directory_iterator(MORPHOMAP_TEST_CORE_SPEC_DIR)) {
     if (entry.path().extension() != ".xml" && entry.path().extension() != ".json") continue;
     const std::string name = entry.path().stem().string();
-    const auto r = morphomap({"describe", "core." + name, "--json"}, dir);
+    const auto r = run_morphomap({"describe", "core." + name, "--json"}, dir);
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
     const auto file = write_file(dir / (name + ".json"), r.out);
     morphomap::codegen::SpecFile described_spec, on_disk;
@@ -141,7 +92,7 @@ TEST(Cli, DescribeJsonIsTheSpecsOwnJsonForm) {
   }
   EXPECT_GT(described, 30);
   const auto grid =
-      nlohmann::json::parse(morphomap({"describe", "core.QuadGrid", "--json"}, dir).out);
+      nlohmann::json::parse(run_morphomap({"describe", "core.QuadGrid", "--json"}, dir).out);
   EXPECT_EQ(grid["component"], "QuadGrid");
   EXPECT_EQ(grid["state"]["reads"], nlohmann::json::array());
   EXPECT_EQ(grid["state"]["writes"], nlohmann::json::array({"gmap"}));
@@ -158,21 +109,21 @@ TEST(Cli, ValidateTakesInputAndSetAsRunDoes) {
   const auto model = dir / "cache.model.json";  // its motion, cloth_cache.pc2, is not beside it
   fs::copy_file(examples / "fine_tear" / "cache.model.json", model);
   const std::string motion = "motion=" + (examples / "fine_tear" / "cloth_cache.pc2").string();
-  const auto missing = morphomap({"validate", model.string()}, dir);
+  const auto missing = run_morphomap({"validate", model.string()}, dir);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr("/inputs/motion: no such file"));
-  const auto given = morphomap({"validate", model.string(), "--input", motion}, dir);
+  const auto given = run_morphomap({"validate", model.string(), "--input", motion}, dir);
   EXPECT_EQ(given.exit_code, 0) << given.err;
   EXPECT_THAT(given.out, HasSubstr("valid"));
   EXPECT_THAT(given.out, HasSubstr("frames 0..15"));  // the replaced motion's 16 frames
   const auto set =
-      morphomap({"validate", model.string(), "--input", motion, "--set", "grid.width=-3"}, dir);
+      run_morphomap({"validate", model.string(), "--input", motion, "--set", "grid.width=-3"}, dir);
   EXPECT_EQ(set.exit_code, 2);
   EXPECT_THAT(set.err, HasSubstr("--set grid.width: parameter 'width' = -3 is outside its range"));
-  const auto malformed = morphomap({"validate", model.string(), "--set", "grid.width"}, dir);
+  const auto malformed = run_morphomap({"validate", model.string(), "--set", "grid.width"}, dir);
   EXPECT_EQ(malformed.exit_code, 1);
   EXPECT_THAT(malformed.err, HasSubstr("--set grid.width: expected instance.param=VALUE"));
-  EXPECT_EQ(morphomap({"graph", model.string(), "--input", motion}, dir).exit_code, 0);
+  EXPECT_EQ(run_morphomap({"graph", model.string(), "--input", motion}, dir).exit_code, 0);
 }
 
 /// The files `dir` holds, by name.
@@ -189,21 +140,21 @@ TEST(Cli, FramesPastTheMotionAreRefusedBeforeFrameZero) {
   const auto dir = temp_dir("frames");
   const fs::path examples = MORPHOMAP_TEST_EXAMPLES_DIR;
   const auto out = dir / "out";
-  const auto cache = morphomap({"run", (examples / "fine_tear" / "cache.model.json").string(),
-                                "--frames", "0:200", "--quiet", "--out", out.string()},
-                               dir);
+  const auto cache = run_morphomap({"run", (examples / "fine_tear" / "cache.model.json").string(),
+                                    "--frames", "0:200", "--quiet", "--out", out.string()},
+                                   dir);
   EXPECT_EQ(cache.exit_code, 1) << cache.err;
   EXPECT_THAT(cache.err, HasSubstr("frames 0:200 go past the motion's last frame: the motion has "
                                    "16 frames, 0 to 15; run at most to frame 15 (--frames 0:15)"));
   EXPECT_THAT(files_in(out), ::testing::Each(::testing::Eq("run.json")));  // no frame written
   const std::string fabric = (examples / "fabric_tearing" / "model.json").string();
-  const auto made = morphomap({"run", fabric, "--set", "simulate.frames=10", "--frames", "2:20",
-                               "--quiet", "--out", (dir / "made").string()},
-                              dir);
+  const auto made = run_morphomap({"run", fabric, "--set", "simulate.frames=10", "--frames", "2:20",
+                                   "--quiet", "--out", (dir / "made").string()},
+                                  dir);
   EXPECT_EQ(made.exit_code, 1) << made.err;
   EXPECT_THAT(made.err, HasSubstr("frames 2:20 go past the motion's last frame: the motion has 10 "
                                   "frames, 0 to 9; run at most to frame 9 (--frames 2:9)"));
-  const auto model = morphomap(
+  const auto model = run_morphomap(
       {"run", fabric, "--set", "simulate.frames=10", "--quiet", "--out", (dir / "m").string()},
       dir);
   EXPECT_EQ(model.exit_code, 2) << model.err;

@@ -15,10 +15,42 @@ namespace {
 constexpr std::size_t kAverageGrain = 4096;
 constexpr std::size_t kListingChunk = 16384;  // vertex ids listed by one task in a full listing
 
+void sort_unique_from(std::vector<std::uint32_t>& out, std::size_t first) {
+  const auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
+  std::sort(begin, out.end());
+  out.erase(std::unique(begin, out.end()), out.end());
+}
+
+/// Clusters of vertex cells (a mesh's vertices with their cache's points): a vertex follows its
+/// own points, exactly. A piece of a vertex that a tear split shares its cluster with the other
+/// pieces, so it follows its own side instead: its points and those of the vertices at the other
+/// ends of its edges, which only its side's faces hold.
+void list_vertex_of_vertex_clusters(const GMap& map, const Clusters& clusters, Dart start,
+                                    std::vector<std::uint32_t>& out) {
+  const std::size_t first = out.size();
+  bool split = false;
+  for (const std::uint32_t k : clusters.clusters_of_cell(map.cell_id(kVertex, start))) {
+    for (const std::uint32_t p : clusters.points(k)) out.push_back(p);
+    split = split || clusters.cells(k).size() > 1;
+  }
+  if (split)
+    foreach_dart_of_cell(map, kVertex, start, [&](Dart x) {
+      const Dart y = map.alpha(0, x);
+      if (y == x) return;
+      for (const std::uint32_t k : clusters.clusters_of_cell(map.cell_id(kVertex, y)))
+        for (const std::uint32_t p : clusters.points(k)) out.push_back(p);
+    });
+  sort_unique_from(out, first);
+}
+
 /// The points vertex cell `v` (from dart `start`) follows, ascending, appended to `out`.
 void list_vertex(const GMap& map, const Clusters& clusters, Dart start,
                  std::vector<std::uint32_t>& faces_seen, std::vector<std::uint32_t>& out) {
   const unsigned d = clusters.cell_dimension();
+  if (d == kVertex) {
+    list_vertex_of_vertex_clusters(map, clusters, start, out);
+    return;
+  }
   faces_seen.clear();
   const std::size_t first = out.size();
   foreach_dart_of_cell(map, kVertex, start, [&](Dart x) {
@@ -28,9 +60,7 @@ void list_vertex(const GMap& map, const Clusters& clusters, Dart start,
     for (const std::uint32_t k : clusters.clusters_of_cell(f))
       for (const std::uint32_t p : clusters.points(k)) out.push_back(p);
   });
-  const auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
-  std::sort(begin, out.end());
-  out.erase(std::unique(begin, out.end()), out.end());
+  sort_unique_from(out, first);
 }
 }  // namespace
 
@@ -83,6 +113,8 @@ void ClusterAverageCache::list_all(const GMap& map, const Clusters& clusters) {
 bool ClusterAverageCache::list_torn(const GMap& map, const Clusters& clusters) {
   const auto changes = map.changes_since(mark_);
   if (!changes) return false;
+  // a tear moves the sides of vertex clusters' pieces: listed again, all of them
+  if (!changes->empty() && clusters.cell_dimension() == kVertex) return false;
   for (const LinkChange& c : *changes)
     if (c.linked || c.alpha != clusters.cell_dimension()) return false;
   vertices_.sync(map, kVertex);

@@ -39,14 +39,21 @@ class FrameRangeError : public std::invalid_argument {
 
 class RunError : public std::runtime_error {
  public:
-  RunError(long long frame, std::string instance, const std::string& message)
-      : std::runtime_error(message), frame_(frame), instance_(std::move(instance)) {}
+  RunError(long long frame, std::string instance, const std::string& message,
+           bool input_mismatch = false)
+      : std::runtime_error(message),
+        frame_(frame),
+        instance_(std::move(instance)),
+        input_mismatch_(input_mismatch) {}
   long long frame() const { return frame_; }
   const std::string& instance() const { return instance_; }
+  /// The component found that the model's inputs do not fit each other (InputMismatchError).
+  bool input_mismatch() const { return input_mismatch_; }
 
  private:
   long long frame_;
   std::string instance_;
+  bool input_mismatch_ = false;
 };
 
 struct RunOptions {

@@ -46,6 +46,14 @@ class ComponentError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown by a component whose inputs do not fit each other (a point cache of another mesh, a
+/// cache that is not the mesh at rest): a problem of the user's data rather than of the
+/// component, which the command reports as bad input data (exit 3).
+class InputMismatchError : public ComponentError {
+ public:
+  using ComponentError::ComponentError;
+};
+
 class Context {
  public:
   Context(std::string instance, const ComponentSpec& spec,

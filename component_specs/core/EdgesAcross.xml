@@ -1,0 +1,9 @@
+<component name="EdgesAcross" family="cell_selector">
+  <doc>Where a mesh clustered by its vertices (core.SourceVertices) stretches, the edges a tear follows: for each sensed point pair (a, b), an edge of the mesh from a vertex of a to a vertex of b, and on each face of that edge, the other edge of the face at b — the cut runs across the stretched edge, through b, as cloth tears across the threads that pull. Edges on the boundary or torn already (free along alpha_n) are not selected. A cache made without tears goes on stretching what a tear would have relieved, so cuts are rationed the way cloth tears: with `local_maxima` a point takes part in one cut a frame, its most stretched edge (length over its length at `rest_frame`), and a cut that does not continue a tear (neither end at a vertex a tear split) starts a new one, at most `max_new_cracks` a frame, the most stretched first. A row of threads stretched alike then tears once, where it is pulled most, and the tear runs on from its tip. Each edge is output once, by its smallest dart, in ascending order; feed them to core.Unsew with alpha 2 (created_dimension 0, for core.UpdateClusters).</doc>
+  <param name="local_maxima" type="bool" default="true" doc="a point takes part in one cut a frame, that of its most stretched sensed edge"/>
+  <param name="max_new_cracks" type="int" default="1" min="-1" doc="tears that may start in a frame (cuts not at a vertex a tear split); -1: any number"/>
+  <param name="rest_frame" type="int" default="-1" min="-1" doc="the AFS frame stretch is measured from; -1: the first frame of the run"/>
+  <inlet name="pairs" type="point_pairs" doc="sensed point pairs: edges of the mesh that stretched"/>
+  <outlet name="cells" type="cells" doc="one dart of each selected edge"/>
+  <state reads="motion gmap clusters frame"/>
+</component>

@@ -1,0 +1,125 @@
+// examples/own_mesh end to end (issue 18): Blender's own OBJ (with UVs) and PC2 of that mesh run
+// through the model, tear, and every face comes back with the texture coordinates it had, on
+// both lips; a cache of another mesh (another point count) or of the mesh moved is refused as bad
+// input data (exit 3) with what differs.
+#include <cstring>
+#include <map>
+#include <set>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "cli_test_support.hpp"
+
+namespace {
+
+using namespace cli_test;
+using ::testing::HasSubstr;
+
+const fs::path kExample = fs::path(MORPHOMAP_TEST_EXAMPLES_DIR) / "own_mesh";
+
+/// Per face, its corners' texture coordinates as text, sorted (a face's UVs whatever its start).
+std::multiset<std::string> face_uvs(const fs::path& obj) {
+  std::vector<std::string> vt;
+  std::multiset<std::string> faces;
+  std::ifstream in(obj);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream s(line);
+    std::string key;
+    s >> key;
+    if (key == "vt") {
+      std::string u, v;
+      s >> u >> v;
+      vt.push_back(std::to_string(std::stod(u)) + "," + std::to_string(std::stod(v)));
+    } else if (key == "f") {
+      std::vector<std::string> corners;
+      for (std::string c; s >> c;) {
+        const auto slash = c.find('/');
+        const auto second = c.find('/', slash + 1);
+        corners.push_back(vt.at(std::stoul(c.substr(slash + 1, second - slash - 1)) - 1));
+      }
+      std::sort(corners.begin(), corners.end());
+      std::string key_text;
+      for (const auto& c : corners) key_text += c + " ";
+      faces.insert(key_text);
+    }
+  }
+  return faces;
+}
+
+std::size_t count_lines(const fs::path& obj, const std::string& prefix) {
+  std::ifstream in(obj);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.rfind(prefix, 0) == 0;
+  return n;
+}
+
+/// The example's PC2 with its points changed: `keep` points per frame, each moved by `offset`.
+void write_changed_pc2(const fs::path& out, std::uint32_t keep, float offset) {
+  // size + read: g++ 12 warns (falsely) on istreambuf_iterator at -O3
+  const fs::path source = kExample / "cloth.pc2";
+  std::string bytes(fs::file_size(source), '\0');
+  std::ifstream(source, std::ios::binary)
+      .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::int32_t points = 0, samples = 0;
+  std::memcpy(&points, bytes.data() + 16, 4);
+  std::memcpy(&samples, bytes.data() + 28, 4);
+  std::string changed = bytes.substr(0, 32);
+  const std::int32_t kept = static_cast<std::int32_t>(keep);
+  std::memcpy(changed.data() + 16, &kept, 4);
+  for (std::int32_t f = 0; f < samples; ++f)
+    for (std::uint32_t p = 0; p < keep; ++p) {
+      float xyz[3];
+      std::memcpy(xyz, bytes.data() + 32 + (std::size_t(f) * points + p) * 12, 12);
+      xyz[0] += offset;
+      changed.append(reinterpret_cast<const char*>(xyz), 12);
+    }
+  std::ofstream(out, std::ios::binary) << changed;
+}
+
+TEST(OwnMesh, TearsAndEveryFaceKeepsItsUVsOnBothLips) {
+  const auto dir = temp_dir("own_mesh");
+  const auto r = run_morphomap(
+      {"run", (kExample / "model.json").string(), "--quiet", "--out", (dir / "out").string()}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path source = kExample / "cloth.obj", last = dir / "out" / "cloth_0039.obj";
+  ASSERT_TRUE(fs::exists(last));
+  // torn: vertices that a tear split are written once per lip
+  EXPECT_GT(count_lines(last, "v "), count_lines(source, "v "));
+  EXPECT_EQ(count_lines(last, "f "), count_lines(source, "f "));
+  EXPECT_EQ(face_uvs(last), face_uvs(source)) << "every face keeps the UVs of its corners";
+}
+
+TEST(OwnMesh, ACacheOfAnotherMeshIsRefusedNamingBothCounts) {
+  const auto dir = temp_dir("own_mesh_count");
+  write_changed_pc2(dir / "other.pc2", 300, 0.0f);
+  const auto r = run_morphomap(
+      {"run", (kExample / "model.json").string(), "--input",
+       "motion=" + (dir / "other.pc2").string(), "--quiet", "--out", (dir / "out").string()},
+      dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("the motion has 300 points per frame and the mesh 324 vertices"));
+  EXPECT_THAT(r.err, HasSubstr("component 'assoc'"));
+}
+
+TEST(OwnMesh, ACacheOfTheMeshMovedIsRefusedUnlessAllowed) {
+  const auto dir = temp_dir("own_mesh_offset");
+  write_changed_pc2(dir / "moved.pc2", 324, 2.0f);
+  const std::vector<std::string> run = {"run",
+                                        (kExample / "model.json").string(),
+                                        "--input",
+                                        "motion=" + (dir / "moved.pc2").string(),
+                                        "--quiet",
+                                        "--out",
+                                        (dir / "out").string()};
+  const auto r = run_morphomap(run, dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("is not the mesh at rest: mesh box"));
+  EXPECT_THAT(r.err, HasSubstr("centres apart by (2, 0, 0)"));
+  EXPECT_THAT(r.err, HasSubstr("allow_offset"));
+  auto allowed = run;
+  allowed.insert(allowed.end(), {"--set", "assoc.allow_offset=true"});
+  EXPECT_EQ(run_morphomap(allowed, dir).exit_code, 0);
+}
+
+}  // namespace
