@@ -6,71 +6,20 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <string_view>
+
+#include "mesh_text.hpp"
 
 namespace morphomap::geometry_detail {
 
 namespace {
 
-class ObjLines {
- public:
-  ObjLines(std::string_view text, const std::string& source) : text_(text), source_(source) {}
-
-  bool next() {
-    if (pos_ >= text_.size()) return false;
-    const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
-    line_ = text_.substr(pos_, end - pos_);
-    if (const auto hash = line_.find('#'); hash != std::string_view::npos)
-      line_ = line_.substr(0, hash);
-    if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
-    pos_ = end + 1;
-    ++number_;
-    return true;
-  }
-  /// The next word of the line ("" at its end).
-  std::string_view word() {
-    std::size_t b = 0;
-    while (b < line_.size() && (line_[b] == ' ' || line_[b] == '\t')) ++b;
-    std::size_t e = b;
-    while (e < line_.size() && line_[e] != ' ' && line_[e] != '\t') ++e;
-    const std::string_view w = line_.substr(b, e - b);
-    line_ = line_.substr(e);
-    return w;
-  }
-  float number(const char* what) {
-    const std::string_view w = word();
-    float v = 0.0f;
-    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-    if (w.empty() || ec != std::errc() || end != w.data() + w.size() || !std::isfinite(v))
-      fail("expected " + std::string(what) + " as a finite number, found '" + std::string(w) + "'");
-    return v;
-  }
-  /// The rest of the line without surrounding blanks (a material or group name).
-  std::string_view rest() {
-    std::string_view r = line_;
-    while (!r.empty() && (r.front() == ' ' || r.front() == '\t')) r.remove_prefix(1);
-    while (!r.empty() && (r.back() == ' ' || r.back() == '\t')) r.remove_suffix(1);
-    line_ = {};
-    return r;
-  }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw MeshImportError(source_ + ":" + std::to_string(number_) + ": " + what);
-  }
-
- private:
-  std::string_view text_, line_;
-  const std::string& source_;
-  std::size_t pos_ = 0, number_ = 0;
-};
-
 /// An OBJ index (1-based, or negative: counted back from the last element read so far) as a
 /// 0-based index below `count`.
-std::uint32_t resolve(ObjLines& lines, std::string_view text, std::size_t count, const char* what,
-                      std::string_view corner) {
+std::uint32_t resolve(MeshTextLines& lines, std::string_view text, std::size_t count,
+                      const char* what, std::string_view corner) {
   long long i = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), i);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || i == 0)
+  if (!parse_whole_word(text, i) || i == 0)
     lines.fail("face corner '" + std::string(corner) + "': expected a " + what +
                " index (1-based, or negative from the last), found '" + std::string(text) + "'");
   const long long zero_based = i > 0 ? i - 1 : static_cast<long long>(count) + i;
@@ -86,7 +35,7 @@ struct ObjState {
   bool corners_with_uv = false, corners_with_normal = false;
 };
 
-void read_face(ObjLines& lines, PolygonSoup& soup, ObjState& s) {
+void read_face(MeshTextLines& lines, PolygonSoup& soup, ObjState& s) {
   std::size_t corners = 0;
   for (std::string_view corner = lines.word(); !corner.empty(); corner = lines.word()) {
     const std::size_t slash = corner.find('/');
@@ -126,7 +75,7 @@ PolygonSoup read_obj_soup(std::string_view text, const std::string& source) {
   PolygonSoup soup;
   soup.source = source;
   ObjState state;
-  ObjLines lines(text, source);
+  MeshTextLines lines(text, source, /*hash_comments=*/true);
   std::uint32_t material = kNoMaterial;
   while (lines.next()) {
     const std::string_view keyword = lines.word();
@@ -165,13 +114,8 @@ PolygonSoup read_obj_soup(std::string_view text, const std::string& source) {
 }
 
 PolygonSoup read_obj_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) throw MeshImportError(file.string() + ": cannot be opened");
-  std::string text(static_cast<std::size_t>(in.tellg()), '\0');
-  in.seekg(0);
-  if (!in.read(text.data(), static_cast<std::streamsize>(text.size())))
-    throw MeshImportError(file.string() + ": cannot be read");
-  return read_obj_soup(text, file.string());
+  const MeshFileBytes bytes(file);
+  return read_obj_soup(bytes.view(), file.string());
 }
 
 }  // namespace morphomap::geometry_detail
