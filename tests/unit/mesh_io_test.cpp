@@ -291,33 +291,6 @@ TEST(MeshImport, UnreadableFilesNameTheFile) {
   }
 }
 
-TEST(MeshImport, AnOffHeaderWithoutReadableCountsIsRefusedBeforeOpenMeshReadsIt) {
-  TempDir dir;
-  const std::pair<const char*, const char*> cases[] = {
-      {"COFF#3)1vvvv \xc5---  1 2\n", "not an OFF header: expected the keyword"},
-      {"OFF\n8 six 12\n", "expected the vertex and face counts after OFF, found 'six'"},
-      {"nOFF\n3 4\n", "the vertex and face counts after nOFF are missing"},
-  };
-  for (const auto& [text, message] : cases)
-    test::expect_import_refused(dir, "bad.off", text, message);
-  // the counts on the line after the keyword, as usual, still pass
-  expect_cube(import_surface_mesh(dir.write("cube.off", cube_off())));
-}
-
-TEST(MeshImport, APlyHeaderIsCheckedLineByLineBeforeOpenMeshReadsIt) {
-  TempDir dir;
-  const std::string start = "ply\nformat ascii 1.0\nelement vertex 8\n";
-  const std::pair<std::string, const char*> cases[] = {
-      {start + "property float x\n", "line 4: the header has no end_header line"},
-      {start + "prply\nend_header\n", "line 4: 'prply' is not a header keyword"},
-      {start + "element face six\nend_header\n", "line 4: expected 'element NAME COUNT'"},
-      {"plx\nend_header\n", "line 1: expected 'ply'"},
-  };
-  for (const auto& [text, message] : cases)
-    test::expect_import_refused(dir, "bad.ply", text, message);
-  expect_cube(import_surface_mesh(dir.write("cube.ply", cube_ply_with_colors())));
-}
-
 TEST(MeshImport, FromAnOpenMeshMeshInMemory) {
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;  // default traits: other than SurfaceMesh on purpose
   std::vector<OpenMesh::VertexHandle> v;

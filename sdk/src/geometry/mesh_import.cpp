@@ -4,9 +4,10 @@
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 
 #include "face_darts.hpp"
-#include "mesh_header_counts.hpp"
 #include "obj_reader.hpp"
+#include "off_reader.hpp"
 #include "openmesh_io.hpp"
+#include "ply_reader.hpp"
 
 namespace morphomap {
 
@@ -123,17 +124,32 @@ class SoupImporter final : public OpenMesh::IO::BaseImporter {
 
 }  // namespace
 
-PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
-  const std::string name = file.string();
+namespace {
+
+void require_regular_mesh_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
-    throw MeshImportError(name + ": no such file (or not a regular file)");
+    throw MeshImportError(file.string() + ": no such file (or not a regular file)");
+}
+
+}  // namespace
+
+PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
+  require_regular_mesh_file(file);
+  const std::string ext = geometry_detail::lower_extension(file);
+  if (ext == ".obj") return geometry_detail::read_obj_file(file);
+  if (ext == ".off") return geometry_detail::read_off_file(file);
+  if (ext == ".ply") return geometry_detail::read_ply_file(file);
+  return read_polygon_soup_with_openmesh(file);
+}
+
+PolygonSoup read_polygon_soup_with_openmesh(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  require_regular_mesh_file(file);
   const std::string ext = file.extension().string();
   if (!geometry_detail::openmesh_reads(file))
     throw MeshImportError(name + ": OpenMesh has no reader for the extension '" + ext +
                           "' (use .obj, .off, .ply or .stl)");
-  if (geometry_detail::lower_extension(file) == ".obj") return geometry_detail::read_obj_file(file);
-  geometry_detail::check_header_counts(file);
   PolygonSoup soup;
   soup.source = name;
   SoupImporter importer(soup);

@@ -1,7 +1,7 @@
 #pragma once
-// Surface meshes into 2-maps: from a file through OpenMesh's readers, or from an OpenMesh mesh
-// in memory. Both go through a PolygonSoup, so both follow the rules of
-// make_surface_from_polygons (manifold edges and vertices, any orientation).
+// Surface meshes into 2-maps: from a file (MorphoMap's OBJ, OFF and PLY readers, OpenMesh's STL
+// reader), or from an OpenMesh mesh in memory. Both go through a PolygonSoup, so both follow the
+// rules of make_surface_from_polygons (manifold edges and vertices, any orientation).
 
 #include <filesystem>
 #include <string>
@@ -13,13 +13,20 @@
 
 namespace morphomap {
 
-/// Positions, faces (vertex indices in file order) and face colours of a mesh file, read by
-/// OpenMesh's reader for its extension (.obj, .off, .ply, .stl). The faces are taken exactly as
-/// the file lists them: OpenMesh's own importer would silently split non-manifold faces off and
-/// refuse inconsistently oriented ones, which a G-map can represent. STL has no vertex indices;
-/// OpenMesh's STL reader joins corners with equal coordinates. Throws MeshImportError naming the
-/// file when it cannot be opened or parsed.
+/// Positions, faces (vertex indices in file order) and face colours of a mesh file (.obj, .off,
+/// .ply, .stl). OBJ, OFF and PLY are read by MorphoMap's own readers, which check every count and
+/// index against the file and name the line (or byte) of what they refuse (docs/meshes.md); STL
+/// by OpenMesh's. The faces are taken exactly as the file lists them: OpenMesh's own importer
+/// would silently split non-manifold faces off and refuse inconsistently oriented ones, which a
+/// G-map can represent. STL has no vertex indices; OpenMesh's STL reader joins corners with equal
+/// coordinates. Throws MeshImportError naming the file when it cannot be opened or parsed.
 PolygonSoup read_polygon_soup(const std::filesystem::path& file);
+
+/// The same soup as OpenMesh's reader for the file's extension gives it: the path STL takes, and
+/// for OBJ, OFF and PLY an independent reader that tests compare MorphoMap's readers with.
+/// OpenMesh's OFF and PLY readers trust the counts a file states (a hostile file makes them ask
+/// for gigabytes or loop for minutes): read_polygon_soup is the one for files from elsewhere.
+PolygonSoup read_polygon_soup_with_openmesh(const std::filesystem::path& file);
 
 /// read_polygon_soup + make_surface_from_polygons; errors name the file.
 GMap import_surface_mesh(const std::filesystem::path& file, const SurfaceBuildOptions& options = {},
