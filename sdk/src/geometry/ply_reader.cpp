@@ -462,18 +462,18 @@ void read_ply_body(Values& values, const PlyHeader& h, PolygonSoup& soup) {
         const double v = values.value(p.type);
         // x, y, z and red, green, blue, alpha are consecutive roles
         const int role = static_cast<int>(p.role);
-        if (p.role >= PlyRole::x && p.role <= PlyRole::z)
+        if (p.role >= PlyRole::x && p.role <= PlyRole::z) {
+          if (!(std::abs(v) <= std::numeric_limits<float>::max()))  // NaN too
+            values.fail("x, y and z must be finite floats, found " + ply_value_text(v));
           position[role - static_cast<int>(PlyRole::x)] = static_cast<float>(v);
-        else if (p.role >= PlyRole::red && p.role <= PlyRole::alpha)
+        } else if (p.role >= PlyRole::red && p.role <= PlyRole::alpha) {
           color[role - static_cast<int>(PlyRole::red)] = ply_color_component(values, v, p.type);
+        }
       }
-      if (e.kind == PlyKind::vertex) {
-        if (!std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(position.z))
-          values.fail("x, y and z must be finite floats");
+      if (e.kind == PlyKind::vertex)
         soup.positions.push_back(position);
-      } else if (e.kind == PlyKind::face && h.face_colors) {
+      else if (e.kind == PlyKind::face && h.face_colors)
         soup.face_colors.push_back(color);
-      }
     }
   }
   values.finish();
