@@ -105,9 +105,10 @@ case "${1:-}" in
         LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0" \
         ctest --test-dir build-asan --output-on-failure -j "$jobs" "${select[@]}"
       echo "MorphoMap: every fuzz target for ${MORPHOMAP_FUZZ_SECONDS:-20} s"
-      # Targets with open findings (tests/fuzz/open_findings/README.md) are left out of CI.
+      # Targets named in MORPHOMAP_FUZZ_SKIP (none by default) are left out: a target whose
+      # finding is open (tests/fuzz/open_findings/README.md) until it is fixed.
       # A fixed seed: what CI finds, the next run finds again (dev.sh fuzz explores afresh).
-      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-mesh_off mesh_ply}" \
+      fuzz_run "${MORPHOMAP_FUZZ_SECONDS:-20}" "${MORPHOMAP_FUZZ_SKIP-}" \
         "${MORPHOMAP_FUZZ_SEED-1}"
     fi
     ;;
