@@ -22,7 +22,7 @@ static_assert(std::endian::native == std::endian::little,
 
 namespace {
 
-constexpr std::uint32_t kNoId = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kUnnumbered = std::numeric_limits<std::uint32_t>::max();
 constexpr std::uint64_t kHeaderBytes = 32;  // magic, version, dimension, capacity, live darts
 
 // --- the column types a file may hold ------------------------------------------------------------
@@ -291,7 +291,7 @@ void read_cell_ids(Reader& r, detail::CellLevel& l, const std::string& where,
   l.cell_of = r.u32s(capacity, "the " + where + " ids of " + std::to_string(capacity) + " darts");
   for (std::size_t d = 0; d < l.cell_of.size(); ++d) {
     const bool alive = alpha0[d] != kNoDart;
-    if (l.cell_of[d] >= l.id_capacity && (alive || l.cell_of[d] != kNoId))
+    if (l.cell_of[d] >= l.id_capacity && (alive || l.cell_of[d] != kUnnumbered))
       r.fail("dart " + std::to_string(d) + " has " + where + " id " + std::to_string(l.cell_of[d]) +
                  ": expected an id below " + std::to_string(l.id_capacity),
              ids_at + 4 * d);
@@ -419,7 +419,7 @@ void GMapSerializer::save(const GMap& map, std::ostream& out) {
       w.u32(l.id_capacity);
       w.u64(l.free_ids.size());
       // cell ids are kept for every dart slot; deleted darts carry no id
-      std::vector<std::uint32_t> ids(map.capacity(), kNoId);
+      std::vector<std::uint32_t> ids(map.capacity(), kUnnumbered);
       std::copy_n(l.cell_of.begin(), std::min(l.cell_of.size(), ids.size()), ids.begin());
       w.u32s(ids);
       w.u32s(l.free_ids);
