@@ -36,7 +36,7 @@ target_link_libraries(morphomap_library
 morphomap_target_warnings(morphomap_library)
 
 add_executable(morphomap src/main.cpp src/library/library_command.cpp src/cli_common.cpp src/run_command.cpp src/model_commands.cpp
-  src/pack_command.cpp src/motion_cli.cpp src/component_reference.cpp)
+  src/pack_command.cpp src/motion_cli.cpp src/edge_stretch.cpp src/component_reference.cpp)
 target_link_libraries(morphomap PRIVATE morphomap_engine morphomap_library morphomap_studio CLI11::CLI11 nlohmann_json::nlohmann_json)
 morphomap_target_warnings(morphomap)
 # docs/components/reference.md from the shipped packs' specs; the test component_reference checks

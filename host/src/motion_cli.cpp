@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "edge_stretch.hpp"
 #include "exit_codes.hpp"
 #include "morphomap/motion/mass_interaction.hpp"
 #include "morphomap/motion/point_cache.hpp"
@@ -57,8 +58,36 @@ MotionSummary summarize(const MotionSource& motion) {
   return s;
 }
 
-int info(const fs::path& file, bool as_json) {
+nlohmann::ordered_json stretch_json(const EdgeStretch& e, const fs::path& mesh) {
+  nlohmann::ordered_json j;
+  j["mesh"] = mesh.string();
+  j["vertices"] = e.vertices;
+  j["edges"] = e.edges;
+  auto& per_frame = j["per_frame"] = nlohmann::ordered_json::array();
+  for (const auto& [largest, p99] : e.per_frame) per_frame.push_back({largest, p99});
+  j["suggested_threshold"] = {
+      {"min", e.suggested_min}, {"max", e.suggested_max}, {"frame", e.peak_frame}};
+  return j;
+}
+
+void print_stretch(const EdgeStretch& e, const fs::path& mesh) {
+  std::printf("  mesh       %s: %zu vertices, %zu edges\n", mesh.string().c_str(), e.vertices,
+              e.edges);
+  std::printf("  edge stretch (length / length at frame 0): frame, largest, 99th percentile\n");
+  for (std::size_t f = 0; f < e.per_frame.size(); ++f)
+    std::printf("    %4zu  %.3f  %.3f\n", f, e.per_frame[f].first, e.per_frame[f].second);
+  std::printf(
+      "  suggested relative threshold (core.PairDistance, relative: true): %.2f .. %.2f\n"
+      "    at frame %u, the most stretched frame, 1 %% of the edges are past %.2f and none past "
+      "%.2f; a threshold in between tears where the cache stretches most\n",
+      e.suggested_min, e.suggested_max, e.peak_frame, e.suggested_min, e.suggested_max);
+}
+
+int info(const fs::path& file, const fs::path& mesh, bool as_json) {
   const auto motion = open_motion(file);
+  // a plain value and a flag: g++ 12 sees std::optional<EdgeStretch> as maybe uninitialised
+  const bool with_mesh = !mesh.empty();
+  const EdgeStretch stretch = with_mesh ? edge_stretch(*motion, mesh) : EdgeStretch{};
   const auto& i = motion->info();
   const auto s = summarize(*motion);
   float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
@@ -88,6 +117,7 @@ int info(const fs::path& file, bool as_json) {
     j["displacement"] = {{"min", lo}, {"max", hi}, {"max_frame", hi_frame}};
     auto& per_frame = j["displacement_per_frame"] = nlohmann::ordered_json::array();
     for (const auto& [a, b] : s.steps) per_frame.push_back({a, b});
+    if (with_mesh) j["edge_stretch"] = stretch_json(stretch, mesh);
     std::cout << j.dump(2) << "\n";
     return kOk;
   }
@@ -99,7 +129,8 @@ int info(const fs::path& file, bool as_json) {
               << s.high.x << ", " << s.high.y << ", " << s.high.z << ")\n";
   std::cout << "  displacement per frame " << lo << " .. " << hi;
   if (hi_frame) std::cout << " (largest at frame " << hi_frame << ")";
-  std::cout << "\n";
+  std::cout << "\n" << std::flush;
+  if (with_mesh) print_stretch(stretch, mesh);
   return kOk;
 }
 
@@ -151,7 +182,7 @@ Subcommand add_motion_command(CLI::App& app) {
   auto* motion = app.add_subcommand("motion", "inspect and convert point caches (PC2, MDD, CSV)");
   motion->require_subcommand(1);
   struct Options {
-    fs::path file, in, out;
+    fs::path file, in, out, mesh;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -161,6 +192,11 @@ Subcommand add_motion_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   info_cmd->add_flag("--json", options->json, "machine-readable output (stable)");
+  info_cmd
+      ->add_option("--mesh", options->mesh,
+                   "the mesh the cache was made for (point i = vertex i): per frame how much its "
+                   "edges stretch, and a sensing threshold range")
+      ->check(CLI::ExistingFile);
   auto* convert_cmd =
       motion->add_subcommand("convert", "convert between formats (chosen by the extensions)");
   convert_cmd->add_option("in", options->in, "input .pc2, .mdd or .csv")
@@ -169,7 +205,8 @@ Subcommand add_motion_command(CLI::App& app) {
   convert_cmd->add_option("out", options->out, "output .pc2, .mdd or .csv")->required();
   return {motion, [options, info_cmd] {
             if (*info_cmd)
-              return guarded("motion info", [&] { return info(options->file, options->json); });
+              return guarded("motion info",
+                             [&] { return info(options->file, options->mesh, options->json); });
             return guarded("motion convert", [&] { return convert(options->in, options->out); });
           }};
 }

@@ -8,6 +8,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli_test_support.hpp"
 
@@ -120,6 +121,30 @@ TEST(OwnMesh, ACacheOfTheMeshMovedIsRefusedUnlessAllowed) {
   auto allowed = run;
   allowed.insert(allowed.end(), {"--set", "assoc.allow_offset=true"});
   EXPECT_EQ(run_morphomap(allowed, dir).exit_code, 0);
+}
+
+TEST(OwnMesh, MotionInfoWithTheMeshSaysHowItsEdgesStretch) {
+  const auto dir = temp_dir("own_mesh_info");
+  const auto r = run_morphomap({"motion", "info", (kExample / "cloth.pc2").string(), "--mesh",
+                                (kExample / "cloth.obj").string(), "--json"},
+                               dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out)["edge_stretch"];
+  EXPECT_EQ(j["vertices"], 324);
+  EXPECT_EQ(j["edges"], 2 * 17 * 18);  // a grid of 17 x 17 quads
+  ASSERT_EQ(j["per_frame"].size(), 40u);
+  EXPECT_EQ(j["per_frame"][0], nlohmann::json::array({1.0, 1.0}));  // frame 0 is the rest
+  for (const auto& f : j["per_frame"]) EXPECT_GE(f[0].get<double>(), f[1].get<double>());
+  const auto& t = j["suggested_threshold"];
+  EXPECT_LE(t["min"].get<double>(), t["max"].get<double>());
+  EXPECT_EQ(t["max"], j["per_frame"][t["frame"].get<std::size_t>()][0]);
+  write_changed_pc2(dir / "other.pc2", 300, 0.0f);
+  const auto other = run_morphomap(
+      {"motion", "info", (dir / "other.pc2").string(), "--mesh", (kExample / "cloth.obj").string()},
+      dir);
+  EXPECT_EQ(other.exit_code, 3);
+  EXPECT_THAT(other.err, HasSubstr("300 points per frame"));
+  EXPECT_THAT(other.err, HasSubstr("324 vertices"));
 }
 
 }  // namespace
