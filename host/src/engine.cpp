@@ -1,6 +1,7 @@
 #include "morphomap/host/engine.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -408,6 +409,12 @@ void Engine::write_run_report(const std::string& status, const RunError* failure
   report["first_frame"] = first_frame_;
   report["last_frame"] = last_frame_;
   report["frame_step"] = options_.frame_step;
+  if (state_.motion) {  // where frame 0 is in the tool the motion came from (Blender: frame 1)
+    const MotionInfo& m = state_.motion->info();
+    report["motion"] = {{"frame_rate", m.frame_rate},
+                        {"start_time", m.start_time},
+                        {"start_frame", std::llround(m.start_time * m.frame_rate)}};
+  }
   for (const auto& name : model_.packs)
     for (const auto& s : steps_)
       if (s->pack->name() == name) {

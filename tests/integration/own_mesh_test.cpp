@@ -89,6 +89,10 @@ TEST(OwnMesh, TearsAndEveryFaceKeepsItsUVsOnBothLips) {
   EXPECT_GT(count_lines(last, "v "), count_lines(source, "v "));
   EXPECT_EQ(count_lines(last, "f "), count_lines(source, "f "));
   EXPECT_EQ(face_uvs(last), face_uvs(source)) << "every face keeps the UVs of its corners";
+  // Blender's PC2 starts at its frame 1 (at 24 frames a second): run.json says where frame 0 is
+  const auto report = nlohmann::json::parse(read_text(dir / "out" / "run.json"));
+  EXPECT_EQ(report["motion"]["start_frame"], 1);
+  EXPECT_EQ(report["motion"]["frame_rate"], 24.0);
 }
 
 TEST(OwnMesh, ACacheOfAnotherMeshIsRefusedNamingBothCounts) {
