@@ -136,3 +136,6 @@ set_source_files_properties(src/studio/studio_server.cpp src/studio/studio_comma
 
 # `import morphomap` (docs/python.md).
 add_subdirectory(python)
+
+# The Blender add-on that imports a run folder, as a zip (docs/meshes.md).
+add_subdirectory(blender)
