@@ -29,6 +29,7 @@ add_subdirectory(browser)   # the studio in headless Chromium (label browser)
 if(TARGET morphomap_python)
   add_subdirectory(python)  # import morphomap (label python)
 endif()
+add_subdirectory(blender)   # the Blender add-on that imports a run (label python)
 
 # The SDK's API reference (target api_reference, sdk/CMakeLists.txt) has what a pack author needs.
 find_package(Doxygen QUIET)
