@@ -53,9 +53,9 @@ def _rest(line):
 
 
 class _Reader:
-    """One OBJ file's lines as they come. Face corners are kept as the file's indices and resolved
-    once at the end, as arrays (a per-corner check in Python would double the reading time); each
-    face remembers how many vertices and texture coordinates had been read before it."""
+    """One OBJ file's lines as they come. Face corners are kept as the file's indices and checked
+    and resolved once at the end, in NumPy, rather than corner by corner in Python; so each face
+    remembers how many vertices and texture coordinates had been read before it."""
 
     def __init__(self):
         self.positions, self.texcoords = [], []
