@@ -83,25 +83,28 @@ def check_own_mesh_run():
     with open(os.path.join(RUN_DIR, "run.json")) as f:
         run = json.load(f)
     first, last = run["first_frame"], run["last_frame"]
+    # Blender's PC2 started at its frame 1: file N shows at timeline frame N + 1
+    offset = run["motion"]["start_frame"]
+    assert offset == 1, run["motion"]
     path = os.path.join(RUN_DIR, "cloth_%04d.obj")
-    result = bpy.ops.import_scene.morphomap_run(directory=RUN_DIR, fps=30)
+    result = bpy.ops.import_scene.morphomap_run(directory=RUN_DIR)
     assert result == {"FINISHED"}, result
     scene = bpy.context.scene
     assert [o.name for o in scene.objects] == ["cloth"], [o.name for o in scene.objects]
     assert len(bpy.data.objects) == 1 and len(bpy.data.meshes) == 1
     obj = scene.objects["cloth"]
     scene_range = (scene.frame_start, scene.frame_end)
-    assert scene_range == (first, last), scene_range
-    assert scene.render.fps == 30 and scene.render.fps_base == 1.0
-    scene.frame_set(first)
+    assert scene_range == (first + offset, last + offset), scene_range
+    assert scene.render.fps == 24 and scene.render.fps_base == 1.0, "the motion's rate"
+    scene.frame_set(first + offset)
     at_first = check_frame(obj, path % first)
-    scene.frame_set(first + 10)
+    scene.frame_set(first + offset + 10)
     at_ten = check_frame(obj, path % (first + 10))
     assert len(at_ten) == len(at_first) and not np.allclose(at_ten, at_first), "nothing moved"
-    scene.frame_set(last)
+    scene.frame_set(last + offset)
     at_last = check_frame(obj, path % last)
     assert len(at_last) > len(at_first), ("the tear adds vertices", len(at_first), len(at_last))
-    scene.frame_set(last + 7)  # after the run: its last frame is held
+    scene.frame_set(last + offset + 7)  # after the run: its last frame is held
     check_frame(obj, path % last)
     assert obj.data.name == "cloth" and len(bpy.data.meshes) == 1, "the mesh is replaced in place"
     return obj, first, last

@@ -113,6 +113,14 @@ class RunFolderTest(Folder):
         self.assertEqual(run.numbers, [1, 2, 3])
         self.assertIsNone(run.failure)
 
+    def test_the_motions_start_frame_moves_the_files_on_the_timeline(self):
+        self.frames_at(0, 1, 2)
+        self.write("run.json", json.dumps({"first_frame": 0, "last_frame": 2, "status": "ok",
+                                           "motion": {"frame_rate": 25, "start_frame": 1}}))
+        run = frames.RunFolder(self.dir)
+        self.assertEqual((run.first, run.last, run.frame_rate), (1, 3, 25))
+        self.assertEqual([run.number_for(f) for f in range(0, 5)], [0, 0, 1, 2, 2])
+
     def test_a_failed_run_is_read_to_its_last_written_frame(self):
         self.frames_at(0, 1)
         failure = {"frame": 2, "component": "tear", "message": "boom"}

@@ -71,9 +71,11 @@ def on_frame_change(scene, *_):
 
 
 def set_scene_range(scene, run, fps):
-    """The scene plays the run: its frame range, at `fps` (run.json records no frame rate)."""
+    """The scene plays the run: its frame range, at `fps`, else the motion's rate from run.json,
+    else 24."""
     scene.frame_start = run.first
     scene.frame_end = run.last
+    fps = fps or run.frame_rate or 24.0
     whole = max(1, round(fps))
     scene.render.fps = whole
     scene.render.fps_base = whole / fps
@@ -91,8 +93,8 @@ class IMPORT_SCENE_OT_morphomap_run(bpy.types.Operator):
         name="Prefix", description="The sequence PREFIX_NNNN.obj to import, when the folder holds "
         "several (core.MeshSequence's prefix); empty: the only one")
     fps: bpy.props.FloatProperty(
-        name="Frame rate", description="Frames per second of the run (run.json does not say)",
-        default=24.0, min=0.01, max=1000.0)
+        name="Frame rate", description="Frames per second; 0: the motion's, as run.json records it "
+        "(24 when it does not)", default=0.0, min=0.0, max=1000.0)
     set_scene: bpy.props.BoolProperty(
         name="Set the scene's range", default=True,
         description="The scene's first and last frames and rate become the run's")

@@ -174,9 +174,11 @@ def read_mtl_colors(path):
 
 
 class RunFolder:
-    """The frame files of one sequence in a run folder. Timeline frame N shows the file numbered N;
-    between two files (a run with --frames A:B:S, S > 1) the earlier one is held, and so are the
-    first before the run and the last after it."""
+    """The frame files of one sequence in a run folder. Timeline frame N shows the file numbered
+    N - offset, offset being where the run's motion starts in the tool it came from (run.json's
+    motion.start_frame: 1 for a Blender cache from frame 1, so the frames land where the cloth
+    was); between two files (a run with --frames A:B:S, S > 1) the earlier one is held, and so are
+    the first before the run and the last after it."""
 
     def __init__(self, folder, prefix=""):
         self.folder = os.path.abspath(folder)
@@ -197,7 +199,10 @@ class RunFolder:
             raise ValueError("%s: no frame files %s_NNNN.obj" % (self.folder, self.prefix))
         self.files = files
         self.numbers = sorted(files)
-        self.first, self.last = self.numbers[0], self.numbers[-1]
+        motion = (self.run or {}).get("motion") or {}
+        self.offset = int(motion.get("start_frame", 0))
+        self.frame_rate = motion.get("frame_rate")  # None: run.json does not say
+        self.first, self.last = self.numbers[0] + self.offset, self.numbers[-1] + self.offset
 
     def _read_run_json(self):
         path = os.path.join(self.folder, "run.json")
@@ -221,7 +226,7 @@ class RunFolder:
 
     def number_for(self, frame):
         """The number of the file that timeline frame `frame` shows."""
-        i = bisect.bisect_right(self.numbers, frame) - 1
+        i = bisect.bisect_right(self.numbers, frame - self.offset) - 1
         return self.numbers[max(i, 0)]
 
     def path_for(self, frame):
