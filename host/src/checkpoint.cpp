@@ -5,9 +5,9 @@
 #include <fstream>
 #include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 
-#include "engine_step.hpp"
 #include "morphomap/clusters/clusters_archive.hpp"
 #include "morphomap/host/checkpoint.hpp"
 #include "morphomap/io/write_atomically.hpp"
@@ -164,10 +164,11 @@ RunOptions resume_options(const CheckpointHeader& header, const fs::path& run_di
   return options;
 }
 
-void Engine::check_checkpointable() const {
-  for (const auto& s : steps_) {
-    const Instance& inst = *s->instance;
-    if (s->component->persistence() == Persistence::undeclared)
+void check_checkpointable(const EngineSnapshot& run) {
+  for (std::size_t i = 0; i < run.instance_count(); ++i) {
+    const InstanceSnapshot s = run.instance(i);
+    const Instance& inst = s.instance;
+    if (s.component.persistence() == Persistence::undeclared)
       throw CheckpointError(
           "component '" + inst.name + "' (" + inst.type +
           ") keeps members between frames and does not say how to checkpoint them: its snippet "
@@ -175,78 +176,93 @@ void Engine::check_checkpointable() const {
           "same (docs/components/writing-a-component.md). Run without --checkpoint-every "
           "meanwhile");
     const auto& outlets = inst.component.entry->spec.outlets;
-    for (std::size_t i = 0; i < outlets.size(); ++i)
-      if (!port_type_has_archive(s->outlets[i].type))
-        throw CheckpointError("outlet '" + inst.name + "." + outlets[i].name +
-                              "' has the pack-defined port type '" + s->outlets[i].type +
+    for (std::size_t o = 0; o < outlets.size(); ++o)
+      if (!port_type_has_archive(s.outlets[o].type))
+        throw CheckpointError("outlet '" + inst.name + "." + outlets[o].name +
+                              "' has the pack-defined port type '" + s.outlets[o].type +
                               "', which checkpoints cannot hold (only the built-in port types of "
                               "component/ports.hpp): run without --checkpoint-every");
   }
 }
 
-void Engine::write_checkpoint() {
-  if (phase_ != Phase::frames || frame_open_)
+namespace {
+
+CheckpointHeader header_of(const EngineSnapshot& run) {
+  const RunOptions& options = run.options();
+  CheckpointHeader h;
+  h.model_file = run.model().file;
+  h.model_hash = run.model().hash;
+  h.param_overrides = options.param_overrides;
+  h.input_overrides = options.input_overrides;
+  h.first_frame = run.first_frame();
+  h.last_frame = run.last_frame();
+  h.frame_step = options.frame_step;
+  h.check = options.check;
+  h.max_steps_per_line = options.max_steps_per_line;
+  h.checkpoint_every = options.checkpoint_every;
+  h.next_frame = run.next_frame();
+  return h;
+}
+
+void write_map(const EngineSnapshot& run, StateWriter& w) {
+  const std::optional<GMap>& map = run.state().gmap;
+  w.write(map.has_value());
+  if (!map) return;
+  for (unsigned dim = 0; dim <= map->dimension() + 1; ++dim) {
+    const unsigned level = dim <= map->dimension() ? dim : kDartLevel;
+    for (const auto* column : map->columns(level))
+      if (column->merge_policy() == MergePolicy::custom)
+        throw CheckpointError(
+            "frame " + std::to_string(run.records().back().frame) + ": the map's attribute '" +
+            column->name() +
+            "' merges with a custom function, which is code and cannot be checkpointed: run "
+            "without --checkpoint-every, or give the column a built-in merge policy");
+  }
+  std::ostringstream map_bytes;
+  GMapSerializer::save(*map, map_bytes);
+  w.write_block(map_bytes.str());
+}
+
+void write_instance(const InstanceSnapshot& s, StateWriter& w) {
+  w.write(s.instance.name);
+  w.write(s.instance.type);
+  w.write(static_cast<std::uint64_t>(s.outlets.size()));
+  for (const auto& slot : s.outlets) {
+    w.write(slot.type);
+    StateWriter value;
+    save_port_value(slot, value);
+    w.write_block(value.bytes());
+  }
+  w.write(s.component.persistence());
+  StateWriter state;
+  if (s.component.persistence() == Persistence::saved) s.component.save_state(state);
+  w.write_block(state.bytes());
+}
+
+}  // namespace
+
+void write_checkpoint(const EngineSnapshot& run) {
+  if (!run.between_frames())
     throw CheckpointError(
         "a checkpoint is written between frames only (the engine is inside frame " +
-        std::to_string(state_.frame.current) + ")");
-  check_checkpointable();
+        std::to_string(run.state().frame.current) + ")");
+  check_checkpointable(run);
   StateWriter w;
   for (const char c : kMagic) w.write(c);
   w.write(kFormatVersion);
-  CheckpointHeader h;
-  h.model_file = model_.file;
-  h.model_hash = model_.hash;
-  h.param_overrides = options_.param_overrides;
-  h.input_overrides = options_.input_overrides;
-  h.first_frame = first_frame_;
-  h.last_frame = last_frame_;
-  h.frame_step = options_.frame_step;
-  h.check = options_.check;
-  h.max_steps_per_line = options_.max_steps_per_line;
-  h.checkpoint_every = options_.checkpoint_every;
-  h.next_frame = next_frame_;
-  write_header(h, w);
+  write_header(header_of(run), w);
 
-  w.write(static_cast<std::uint64_t>(records_.size()));
-  for (const auto& r : records_) write_record(r, w);
+  w.write(static_cast<std::uint64_t>(run.records().size()));
+  for (const auto& r : run.records()) write_record(r, w);
+  write_map(run, w);
+  ClustersArchive::save(run.state().clusters, w);
 
-  w.write(state_.gmap.has_value());
-  if (state_.gmap) {
-    for (unsigned dim = 0; dim <= state_.gmap->dimension() + 1; ++dim) {
-      const unsigned level = dim <= state_.gmap->dimension() ? dim : kDartLevel;
-      for (const auto* column : state_.gmap->columns(level))
-        if (column->merge_policy() == MergePolicy::custom)
-          throw CheckpointError(
-              "frame " + std::to_string(records_.back().frame) + ": the map's attribute '" +
-              column->name() +
-              "' merges with a custom function, which is code and cannot be checkpointed: run "
-              "without --checkpoint-every, or give the column a built-in merge policy");
-    }
-    std::ostringstream map_bytes;
-    GMapSerializer::save(*state_.gmap, map_bytes);
-    w.write_block(map_bytes.str());
-  }
-  ClustersArchive::save(state_.clusters, w);
-
-  w.write(static_cast<std::uint64_t>(steps_.size()));
-  for (const auto& s : steps_) {
-    w.write(s->instance->name);
-    w.write(s->instance->type);
-    w.write(static_cast<std::uint64_t>(s->outlets.size()));
-    for (const auto& slot : s->outlets) {
-      w.write(slot.type);
-      StateWriter value;
-      save_port_value(slot, value);
-      w.write_block(value.bytes());
-    }
-    w.write(s->component->persistence());
-    StateWriter state;
-    if (s->component->persistence() == Persistence::saved) s->component->save_state(state);
-    w.write_block(state.bytes());
-  }
-  w.write(output_files(options_.output_dir));
+  w.write(static_cast<std::uint64_t>(run.instance_count()));
+  for (std::size_t i = 0; i < run.instance_count(); ++i) write_instance(run.instance(i), w);
+  const fs::path& dir = run.options().output_dir;
+  w.write(output_files(dir));
   try {
-    write_atomically(options_.output_dir / kCheckpointFile, w.bytes());
+    write_atomically(dir / kCheckpointFile, w.bytes());
   } catch (const WriteError& e) {
     throw CheckpointError(e.what());
   }
@@ -283,7 +299,7 @@ std::optional<GMap> read_map(StateReader& r, const std::string& file) {
 }
 
 /// The outlets a component had at the checkpoint, one value each, of the types its spec has now.
-void restore_outlets(StateReader& r, std::vector<PortSlot>& outlets, const std::string& file,
+void restore_outlets(StateReader& r, std::span<PortSlot> outlets, const std::string& file,
                      const std::string& name) {
   const auto count = r.read<std::uint64_t>();
   if (count != outlets.size())
@@ -342,50 +358,60 @@ void check_next_frame(const CheckpointHeader& h, std::size_t records, const std:
                           std::to_string(frame_step));
 }
 
+/// Each instance's outlets and own state, matched by name: the model's instances are the same
+/// ones, in the same order, as when the checkpoint was written.
+void restore_instances(StateReader& r, const std::string& where, EngineRestore& into) {
+  const auto steps = r.read<std::uint64_t>();
+  if (steps != into.instance_count())
+    throw CheckpointError(where + " holds " + std::to_string(steps) +
+                          " component instances, the model " +
+                          std::to_string(into.instance_count()));
+  for (std::uint64_t i = 0; i < steps; ++i) {
+    const auto name = r.read<std::string>();
+    const auto type = r.read<std::string>();
+    std::size_t at = 0;
+    while (at < into.instance_count() && into.instance(at).instance.name != name) ++at;
+    if (at == into.instance_count() || into.instance(at).instance.type != type)
+      throw CheckpointError(where + " holds component '" + name + "' (" + type +
+                            "), which this model does not have");
+    const InstanceRestore s = into.instance(at);
+    restore_outlets(r, s.outlets, where, name);
+    restore_component_state(r, s.component, where, name, type);
+  }
+}
+
+/// What follows the header, into an engine whose initial lines have run again.
+void restore_run(StateReader& r, const CheckpointHeader& h, const EngineSnapshot& run,
+                 EngineRestore& into) {
+  const std::string& where = r.source();
+  std::vector<FrameRecord> records = read_records(r);
+  into.map() = read_map(r, where);
+  ClustersArchive::load(into.clusters(), r);
+  restore_instances(r, where, into);
+  const auto listed = r.read<std::vector<std::string>>();
+  if (!r.at_end())
+    throw CheckpointError(where + ": unexpected bytes after the end of the checkpoint");
+  remove_files_not_listed(run.options().output_dir, listed);
+
+  check_next_frame(h, records.size(), where, run.first_frame(), run.last_frame(),
+                   run.options().frame_step);
+  into.continue_at(std::move(records), h.next_frame);
+}
+
 }  // namespace
 
-void Engine::resume() {
-  if (stepped_) throw CheckpointError("resume() must come before any step of the engine");
-  const fs::path file = options_.output_dir / kCheckpointFile;
+void resume_from_checkpoint(Engine& engine) {
+  const EngineSnapshot run = engine.snapshot();
+  if (run.stepped()) throw CheckpointError("resume() must come before any step of the engine");
+  const fs::path file = run.options().output_dir / kCheckpointFile;
   const std::string where = file.string();
   const std::string bytes = read_file(file);
   StateReader r(bytes, where);
   try {
     const CheckpointHeader h = open_checkpoint(r);
-    check_same_run(h, where, model_.hash, first_frame_, last_frame_, options_.frame_step);
-    // The initial lines rebuild what is not saved (the motion, attribute merge functions); then
-    // every component starts afresh and takes back what it saved.
-    initialise();
-    for (auto& s : steps_) s->component = s->instance->component.entry->create();
-
-    std::vector<FrameRecord> records = read_records(r);
-    state_.gmap = read_map(r, where);
-    ClustersArchive::load(state_.clusters, r);
-
-    const auto steps = r.read<std::uint64_t>();
-    if (steps != steps_.size())
-      throw CheckpointError(where + " holds " + std::to_string(steps) +
-                            " component instances, the model " + std::to_string(steps_.size()));
-    for (std::uint64_t i = 0; i < steps; ++i) {
-      const auto name = r.read<std::string>();
-      const auto type = r.read<std::string>();
-      const auto it = std::find_if(steps_.begin(), steps_.end(),
-                                   [&](const auto& s) { return s->instance->name == name; });
-      if (it == steps_.end() || (*it)->instance->type != type)
-        throw CheckpointError(where + " holds component '" + name + "' (" + type +
-                              "), which this model does not have");
-      restore_outlets(r, (*it)->outlets, where, name);
-      restore_component_state(r, *(*it)->component, where, name, type);
-    }
-    const auto listed = r.read<std::vector<std::string>>();
-    if (!r.at_end())
-      throw CheckpointError(where + ": unexpected bytes after the end of the checkpoint");
-    remove_files_not_listed(options_.output_dir, listed);
-
-    check_next_frame(h, records.size(), where, first_frame_, last_frame_, options_.frame_step);
-    records_ = std::move(records);
-    next_frame_ = h.next_frame;
-    state_.frame.current = next_frame_;
+    check_same_run(h, where, run.model().hash, run.first_frame(), run.last_frame(),
+                   run.options().frame_step);
+    engine.restore([&](EngineRestore& into) { restore_run(r, h, run, into); });
   } catch (const SerializationError& e) {
     throw CheckpointError(std::string("cannot resume: ") + e.what());
   }

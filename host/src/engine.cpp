@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine_step.hpp"
+#include "morphomap/host/checkpoint.hpp"
 #include "morphomap/io/write_atomically.hpp"
 #include "morphomap/topology/traversal.hpp"
 
@@ -69,7 +70,7 @@ Engine::Engine(const Model& model, RunOptions options)
   mark_required_outlets();
   if (options_.checkpoint_every < 0)
     throw std::invalid_argument("checkpoint_every must be 0 (never) or more");
-  if (options_.checkpoint_every > 0) check_checkpointable();
+  if (options_.checkpoint_every > 0) check_checkpointable(snapshot());
   check_frames_in_motion();  // a motion file: before the initial lines, which may take long
   settle();                  // the cursor on the first component (empty lines skipped)
 }

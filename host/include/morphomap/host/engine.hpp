@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -117,6 +118,64 @@ struct InstanceStats {
   double ms_total = 0.0;
 };
 
+class Engine;
+
+/// One component instance in an EngineSnapshot: its outlets, and the component, whose
+/// persistence() and save_state() say what it keeps between frames.
+struct InstanceSnapshot {
+  const Instance& instance;
+  std::span<const PortSlot> outlets;
+  const Component& component;
+};
+
+/// A read-only view of a run, what a checkpoint is written from (checkpoint.hpp); it reads the
+/// engine it was taken from, so it sees the run as it is when read.
+class EngineSnapshot {
+ public:
+  const Model& model() const;
+  const RunOptions& options() const;
+  long long first_frame() const;
+  long long last_frame() const;
+  long long next_frame() const;  // the first frame not made yet
+  /// The cursor: the initial lines have run and no frame is open, the only place a run can be
+  /// checkpointed.
+  bool between_frames() const;
+  /// A step has run: too late for Engine::restore.
+  bool stepped() const;
+  const State& state() const;  // the map, the clusters, the frame clock
+  const std::vector<FrameRecord>& records() const;
+  std::size_t instance_count() const;
+  InstanceSnapshot instance(std::size_t index) const;  // in the order of their names
+
+ private:
+  friend class Engine;
+  explicit EngineSnapshot(const Engine& engine) : engine_(engine) {}
+  const Engine& engine_;
+};
+
+/// One component instance in an EngineRestore: a span of outlets, since inlets point into them.
+struct InstanceRestore {
+  const Instance& instance;
+  std::span<PortSlot> outlets;
+  Component& component;  // created afresh, to load_state
+};
+
+/// Write access to a fresh engine's run, given only to the function Engine::restore calls.
+class EngineRestore {
+ public:
+  std::optional<GMap>& map();
+  Clusters& clusters();
+  std::size_t instance_count() const;
+  InstanceRestore instance(std::size_t index);  // in the order of EngineSnapshot::instance
+  /// The records of the frames made before, and the frame the run goes on with.
+  void continue_at(std::vector<FrameRecord> records, long long next_frame);
+
+ private:
+  friend class Engine;
+  explicit EngineRestore(Engine& engine) : engine_(engine) {}
+  Engine& engine_;
+};
+
 class Engine {
  public:
   Engine(const Model& model, RunOptions options);
@@ -165,17 +224,22 @@ class Engine {
   /// A failed run names the failing frame and component under "failure".
   void write_run_report(const std::string& status, const RunError* failure = nullptr) const;
 
-  /// Writes <output>/checkpoint.mmck atomically (temporary file, fsync, rename); only between
-  /// frames. run() calls it every checkpoint_every frames.
+  /// The run as a checkpoint holds it.
+  EngineSnapshot snapshot() const;
+  /// Puts back a saved run, before any step (std::logic_error after one): runs the initial lines
+  /// (they rebuild what is an input, such as the motion), creates every component afresh, then
+  /// calls `load`, which restores the map, the clusters, the outlets, each component's state,
+  /// the records and the next frame.
+  void restore(const std::function<void(EngineRestore&)>& load);
+  /// host::write_checkpoint(snapshot()) (checkpoint.hpp); run() calls it every checkpoint_every
+  /// frames.
   void write_checkpoint();
-  /// Continues from <output>/checkpoint.mmck, before any step: reruns the initial lines (they
-  /// rebuild what is an input, such as the motion), then restores the map, the clusters, every
-  /// outlet and every component's state, the records and the frame. Files of the output
-  /// directory that the checkpoint does not list (written after it) are removed. Throws
-  /// CheckpointError when the checkpoint does not belong to this model and these options.
+  /// host::resume_from_checkpoint(*this) (checkpoint.hpp).
   void resume();
 
  private:
+  friend class EngineSnapshot;
+  friend class EngineRestore;
   struct Step;
   enum class Granularity { component, line, frame };
   enum class Settled { none, line, frame };
@@ -187,7 +251,6 @@ class Engine {
   void close_frame();
   const std::vector<Step*>& current_line() const;
   const std::vector<std::string>& phase_lines() const;
-  void check_checkpointable() const;
   /// The frames to run all in the motion, once it is there (read at load, or made by an initial
   /// line); else a FrameRangeError (--frames), or a ModelError at /frames/last (the model's own).
   void check_frames_in_motion() const;
@@ -212,7 +275,7 @@ class Engine {
   std::uint64_t lines_ended_ = 0;
   double line_ms_ = 0.0;
   bool frame_open_ = false;
-  bool stepped_ = false;  // resume() only before the first step
+  bool stepped_ = false;  // restore() only before the first step
   FrameRecord record_;
   TopologyEvents before_;
   CellCensus census_;  // the record's cell counts, reused over frames that change no topology
