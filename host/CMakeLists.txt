@@ -1,7 +1,8 @@
 # The host: plugin loading, model files, the process-line engine (a library, so tests and tools
 # can drive it step by step) and the `morphomap` command line.
 add_library(morphomap_engine STATIC
-  src/pack_registry.cpp src/flow_pack.cpp src/model.cpp src/line_compiler.cpp src/model_graph.cpp src/engine.cpp
+  src/pack_registry.cpp src/process_line/flow_pack.cpp src/model.cpp
+  src/process_line/line_compiler.cpp src/model_graph.cpp src/engine.cpp
   src/engine_snapshot.cpp src/checkpoint.cpp src/port_archive.cpp src/spec_json.cpp
   src/build_diagnostics.cpp src/child_process.cpp src/pack_build.cpp)
 target_include_directories(morphomap_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")

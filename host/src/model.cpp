@@ -1,9 +1,9 @@
 #include "morphomap/host/model.hpp"
-#include "line_compiler.hpp"
 #include "model_migration.hpp"
 #include "model_schema.hpp"
 #include "morphomap/host/model_graph.hpp"
 #include "morphomap/io/json_depth.hpp"
+#include "process_line/line_compiler.hpp"
 
 #include <algorithm>
 #include <fstream>

@@ -11,7 +11,7 @@
 #include <boost/dll/import.hpp>
 
 #include <boost/dll/runtime_symbol_info.hpp>
-#include "flow_pack.hpp"
+#include "process_line/flow_pack.hpp"
 
 namespace morphomap::host {
 

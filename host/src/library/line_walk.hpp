@@ -1,7 +1,7 @@
 #pragma once
-// Walking a line's steps (names and control-flow blocks, line_compiler.hpp) for what a library
-// entry needs to know of them: the instance names they run, the outlets their blocks test, and
-// renaming both.
+// Walking a line's steps (names and control-flow blocks, process_line/line_compiler.hpp) for what a
+// library entry needs to know of them: the instance names they run, the outlets their blocks test,
+// and renaming both.
 
 #include <functional>
 #include <set>

@@ -24,8 +24,8 @@ json instance_json(const Instance& inst, const std::set<std::string>& declared,
           {"inputs", std::move(inputs)}};
 }
 
-// A control-flow step jumps by its "offset" parameter (flow_pack.cpp); the target is clamped to
-// the line's end, which is what the engine accepts.
+// A control-flow step jumps by its "offset" parameter (process_line/flow_pack.cpp); the target is
+// clamped to the line's end, which is what the engine accepts.
 void add_jumps(const Model& model, const std::string& line, const std::vector<std::string>& steps,
                json& jumps) {
   for (std::size_t i = 0; i < steps.size(); ++i) {

@@ -27,7 +27,8 @@ struct SyntheticInstance {
   std::string type;
   std::map<std::string, ParamValue> params;
   nlohmann::json inputs;  // {"inlet": "instance.outlet"}
-  std::string pointer;    // where the block names its condition (problems with the wiring point there)
+  std::string
+      pointer;  // where the block names its condition (problems with the wiring point there)
 };
 
 /// Flattens one line. Plain names must be in `declared` (or made by an earlier block).
