@@ -3,7 +3,8 @@
 add_library(morphomap_engine STATIC
   src/pack_registry.cpp src/process_line/flow_pack.cpp src/model.cpp
   src/process_line/line_compiler.cpp src/model_graph.cpp src/engine.cpp
-  src/engine_snapshot.cpp src/checkpoint.cpp src/port_archive.cpp src/spec_json.cpp
+  src/engine_snapshot.cpp src/process_line/process_lines.cpp
+  src/process_line/line_cursor.cpp src/checkpoint.cpp src/port_archive.cpp src/spec_json.cpp
   src/build_diagnostics.cpp src/child_process.cpp src/pack_build.cpp)
 target_include_directories(morphomap_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_compile_definitions(morphomap_engine PUBLIC BOOST_DLL_USE_STD_FS)

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine_step.hpp"
 #include "morphomap/host/checkpoint.hpp"
 #include "morphomap/io/write_atomically.hpp"
 #include "morphomap/topology/traversal.hpp"
+#include "process_line/line_cursor.hpp"
 
 namespace morphomap::host {
 
@@ -29,7 +29,7 @@ Engine::Engine(const Model& model, RunOptions options)
   state_.input_files = model.inputs;
   std::filesystem::create_directories(options_.output_dir);
   for (const auto& [name, inst] : model_.instances) {
-    auto step = std::make_unique<Step>();
+    auto step = std::make_unique<LineStep>();
     step->instance = &inst;
     step->pack = inst.component.pack;
     try {
@@ -50,10 +50,8 @@ Engine::Engine(const Model& model, RunOptions options)
               "): its pack gives port values that do not match its spec; rebuild the pack");
     steps_.push_back(std::move(step));
   }
-  for (const auto& [line, names] : model_.lines)
-    for (const auto& name : names)
-      for (const auto& step : steps_)
-        if (step->instance->name == name) line_steps_[line].push_back(step.get());
+  lines_ = std::make_unique<const ProcessLines>(model_, steps_);
+  cursor_ = std::make_unique<LineCursor>(*lines_, options_.max_steps_per_line);
   for (auto& step : steps_) {
     const Instance& inst = *step->instance;
     step->inlets.assign(inst.inputs.size(), nullptr);
@@ -98,34 +96,13 @@ Engine::~Engine() {
   for (auto& s : steps_) s->component.reset();
 }
 
-const std::vector<std::string>& Engine::phase_lines() const {
-  return phase_ == Phase::initial ? kInitialLines : kFrameLines;
-}
-
-const std::vector<Engine::Step*>& Engine::current_line() const {
-  static const std::vector<Step*> kEmpty;
-  const auto& lines = phase_lines();
-  if (line_index_ >= lines.size()) return kEmpty;
-  const auto it = line_steps_.find(lines[line_index_]);
-  return it == line_steps_.end() ? kEmpty : it->second;
-}
-
 void Engine::run_component() {
-  const std::vector<Step*>& steps = current_line();
-  const std::string& line = phase_lines()[line_index_];
-  Step& s = *steps[pc_];
+  LineStep& s = cursor_->step();
   const std::string& name = s.instance->name;
-  if (++executed_ > options_.max_steps_per_line)
-    throw RunError(
-        state_.frame.current, last_jump_ ? last_jump_->instance->name : name,
-        "frame " + std::to_string(state_.frame.current) + ", line " + line + ": ran " +
-            std::to_string(options_.max_steps_per_line) +
-            " steps without reaching its end, a loop that never ends? The last jump was made by '" +
-            (last_jump_ ? last_jump_->instance->name : std::string("none")) +
-            "'. Check its condition, or raise the bound with --max-steps");
+  cursor_->count_run(state_.frame.current);
   last_run_ = &s;
   if (s.bypassed) {
-    ++pc_;
+    cursor_->next();
     return;
   }
   const auto start = std::chrono::steady_clock::now();
@@ -135,7 +112,7 @@ void Engine::run_component() {
     s.component->process(context);
   } catch (const std::exception& e) {
     throw RunError(state_.frame.current, name,
-                   "frame " + std::to_string(state_.frame.current) + ", line " + line +
+                   "frame " + std::to_string(state_.frame.current) + ", line " + cursor_->line() +
                        ", component '" + name + "' (" + s.instance->type + "): " + e.what(),
                    dynamic_cast<const InputMismatchError*>(&e) != nullptr);
   }
@@ -144,23 +121,14 @@ void Engine::run_component() {
     const Validity v = state_.gmap->validate();
     if (!v.ok)
       throw RunError(state_.frame.current, name,
-                     "frame " + std::to_string(state_.frame.current) + ", line " + line +
+                     "frame " + std::to_string(state_.frame.current) + ", line " + cursor_->line() +
                          ", component '" + name + "' (" + s.instance->type +
                          ") left a broken G-map: rule " + v.rule + ": " + v.message);
   }
-  if (const auto& jump = context.jump_request()) {
-    const long long target = static_cast<long long>(pc_) + *jump;
-    if (target < 0 || target > static_cast<long long>(steps.size()))
-      throw RunError(state_.frame.current, name,
-                     "frame " + std::to_string(state_.frame.current) + ", line " + line +
-                         ", component '" + name + "': a jump of " + std::to_string(*jump) +
-                         " from step " + std::to_string(pc_) + " leaves the line (it has " +
-                         std::to_string(steps.size()) + " steps)");
-    pc_ = static_cast<std::size_t>(target);
-    last_jump_ = &s;
-  } else {
-    ++pc_;
-  }
+  if (const auto& jump = context.jump_request())
+    cursor_->jump(*jump, state_.frame.current);
+  else
+    cursor_->next();
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   line_ms_ += ms;
@@ -173,25 +141,22 @@ void Engine::run_component() {
 Engine::Settled Engine::settle() {
   Settled settled = Settled::none;
   for (;;) {
-    const auto& lines = phase_lines();
-    if (phase_ == Phase::frames && !frame_open_) return settled;
-    if (line_index_ < lines.size() && pc_ < current_line().size()) return settled;
-    if (line_index_ < lines.size()) {  // the line has ended
-      if (!current_line().empty()) {
+    if (cursor_->phase() == LinePhase::frames && !frame_open_) return settled;
+    if (cursor_->on_step()) return settled;
+    if (cursor_->in_phase()) {  // the line has ended
+      if (!cursor_->line_steps().empty()) {
         settled = Settled::line;
         ++lines_ended_;
       }
-      if (phase_ == Phase::frames) record_.line_ms.emplace_back(lines[line_index_], line_ms_);
-      ++line_index_;
-      pc_ = 0;
-      executed_ = 0;
-      last_jump_ = nullptr;
+      if (cursor_->phase() == LinePhase::frames)
+        record_.line_ms.emplace_back(cursor_->line(), line_ms_);
+      cursor_->next_line();
       line_ms_ = 0.0;
       continue;
     }
-    line_index_ = 0;
-    if (phase_ == Phase::initial) {
-      phase_ = Phase::frames;
+    const bool initial = cursor_->phase() == LinePhase::initial;
+    cursor_->end_phase();
+    if (initial) {
       check_frames_in_motion();  // a motion an initial line made
       return settled;
     }
@@ -242,7 +207,7 @@ void Engine::close_frame() {
 bool Engine::advance(Granularity granularity) {
   stepped_ = true;
   for (;;) {
-    if (phase_ == Phase::frames && !frame_open_) {
+    if (cursor_->phase() == LinePhase::frames && !frame_open_) {
       if (next_frame_ > last_frame_) return false;
       open_frame();
       if (settle() == Settled::frame) return true;  // a frame with no component
@@ -301,7 +266,7 @@ void Engine::mark_required_outlets() {
 }
 
 void Engine::initialise() {
-  while (phase_ == Phase::initial) advance(Granularity::line);
+  while (cursor_->phase() == LinePhase::initial) advance(Granularity::line);
 }
 
 bool Engine::step() {
@@ -315,7 +280,8 @@ bool Engine::step_component() {
 }
 
 bool Engine::begin_frame() {
-  if (phase_ != Phase::frames || frame_open_ || next_frame_ > last_frame_) return false;
+  if (cursor_->phase() != LinePhase::frames || frame_open_ || next_frame_ > last_frame_)
+    return false;
   stepped_ = true;
   open_frame();
   settle();  // the cursor on the first component; a frame with no component closes at once
@@ -324,13 +290,13 @@ bool Engine::begin_frame() {
 
 EnginePosition Engine::position() const {
   EnginePosition p;
-  p.initialised = phase_ == Phase::frames;
+  p.initialised = cursor_->phase() == LinePhase::frames;
   p.done = p.initialised && !frame_open_ && next_frame_ > last_frame_;
   p.frame = frame_open_ ? state_.frame.current : next_frame_;
-  if (phase_ == Phase::initial || frame_open_) {
-    p.line = phase_lines()[line_index_];
-    p.index = pc_;
-    p.instance = current_line()[pc_]->instance->name;
+  if (!p.initialised || frame_open_) {
+    p.line = cursor_->line();
+    p.index = cursor_->pc();
+    p.instance = cursor_->step().instance->name;
   }
   return p;
 }

@@ -1,7 +1,7 @@
 // The engine's public views of its run: what checkpoint.cpp writes from and restores into,
 // without reaching into the engine (docs/design/0030-engine-snapshot-and-process-lines.md).
-#include "engine_step.hpp"
 #include "morphomap/host/checkpoint.hpp"
+#include "process_line/line_cursor.hpp"
 
 namespace morphomap::host {
 
@@ -21,7 +21,7 @@ long long EngineSnapshot::next_frame() const {
   return engine_.next_frame_;
 }
 bool EngineSnapshot::between_frames() const {
-  return engine_.phase_ == Engine::Phase::frames && !engine_.frame_open_;
+  return engine_.cursor_->phase() == LinePhase::frames && !engine_.frame_open_;
 }
 bool EngineSnapshot::stepped() const {
   return engine_.stepped_;
@@ -36,7 +36,7 @@ std::size_t EngineSnapshot::instance_count() const {
   return engine_.steps_.size();
 }
 InstanceSnapshot EngineSnapshot::instance(std::size_t index) const {
-  const Engine::Step& s = *engine_.steps_.at(index);
+  const LineStep& s = *engine_.steps_.at(index);
   return {*s.instance, s.outlets, *s.component};
 }
 
@@ -50,7 +50,7 @@ std::size_t EngineRestore::instance_count() const {
   return engine_.steps_.size();
 }
 InstanceRestore EngineRestore::instance(std::size_t index) {
-  Engine::Step& s = *engine_.steps_.at(index);
+  LineStep& s = *engine_.steps_.at(index);
   return {*s.instance, s.outlets, *s.component};
 }
 void EngineRestore::continue_at(std::vector<FrameRecord> records, long long next_frame) {

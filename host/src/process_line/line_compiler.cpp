@@ -71,14 +71,20 @@ struct Compiler {
     out.insert(out.end(), more.begin(), more.end());
   }
 
+  /// Checks the block's keys and reads the outlet it tests into `cond`; false when it names none.
+  bool open(const json& block, const std::string& pointer, const char* kind,
+            std::initializer_list<const char*> allowed, std::string& cond) {
+    check_keys(block, pointer, allowed);
+    return reference(block, kind, pointer, cond);
+  }
+
   static long long size(const std::vector<std::string>& v) {
     return static_cast<long long>(v.size());
   }
 
   void if_block(const json& b, const std::string& pointer, std::vector<std::string>& out) {
     std::string cond;
-    check_keys(b, pointer, {"if", "then", "else"});
-    if (!reference(b, "if", pointer, cond)) return;
+    if (!open(b, pointer, "if", {"if", "then", "else"}, cond)) return;
     const auto then_steps = body(b, "then", pointer, true);
     const auto else_steps = body(b, "else", pointer, false);
     const bool has_else = b.contains("else");
@@ -93,8 +99,7 @@ struct Compiler {
 
   void do_while_block(const json& b, const std::string& pointer, std::vector<std::string>& out) {
     std::string cond;
-    check_keys(b, pointer, {"do_while", "do"});
-    if (!reference(b, "do_while", pointer, cond)) return;
+    if (!open(b, pointer, "do_while", {"do_while", "do"}, cond)) return;
     const auto steps_in = body(b, "do", pointer, true);
     if (steps_in.empty()) return fail(pointer + "/do", "a do_while loop needs at least one step");
     append(out, steps_in);
@@ -104,8 +109,7 @@ struct Compiler {
 
   void while_block(const json& b, const std::string& pointer, std::vector<std::string>& out) {
     std::string cond;
-    check_keys(b, pointer, {"while", "test", "do"});
-    if (!reference(b, "while", pointer, cond)) return;
+    if (!open(b, pointer, "while", {"while", "test", "do"}, cond)) return;
     const auto test = body(b, "test", pointer, false);
     const auto steps_in = body(b, "do", pointer, true);
     append(out, test);
@@ -118,8 +122,7 @@ struct Compiler {
 
   void foreach_block(const json& b, const std::string& pointer, std::vector<std::string>& out) {
     std::string cond;
-    check_keys(b, pointer, {"foreach", "as", "do"});
-    if (!reference(b, "foreach", pointer, cond)) return;
+    if (!open(b, pointer, "foreach", {"foreach", "as", "do"}, cond)) return;
     const auto as = b.find("as");
     if (as == b.end() || !as->is_string() || as->get<std::string>().empty())
       return fail(

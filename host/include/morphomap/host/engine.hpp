@@ -119,6 +119,11 @@ struct InstanceStats {
 };
 
 class Engine;
+// The process-line concept, host/src/process_line/: a created instance, each line's steps, and
+// the cursor on the next one.
+struct LineStep;
+class ProcessLines;
+class LineCursor;
 
 /// One component instance in an EngineSnapshot: its outlets, and the component, whose
 /// persistence() and save_state() say what it keeps between frames.
@@ -240,17 +245,13 @@ class Engine {
  private:
   friend class EngineSnapshot;
   friend class EngineRestore;
-  struct Step;
   enum class Granularity { component, line, frame };
   enum class Settled { none, line, frame };
-  enum class Phase { initial, frames };
   bool advance(Granularity granularity);
   void run_component();
   Settled settle();
   void open_frame();
   void close_frame();
-  const std::vector<Step*>& current_line() const;
-  const std::vector<std::string>& phase_lines() const;
   /// The frames to run all in the motion, once it is there (read at load, or made by an initial
   /// line); else a FrameRangeError (--frames), or a ModelError at /frames/last (the model's own).
   void check_frames_in_motion() const;
@@ -260,18 +261,14 @@ class Engine {
   RunOptions options_;
   // Declared before the state: members die in reverse order, so the map (whose attribute columns
   // a pack may have created) is destroyed while every pack is still loaded.
-  std::vector<std::unique_ptr<Step>> steps_;
-  std::map<std::string, std::vector<Step*>> line_steps_;  // each line's steps, in order
+  std::vector<std::unique_ptr<LineStep>> steps_;  // one per instance, in the order of their names
+  std::unique_ptr<const ProcessLines> lines_;     // each line's steps, in order
+  std::unique_ptr<LineCursor> cursor_;            // where the next step is
   State state_;
   std::vector<FrameRecord> records_;
   long long first_frame_, last_frame_;
   long long next_frame_;
-  // the cursor: where the next component is
-  Phase phase_ = Phase::initial;
-  std::size_t line_index_ = 0, pc_ = 0;
-  std::uint64_t executed_ = 0;       // steps run by the current line in this frame
-  const Step* last_jump_ = nullptr;  // for the loop-bound message
-  const Step* last_run_ = nullptr;
+  const LineStep* last_run_ = nullptr;
   std::uint64_t lines_ended_ = 0;
   double line_ms_ = 0.0;
   bool frame_open_ = false;

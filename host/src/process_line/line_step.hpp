@@ -1,5 +1,7 @@
 #pragma once
-// The engine's view of one component instance, shared by engine.cpp and checkpoint.cpp.
+// A step of a process line: a created component instance with its ports, wired, and what it ran.
+// The engine owns one per instance; lines (process_lines.hpp) and the cursor (line_cursor.hpp)
+// point at them.
 
 #include <memory>
 #include <vector>
@@ -9,7 +11,7 @@
 namespace morphomap::host {
 
 /// A created component instance; it holds its pack so the library outlives the component.
-struct Engine::Step {
+struct LineStep {
   const Instance* instance;
   std::shared_ptr<const LoadedPack> pack;
   std::unique_ptr<Component> component;
