@@ -123,6 +123,12 @@ export async function withPlainChromium(url, body, { width = 1600, height = 1000
     socket?.close();
     kill();
     await new Promise((r) => (proc.exitCode !== null || proc.signalCode !== null ? r() : proc.once("exit", r)));
-    fs.rmSync(profile, { recursive: true, force: true });
+    // chromium's helper processes may still write into the profile for a moment after the
+    // browser exits (ENOTEMPTY under load): retry, and never fail a test over a temporary folder
+    try {
+      fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
+    } catch (e) {
+      console.warn(`plain chromium: profile ${profile} not removed: ${e.message}`);
+    }
   }
 }
