@@ -160,164 +160,196 @@ class SceneReader {
       fail(at + "/type", std::string("expected the builder type: ") + kBuilders);
     const auto type = j["type"].get<std::string>();
     try {
-      if (type == "cloth") {
-        object(j, at,
-               {"type", "columns", "rows", "spacing", "origin", "mass", "stiffness",
-                "shear_stiffness", "damping", "break_elongation", "placement", "pin", "pull",
-                "pull_velocity", "frailty", "name"});
-        ClothGridOptions o;
-        o.columns = count(j, at, "columns", o.columns, 2);
-        o.rows = count(j, at, "rows", o.rows, 2);
-        o.spacing = number(j, at, "spacing", o.spacing, 0.0);
-        o.origin = vec3(j, at, "origin", o.origin);
-        o.mass = number(j, at, "mass", o.mass, 0.0);
-        o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
-        o.shear_stiffness = number(j, at, "shear_stiffness", o.shear_stiffness, 0.0);
-        o.damping = number(j, at, "damping", o.damping, 0.0);
-        o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
-        const auto placement = text(j, at, "placement", "quad_centres");
-        if (placement == "quad_centres")
-          o.placement = ClothPlacement::quad_centres;
-        else if (placement == "vertices")
-          o.placement = ClothPlacement::vertices;
-        else
-          fail(at + "/placement", "expected \"quad_centres\" or \"vertices\"");
-        if (j.contains("pin") && j["pin"].is_array()) {
-          o.pin = ClothPin::none;
-          o.pinned_borders = borders(j["pin"], at + "/pin");
-        } else {
-          const auto pin = text(j, at, "pin", "top_row");
-          if (pin == "none")
-            o.pin = ClothPin::none;
-          else if (pin == "top_row")
-            o.pin = ClothPin::top_row;
-          else if (pin == "top_corners")
-            o.pin = ClothPin::top_corners;
-          else
-            fail(at + "/pin",
-                 "expected \"top_row\", \"top_corners\", \"none\" or an array of borders");
-        }
-        if (j.contains("pull")) o.pulled_borders = borders(j["pull"], at + "/pull");
-        o.pull_velocity = vec3(j, at, "pull_velocity", o.pull_velocity);
-        if (j.contains("frailty")) {
-          const auto& f = j["frailty"];
-          const std::string fa = at + "/frailty";
-          object(f, fa, {"axis", "at", "width", "break_elongation", "stiffness_scale"});
-          o.frailty.enabled = true;
-          const auto axis = text(f, fa, "axis", "x");
-          if (axis != "x" && axis != "y") fail(fa + "/axis", "expected \"x\" or \"y\"");
-          o.frailty.axis = axis == "x" ? 0 : 1;
-          o.frailty.at = number(f, fa, "at", o.frailty.at);
-          if (o.frailty.at < 0.0 || o.frailty.at > 1.0)
-            fail(fa + "/at", "expected a fraction of the cloth in [0, 1]");
-          o.frailty.width = number(f, fa, "width", o.frailty.width, 0.0);
-          o.frailty.break_elongation =
-              number(f, fa, "break_elongation", o.frailty.break_elongation, 0.0);
-          if (!(o.frailty.break_elongation > 0.0))
-            fail(fa + "/break_elongation", "expected a positive break elongation");
-          o.frailty.stiffness_scale =
-              number(f, fa, "stiffness_scale", o.frailty.stiffness_scale, 0.0);
-        }
-        o.name = text(j, at, "name", o.name);
-        add_cloth_grid(scene, o);
-      } else if (type == "lattice") {
-        object(j, at,
-               {"type", "size", "spacing", "origin", "mass", "stiffness", "damping", "diagonals",
-                "break_elongation", "name"});
-        LatticeOptions o;
-        size3(j, at, o.nx, o.ny, o.nz, 1);
-        o.spacing = number(j, at, "spacing", o.spacing, 0.0);
-        o.origin = vec3(j, at, "origin", o.origin);
-        o.mass = number(j, at, "mass", o.mass, 0.0);
-        o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
-        o.damping = number(j, at, "damping", o.damping, 0.0);
-        o.diagonals = boolean(j, at, "diagonals", o.diagonals);
-        o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
-        o.name = text(j, at, "name", o.name);
-        add_lattice(scene, o);
-      } else if (type == "thick_plate") {
-        object(j, at,
-               {"type", "size", "spacing", "origin", "mass", "soft", "hard", "hard_region",
-                "diagonals", "pin", "velocity", "name"});
-        ThickPlateOptions o;
-        size3(j, at, o.nx, o.ny, o.nz, 1);
-        o.spacing = number(j, at, "spacing", o.spacing, 0.0);
-        o.origin = vec3(j, at, "origin", o.origin);
-        o.mass = number(j, at, "mass", o.mass, 0.0);
-        o.soft = material(j, at, "soft", o.soft);
-        o.hard = material(j, at, "hard", o.hard);
-        if (j.contains("hard_region")) {
-          const auto& r = j["hard_region"];
-          const std::string ra = at + "/hard_region";
-          if (!r.is_array() || r.size() != 2 || !r[0].is_array() || r[0].size() != 3 ||
-              !r[1].is_array() || r[1].size() != 3)
-            fail(ra, "expected [[i0, j0, k0], [i1, j1, k1]], a half-open box of mass indices");
-          for (std::size_t a = 0; a < 3; ++a) {
-            o.hard_begin[a] = count_value(r[0][a], ra + "/0/" + std::to_string(a));
-            o.hard_end[a] = count_value(r[1][a], ra + "/1/" + std::to_string(a));
-          }
-        }
-        o.diagonals = boolean(j, at, "diagonals", o.diagonals);
-        if (j.contains("pin")) {
-          const auto& f = j["pin"];
-          if (!f.is_array()) fail(at + "/pin", "expected an array of faces (\"x-\", ..., \"z+\")");
-          for (std::size_t i = 0; i < f.size(); ++i) {
-            static const char* faces[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
-            int bit = -1;
-            for (int b = 0; b < 6; ++b)
-              if (f[i].is_string() && f[i].get<std::string>() == faces[b]) bit = b;
-            if (bit < 0)
-              fail(at + "/pin/" + std::to_string(i),
-                   "expected \"x-\", \"x+\", \"y-\", \"y+\", \"z-\" or \"z+\"");
-            o.pinned_faces |= static_cast<std::uint8_t>(1u << bit);
-          }
-        }
-        o.velocity = vec3(j, at, "velocity", o.velocity);
-        o.name = text(j, at, "name", o.name);
-        add_thick_plate(scene, o);
-      } else if (type == "deformable_box") {
-        object(
-            j, at,
-            {"type", "size", "spacing", "origin", "mass", "stiffness", "damping",
-             "break_elongation", "diagonals", "fix_bottom", "press_velocity", "velocity", "name"});
-        DeformableBoxOptions o;
-        size3(j, at, o.nx, o.ny, o.nz, 2);
-        o.spacing = number(j, at, "spacing", o.spacing, 0.0);
-        o.origin = vec3(j, at, "origin", o.origin);
-        o.mass = number(j, at, "mass", o.mass, 0.0);
-        o.material.stiffness = number(j, at, "stiffness", o.material.stiffness, 0.0);
-        o.material.damping = number(j, at, "damping", o.material.damping, 0.0);
-        o.material.break_elongation =
-            number(j, at, "break_elongation", o.material.break_elongation, 0.0);
-        o.diagonals = boolean(j, at, "diagonals", o.diagonals);
-        o.fix_bottom = boolean(j, at, "fix_bottom", o.fix_bottom);
-        o.press_velocity = vec3(j, at, "press_velocity", o.press_velocity);
-        o.velocity = vec3(j, at, "velocity", o.velocity);
-        o.name = text(j, at, "name", o.name);
-        add_deformable_box(scene, o);
-      } else if (type == "two_tetrahedra") {
-        object(j, at,
-               {"type", "center", "edge", "gap", "mass", "stiffness", "damping",
-                "cohesive_stiffness", "cohesive_damping", "break_elongation", "speed", "name"});
-        TwoTetrahedraOptions o;
-        o.center = vec3(j, at, "center", o.center);
-        o.edge = number(j, at, "edge", o.edge, 0.0);
-        o.gap = number(j, at, "gap", o.gap, 0.0);
-        o.mass = number(j, at, "mass", o.mass, 0.0);
-        o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
-        o.damping = number(j, at, "damping", o.damping, 0.0);
-        o.cohesive_stiffness = number(j, at, "cohesive_stiffness", o.cohesive_stiffness, 0.0);
-        o.cohesive_damping = number(j, at, "cohesive_damping", o.cohesive_damping, 0.0);
-        o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
-        o.speed = number(j, at, "speed", o.speed);
-        o.name = text(j, at, "name", o.name);
-        add_two_tetrahedra(scene, o);
-      } else {
+      if (type == "cloth")
+        cloth(scene, j, at);
+      else if (type == "lattice")
+        lattice(scene, j, at);
+      else if (type == "thick_plate")
+        thick_plate(scene, j, at);
+      else if (type == "deformable_box")
+        deformable_box(scene, j, at);
+      else if (type == "two_tetrahedra")
+        two_tetrahedra(scene, j, at);
+      else
         fail(at + "/type", "unknown builder \"" + type + "\"; expected " + kBuilders);
-      }
     } catch (const std::invalid_argument& e) {
       fail(at, e.what());
     }
+  }
+
+  void cloth(MassInteractionScene& scene, const json& j, const std::string& at) const {
+    object(j, at,
+           {"type", "columns", "rows", "spacing", "origin", "mass", "stiffness", "shear_stiffness",
+            "damping", "break_elongation", "placement", "pin", "pull", "pull_velocity", "frailty",
+            "name"});
+    ClothGridOptions o;
+    o.columns = count(j, at, "columns", o.columns, 2);
+    o.rows = count(j, at, "rows", o.rows, 2);
+    o.spacing = number(j, at, "spacing", o.spacing, 0.0);
+    o.origin = vec3(j, at, "origin", o.origin);
+    o.mass = number(j, at, "mass", o.mass, 0.0);
+    o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
+    o.shear_stiffness = number(j, at, "shear_stiffness", o.shear_stiffness, 0.0);
+    o.damping = number(j, at, "damping", o.damping, 0.0);
+    o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
+    const auto placement = text(j, at, "placement", "quad_centres");
+    if (placement == "quad_centres")
+      o.placement = ClothPlacement::quad_centres;
+    else if (placement == "vertices")
+      o.placement = ClothPlacement::vertices;
+    else
+      fail(at + "/placement", "expected \"quad_centres\" or \"vertices\"");
+    cloth_pins(o, j, at);
+    if (j.contains("pull")) o.pulled_borders = borders(j["pull"], at + "/pull");
+    o.pull_velocity = vec3(j, at, "pull_velocity", o.pull_velocity);
+    cloth_frailty(o, j, at);
+    o.name = text(j, at, "name", o.name);
+    add_cloth_grid(scene, o);
+  }
+
+  void cloth_pins(ClothGridOptions& o, const json& j, const std::string& at) const {
+    if (j.contains("pin") && j["pin"].is_array()) {
+      o.pin = ClothPin::none;
+      o.pinned_borders = borders(j["pin"], at + "/pin");
+    } else {
+      const auto pin = text(j, at, "pin", "top_row");
+      if (pin == "none")
+        o.pin = ClothPin::none;
+      else if (pin == "top_row")
+        o.pin = ClothPin::top_row;
+      else if (pin == "top_corners")
+        o.pin = ClothPin::top_corners;
+      else
+        fail(at + "/pin", "expected \"top_row\", \"top_corners\", \"none\" or an array of borders");
+    }
+  }
+
+  void cloth_frailty(ClothGridOptions& o, const json& j, const std::string& at) const {
+    if (j.contains("frailty")) {
+      const auto& f = j["frailty"];
+      const std::string fa = at + "/frailty";
+      object(f, fa, {"axis", "at", "width", "break_elongation", "stiffness_scale"});
+      o.frailty.enabled = true;
+      const auto axis = text(f, fa, "axis", "x");
+      if (axis != "x" && axis != "y") fail(fa + "/axis", "expected \"x\" or \"y\"");
+      o.frailty.axis = axis == "x" ? 0 : 1;
+      o.frailty.at = number(f, fa, "at", o.frailty.at);
+      if (o.frailty.at < 0.0 || o.frailty.at > 1.0)
+        fail(fa + "/at", "expected a fraction of the cloth in [0, 1]");
+      o.frailty.width = number(f, fa, "width", o.frailty.width, 0.0);
+      o.frailty.break_elongation =
+          number(f, fa, "break_elongation", o.frailty.break_elongation, 0.0);
+      if (!(o.frailty.break_elongation > 0.0))
+        fail(fa + "/break_elongation", "expected a positive break elongation");
+      o.frailty.stiffness_scale = number(f, fa, "stiffness_scale", o.frailty.stiffness_scale, 0.0);
+    }
+  }
+
+  void lattice(MassInteractionScene& scene, const json& j, const std::string& at) const {
+    object(j, at,
+           {"type", "size", "spacing", "origin", "mass", "stiffness", "damping", "diagonals",
+            "break_elongation", "name"});
+    LatticeOptions o;
+    size3(j, at, o.nx, o.ny, o.nz, 1);
+    o.spacing = number(j, at, "spacing", o.spacing, 0.0);
+    o.origin = vec3(j, at, "origin", o.origin);
+    o.mass = number(j, at, "mass", o.mass, 0.0);
+    o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
+    o.damping = number(j, at, "damping", o.damping, 0.0);
+    o.diagonals = boolean(j, at, "diagonals", o.diagonals);
+    o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
+    o.name = text(j, at, "name", o.name);
+    add_lattice(scene, o);
+  }
+
+  void thick_plate(MassInteractionScene& scene, const json& j, const std::string& at) const {
+    object(j, at,
+           {"type", "size", "spacing", "origin", "mass", "soft", "hard", "hard_region", "diagonals",
+            "pin", "velocity", "name"});
+    ThickPlateOptions o;
+    size3(j, at, o.nx, o.ny, o.nz, 1);
+    o.spacing = number(j, at, "spacing", o.spacing, 0.0);
+    o.origin = vec3(j, at, "origin", o.origin);
+    o.mass = number(j, at, "mass", o.mass, 0.0);
+    o.soft = material(j, at, "soft", o.soft);
+    o.hard = material(j, at, "hard", o.hard);
+    plate_hard_region(o, j, at);
+    o.diagonals = boolean(j, at, "diagonals", o.diagonals);
+    plate_pins(o, j, at);
+    o.velocity = vec3(j, at, "velocity", o.velocity);
+    o.name = text(j, at, "name", o.name);
+    add_thick_plate(scene, o);
+  }
+
+  void plate_hard_region(ThickPlateOptions& o, const json& j, const std::string& at) const {
+    if (j.contains("hard_region")) {
+      const auto& r = j["hard_region"];
+      const std::string ra = at + "/hard_region";
+      if (!r.is_array() || r.size() != 2 || !r[0].is_array() || r[0].size() != 3 ||
+          !r[1].is_array() || r[1].size() != 3)
+        fail(ra, "expected [[i0, j0, k0], [i1, j1, k1]], a half-open box of mass indices");
+      for (std::size_t a = 0; a < 3; ++a) {
+        o.hard_begin[a] = count_value(r[0][a], ra + "/0/" + std::to_string(a));
+        o.hard_end[a] = count_value(r[1][a], ra + "/1/" + std::to_string(a));
+      }
+    }
+  }
+
+  void plate_pins(ThickPlateOptions& o, const json& j, const std::string& at) const {
+    if (j.contains("pin")) {
+      const auto& f = j["pin"];
+      if (!f.is_array()) fail(at + "/pin", "expected an array of faces (\"x-\", ..., \"z+\")");
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        static const char* faces[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+        int bit = -1;
+        for (int b = 0; b < 6; ++b)
+          if (f[i].is_string() && f[i].get<std::string>() == faces[b]) bit = b;
+        if (bit < 0)
+          fail(at + "/pin/" + std::to_string(i),
+               "expected \"x-\", \"x+\", \"y-\", \"y+\", \"z-\" or \"z+\"");
+        o.pinned_faces |= static_cast<std::uint8_t>(1u << bit);
+      }
+    }
+  }
+
+  void deformable_box(MassInteractionScene& scene, const json& j, const std::string& at) const {
+    object(j, at,
+           {"type", "size", "spacing", "origin", "mass", "stiffness", "damping", "break_elongation",
+            "diagonals", "fix_bottom", "press_velocity", "velocity", "name"});
+    DeformableBoxOptions o;
+    size3(j, at, o.nx, o.ny, o.nz, 2);
+    o.spacing = number(j, at, "spacing", o.spacing, 0.0);
+    o.origin = vec3(j, at, "origin", o.origin);
+    o.mass = number(j, at, "mass", o.mass, 0.0);
+    o.material.stiffness = number(j, at, "stiffness", o.material.stiffness, 0.0);
+    o.material.damping = number(j, at, "damping", o.material.damping, 0.0);
+    o.material.break_elongation =
+        number(j, at, "break_elongation", o.material.break_elongation, 0.0);
+    o.diagonals = boolean(j, at, "diagonals", o.diagonals);
+    o.fix_bottom = boolean(j, at, "fix_bottom", o.fix_bottom);
+    o.press_velocity = vec3(j, at, "press_velocity", o.press_velocity);
+    o.velocity = vec3(j, at, "velocity", o.velocity);
+    o.name = text(j, at, "name", o.name);
+    add_deformable_box(scene, o);
+  }
+
+  void two_tetrahedra(MassInteractionScene& scene, const json& j, const std::string& at) const {
+    object(j, at,
+           {"type", "center", "edge", "gap", "mass", "stiffness", "damping", "cohesive_stiffness",
+            "cohesive_damping", "break_elongation", "speed", "name"});
+    TwoTetrahedraOptions o;
+    o.center = vec3(j, at, "center", o.center);
+    o.edge = number(j, at, "edge", o.edge, 0.0);
+    o.gap = number(j, at, "gap", o.gap, 0.0);
+    o.mass = number(j, at, "mass", o.mass, 0.0);
+    o.stiffness = number(j, at, "stiffness", o.stiffness, 0.0);
+    o.damping = number(j, at, "damping", o.damping, 0.0);
+    o.cohesive_stiffness = number(j, at, "cohesive_stiffness", o.cohesive_stiffness, 0.0);
+    o.cohesive_damping = number(j, at, "cohesive_damping", o.cohesive_damping, 0.0);
+    o.break_elongation = number(j, at, "break_elongation", o.break_elongation, 0.0);
+    o.speed = number(j, at, "speed", o.speed);
+    o.name = text(j, at, "name", o.name);
+    add_two_tetrahedra(scene, o);
   }
 
   void mass(MassInteractionScene& scene, const json& j, const std::string& at) const {
