@@ -1,7 +1,7 @@
 // What the graph draws, computed once per model: the lines in order with their steps, each
 // box's ports (from its spec, or from its wires when the type is unknown), the wires and the
 // jumps. Pure; every object here is reused by the nodes and edges as long as the model stays.
-import type { ComponentSpec, Structure } from "../protocol";
+import type { ComponentSpec, Structure, StructureInstance } from "../protocol";
 import type { ModelDoc } from "../graph_api";
 import { findPort, stateList, type SpecIndex } from "./specs";
 import { structureFromDoc } from "./compile_lines";
@@ -74,10 +74,12 @@ function syntheticPortType(inlet: string): string {
   return inlet === "list" ? "ints" : inlet === "condition" ? "bool" : "?";
 }
 
-export function buildModel(doc: ModelDoc, given: Structure | null, specs: SpecIndex): GraphModel {
-  const structure = given ?? structureFromDoc(doc, specs);
+type Instances = Map<string, StructureInstance>;
+type Placement = Map<string, { line: string; index: number }>;
+
+/** The structure's instances, and those of /components it does not know (a model with problems). */
+function instancesOf(doc: ModelDoc, structure: Structure, specs: SpecIndex): Instances {
   const insts = new Map(structure.instances.map((i) => [i.name, i] as const));
-  // instances of /components the structure does not know (a model with problems)
   for (const [name, c] of Object.entries(doc.components ?? {})) {
     if (insts.has(name) || !c || typeof c !== "object") continue;
     const inputs: Record<string, string> = {};
@@ -85,9 +87,13 @@ export function buildModel(doc: ModelDoc, given: Structure | null, specs: SpecIn
     const type = typeof c.type === "string" ? c.type : "?";
     insts.set(name, { name, type, family: specs.get(type)?.family ?? "unknown", synthetic: false, inputs });
   }
+  return insts;
+}
 
+/** The lanes in execution order (then the model's own lines, then what no line runs), and where each box sits. */
+function lanesOf(structure: Structure, insts: Instances): { lines: LineModel[]; placed: Placement } {
   const lines: LineModel[] = [];
-  const placed = new Map<string, { line: string; index: number }>();
+  const placed: Placement = new Map();
   for (const line of structure.line_order) {
     const steps = (structure.lines[line] ?? []).filter((s) => insts.has(s));
     steps.forEach((s, index) => {
@@ -106,8 +112,11 @@ export function buildModel(doc: ModelDoc, given: Structure | null, specs: SpecIn
     unplaced.forEach((s, index) => placed.set(s, { line: UNPLACED_LINE, index }));
     lines.push({ name: UNPLACED_LINE, steps: unplaced });
   }
+  return { lines, placed };
+}
 
-  // outlets read by someone, per instance, for instances whose spec does not list them
+/** Outlets read by someone, per instance: shown even where the spec does not list them. */
+function readOutlets(insts: Instances): Map<string, Set<string>> {
   const extraOutlets = new Map<string, Set<string>>();
   for (const inst of insts.values())
     for (const ref of Object.values(inst.inputs)) {
@@ -117,7 +126,11 @@ export function buildModel(doc: ModelDoc, given: Structure | null, specs: SpecIn
       if (!set) extraOutlets.set(r[0], (set = new Set()));
       set.add(r[1]);
     }
+  return extraOutlets;
+}
 
+function boxesOf(insts: Instances, specs: SpecIndex, placed: Placement): Map<string, BoxModel> {
+  const extraOutlets = readOutlets(insts);
   const boxes = new Map<string, BoxModel>();
   for (const inst of insts.values()) {
     const spec = specs.get(inst.type);
@@ -143,7 +156,10 @@ export function buildModel(doc: ModelDoc, given: Structure | null, specs: SpecIn
       index: where.index,
     });
   }
+  return boxes;
+}
 
+function wiresOf(insts: Instances, boxes: Map<string, BoxModel>): Wire[] {
   const wires: Wire[] = [];
   for (const inst of insts.values())
     for (const [inlet, ref] of Object.entries(inst.inputs)) {
@@ -164,7 +180,10 @@ export function buildModel(doc: ModelDoc, given: Structure | null, specs: SpecIn
         mismatch: outType !== "?" && inType !== "?" && outType !== inType,
       });
     }
+  return wires;
+}
 
+function jumpsOf(structure: Structure): JumpModel[] {
   const jumps: JumpModel[] = [];
   for (const j of structure.jumps) {
     const steps = structure.lines[j.line] ?? [];
@@ -173,10 +192,17 @@ export function buildModel(doc: ModelDoc, given: Structure | null, specs: SpecIn
     const to = j.to < steps.length ? steps[j.to]! : null;
     jumps.push({ id: `j:${j.line}:${j.from}:${j.to}`, line: j.line, from, to, backward: j.to <= j.from });
   }
+  return jumps;
+}
 
+export function buildModel(doc: ModelDoc, given: Structure | null, specs: SpecIndex): GraphModel {
+  const structure = given ?? structureFromDoc(doc, specs);
+  const insts = instancesOf(doc, structure, specs);
+  const { lines, placed } = lanesOf(structure, insts);
+  const boxes = boxesOf(insts, specs, placed);
   let componentCount = 0;
   for (const b of boxes.values()) if (!b.synthetic) componentCount++;
-  return { lines, boxes, wires, jumps, componentCount };
+  return { lines, boxes, wires: wiresOf(insts, boxes), jumps: jumpsOf(structure), componentCount };
 }
 
 /** Every wired outlet, "instance.outlet", sorted, for GraphHost.watchOutlets. */
