@@ -24,7 +24,12 @@ class EdgesAcross final : public EdgesAcrossBase {
   void pick_cuts(const Params& param, std::span<const PointPair> sensed, std::vector<Dart>& out);
 
   CellDarts vertices_;  // one dart per vertex cell, kept up to date from frame to frame
-  std::vector<std::pair<double, std::uint32_t>> live_;  // (stretch, sensed index)
+  struct LivePair {
+    double ratio;              // its stretch
+    std::uint32_t pair;        // index in the sensed pairs
+    std::uint32_t begin, end;  // its cuts in cut_darts_
+  };
+  std::vector<LivePair> live_;
   std::vector<Dart> cut_darts_;
   std::vector<std::uint8_t> used_;  // per point: in a cut this frame
 };
@@ -62,25 +67,25 @@ void EdgesAcross::pick_cuts(const Params& param, std::span<const PointPair> sens
                             std::vector<Dart>& out) {
   const RestAndCurrentFrames at = rest_and_current_frames(motion(), frame(), param.rest_frame);
   const std::uint32_t n = std::min(at.now.size(), at.rest.size());
-  // the sensed pairs that still have an edge to cut, most stretched first
+  // the sensed pairs that still have an edge to cut (their cuts kept), most stretched first
   live_.clear();
+  cut_darts_.clear();
   for (std::size_t k = 0; k < sensed.size(); ++k) {
     const PointPair& p = sensed[k];
     if (p.a >= n || p.b >= n || p.a >= clusters().size() || p.b >= clusters().size()) continue;
-    const std::size_t before = cut_darts_.size();
+    const auto begin = static_cast<std::uint32_t>(cut_darts_.size());
     cuts_of(p, cut_darts_);
-    if (cut_darts_.size() == before) continue;
-    live_.push_back({stretch(at, p), static_cast<std::uint32_t>(k)});
-    cut_darts_.resize(before);
+    const auto end = static_cast<std::uint32_t>(cut_darts_.size());
+    if (end != begin) live_.push_back({stretch(at, p), static_cast<std::uint32_t>(k), begin, end});
   }
   std::stable_sort(live_.begin(), live_.end(),
-                   [](const auto& x, const auto& y) { return x.first > y.first; });
+                   [](const LivePair& x, const LivePair& y) { return x.ratio > y.ratio; });
   // a point takes part in one cut a frame, its most stretched; an edge with an end on a tear (a
   // vertex a tear split) is relieved by it; at most max_new_cracks cuts a frame
   used_.assign(n, 0);
   long long cuts = 0;
-  for (const auto& [ratio, k] : live_) {
-    const PointPair& p = sensed[k];
+  for (const LivePair& live : live_) {
+    const PointPair& p = sensed[live.pair];
     if (param.local_maxima && (used_[p.a] || used_[p.b])) continue;
     if (param.local_maxima &&
         (clusters().cells(p.a).size() > 1 || clusters().cells(p.b).size() > 1))
@@ -88,7 +93,7 @@ void EdgesAcross::pick_cuts(const Params& param, std::span<const PointPair> sens
     if (param.max_new_cracks >= 0 && cuts >= param.max_new_cracks) break;
     ++cuts;
     used_[p.a] = used_[p.b] = 1;
-    cuts_of(p, out);
+    out.insert(out.end(), cut_darts_.begin() + live.begin, cut_darts_.begin() + live.end);
   }
 }
 

@@ -50,12 +50,7 @@ std::pair<std::string, std::optional<std::int64_t>> parse_reference(const std::s
 
 Entry find_entry(Library& library, const std::string& reference) {
   const auto [name, version] = parse_reference(reference);
-  if (auto entry = library.find(name, version)) return *entry;
-  std::string versions;
-  for (const auto v : library.versions(name))
-    versions += (versions.empty() ? "" : ", ") + std::to_string(v);
-  throw LibraryError(library.file().string() + ": no entry " + reference +
-                     (versions.empty() ? "" : " (its versions: " + versions + ")"));
+  return library.require(name, version);
 }
 
 std::string read_text(const fs::path& file) {

@@ -160,6 +160,15 @@ std::optional<Entry> Library::find(const std::string& name, std::optional<std::i
   return std::move(found.front());
 }
 
+Entry Library::require(const std::string& name, std::optional<std::int64_t> version) {
+  if (auto entry = find(name, version)) return *entry;
+  std::string listed;
+  for (const auto v : versions(name)) listed += (listed.empty() ? "" : ", ") + std::to_string(v);
+  throw LibraryError(file().string() + ": no entry " +
+                     (version ? entry_label(name, *version) : name) +
+                     (listed.empty() ? "" : " (its versions: " + listed + ")"));
+}
+
 std::vector<std::int64_t> Library::versions(const std::string& name) {
   Statement s(*db_, "SELECT version FROM entries WHERE name = ? ORDER BY version");
   s.bind(1, name);

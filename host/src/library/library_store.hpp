@@ -39,6 +39,8 @@ class Library {
   /// One version, or, when `version` is empty, the newest published one (the newest draft when
   /// the name has only drafts).
   std::optional<Entry> find(const std::string& name, std::optional<std::int64_t> version);
+  /// find(), or a LibraryError naming the file, the entry and the versions it has.
+  Entry require(const std::string& name, std::optional<std::int64_t> version);
   std::vector<std::int64_t> versions(const std::string& name);
   /// Every version whose name, doc or component types contain `text` (all when it is empty),
   /// by name then version; drafts only `with_drafts`.
