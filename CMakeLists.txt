@@ -52,6 +52,7 @@ find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GIF REQUIRED)  # morphomap render --gif / run --gif (giflib)
+find_package(ZLIB REQUIRED)  # compressed VTK series (geometry/vtk_export.cpp)
 
 include(MorphoMapPack)
 

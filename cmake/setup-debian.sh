@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev                 # tests and benchmarks
   libcgal-dev                                                # tests and benchmarks only (the oracle)
   libosmesa6-dev libgl-dev libpng-dev libgif-dev             # morphomap render (offscreen OpenGL, PNG, GIF)
+  zlib1g-dev                                                 # compressed VTK series
   libvalijson-dev                                            # the model file's JSON Schema (header-only)
   libsqlite3-dev                                             # the library of process lines (one SQLite file)
   nodejs chromium                                            # the studio: its front end's build, the browser tests

@@ -1,5 +1,5 @@
 # libmorphomap_sdk: what a component author links against.
-set(MORPHOMAP_ABI_VERSION 4)  # 2: Component gained persistence/save_state/load_state; 3: enum and list parameters (ParamValue, ParamSpec::choices); 4: GMap keeps the cell records sew and unsew return (its layout grew)
+set(MORPHOMAP_ABI_VERSION 5)  # 2: Component gained persistence/save_state/load_state; 3: enum and list parameters (ParamValue, ParamSpec::choices); 4: GMap keeps the cell records sew and unsew return (its layout grew); 5: GMap keeps material names and their library
 configure_file(include/morphomap/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/morphomap/version.hpp" @ONLY)
 
 # One concept per file under src/<area>/; every .cpp there is part of the SDK.
@@ -19,7 +19,7 @@ target_link_libraries(morphomap_sdk
   PUBLIC glm::glm OpenMeshCore Boost::headers
   PRIVATE TBB::tbb Threads::Threads)
 target_link_libraries(morphomap_sdk PRIVATE nlohmann_json::nlohmann_json  # scene files (motion/)
-  pugixml::pugixml)                                                     # VTK files (geometry/)
+  pugixml::pugixml ZLIB::ZLIB)                                          # VTK files (geometry/)
 # Boost.DLL on std::filesystem: packs need no Boost.Filesystem library.
 target_compile_definitions(morphomap_sdk PUBLIC BOOST_DLL_USE_STD_FS)
 morphomap_target_warnings(morphomap_sdk)

@@ -6,6 +6,7 @@
 
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/obj_text.hpp"
+#include "morphomap/geometry/vtk_series.hpp"
 #include "morphomap/io/write_atomically.hpp"
 #include "morphomap/topology/topology_stamp.hpp"
 
@@ -14,8 +15,9 @@ namespace morphomap_pack_core {
 class MeshSequence final : public MeshSequenceBase {
  public:
   // The extraction is a cache keyed by the map it was built from: a fresh instance rebuilds it and
-  // writes the same file.
-  static constexpr Persistence persistence_kind = Persistence::stateless;
+  // writes the same file. The state is the VTK series' frames written so far (its .pvd).
+  void save_state(StateWriter& archive) const override;
+  void load_state(StateReader& archive) override;
 
  private:
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
@@ -23,6 +25,7 @@ class MeshSequence final : public MeshSequenceBase {
   std::optional<MeshExtraction> extraction_;  // made by the first run, with the run's options
   TopologyStamp built_from_;                  // the topology the extraction holds
   ObjText obj_text_;                          // OBJ formatting buffers, kept between frames
+  morphomap::VtkSeriesWriter series_;         // with vtk_series
 };
 
 void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
@@ -32,7 +35,9 @@ void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /
   if (!extraction_) {
     MeshExportOptions options;
     options.all_faces = param.all_faces;
+    options.up_axis = param.up_axis == UpAxis::y ? morphomap::UpAxis::y : morphomap::UpAxis::z;
     extraction_.emplace(options);
+    series_.configure(param.prefix, morphomap::VtkEncoding::zlib);
   }
   MeshExtraction& extraction = *extraction_;
   try {
@@ -51,9 +56,20 @@ void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /
       write_atomically_via(
           path, [&](const std::filesystem::path& tmp) { write_mesh_file(extraction, tmp); });
     }
+    if (param.vtk_series)
+      series_.write_frame(context().output_dir(), extraction, gmap(), !same_topology, nullptr,
+                          frame().current, static_cast<double>(frame().current) / frame().rate);
   } catch (const MeshExportError& e) {
     throw ComponentError(e.what());
   }
+}
+
+void MeshSequence::save_state(StateWriter& archive) const {
+  series_.save(archive);
+}
+
+void MeshSequence::load_state(StateReader& archive) {
+  series_.load(archive);
 }
 
 }  // namespace morphomap_pack_core

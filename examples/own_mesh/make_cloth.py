@@ -1,6 +1,7 @@
 """Makes cloth.obj and cloth.pc2 with Blender itself, as a user would: a plane centred at the
 origin (not moved) with its UV map, held by its left edge while a hook pulls the upper part of its right edge away,
-simulated as cloth, exported with Blender's own OBJ exporter (the mesh at rest, with UVs) and PC2
+simulated as cloth, exported with Blender's own OBJ exporter (the mesh at rest, with UVs and a
+material textured with Blender's UV grid: cloth.mtl, cloth_uv.png) and PC2
 exporter (the cloth's vertices, every frame).
 
     blender -b --factory-startup --python-exit-code 1 --python make_cloth.py -- OUT_DIR
@@ -34,6 +35,21 @@ pins.add(left + right, 1.0, "REPLACE")
 pulled = cloth.vertex_groups.new(name="pulled")
 pulled.add(right, 1.0, "REPLACE")
 
+# a material with Blender's UV grid as its texture, saved beside the mesh: the frames come back
+# with the material and its texture, and the grid shows that each lip keeps its UVs
+grid = bpy.data.images.new("cloth_uv", 256, 256)
+grid.generated_type = "UV_GRID"
+grid.filepath_raw = os.path.join(out, "cloth_uv.png")
+grid.file_format = "PNG"
+grid.save()
+material = bpy.data.materials.new("Cloth")
+material.use_nodes = True
+texture = material.node_tree.nodes.new("ShaderNodeTexImage")
+texture.image = grid
+shader = material.node_tree.nodes["Principled BSDF"]
+material.node_tree.links.new(texture.outputs["Color"], shader.inputs["Base Color"])
+mesh.materials.append(material)
+
 # the right edge follows an empty that moves away along +x, then up
 handle = bpy.data.objects.new("handle", None)
 scene.collection.objects.link(handle)
@@ -59,12 +75,14 @@ scene.frame_set(1)
 bpy.ops.object.select_all(action="DESELECT")
 cloth.select_set(True)
 bpy.context.view_layer.objects.active = cloth
-# the mesh at rest, with its UVs, without the modifiers (frame 1: nothing moved yet)
+# the mesh at rest, with its UVs and material (cloth.mtl), without the modifiers (frame 1:
+# nothing moved yet)
 bpy.ops.wm.obj_export(filepath=os.path.join(out, "cloth.obj"), export_selected_objects=True,
                       apply_modifiers=False, export_uv=True, export_normals=False,
-                      export_materials=False)
+                      export_materials=True, path_mode="RELATIVE")
 # the cloth's vertices, every frame, through Blender's own PC2 exporter
 addon_utils.enable("io_export_pc2", default_set=True)
 bpy.ops.export_shape.pc2(filepath=os.path.join(out, "cloth.pc2"), range_start=1,
                          range_end=FRAMES, sampling="1")
-print(f"made {out}/cloth.obj ({len(mesh.vertices)} vertices) and cloth.pc2 ({FRAMES} frames)")
+print(f"made {out}/cloth.obj ({len(mesh.vertices)} vertices), cloth.mtl, cloth_uv.png and "
+      f"cloth.pc2 ({FRAMES} frames)")

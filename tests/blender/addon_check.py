@@ -107,6 +107,15 @@ def check_own_mesh_run():
     scene.frame_set(last + offset + 7)  # after the run: its last frame is held
     check_frame(obj, path % last)
     assert obj.data.name == "cloth" and len(bpy.data.meshes) == 1, "the mesh is replaced in place"
+    # the source's material with its texture, and the tear's own material on the faces along it
+    names = [m.name for m in obj.data.materials]
+    assert names == ["Cloth", "torn"], names
+    torn = np.zeros(len(obj.data.polygons), dtype=np.int32)
+    obj.data.polygons.foreach_get("material_index", torn)
+    assert 0 < np.count_nonzero(torn == 1) < len(torn), ("faces along the tear", np.bincount(torn))
+    images = [n.image for n in obj.data.materials[0].node_tree.nodes if n.type == "TEX_IMAGE"]
+    assert images and images[0].filepath.endswith("cloth_uv.png"), images
+    assert images[0].size[0] == 256, "the UV grid loaded"
     return obj, first, last
 
 

@@ -59,7 +59,7 @@ target_compile_definitions(parallel_frames_tests PRIVATE
 
 # The core pack's motion sensors on hand-made motions, and the VTK series exporter read back.
 morphomap_add_test(core_sensor_tests SOURCES sensors_test.cpp vtk_series_test.cpp
-  LINK morphomap_engine pugixml::pugixml nlohmann_json::nlohmann_json)
+  LINK morphomap_engine pugixml::pugixml nlohmann_json::nlohmann_json ZLIB::ZLIB)
 add_dependencies(core_sensor_tests morphomap_pack_core morphomap_pack_physics morphomap_pack_testpack)
 target_compile_definitions(core_sensor_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.hpp"
+#include "morphomap/geometry/mesh_import.hpp"
 
 namespace {
 
@@ -89,6 +90,20 @@ TEST(OwnMesh, TearsAndEveryFaceKeepsItsUVsOnBothLips) {
   EXPECT_GT(count_lines(last, "v "), count_lines(source, "v "));
   EXPECT_EQ(count_lines(last, "f "), count_lines(source, "f "));
   EXPECT_EQ(face_uvs(last), face_uvs(source)) << "every face keeps the UVs of its corners";
+  // the cloth's material, and the faces along the tear their own (exposed_material "torn")
+  const std::string obj = read_text(last), mtl = read_text(dir / "out" / "cloth_0039.mtl");
+  EXPECT_NE(obj.find("mtllib cloth_0039.mtl\n"), std::string::npos);
+  EXPECT_NE(obj.find("usemtl Cloth\n"), std::string::npos);
+  EXPECT_NE(obj.find("usemtl torn\n"), std::string::npos);
+  EXPECT_NE(mtl.find("newmtl Cloth\n"), std::string::npos);
+  EXPECT_NE(mtl.find("map_Kd " + (kExample / "cloth_uv.png").lexically_normal().string() + "\n"),
+            std::string::npos)
+      << mtl;
+  EXPECT_NE(mtl.find("newmtl torn\n"), std::string::npos);
+  const morphomap::PolygonSoup frame0 =
+      morphomap::read_polygon_soup(dir / "out" / "cloth_0000.obj");
+  ASSERT_EQ(frame0.material_names.size(), 1u) << "nothing is torn at frame 0";
+  EXPECT_EQ(frame0.material_names[0], "Cloth");
   // Blender's PC2 starts at its frame 1 (at 24 frames a second): run.json says where frame 0 is
   const auto report = nlohmann::json::parse(read_text(dir / "out" / "run.json"));
   EXPECT_EQ(report["motion"]["start_frame"], 1);

@@ -2,15 +2,19 @@
 // back with pugixml and compared with the map of the frame that wrote it.
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <set>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 #include <nlohmann/json.hpp>
 #include <pugixml.hpp>
 
@@ -40,12 +44,14 @@ const PackRegistry& core_and_test_packs() {
 /// The example's model.json with a core.VtkSeries "vtk" after its exporter, run over frames
 /// 0 .. last; with `fail_at` >= 0, testpack.Thrower fails the run at that frame, before anything
 /// of the frame is exported.
-Model fabric_with_vtk(const fs::path& dir, long long last, long long fail_at = -1) {
+Model fabric_with_vtk(const fs::path& dir, long long last, long long fail_at = -1,
+                      const char* encoding = "ascii") {
   const fs::path example(MORPHOMAP_TEST_FABRIC_DIR);
   nlohmann::json model = nlohmann::json::parse(std::ifstream(example / "model.json"));
   model["inputs"]["scene"] = (example / "scene.json").string();
   model["frames"]["last"] = last;
-  model["components"]["vtk"] = {{"type", "core.VtkSeries"}, {"params", {{"prefix", "cloth"}}}};
+  model["components"]["vtk"] = {{"type", "core.VtkSeries"},
+                                {"params", {{"prefix", "cloth"}, {"encoding", encoding}}}};
   model["lines"]["export"].push_back("vtk");
   if (fail_at >= 0) {
     model["packs"].push_back("testpack");
@@ -181,6 +187,93 @@ TEST(VtkSeries, TwoRunsWriteTheSameBytes) {
     ++compared;
   }
   EXPECT_EQ(compared, 18u);  // 17 frames and the collection
+}
+
+/// The values of an appended, zlib-compressed array of `Stored` values (VTK's layout: UInt64
+/// block count, block size, last block size, compressed sizes, then the blocks), as long doubles.
+template <class Stored>
+std::vector<long double> decoded(const std::string& file_text, const pugi::xml_node& array) {
+  const std::size_t data = file_text.find("<AppendedData encoding=\"raw\">_");
+  EXPECT_NE(data, std::string::npos);
+  const char* at = file_text.data() + data + std::strlen("<AppendedData encoding=\"raw\">_") +
+                   array.attribute("offset").as_ullong();
+  std::uint64_t head[3];
+  std::memcpy(head, at, sizeof head);
+  const std::uint64_t blocks = head[0], block = head[1], last = head[2];
+  std::vector<std::uint64_t> sizes(blocks);
+  std::memcpy(sizes.data(), at + 24, 8 * blocks);
+  const char* next = at + 24 + 8 * blocks;
+  std::string raw;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    uLongf size = (b + 1 == blocks && last != 0) ? last : block;
+    std::string out(size, '\0');
+    EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(out.data()), &size,
+                         reinterpret_cast<const Bytef*>(next), sizes[b]),
+              Z_OK);
+    raw += out.substr(0, size);
+    next += sizes[b];
+  }
+  std::vector<long double> values(raw.size() / sizeof(Stored));
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    Stored v;
+    std::memcpy(&v, raw.data() + i * sizeof(Stored), sizeof(Stored));
+    values[i] = static_cast<long double>(v);
+  }
+  return values;
+}
+
+/// The values of an ASCII array, each read as a `Stored` (floats as floats: the file holds the
+/// shortest text that reads back to the float, subnormals included).
+template <class Stored>
+std::vector<long double> ascii_values(const pugi::xml_node& array) {
+  std::istringstream text(array.text().get());
+  std::vector<long double> values;
+  for (std::string word; text >> word;) {
+    std::conditional_t<std::is_floating_point_v<Stored>, Stored, long long> v{};
+    EXPECT_EQ(std::from_chars(word.data(), word.data() + word.size(), v).ec, std::errc()) << word;
+    values.push_back(static_cast<long double>(v));
+  }
+  return values;
+}
+
+// The compressed series holds exactly the numbers of the ASCII one, array by array, frame by frame.
+TEST(VtkSeries, CompressedFilesHoldTheSameArraysAsText) {
+  const auto ascii_dir = temp_dir("series_ascii"), zlib_dir = temp_dir("series_zlib");
+  Engine(fabric_with_vtk(ascii_dir, 12, -1, "ascii"), RunOptions(ascii_dir)).run();
+  Engine(fabric_with_vtk(zlib_dir, 12, -1, "zlib"), RunOptions(zlib_dir)).run();
+  std::size_t arrays = 0;
+  for (long long f = 0; f <= 12; ++f) {
+    pugi::xml_document text_doc, zlib_doc;
+    ASSERT_TRUE(text_doc.load_file((ascii_dir / frame_file(f)).c_str()));
+    const std::string zlib_text = bytes_of(zlib_dir / frame_file(f));
+    // the XML before the appended data parses on its own
+    const std::string xml = zlib_text.substr(0, zlib_text.find("<AppendedData")) + "</VTKFile>";
+    ASSERT_TRUE(zlib_doc.load_string(xml.c_str()));
+    const auto root = zlib_doc.child("VTKFile");
+    EXPECT_STREQ(root.attribute("compressor").value(), "vtkZLibDataCompressor");
+    EXPECT_STREQ(root.attribute("header_type").value(), "UInt64");
+    const auto text_piece = text_doc.child("VTKFile").child("UnstructuredGrid").child("Piece");
+    const auto zlib_piece = root.child("UnstructuredGrid").child("Piece");
+    for (const char* group : {"PointData", "CellData", "Points", "Cells"}) {
+      auto a = text_piece.child(group).child("DataArray");
+      auto b = zlib_piece.child(group).child("DataArray");
+      for (; a && b; a = a.next_sibling("DataArray"), b = b.next_sibling("DataArray")) {
+        ASSERT_STREQ(b.attribute("format").value(), "appended");
+        const std::string type = b.attribute("type").value();
+        const auto values = type == "Float32" ? decoded<float>(zlib_text, b)
+                            : type == "UInt8" ? decoded<std::uint8_t>(zlib_text, b)
+                                              : decoded<std::int64_t>(zlib_text, b);
+        const auto expected =
+            type == "Float32" ? ascii_values<float>(a) : ascii_values<std::int64_t>(a);
+        EXPECT_EQ(values, expected)
+            << frame_file(f) << " " << group << " " << a.attribute("Name").value();
+        ++arrays;
+      }
+      EXPECT_FALSE(a || b) << group << ": not the same arrays";
+    }
+  }
+  // vertex_cell, cluster, component, the points, connectivity, offsets, types: 7 a frame at least
+  EXPECT_GE(arrays, 13u * 7u);
 }
 
 }  // namespace

@@ -214,11 +214,35 @@ TEST(Serialize, DamagedHeadersAreNamed) {
   std::string version = saved;
   version[8] = 7;  // little-endian u32 at byte 8
   EXPECT_EQ(load_error_offset(version, &message), 8u);
-  EXPECT_THAT(message, HasSubstr("format version 7 is not supported; this build reads version 1"));
+  EXPECT_THAT(message,
+              HasSubstr("format version 7 is not supported; this build reads versions 1 to 2"));
 
   std::string trailing = saved + "x";
   EXPECT_EQ(load_error_offset(trailing, &message), saved.size());
   EXPECT_THAT(message, HasSubstr("unexpected data after the end"));
+}
+
+TEST(Serialize, MaterialNamesRoundTripAndVersionOneFilesLoad) {
+  GMap m = make_quad_grid(2, 1);
+  auto material = m.add_attribute<std::uint32_t>(kDartLevel, "material");
+  material[0] = m.material_value("cloth");
+  material[1] = m.material_value("torn edge");
+  m.set_material_library("/tmp/cloth.mtl");
+  const GMap loaded = load_bytes(bytes_of(m));
+  ASSERT_EQ(loaded.material_names().size(), 2u);
+  EXPECT_EQ(loaded.material_names()[0], "cloth");
+  EXPECT_EQ(loaded.material_names()[1], "torn edge");
+  EXPECT_EQ(loaded.material_library(), "/tmp/cloth.mtl");
+
+  // a version-1 file is a version-2 file without the material section at its end
+  GMap plain = make_quad_grid(2, 1);
+  std::string old = bytes_of(plain);
+  const std::size_t section = 4 + 4;  // no names, an empty library
+  old.resize(old.size() - section);
+  old[8] = 1;
+  const GMap from_old = load_bytes(old);
+  EXPECT_TRUE(from_old.material_names().empty());
+  EXPECT_EQ(from_old.dart_count(), plain.dart_count());
 }
 
 TEST(Serialize, UnknownAttributeTypeIsNamedWithItsOffset) {

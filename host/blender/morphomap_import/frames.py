@@ -20,7 +20,8 @@ class Frame:
     """One OBJ file: positions (V, 3), per corner its vertex (from 0) and its UV (C, 2; None when
     the file has no vt), per face its first corner, size and material (an index into materials)."""
 
-    def __init__(self, positions, corners, uvs, face_sizes, face_materials, materials, mtl_colors):
+    def __init__(self, positions, corners, uvs, face_sizes, face_materials, materials, mtl_colors,
+                 mtl_textures=None):
         self.positions = positions
         self.corners = corners
         self.uvs = uvs
@@ -29,6 +30,7 @@ class Frame:
         self.face_materials = face_materials
         self.materials = materials
         self.mtl_colors = mtl_colors
+        self.mtl_textures = mtl_textures or {}  # {material: image file} from the MTL's map_Kd
 
     @property
     def nbytes(self):
@@ -127,13 +129,17 @@ class _Reader:
             # corner or none
             table = np.array(self.texcoords + [[0.0, 0.0]], dtype=np.float32)
             uvs = table[t]
-        colors = {}
+        colors, textures = {}, {}
         for lib in self.mtllibs:
-            colors.update(read_mtl_colors(os.path.join(os.path.dirname(path), lib)))
+            lib_path = os.path.join(os.path.dirname(path), lib)
+            lib_colors, lib_textures = read_mtl(lib_path)
+            colors.update(lib_colors)
+            textures.update(lib_textures)
         return Frame(np.array(self.positions, dtype=np.float32).reshape(-1, 3),
                      corners.astype(np.int32), uvs,
                      np.array(self.face_sizes, dtype=np.int32),
-                     np.array(self.face_materials, dtype=np.int32), self.materials, colors)
+                     np.array(self.face_materials, dtype=np.int32), self.materials, colors,
+                     textures)
 
 
 def read_obj(path):
@@ -153,10 +159,12 @@ def read_obj(path):
     return reader.frame(path)
 
 
-def read_mtl_colors(path):
-    """{material: (r, g, b, a)} from an MTL's Kd and d: the colours core.MeshSequence writes for
-    faces that have one. A missing or unreadable MTL gives none (the faces keep their materials)."""
-    colors, name = {}, None
+def read_mtl(path):
+    """({material: (r, g, b, a)}, {material: image file}) from an MTL's Kd, d and map_Kd: the
+    colours core.MeshSequence writes for faces that have one, and the source's textures (which its
+    copy of the library names by absolute path; a relative one is taken from the MTL's folder). A
+    missing or unreadable MTL gives none (the faces keep their materials)."""
+    colors, textures, name = {}, {}, None
     try:
         with open(path, encoding="utf-8", errors="replace") as f:
             for line in f:
@@ -168,9 +176,11 @@ def read_mtl_colors(path):
                     colors[name][:3] = [float(w) for w in words[1:4]]
                 elif name and len(words) == 2 and words[0] == "d":
                     colors[name][3] = float(words[1])
+                elif name and len(words) > 1 and words[0] == "map_Kd":
+                    textures[name] = os.path.join(os.path.dirname(path), words[-1])
     except (OSError, ValueError):
-        return {}
-    return {k: tuple(v) for k, v in colors.items()}
+        return {}, {}
+    return {k: tuple(v) for k, v in colors.items()}, textures
 
 
 class RunFolder:

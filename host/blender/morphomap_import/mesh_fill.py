@@ -6,6 +6,23 @@ import numpy as np
 UV_NAME = "UVMap"  # Blender's own default name, what its OBJ importer and primitives use
 
 
+def _use_texture(material, image_file):
+    """The image as the material's base colour, read through the UV map (as Blender's OBJ
+    importer sets up a map_Kd). A missing image leaves the material its colour."""
+    try:
+        image = bpy.data.images.load(image_file, check_existing=True)
+    except RuntimeError:
+        return
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    shader = nodes.get("Principled BSDF")
+    if shader is None:
+        return
+    texture = nodes.new("ShaderNodeTexImage")
+    texture.image = image
+    material.node_tree.links.new(texture.outputs["Color"], shader.inputs["Base Color"])
+
+
 def material_slots(mesh, frame):
     """Slot index on `mesh` of each of the frame's materials, by name: an existing material of that
     name is used, a missing one made (coloured from the frame's MTL when it has one) and appended
@@ -17,6 +34,8 @@ def material_slots(mesh, frame):
             material = bpy.data.materials.new(name)
             if name in frame.mtl_colors:
                 material.diffuse_color = frame.mtl_colors[name]
+            if name in frame.mtl_textures:
+                _use_texture(material, frame.mtl_textures[name])
         if mesh.materials.find(material.name) < 0:
             mesh.materials.append(material)
         slots.append(mesh.materials.find(material.name))

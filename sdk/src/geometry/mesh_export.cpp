@@ -20,8 +20,9 @@ namespace {
 using geometry_detail::kUnassigned;
 using geometry_detail::QuietOpenMesh;
 
-SurfaceMesh::Point to_point(const glm::vec3& p) {
-  return SurfaceMesh::Point(p.x, p.y, p.z);
+SurfaceMesh::Point to_point(const glm::vec3& p, UpAxis up) {
+  const glm::vec3 q = exported_direction(p, up);
+  return SurfaceMesh::Point(q.x, q.y, q.z);
 }
 
 }  // namespace
@@ -187,7 +188,8 @@ void MeshExtraction::build_mesh(const GMap& map) {
   mesh_.clean_keep_reservation();
   if (colors_ != ColorKind::none && !mesh_.has_face_colors()) mesh_.request_face_colors();
   if (colors_ == ColorKind::none && mesh_.has_face_colors()) mesh_.release_face_colors();
-  for (const std::uint32_t c : vertex_cells_) mesh_.add_vertex(to_point(position[c]));
+  for (const std::uint32_t c : vertex_cells_)
+    mesh_.add_vertex(to_point(position[c], options_.up_axis));
 
   QuietOpenMesh quiet;
   duplicated_ = 0;
@@ -211,7 +213,7 @@ void MeshExtraction::build_mesh(const GMap& map) {
       x = p;
       for (auto& v : corners_) {
         const std::uint32_t cell = map.cell_id(kVertex, x);
-        v = mesh_.add_vertex(to_point(position[cell]));
+        v = mesh_.add_vertex(to_point(position[cell], options_.up_axis));
         vertex_cells_.push_back(cell);
         x = map.alpha(1, map.alpha(0, x));
       }
@@ -242,7 +244,8 @@ void MeshExtraction::refresh_positions(const GMap& map) {
     if (c >= position.size())
       throw MeshExportError("mesh refresh: vertex cell " + std::to_string(c) +
                             " no longer exists; the topology changed, call rebuild");
-    mesh_.point(OpenMesh::VertexHandle(static_cast<int>(i))) = to_point(position[c]);
+    mesh_.point(OpenMesh::VertexHandle(static_cast<int>(i))) =
+        to_point(position[c], options_.up_axis);
   }
 }
 

@@ -174,7 +174,14 @@ PolygonSoup read_polygon_soup_with_openmesh(const std::filesystem::path& file) {
 
 GMap import_surface_mesh(const std::filesystem::path& file, const SurfaceBuildOptions& options,
                          SurfaceBuildReport* report) {
-  return make_surface_from_polygons(read_polygon_soup(file), options, report);
+  const PolygonSoup soup = read_polygon_soup(file);
+  GMap map = make_surface_from_polygons(soup, options, report);
+  // an OBJ's mtllib is relative to the OBJ's folder: kept absolute, so exporters find it
+  if (!soup.material_library.empty())
+    map.set_material_library(std::filesystem::absolute(file.parent_path() / soup.material_library)
+                                 .lexically_normal()
+                                 .string());
+  return map;
 }
 
 }  // namespace morphomap

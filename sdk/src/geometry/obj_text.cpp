@@ -20,10 +20,12 @@ namespace morphomap {
 namespace {
 
 constexpr std::size_t kObjChunk = 8192;  // vertices or faces formatted by one task
+// The usemtl of faces without a material after faces with one (OBJ cannot go back to none).
+const std::string kNoMaterialName = "none";
 
-void append_material(std::string& out, std::uint32_t m) {
-  out += "usemtl color_";
-  append_number(out, m);
+void append_material(std::string& out, const std::string& name) {
+  out += "usemtl ";
+  out += name;
   out += '\n';
 }
 
@@ -83,10 +85,56 @@ ObjText::CornerValues ObjText::corner_values(const MeshExtraction& extraction, c
   return values;
 }
 
+// Faces named by the map's "material" darts: usemtl with the names, the source's library (and an
+// entry for each name it lacks) as the .mtl.
+bool ObjText::name_materials(const MeshExtraction& extraction, const GMap* map) {
+  if (!map || map->material_names().empty()) return false;
+  const auto* material =
+      geometry_detail::find_typed_column<std::uint32_t>(*map, kDartLevel, kMaterialAttribute);
+  if (!material) return false;
+  const auto names = map->material_names();
+  labels_.assign(1, kNoMaterialName);
+  labels_.insert(labels_.end(), names.begin(), names.end());
+  const auto faces = extraction.face_darts();
+  material_of_face_.resize(faces.size());
+  bool unnamed = false;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const std::uint32_t m = material->values()[faces[f]];
+    material_of_face_[f] = m < labels_.size() ? m : 0;
+    unnamed = unnamed || material_of_face_[f] == 0;
+  }
+  const std::span<const std::string> listed(labels_.data() + (unnamed ? 0 : 1),
+                                            labels_.size() - (unnamed ? 0 : 1));
+  mtl_ = library_.text(map->material_library(), listed);
+  return true;
+}
+
+// Faces coloured by the map's "color" attribute: one material per distinct colour.
+void ObjText::name_colors(const MeshExtraction& extraction) {
+  const SurfaceMesh& mesh = extraction.mesh();
+  std::unordered_map<ColorBits, std::uint32_t, ColorBitsHash> materials;
+  material_of_face_.resize(mesh.n_faces());
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+    const auto& color = mesh.color(OpenMesh::FaceHandle(static_cast<int>(f)));
+    const auto [it, added] =
+        materials.try_emplace(bits_of(color), static_cast<std::uint32_t>(materials.size()));
+    material_of_face_[f] = it->second;
+    if (!added) continue;
+    labels_.push_back("color_" + std::to_string(it->second));
+    mtl_ += "newmtl " + labels_.back() + "\nKd ";
+    for (int k = 0; k < 3; ++k) {
+      append_number(mtl_, color[k]);
+      mtl_ += k < 2 ? ' ' : '\n';
+    }
+    mtl_ += "d ";
+    append_number(mtl_, extraction.colors_have_alpha() ? color[3] : 1.0f);
+    mtl_ += '\n';
+  }
+}
+
 std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
                               std::string_view material_library) {
   const SurfaceMesh& mesh = extraction.mesh();
-  const bool colors = extraction.has_colors() && mesh.has_face_colors();
   text_.clear();
   mtl_.clear();
   text_ += "# MorphoMap: ";
@@ -96,30 +144,15 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
   text_ += " faces\n";
 
   material_of_face_.clear();
-  if (colors) {
+  labels_.clear();
+  const bool named = name_materials(extraction, map);
+  const bool colors = !named && extraction.has_colors() && mesh.has_face_colors();
+  if (named || colors) {
     text_ += "mtllib ";
     text_.append(material_library);
     text_ += '\n';
-    std::unordered_map<ColorBits, std::uint32_t, ColorBitsHash> materials;
-    material_of_face_.resize(mesh.n_faces());
-    for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
-      const auto& color = mesh.color(OpenMesh::FaceHandle(static_cast<int>(f)));
-      const auto [it, added] =
-          materials.try_emplace(bits_of(color), static_cast<std::uint32_t>(materials.size()));
-      material_of_face_[f] = it->second;
-      if (!added) continue;
-      mtl_ += "newmtl color_";
-      append_number(mtl_, it->second);
-      mtl_ += "\nKd ";
-      for (int k = 0; k < 3; ++k) {
-        append_number(mtl_, color[k]);
-        mtl_ += k < 2 ? ' ' : '\n';
-      }
-      mtl_ += "d ";
-      append_number(mtl_, extraction.colors_have_alpha() ? color[3] : 1.0f);
-      mtl_ += '\n';
-    }
   }
+  if (colors) name_colors(extraction);
 
   format_in_chunks(chunks_, mesh.n_vertices(), text_,
                    [&](std::string& out, std::size_t begin, std::size_t end) {
@@ -149,7 +182,8 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
   format_in_chunks(chunks_, corners.normals ? extraction.corner_count() : 0, text_,
                    [&](std::string& out, std::size_t begin, std::size_t end) {
                      for (std::size_t c = begin; c < end; ++c) {
-                       const glm::vec3 n = (*corners.normals)[corner_darts_[c]];
+                       const glm::vec3 n = exported_direction((*corners.normals)[corner_darts_[c]],
+                                                              extraction.options().up_axis);
                        out += "vn ";
                        append_number(out, n.x);
                        out += ' ';
@@ -163,8 +197,9 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
                    [&](std::string& out, std::size_t begin, std::size_t end) {
                      for (std::size_t f = begin; f < end; ++f) {
                        // a material line where the face's colour differs from the face before it
-                       if (colors && (f == 0 || material_of_face_[f] != material_of_face_[f - 1]))
-                         append_material(out, material_of_face_[f]);
+                       if (!material_of_face_.empty() &&
+                           (f == 0 || material_of_face_[f] != material_of_face_[f - 1]))
+                         append_material(out, labels_[material_of_face_[f]]);
                        out += 'f';
                        std::size_t corner = extraction.first_corner(f) + 1;
                        for (const std::uint32_t v : extraction.face_corners(f)) {

@@ -179,6 +179,23 @@ void add_corner_attributes(const PolygonSoup& soup, GMap& map) {
                     map.add_attribute<glm::vec3>(kDartLevel, kNormalAttribute).column().values());
 }
 
+/// Every dart of face f (darts 2 off[f] .. 2 off[f + 1]) gets the face's material.
+void add_face_materials(const PolygonSoup& soup, GMap& map) {
+  if (soup.face_materials.size() != soup.face_count()) return;
+  std::vector<std::uint32_t> value_of(soup.material_names.size());
+  for (std::size_t m = 0; m < value_of.size(); ++m)
+    value_of[m] = map.material_value(soup.material_names[m]);
+  auto& material =
+      map.add_attribute<std::uint32_t>(kDartLevel, kMaterialAttribute).column().values();
+  material.resize(map.capacity());
+  const auto& off = soup.face_offsets;
+  for (std::size_t f = 0; f < soup.face_count(); ++f) {
+    const std::uint32_t m = soup.face_materials[f];
+    const std::uint32_t value = m < value_of.size() ? value_of[m] : 0;
+    std::fill(material.begin() + 2 * off[f], material.begin() + 2 * off[f + 1], value);
+  }
+}
+
 }  // namespace
 
 GMap make_surface_from_polygons(const PolygonSoup& soup, const SurfaceBuildOptions& options,
@@ -228,6 +245,7 @@ GMap make_surface_from_polygons(const PolygonSoup& soup, const SurfaceBuildOptio
   for (std::size_t d = 0; d < dart_vertex.size(); ++d)
     source_vertex[map.cell_id(kVertex, static_cast<Dart>(d))] = dart_vertex[d];
   add_corner_attributes(soup, map);
+  add_face_materials(soup, map);
 
   if (!soup.face_colors.empty()) {
     auto& face_of = map.cell_ids_for_building(kFace);

@@ -23,6 +23,19 @@ std::vector<glm::vec3> positions_per_dart(GMap& map) {
   return out;
 }
 
+/// The appended darts [base, base + copy's capacity) get their materials, renamed into `into`'s.
+void append_materials(GMap& into, GMap& copy, Dart base) {
+  if (!copy.has_attribute(kDartLevel, kMaterialAttribute)) return;
+  if (!into.has_attribute(kDartLevel, kMaterialAttribute))
+    into.add_attribute<std::uint32_t>(kDartLevel, kMaterialAttribute);
+  std::vector<std::uint32_t> renamed{0};
+  for (const auto& name : copy.material_names()) renamed.push_back(into.material_value(name));
+  auto from = copy.attribute<std::uint32_t>(kDartLevel, kMaterialAttribute);
+  auto to = into.attribute<std::uint32_t>(kDartLevel, kMaterialAttribute);
+  for (Dart d = 0; d < copy.capacity(); ++d)
+    to[base + d] = from[d] < renamed.size() ? renamed[from[d]] : 0;
+}
+
 }  // namespace
 
 void append_map(GMap& into, const GMap& from) {
@@ -46,6 +59,7 @@ void append_map(GMap& into, const GMap& from) {
   auto column = into.attribute<glm::vec3>(kVertex, kPositionAttribute);
   for (Dart d = 0; d < into.capacity(); ++d)
     if (into.is_alive(d)) column[d] = position[d];
+  append_materials(into, copy, base);
 }
 
 }  // namespace morphomap

@@ -100,7 +100,9 @@ GMap::GMap(const GMap& other)
       alpha_(other.alpha_),
       free_darts_(other.free_darts_),
       marker_pool_(std::make_unique<detail::MarkerPool>()),
-      events_(other.events_) {
+      events_(other.events_),
+      material_names_(other.material_names_),
+      material_library_(other.material_library_) {
   levels_.reserve(other.levels_.size());
   for (const auto& l : other.levels_) levels_.push_back(std::make_unique<Level>(*l));
   restart_journal();  // a copy has a history of its own
@@ -115,6 +117,15 @@ GMap& GMap::operator=(const GMap& other) {
 }
 
 GMap::GMap(GMap&&) noexcept = default;
+
+std::uint32_t GMap::material_value(std::string_view name) {
+  const auto it = std::find(material_names_.begin(), material_names_.end(), name);
+  if (it == material_names_.end()) {
+    material_names_.emplace_back(name);
+    return static_cast<std::uint32_t>(material_names_.size());
+  }
+  return static_cast<std::uint32_t>(it - material_names_.begin()) + 1;
+}
 GMap& GMap::operator=(GMap&&) noexcept = default;
 GMap::~GMap() = default;
 

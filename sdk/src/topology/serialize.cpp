@@ -185,6 +185,7 @@ bool unique_below(const std::vector<std::uint32_t>& values, std::uint64_t bound,
 // ----------------------------------------------
 
 struct Header {
+  std::uint32_t version = 0;
   std::uint32_t dimension = 0;
   std::uint64_t capacity = 0;  // dart slots, deleted ones included
   std::uint64_t live = 0;
@@ -204,12 +205,14 @@ void read_magic(Reader& r) {
 Header read_header(Reader& r) {
   read_magic(r);
   const std::uint32_t version = r.u32("the format version");
-  if (version != GMapSerializer::kFormatVersion)
+  if (version < GMapSerializer::kOldestFormatVersion || version > GMapSerializer::kFormatVersion)
     r.fail("format version " + std::to_string(version) +
-               " is not supported; this build reads version " +
+               " is not supported; this build reads versions " +
+               std::to_string(GMapSerializer::kOldestFormatVersion) + " to " +
                std::to_string(GMapSerializer::kFormatVersion),
            8);
   Header h;
+  h.version = version;
   h.dimension = r.u32("the dimension");
   if (h.dimension < 1 || h.dimension > kMaxDimension)
     r.fail("dimension " + std::to_string(h.dimension) + " is out of range: expected 1.." +
@@ -435,6 +438,9 @@ void GMapSerializer::save(const GMap& map, std::ostream& out) {
       c->write(out);
     }
   }
+  w.u32(static_cast<std::uint32_t>(map.material_names_.size()));
+  for (const auto& name : map.material_names_) w.str(name);
+  w.str(map.material_library_);
   if (!out) throw std::runtime_error("G-map save: the output stream failed");
 }
 
@@ -451,6 +457,13 @@ GMap GMapSerializer::load(std::span<const std::byte> bytes, const std::string& s
   map.free_darts_ = read_free_darts(r, alpha0, h);
   for (unsigned k = 0; k <= h.dimension + 1; ++k)
     read_level(r, *map.levels_[k], k, h.dimension, alpha0, h.capacity);
+  if (h.version >= 2) {
+    // each name takes at least its 4-byte length, so the count is bounded by the file's size
+    const std::uint32_t names = r.u32("the material name count");
+    for (std::uint32_t m = 0; m < names; ++m)
+      map.material_names_.push_back(r.str("material name " + std::to_string(m)));
+    map.material_library_ = r.str("the material library");
+  }
   if (r.left() != 0)
     r.fail("unexpected data after the end of the map: " + std::to_string(r.left()) + " more bytes",
            r.offset());

@@ -16,10 +16,24 @@
 #include <stdexcept>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "morphomap/geometry/surface_mesh.hpp"
 #include "morphomap/topology/gmap.hpp"
 
 namespace morphomap {
+
+/// The axis a mesh file's "up" is. MorphoMap's maps, like Blender and ParaView, are Z-up.
+enum class UpAxis : std::uint8_t {
+  z,  ///< positions as they are
+  y,  ///< (x, y, z) written as (x, z, -y): a rotation, so faces keep their orientation (Maya,
+      ///< Houdini, glTF and Unity read Y up; Blender's importers turn it back with their defaults)
+};
+
+/// A position or a normal as a file with that up axis holds it.
+inline glm::vec3 exported_direction(const glm::vec3& v, UpAxis up) {
+  return up == UpAxis::y ? glm::vec3(v.x, v.z, -v.y) : v;
+}
 
 struct MeshExportOptions {
   /// 3-maps: export every face (each 2-cell once, interior ones included) rather than only the
@@ -28,6 +42,8 @@ struct MeshExportOptions {
   bool all_faces = false;
   /// Carry the face colour attribute ("color", vec3 or vec4) when the map has one.
   bool colors = true;
+  /// Positions (and the OBJ writer's normals) turned for a file that wants Y up.
+  UpAxis up_axis = UpAxis::z;
 };
 
 class MeshExtraction {
@@ -41,6 +57,7 @@ class MeshExtraction {
   void refresh_positions(const GMap& map);
 
   const SurfaceMesh& mesh() const { return mesh_; }
+  const MeshExportOptions& options() const { return options_; }
   /// Mesh face f -> the dart it came from: a dart of the exported side of the 2-cell, positive in
   /// the chosen orientation; the face's corners are the darts (alpha_1 alpha_0)^k of it.
   std::span<const Dart> face_darts() const { return face_darts_; }

@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "morphomap/geometry/material_library.hpp"
 #include "morphomap/geometry/mesh_export.hpp"
 
 namespace morphomap {
@@ -39,9 +40,13 @@ class ObjText {
     const std::vector<glm::vec3>* normals = nullptr;
   };
   CornerValues corner_values(const MeshExtraction& extraction, const GMap* map);
+  bool name_materials(const MeshExtraction& extraction, const GMap* map);
+  void name_colors(const MeshExtraction& extraction);
 
-  std::vector<std::string> chunks_;  // per chunk of vertices or faces, reused
-  std::vector<std::uint32_t> material_of_face_;
+  std::vector<std::string> chunks_;              // per chunk of vertices or faces, reused
+  std::vector<std::uint32_t> material_of_face_;  // per face: an index into labels_
+  std::vector<std::string> labels_;              // the usemtl names
+  MaterialLibrary library_;
   std::vector<Dart> corner_darts_;  // per face corner, its dart (for the per-corner values)
   std::string text_, mtl_;
 };

@@ -1,5 +1,6 @@
 #pragma once
-// VTK XML files for ParaView: a polygon surface as one UnstructuredGrid piece (.vtu, ASCII) and a
+// VTK XML files for ParaView: a polygon surface as one UnstructuredGrid piece (.vtu, ASCII or
+// zlib-compressed binary) and a
 // time series as a collection (.pvd). Written through pugixml (names and file names escaped by
 // it) and write_atomically, so a run stopped part way leaves a series that loads.
 
@@ -29,10 +30,16 @@ struct VtkSurface {
   std::vector<VtkDataArray> cell_data;
 };
 
+/// How a .vtu holds its arrays: ASCII text in each element, or binary blocks appended after the
+/// XML and compressed with zlib (VTK's vtkZLibDataCompressor, UInt64 headers), which ParaView
+/// reads several times faster and which is a fraction of the size.
+enum class VtkEncoding : std::uint8_t { ascii, zlib };
+
 /// The .vtu text of the surface (triangles as VTK type 5, quads 9, other polygons 7). Throws
 /// std::invalid_argument when an array's size does not match the points or faces it belongs to.
-std::string vtu_text(const VtkSurface& surface);
-void write_vtu(const std::filesystem::path& file, const VtkSurface& surface);
+std::string vtu_text(const VtkSurface& surface, VtkEncoding encoding = VtkEncoding::ascii);
+void write_vtu(const std::filesystem::path& file, const VtkSurface& surface,
+               VtkEncoding encoding = VtkEncoding::ascii);
 
 struct VtkSeriesEntry {
   double time = 0.0;

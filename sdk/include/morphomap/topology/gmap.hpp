@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -135,6 +136,10 @@ struct TopologyEvents {
   std::uint64_t unsews = 0;
   std::uint64_t removed_darts = 0;
 };
+
+/// The dart attribute (std::uint32_t) naming the material of the dart's face: see
+/// GMap::material_names().
+inline const std::string kMaterialAttribute = "material";
 
 class GMap {
  public:
@@ -259,6 +264,18 @@ class GMap {
   /// Every column on `dim`, for exporters and serialisers.
   std::vector<const AttributeColumnBase*> columns(unsigned dim) const;
 
+  // --- materials (docs/meshes.md) ------------------------------------------------------------
+  // A face's material is a name, as in a mesh file's `usemtl`: the dart attribute "material"
+  // (std::uint32_t, so an unsew copies it to both lips and no split loses it) holds 0 for none
+  // or m for material_names()[m - 1]. The names live here, with the map, so that copies,
+  // checkpoints and appended maps keep them.
+  std::span<const std::string> material_names() const { return material_names_; }
+  /// The "material" value that names `name`; a new name is appended to material_names().
+  std::uint32_t material_value(std::string_view name);
+  /// The material library the names come from (an OBJ's mtllib, as an absolute path), or "".
+  const std::string& material_library() const { return material_library_; }
+  void set_material_library(std::string path) { material_library_ = std::move(path); }
+
   // --- maintenance -----------------------------------------------------------------
   /// Checks every rule of a G-map and of the embeddings; reports the first broken one.
   Validity validate() const;
@@ -328,6 +345,8 @@ class GMap {
   std::uint64_t epoch_ = 0;
   std::vector<LinkChange> journal_;
   std::size_t journal_base_ = 0;  // the position of journal_[0]
+  std::vector<std::string> material_names_;
+  std::string material_library_;
   // unsew's scratch (not part of the map's value: copies start without it)
   std::vector<Dart> scratch_orbit_;
   std::vector<std::pair<Dart, Dart>> scratch_link_pairs_;

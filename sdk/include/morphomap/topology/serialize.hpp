@@ -1,7 +1,7 @@
 #pragma once
 // Save and load a G-map with its cell ids and attribute columns in a versioned binary form.
 //
-// Format version 1, little-endian, no padding (u8/u32/u64 = unsigned integers of 1/4/8 bytes,
+// Format version 2 (version 1 files, which end after the levels, load too), little-endian, no padding (u8/u32/u64 = unsigned integers of 1/4/8 bytes,
 // str = u32 length + bytes):
 //
 //   magic "MORPHOGM" (8 bytes) | u32 format version | u32 dimension n
@@ -13,6 +13,7 @@
 //                               free id count x u32 free ids
 //     u32 column count; per column: str name | str type | u8 merge policy | u32 value size |
 //                                   u64 value count | value count x value size bytes
+//   version 2: u32 material name count | that many str names | str material library
 //
 // Column types the loader knows: float, double, int32, uint32, int64, uint8, vec2, vec3, vec4,
 // dvec3 (attribute_type_name). A column of another type is refused on save, naming it, so a
@@ -50,7 +51,8 @@ class SerializationError : public std::runtime_error {
 class GMapSerializer {
  public:
   static constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'G', 'M'};
-  static constexpr std::uint32_t kFormatVersion = 1;
+  static constexpr std::uint32_t kFormatVersion = 2;
+  static constexpr std::uint32_t kOldestFormatVersion = 1;
 
   /// Writes the map. Throws std::invalid_argument (before writing anything) when a column cannot
   /// be saved, naming the attribute, its level and its type; std::runtime_error when the stream
