@@ -2,6 +2,7 @@
 
 #include "morphomap/geometry/mesh_import.hpp"
 #include "morphomap/geometry/soup_voxelizer.hpp"
+#include "morphomap/geometry/surface_fit.hpp"
 #include "morphomap/geometry/voxelizer.hpp"
 
 namespace morphomap_pack_core {
@@ -27,10 +28,12 @@ void VoxelizedMesh::execute(const Params& param, const Inlets& /*in*/, Outlets& 
   SurfaceBuildOptions build;
   build.weld_equal_positions = param.weld_equal_positions;
   try {
-    if (param.method == Method::soup)
-      context().set_gmap(voxelize_soup_file(file->second, options));
-    else
-      context().set_gmap(voxelize_mesh_file(file->second, options, build));
+    PolygonSoup soup = read_polygon_soup(file->second);
+    soup.source = file->second.string();
+    GMap solid = param.method == Method::soup ? voxelize_soup(soup, options)
+                                              : voxelize_mesh_file(file->second, options, build);
+    if (param.fit_surface) fit_to_surface(solid, TriangleLocator(soup));
+    context().set_gmap(std::move(solid));
   } catch (const VoxelizeError& e) {
     throw ComponentError(e.what());
   } catch (const MeshImportError& e) {

@@ -6,13 +6,19 @@ morphomap_add_test(topology_tests
 morphomap_add_test(geometry_tests
   SOURCES mesh_io_test.cpp primitives_test.cpp serialize_test.cpp soup_voxelizer_test.cpp
   write_atomically_test.cpp json_depth_test.cpp obj_text_test.cpp obj_reader_test.cpp
-  off_ply_reader_test.cpp
+  off_ply_reader_test.cpp closest_point_test.cpp
   LINK TBB::tbb LABELS sanitized)
 
 # CGAL's Generalized_map as an independent oracle (tests and benchmarks only).
 find_package(CGAL QUIET)
 if(CGAL_FOUND)
   morphomap_add_test(cgal_oracle_tests SOURCES cgal_oracle_test.cpp LINK CGAL::CGAL LABELS oracle)
+  # Voxel solids on their source surface and without leaks (issue 26), measured with CGAL's AABB
+  # tree; the dragon cases skip themselves when examples/dragon_rifts/fetch_dragon.sh has not run.
+  morphomap_add_test(solid_surface_tests SOURCES solid_surface_test.cpp soup_leak_test.cpp
+    LINK CGAL::CGAL TBB::tbb LABELS oracle)
+  target_compile_definitions(solid_surface_tests PRIVATE
+    MORPHOMAP_TEST_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mesh_data")
 else()
   message(WARNING "CGAL not found: the G-map oracle tests are not built (cmake/setup-debian.sh installs libcgal-dev)")
 endif()

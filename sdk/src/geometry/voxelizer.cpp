@@ -187,6 +187,57 @@ void fill_by_winding_number(const std::vector<Triangle>& triangles, VoxelGrid& g
   });
 }
 
+// A ray through a hole of the soup, or along a crack between two of its triangles, sees one
+// crossing too few and fills its row from there to the grid's end: a rod of voxels outside the
+// solid. Rays along the three axes rarely all meet such a flaw at one voxel: each voxel takes the
+// parity along x, y and z (a cyclic permutation of the coordinates turns y and z into x), and
+// the generalized winding number where they disagree.
+void fill_by_majority_of_axes(const std::vector<Triangle>& triangles, VoxelGrid& grid) {
+  const std::size_t W = grid.width, H = grid.height, D = grid.depth;
+  std::vector<std::uint8_t> votes(grid.occupied.size(), 0);
+  std::vector<Triangle> turned(triangles.size());
+  for (int shift = 0; shift < 3; ++shift) {
+    auto turn = [shift](const glm::dvec3& p) {
+      return glm::dvec3(p[shift], p[(shift + 1) % 3], p[(shift + 2) % 3]);
+    };
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      for (std::size_t i = 0; i < 3; ++i) turned[t][i] = turn(triangles[t][i]);
+    const std::size_t n[3] = {W, H, D};
+    VoxelGrid axis;
+    axis.width = static_cast<unsigned>(n[shift]);
+    axis.height = static_cast<unsigned>(n[(shift + 1) % 3]);
+    axis.depth = static_cast<unsigned>(n[(shift + 2) % 3]);
+    axis.origin = glm::vec3(turn(glm::dvec3(grid.origin)));
+    axis.voxel_size = grid.voxel_size;
+    axis.occupied.assign(grid.occupied.size(), 0);
+    fill_by_ray_parity(turned, axis);
+    // voxel (i, j, k) of the turned grid is voxel c with c[shift] = i, c[shift + 1] = j, ...
+    for (std::size_t k = 0; k < axis.depth; ++k)
+      for (std::size_t j = 0; j < axis.height; ++j)
+        for (std::size_t i = 0; i < axis.width; ++i) {
+          std::size_t c[3];
+          c[shift] = i, c[(shift + 1) % 3] = j, c[(shift + 2) % 3] = k;
+          votes[(c[2] * H + c[1]) * W + c[0]] +=
+              axis.occupied[(k * axis.height + j) * axis.width + i];
+        }
+  }
+  // all three agree (the parity of one point does not depend on the ray's direction), or some ray
+  // met a flaw: the winding number decides those few
+  std::vector<std::size_t> split;
+  for (std::size_t v = 0; v < votes.size(); ++v) {
+    grid.occupied[v] = votes[v] >= 2 ? 1 : 0;
+    if (votes[v] == 1 || votes[v] == 2) split.push_back(v);
+  }
+  const glm::dvec3 o(grid.origin);
+  tbb::parallel_for(std::size_t{0}, split.size(), [&](std::size_t k) {
+    const std::size_t v = split[k];
+    const glm::dvec3 p =
+        o + (glm::dvec3(double(v % W), double(v / W % H), double(v / (W * H))) + 0.5) *
+                static_cast<double>(grid.voxel_size);
+    grid.occupied[v] = std::abs(winding_number(triangles, p)) > 0.5 ? 1 : 0;
+  });
+}
+
 }  // namespace
 
 std::size_t VoxelGrid::count() const {
@@ -233,7 +284,7 @@ VoxelGrid geometry_detail::voxelize_triangles(const std::vector<Triangle>& trian
   grid.origin = glm::vec3(lo - (span - extent) * 0.5);  // the grid is centred on the box
   grid.occupied.assign(std::size_t{n[0]} * n[1] * n[2], 0);
   if (options.test == InsideTest::ray_parity) {
-    fill_by_ray_parity(triangles, grid);
+    fill_by_majority_of_axes(triangles, grid);
   } else {
     fill_by_winding_number(triangles, grid);
   }

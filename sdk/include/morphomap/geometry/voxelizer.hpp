@@ -16,9 +16,11 @@
 namespace morphomap {
 
 enum class InsideTest : std::uint8_t {
-  /// Parity of the crossings of a ray along +x, rows of voxel centres at a time (fast). Rays that
-  /// meet an edge or a vertex exactly are resolved by a top-left rule, so a point is never counted
-  /// twice on a shared edge.
+  /// Parity of the crossings of rays along +x, +y and +z, rows of voxel centres at a time (fast);
+  /// where the three disagree (a ray met a flaw of the surface: a hole, a crack between two
+  /// triangles) the winding number below decides, so a flawed ray does not fill its row with a
+  /// rod outside. Rays that meet an edge or a vertex exactly are
+  /// resolved by a top-left rule, so a point is never counted twice on a shared edge.
   ray_parity,
   /// Generalized winding number (sum of solid angles / 4 pi) per voxel centre, > 1/2 is inside:
   /// slower (every triangle for every voxel), a cross-check for the ray test.
