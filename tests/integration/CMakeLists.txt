@@ -88,6 +88,19 @@ target_compile_definitions(fracture_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_TEST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
+# The exported surface of a voxel solid lies on its source at frame 0 (issue 26), measured with
+# CGAL's AABB tree (a test dependency, as for the G-map oracle).
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  morphomap_add_test(solid_export_tests SOURCES solid_export_test.cpp
+    LINK morphomap_engine CGAL::CGAL LABELS oracle)
+  add_dependencies(solid_export_tests morphomap_pack_core morphomap_pack_physics)
+  target_compile_definitions(solid_export_tests PRIVATE
+    MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+    MORPHOMAP_TEST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    MORPHOMAP_TEST_MESH_DIR="${PROJECT_SOURCE_DIR}/tests/unit/mesh_data")
+endif()
+
 # The model file's JSON Schema as the loader uses it; every example model validates (issue 5).
 morphomap_add_test(model_schema_tests SOURCES model_schema_test.cpp LINK morphomap_engine nlohmann_json::nlohmann_json)
 add_dependencies(model_schema_tests morphomap_pack_core)
