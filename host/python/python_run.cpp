@@ -45,10 +45,9 @@ const host::PackRegistry& registry_for(const std::vector<fs::path>& plugins) {
   std::vector<fs::path> seen;
   for (const auto& dir : dirs) {
     const fs::path d = dir.lexically_normal();
-    if (std::find(seen.begin(), seen.end(), d) != seen.end() || !fs::is_directory(d)) continue;
-    seen.push_back(d);
-    slot->add_directory(d);
+    if (std::find(seen.begin(), seen.end(), d) == seen.end()) seen.push_back(d);
   }
+  slot->add_search_path(seen);
   return *slot;
 }
 

@@ -9,8 +9,7 @@ namespace morphomap::host {
 
 PackRegistry load_packs(const std::vector<std::filesystem::path>& plugin_dirs, bool quiet) {
   PackRegistry registry;
-  for (const auto& dir : PackRegistry::search_path(plugin_dirs))
-    if (std::filesystem::is_directory(dir)) registry.add_directory(dir);
+  registry.add_search_path(PackRegistry::search_path(plugin_dirs));
   if (!quiet)
     for (const auto& d : registry.diagnostics()) std::cerr << "morphomap: " << d << "\n";
   return registry;

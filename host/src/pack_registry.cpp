@@ -91,8 +91,25 @@ bool PackRegistry::refuse(const std::string& pack, const std::string& why) {
   return false;
 }
 
+void PackRegistry::add_search_path(const std::vector<fs::path>& path) {
+  search_path_ = path;
+  std::error_code ec;
+  for (const auto& dir : path)
+    if (fs::is_directory(dir, ec)) add_directory(dir);
+}
+
+const PackBody* PackRegistry::body_of(const LoadedPack& pack) const {
+  if (!pack.library.has(kPackBodyForPathAlias)) return pack.header->body();
+  std::vector<std::string> dirs;
+  for (const auto& dir : search_path_) dirs.push_back(dir.string());
+  std::vector<const char*> c_dirs;
+  for (const auto& dir : dirs) c_dirs.push_back(dir.c_str());
+  auto* body_for = pack.library.get_alias<PackBodyForPath>(kPackBodyForPathAlias);
+  return body_for(c_dirs.data(), c_dirs.size());
+}
+
 std::shared_ptr<LoadedPack> PackRegistry::open_pack(const fs::path& file, const fs::path& load_from,
-                                                    std::string& name, std::string& why) {
+                                                    std::string& name, std::string& why) const {
   auto pack = std::make_shared<LoadedPack>();
   pack->file = file;
   name = pack_named_by(file);
@@ -120,7 +137,7 @@ std::shared_ptr<LoadedPack> PackRegistry::open_pack(const fs::path& file, const 
     return nullptr;
   }
   pack->header = header;
-  pack->body = header->body();
+  pack->body = body_of(*pack);
   return pack;
 }
 

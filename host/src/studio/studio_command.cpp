@@ -76,8 +76,7 @@ void open_browser(const std::string& url) {
 
 PackRegistry load_packs(const std::vector<fs::path>& plugin_dirs) {
   PackRegistry registry;
-  for (const auto& dir : PackRegistry::search_path(plugin_dirs))
-    if (fs::is_directory(dir)) registry.add_directory(dir);
+  registry.add_search_path(PackRegistry::search_path(plugin_dirs));
   for (const auto& d : registry.diagnostics()) std::cerr << "morphomap: " << d << "\n";
   return registry;
 }

@@ -60,6 +60,9 @@ class PackRegistry {
 
   static std::vector<std::filesystem::path> search_path(
       const std::vector<std::filesystem::path>& plugin_dirs);
+  /// Loads every pack of each existing directory of `path`, in order, after remembering the whole
+  /// path: a pack whose components are files on it (kPackBodyForPathAlias, pack.hpp) is given it.
+  void add_search_path(const std::vector<std::filesystem::path>& path);
 
   const LoadedPack* find_pack(const std::string& name) const;
   /// Why no pack `name` is loaded: the refusal of the file that has it (its ABI, its compiler, a
@@ -74,9 +77,11 @@ class PackRegistry {
  private:
   /// The pack in `file`, loaded and checked against this host, or nullptr with `why` filled in
   /// (and `name` when the header could be read).
-  static std::shared_ptr<LoadedPack> open_pack(const std::filesystem::path& file,
-                                               const std::filesystem::path& load_from,
-                                               std::string& name, std::string& why);
+  std::shared_ptr<LoadedPack> open_pack(const std::filesystem::path& file,
+                                        const std::filesystem::path& load_from, std::string& name,
+                                        std::string& why) const;
+  /// The pack's body: from its path-aware entry point when it has one, else header->body().
+  const PackBody* body_of(const LoadedPack& pack) const;
   /// Records why `file` was skipped (in diagnostics, and by pack name when it is known); false.
   bool refuse(const std::string& pack, const std::string& why);
   /// Why a pack with this header cannot work in this host (ABI, compiler), or empty.
@@ -85,6 +90,7 @@ class PackRegistry {
   std::map<std::string, std::shared_ptr<LoadedPack>> packs_;
   std::map<std::string, std::string> refused_;  // pack name -> why its file was skipped
   std::vector<std::string> diagnostics_;
+  std::vector<std::filesystem::path> search_path_;  // what add_search_path() was given
   unsigned loaded_copies_ = 0;  // load_new_version's private copies, for unique names
 };
 

@@ -4,6 +4,7 @@
 // read the ABI version of any pack, even one built against another SDK, before it touches the
 // C++ part (PackBody), whose layout belongs to one ABI version.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -41,6 +42,14 @@ struct PackHeader {
   const char* pack_version;
   const PackBody* (*body)();
 };
+
+/// An optional second entry point, for a pack whose components are files found on the plugin
+/// path (the python pack: a spec beside a .py file). A host that finds the Boost.DLL alias
+/// kPackBodyForPathAlias calls it, instead of header.body(), with the directories it searches
+/// (in order); the body returned lives as long as the library. Neither PackHeader nor PackBody
+/// changes, so a pack without it, or a host that ignores it, works as before.
+using PackBodyForPath = const PackBody*(const char* const* dirs, std::size_t count);
+inline constexpr const char* kPackBodyForPathAlias = "morphomap_pack_body_for_path";
 
 /// The tag a pack and the host must share: C++ types cross the boundary. Three parts, '/' between
 /// them: the compiler ("gcc-12", "clang-16"; clang also defines __GNUC__, as 4, so it is tested
