@@ -18,6 +18,9 @@ endforeach()
 # More models beside an example's model.json: <example>/<name>.model.json, run the same way.
 file(GLOB extra_models RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/*.model.json")
 foreach(model IN LISTS extra_models)
+  if(model MATCHES "python" AND NOT TARGET morphomap_pack_python)
+    continue()  # a model of Python components, where the python pack is not built
+  endif()
   get_filename_component(dir "${model}" DIRECTORY)
   get_filename_component(stem "${model}" NAME)
   string(REPLACE ".model.json" "" stem "${stem}")

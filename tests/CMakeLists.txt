@@ -41,11 +41,15 @@ if(DOXYGEN_FOUND)
   set_tests_properties(api_reference PROPERTIES LABELS "docs")
 endif()
 
-# The component reference (docs/components/reference.md) says what the shipped specs say.
-add_test(NAME component_reference
-  COMMAND ${CMAKE_COMMAND} -DMORPHOMAP=$<TARGET_FILE:morphomap>
-          -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/components/reference.md -DMODE=check
-          -P ${PROJECT_SOURCE_DIR}/cmake/component_reference.cmake)
+# The component reference (docs/components/reference.md) says what the shipped specs say. The
+# python pack's components are among them: a tree without that pack (the sanitized one) cannot
+# check it.
+if(TARGET morphomap_pack_python)
+  add_test(NAME component_reference
+    COMMAND ${CMAKE_COMMAND} -DMORPHOMAP=$<TARGET_FILE:morphomap>
+            -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/components/reference.md -DMODE=check
+            -P ${PROJECT_SOURCE_DIR}/cmake/component_reference.cmake)
+endif()
 
 # A pack built out of tree against the installed SDK, loaded beside the built-in packs. Both install
 # tests build with the system's g++ and (pack_config_check) clang, against the install of this tree:

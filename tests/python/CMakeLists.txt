@@ -16,3 +16,12 @@ add_test(NAME python_in_blender
 set_tests_properties(python_in_blender PROPERTIES
   ENVIRONMENT "${morphomap_python_env};MORPHOMAP_PYTHON_DIR=${MORPHOMAP_PYTHON_OUTPUT_DIR};MORPHOMAP_BLENDER_ADDON=${PROJECT_SOURCE_DIR}/host/python/blender/morphomap_tear.py"
   LABELS python SKIP_RETURN_CODE 77)
+
+# Components written in Python (the python pack): the twin of core.PairDistance gives the fabric
+# example's bytes; broken components fail with located messages.
+if(TARGET morphomap_pack_python)
+  add_test(NAME python_components
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_components.py)
+  set_tests_properties(python_components PROPERTIES ENVIRONMENT "${morphomap_python_env}"
+    LABELS python TIMEOUT 300)
+endif()
