@@ -65,6 +65,29 @@ class Twin(unittest.TestCase):
         self.assertNotEqual(cpp[0], cpp[-1])
 
 
+class NeighbourPairs(unittest.TestCase):
+    """The twin's candidate pairs, on clusters of several points (the fabric's have one each)."""
+
+    def test_the_order_of_core(self):
+        import importlib.util
+        import types
+        import numpy as np
+        spec = importlib.util.spec_from_file_location("PairDistance", os.path.join(
+            os.path.dirname(__file__), "..", "..", "plugins", "python", "components",
+            "PairDistance.py"))
+        twin = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(twin)
+        members = [[0, 1], [2], [], [1, 3, 4], [5]]
+        clusters = types.SimpleNamespace(
+            point_offsets=np.cumsum([0] + [len(m) for m in members]).astype(np.uint32),
+            points=np.array(sum(members, []), np.uint32),
+            neighbours=np.array([[0, 1], [0, 3], [1, 2], [3, 4]], np.uint32))
+        expected = [(p, q) for a, b in clusters.neighbours for p in members[a] for q in members[b]
+                    if p != q]
+        self.assertEqual([tuple(p) for p in twin.neighbour_point_pairs(clusters)], expected)
+        self.assertEqual(len(expected), 2 + 5 + 3)
+
+
 class InTheModule(unittest.TestCase):
     """import morphomap runs the Python sensor in its own interpreter: the same frames as core's."""
 

@@ -15,17 +15,20 @@ _candidates = {"revision": None, "pairs": np.empty((0, 2), np.uint32)}
 def neighbour_point_pairs(clusters):
     """Every pair of distinct points of two neighbouring clusters, in core's order: neighbour
     pair by neighbour pair, then the points of the first cluster, then those of the second."""
-    offsets = clusters.point_offsets.astype(np.int64)
-    points, neighbours = clusters.points, clusters.neighbours
+    offsets, points, neighbours = clusters.point_offsets, clusters.points, clusters.neighbours
     if len(neighbours) == 0:
         return np.empty((0, 2), np.uint32)
-    a, b = neighbours[:, 0].astype(np.int64), neighbours[:, 1].astype(np.int64)
-    count_a, count_b = offsets[a + 1] - offsets[a], offsets[b + 1] - offsets[b]
-    per_pair = count_a * count_b
-    owner = np.repeat(np.arange(len(neighbours)), per_pair)
-    k = np.arange(per_pair.sum()) - np.repeat(np.cumsum(per_pair) - per_pair, per_pair)
-    point_a = points[offsets[a[owner]] + k // count_b[owner]]
-    point_b = points[offsets[b[owner]] + k % count_b[owner]]
+    counts = np.diff(offsets)
+    if (counts == 1).all():  # one point a cluster: one pair a neighbour pair
+        point_a, point_b = points[neighbours[:, 0]], points[neighbours[:, 1]]
+    else:
+        a, b = neighbours[:, 0], neighbours[:, 1]
+        count_b = counts[b].astype(np.int64)
+        per_pair = counts[a].astype(np.int64) * count_b
+        owner = np.repeat(np.arange(len(neighbours)), per_pair)
+        k = np.arange(per_pair.sum()) - np.repeat(np.cumsum(per_pair) - per_pair, per_pair)
+        point_a = points[offsets[a[owner]] + k // count_b[owner]]
+        point_b = points[offsets[b[owner]] + k % count_b[owner]]
     keep = point_a != point_b
     return np.stack([point_a[keep], point_b[keep]], axis=1)
 
