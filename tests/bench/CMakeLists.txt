@@ -25,9 +25,14 @@ morphomap_add_component_pack(bench VERSION 1.0.0 SPECS "${CMAKE_CURRENT_SOURCE_D
 set(MORPHOMAP_PACK_INSTALL_DIR "${MORPHOMAP_PACK_INSTALL_DIR_SAVED}")
 set(MORPHOMAP_PACK_OUTPUT_DIR "${core_pack_dir}")
 add_executable(fabric_frame_bench fabric_frame_bench.cpp fabric_frame_plain.cpp)
-target_link_libraries(fabric_frame_bench PRIVATE morphomap_engine morphomap_sdk benchmark::benchmark)
+target_link_libraries(fabric_frame_bench PRIVATE morphomap_engine morphomap_sdk benchmark::benchmark
+                      nlohmann_json::nlohmann_json)
 morphomap_target_warnings(fabric_frame_bench)
 add_dependencies(fabric_frame_bench morphomap_pack_core morphomap_pack_bench)
+if(TARGET morphomap_pack_python)  # FabricFrame_PythonSensor: the sensor written in Python
+  add_dependencies(fabric_frame_bench morphomap_pack_python)
+  target_compile_definitions(fabric_frame_bench PRIVATE MORPHOMAP_BENCH_PYTHON=1)
+endif()
 target_compile_definitions(fabric_frame_bench PRIVATE
   MORPHOMAP_BENCH_CORE_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_BENCH_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_packs"

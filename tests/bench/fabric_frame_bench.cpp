@@ -3,19 +3,22 @@
 // beside the same frame written as one plain function (FabricFrame_Plain, fabric_frame_plain.hpp).
 // One benchmark iteration is one frame; every frame tears about 1 % of the cloth's links
 // (pull_motion.hpp). Counters give each line's milliseconds per frame, the frame's memory-traffic
-// bound and the peak RSS. See README.md here.
+// bound and the peak RSS. FabricFrame_PythonSensor: the model with its sensor written in Python
+// (where the python pack is built). See README.md here.
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <any>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <numeric>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 #include "fabric_frame_plain.hpp"
 #include "morphomap/geometry/flat_mesh.hpp"
@@ -132,13 +135,13 @@ double outlet_seconds(const host::Engine& engine, const char* mark) {
   return std::any_cast<double>(engine.outlet(mark, "seconds").value);
 }
 
-void FabricFrame_Model(benchmark::State& state) {
+void run_model(benchmark::State& state, const fs::path& model_file) {
   const auto side = static_cast<unsigned>(state.range(0));
   const PullPlan plan = PullPlan::for_side(side, kFrames + kWarmupFrames - 1);
   const auto motion = make_pull_motion(plan);
   const std::string size = std::to_string(side);
-  host::Model model = host::load_model(fs::path(MORPHOMAP_BENCH_MODEL), packs(),
-                                       {{"grid.width", size}, {"grid.height", size}});
+  host::Model model =
+      host::load_model(model_file, packs(), {{"grid.width", size}, {"grid.height", size}});
   model.motion = motion;
   model.first_frame = 0;
   model.last_frame = kFrames + kWarmupFrames - 1;
@@ -194,6 +197,26 @@ void FabricFrame_Model(benchmark::State& state) {
   fs::remove_all(out);
 }
 
+void FabricFrame_Model(benchmark::State& state) {
+  run_model(state, MORPHOMAP_BENCH_MODEL);
+}
+
+#ifdef MORPHOMAP_BENCH_PYTHON
+/// The benchmark's model with its sensor written in Python (python.PairDistance, the python
+/// pack's twin of core.PairDistance): sensing_ms against FabricFrame_Model's is what one Python
+/// call a frame, with NumPy doing the per-pair work, costs.
+void FabricFrame_PythonSensor(benchmark::State& state) {
+  nlohmann::json model = nlohmann::json::parse(std::ifstream(MORPHOMAP_BENCH_MODEL));
+  model["packs"].push_back("python");
+  model["components"]["sense"]["type"] = "python.PairDistance";
+  const fs::path file = fs::temp_directory_path() /
+                        ("morphomap_fabric_frame_python_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(file) << model.dump(2);
+  run_model(state, file);
+  fs::remove(file);
+}
+#endif
+
 void FabricFrame_Plain(benchmark::State& state) {
   const auto side = static_cast<unsigned>(state.range(0));
   const PullPlan plan = PullPlan::for_side(side, kFrames + kWarmupFrames - 1);
@@ -228,6 +251,14 @@ void fabric_rows(benchmark::internal::Benchmark* rows) {
 }
 BENCHMARK(FabricFrame_Model)->Apply(fabric_rows);
 BENCHMARK(FabricFrame_Plain)->Apply(fabric_rows);
+#ifdef MORPHOMAP_BENCH_PYTHON
+BENCHMARK(FabricFrame_PythonSensor)
+    ->Arg(100)
+    ->Arg(316)
+    ->Iterations(kFrames)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+#endif
 
 }  // namespace
 }  // namespace morphomap::bench

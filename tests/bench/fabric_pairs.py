@@ -15,6 +15,9 @@ lines unchanged), whichever row it was: the pages a process gets, not the code, 
 
   python3 tests/bench/fabric_pairs.py build/bin/fabric_frame_bench --sizes 100 316 --pairs 9
   python3 tests/bench/fabric_pairs.py --summarize fabric_pairs   # the table again, from the files
+
+--rows A B and --counter C pair other rows on another counter: --rows Model PythonSensor --counter
+sensing_ms is how much slower the sensor written in Python senses than core's.
 """
 import argparse
 import json
@@ -53,30 +56,32 @@ def run_row(binary, row, side, repetitions, out, compact):
     repetitions_of(out)
 
 
-def summarize(out):
-    """Pairs from the files <Row>_<side>_<pair>.json in `out`: the table, pairs.json and
-    all_rows.json."""
+def summarize(out, rows=ROWS, counter="ms_per_frame"):
+    """Pairs from the files <Row>_<side>_<pair>.json in `out`: the table of `counter`, pairs.json
+    and all_rows.json."""
     pairs, merged, context = {}, [], None
     for path in sorted(out.glob("*_*_*.json")):
         parts = path.stem.split("_")
-        if len(parts) != 3 or parts[0] not in ROWS:
+        if len(parts) != 3 or parts[0] not in rows:
             continue
         row, side, pair = parts[0], int(parts[1]), int(parts[2])
         runs = repetitions_of(path)
         context = context or json.loads(path.read_text())["context"]
         merged += runs
         pairs.setdefault(side, {}).setdefault(pair, {})[row] = statistics.median(
-            b["ms_per_frame"] for b in runs)
+            b[counter] for b in runs)
     summary = {}
-    print("| size | pairs | Model ms (median) | Plain ms (median) | Model/Plain median | range |")
+    first, second = rows
+    print(f"| size | pairs | {first} {counter} (median) | {second} {counter} (median) | "
+          f"{first}/{second} median | range |")
     print("|---|---|---|---|---|---|")
     for side in sorted(pairs):
-        done = [dict(pair=p, **ms, ratio=ms["Model"] / ms["Plain"])
+        done = [dict(pair=p, **ms, ratio=ms[first] / ms[second])
                 for p, ms in sorted(pairs[side].items()) if len(ms) == 2]
         summary[side] = done
         ratios = [d["ratio"] for d in done]
-        print(f"| {side} | {len(done)} | {statistics.median(d['Model'] for d in done):.3g} | "
-              f"{statistics.median(d['Plain'] for d in done):.3g} | "
+        print(f"| {side} | {len(done)} | {statistics.median(d[first] for d in done):.3g} | "
+              f"{statistics.median(d[second] for d in done):.3g} | "
               f"{statistics.median(ratios):.3f} | {min(ratios):.2f}-{max(ratios):.2f} |")
     (out / "pairs.json").write_text(json.dumps(summary, indent=1) + "\n")
     (out / "all_rows.json").write_text(
@@ -92,11 +97,14 @@ def main():
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("fabric_pairs"))
     parser.add_argument("--no-compact", action="store_true",
                         help="do not compact free memory before each process")
+    parser.add_argument("--rows", nargs=2, default=list(ROWS), metavar=("A", "B"),
+                        help="the two rows paired (FabricFrame_<row>), A/B reported")
+    parser.add_argument("--counter", default="ms_per_frame", help="the counter compared")
     parser.add_argument("--summarize", type=pathlib.Path, metavar="DIR",
                         help="run nothing: the table of the files already in DIR")
     args = parser.parse_args()
     if args.summarize:
-        summarize(args.summarize)
+        summarize(args.summarize, tuple(args.rows), args.counter)
         return
     if not args.binary:
         parser.error("the fabric_frame_bench binary is needed, unless --summarize is given")
@@ -107,11 +115,11 @@ def main():
     for side in args.sizes:
         for p in range(args.pairs):
             # alternate which row goes first, so neither always follows the other
-            order = ROWS if p % 2 == 0 else tuple(reversed(ROWS))
+            order = tuple(args.rows) if p % 2 == 0 else tuple(reversed(args.rows))
             for row in order:
                 run_row(args.binary, row, side, args.repetitions,
                         args.out / f"{row}_{side}_{p}.json", compact)
-    summarize(args.out)
+    summarize(args.out, tuple(args.rows), args.counter)
 
 
 if __name__ == "__main__":
