@@ -109,6 +109,22 @@ class InTheModule(unittest.TestCase):
         self.assertEqual(frames, 48)
 
 
+class OutsideTheCall(unittest.TestCase):
+    """A ctx kept past its call refuses, rather than show memory the engine has moved on from."""
+
+    def test_a_kept_ctx_refuses(self):
+        import builtins
+        import morphomap
+        source = "import builtins\n\ndef process(ctx):\n    builtins.kept_ctx = ctx\n"
+        with tempfile.TemporaryDirectory() as tmp:
+            run = morphomap.open(write_probe(tmp, source), plugins=[tmp],
+                                 out=os.path.join(tmp, "out"))
+            run.step()
+            with self.assertRaisesRegex(RuntimeError, "python.Probe: ctx is only valid during "
+                                                      "process()"):
+                builtins.kept_ctx.params.limit
+
+
 MODEL = {
     "morphomap": 1,
     "packs": ["core", "python"],
@@ -129,16 +145,22 @@ SPEC = """<component name="Probe" family="sensor">
 """
 
 
+def write_probe(tmp, source, model=None):
+    """Probe.xml (SPEC), Probe.py (`source`) and model.json (MODEL or `model`) in `tmp`; the
+    model's path."""
+    for name, text in ("Probe.xml", SPEC), ("Probe.py", textwrap.dedent(source)):
+        with open(os.path.join(tmp, name), "w") as f:
+            f.write(text)
+    model_file = os.path.join(tmp, "model.json")
+    with open(model_file, "w") as f:
+        json.dump(model or MODEL, f)
+    return model_file
+
+
 def run_probe(source, model=None):
-    """Runs MODEL (or `model`) with Probe.xml (SPEC) and Probe.py (`source`) on the plugin path."""
+    """Runs the probe's model with the probe on the plugin path."""
     with tempfile.TemporaryDirectory() as tmp:
-        for name, text in ("Probe.xml", SPEC), ("Probe.py", textwrap.dedent(source)):
-            with open(os.path.join(tmp, name), "w") as f:
-                f.write(text)
-        model_file = os.path.join(tmp, "model.json")
-        with open(model_file, "w") as f:
-            json.dump(model or MODEL, f)
-        return run(model_file, os.path.join(tmp, "out"), "--plugins", tmp)
+        return run(write_probe(tmp, source, model), os.path.join(tmp, "out"), "--plugins", tmp)
 
 
 class Broken(unittest.TestCase):
