@@ -145,10 +145,10 @@ SPEC = """<component name="Probe" family="sensor">
 """
 
 
-def write_probe(tmp, source, model=None):
-    """Probe.xml (SPEC), Probe.py (`source`) and model.json (MODEL or `model`) in `tmp`; the
+def write_probe(tmp, source, model=None, spec=SPEC):
+    """Probe.xml (`spec`), Probe.py (`source`) and model.json (MODEL or `model`) in `tmp`; the
     model's path."""
-    for name, text in ("Probe.xml", SPEC), ("Probe.py", textwrap.dedent(source)):
+    for name, text in ("Probe.xml", spec), ("Probe.py", textwrap.dedent(source)):
         with open(os.path.join(tmp, name), "w") as f:
             f.write(text)
     model_file = os.path.join(tmp, "model.json")
@@ -157,10 +157,38 @@ def write_probe(tmp, source, model=None):
     return model_file
 
 
-def run_probe(source, model=None):
+def run_probe(source, model=None, spec=SPEC):
     """Runs the probe's model with the probe on the plugin path."""
     with tempfile.TemporaryDirectory() as tmp:
-        return run(write_probe(tmp, source, model), os.path.join(tmp, "out"), "--plugins", tmp)
+        return run(write_probe(tmp, source, model, spec), os.path.join(tmp, "out"), "--plugins",
+                   tmp)
+
+
+class Views(unittest.TestCase):
+    """ctx's arrays are the engine's memory: the map's involutions and positions, read in place."""
+
+    def test_the_maps_arrays(self):
+        spec = SPEC.replace('<state reads="frame"/>', '<state reads="gmap frame"/>')
+        r = run_probe("""
+            import numpy as np
+
+            def process(ctx):
+                gmap = ctx.gmap
+                assert gmap.dimension == 2 and gmap.capacity == 8 * 16, gmap.capacity
+                for i in range(3):
+                    alpha = gmap.alpha(i)
+                    assert alpha.dtype == np.uint32 and not alpha.flags.owndata
+                    assert not alpha.flags.writeable
+                    assert (alpha[alpha] == np.arange(len(alpha))).all(), i  # an involution
+                    assert np.shares_memory(alpha, gmap.alpha(i))  # the same memory, not a copy
+                # 24 inner edges of the 4 x 4 grid, 4 darts each sewn along alpha_2
+                assert (gmap.alpha(2) != np.arange(gmap.capacity)).sum() == 24 * 4
+                positions = gmap.positions
+                assert positions.shape == (25, 3) and not positions.flags.writeable
+                assert positions[:, 0].max() > 0
+                ctx.outlets.pairs = []
+            """, spec=spec)
+        self.assertEqual(r.returncode, 0, r.stderr)
 
 
 class Broken(unittest.TestCase):
