@@ -2,6 +2,7 @@
 // the spec + .py pairs on the plugin path, so its body is made per path, on demand, and kept for
 // the library's lifetime.
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <map>
