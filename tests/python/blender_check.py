@@ -1,5 +1,5 @@
 """Inside Debian's Blender (blender -b): `import morphomap`, run the fabric example, make the
-last frame a Blender mesh, then the add-on's "Tear with MorphoMap" on the same model. Blender ignores PYTHONPATH (unless --python-use-system-env), so the
+last frame a Blender mesh, run it again with its sensor written in Python, then the add-on's "Tear with MorphoMap" on the same model. Blender ignores PYTHONPATH (unless --python-use-system-env), so the
 module's folder comes in MORPHOMAP_PYTHON_DIR. Any exception fails the test through
 --python-exit-code."""
 import importlib.util
@@ -32,6 +32,18 @@ with tempfile.TemporaryDirectory() as out:
     mesh.validate()
     assert len(mesh.polygons) == len(faces), (len(mesh.polygons), len(faces))
     assert len(mesh.vertices) == len(positions)
+
+# A component written in Python (the python pack, where it is built) in Blender's interpreter:
+# python.PairDistance in place of core's gives the same last frame.
+if any(c["name"] == "python.PairDistance" for c in morphomap.components()):
+    twin = os.path.join(os.path.dirname(os.environ["MORPHOMAP_TEST_FABRIC"]),
+                        "python_sensor.model.json")
+    with tempfile.TemporaryDirectory() as out:
+        run = morphomap.open(twin, out=out)
+        for frame in run.frames():
+            pass
+        assert run.current.cells == last.cells, (run.current.cells, last.cells)
+        assert np.array_equal(np.array(run.current.positions), positions)
 
 # The add-on (host/python/blender/morphomap_tear.py): one mesh per frame, swapped on frame change.
 spec = importlib.util.spec_from_file_location("morphomap_tear", os.environ["MORPHOMAP_BLENDER_ADDON"])
