@@ -139,6 +139,38 @@ TEST(MeshMaterials, ALibraryThatIsGoneStillGivesEveryNameAnEntry) {
   EXPECT_THAT(file_text(dir.file("frame.obj")), HasSubstr("mtllib frame.mtl\nv "));
 }
 
+// A map with face colours (clusters) and a crack material on some faces: the named faces say their
+// name, the others keep their colour's material.
+TEST(MeshMaterials, NamedFacesAndColouredFacesShareTheFile) {
+  TempDir dir;
+  GMap m = import_surface_mesh(dir.write("strip.obj", kRedBlueStrip));
+  auto color = m.add_attribute<glm::vec3>(kFace, kColorAttribute);
+  auto material = m.attribute<std::uint32_t>(kDartLevel, kMaterialAttribute);
+  auto pos = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
+  foreach_dart(m, [&](Dart d) { material[d] = 0; });  // forget the file's names
+  const std::uint32_t crack = m.material_value("crack");
+  foreach_cell(m, kFace, [&](Dart f) {
+    glm::vec3 centre(0.0f);
+    foreach_dart_of_cell(m, kFace, f, [&](Dart d) { centre += pos[d] / 8.0f; });
+    color[f] = centre.x < 1.0f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    if (centre.x > 2.0f) foreach_dart_of_cell(m, kFace, f, [&](Dart d) { material[d] = crack; });
+  });
+  MeshExtraction x;
+  x.rebuild(m);
+  ObjText text;
+  write_obj_file(x, &m, dir.file("mixed.obj"), text);
+  GMap back = import_surface_mesh(dir.file("mixed.obj"));
+  const auto names = materials_by_x(back);
+  ASSERT_EQ(names.size(), 3u);
+  EXPECT_EQ(names[2], "crack");
+  EXPECT_THAT(names[0], ::testing::StartsWith("color_"));
+  EXPECT_THAT(names[1], ::testing::StartsWith("color_"));
+  EXPECT_NE(names[0], names[1]) << "two colours, two materials";
+  const std::string mtl = file_text(dir.file("mixed.mtl"));
+  EXPECT_THAT(mtl, HasSubstr("newmtl " + names[0] + "\nKd 1 0 0\n"));
+  EXPECT_THAT(mtl, HasSubstr("newmtl crack\n"));
+}
+
 TEST(MeshMaterials, YUpTurnsPositionsAndNormalsAndKeepsTheFacesOrientation) {
   TempDir dir;
   GMap m = import_surface_mesh(dir.write("strip.obj", kRedBlueStrip));

@@ -393,6 +393,22 @@ TEST(Colors, FaceClusterAndComponent) {
   EXPECT_NE(note.find("no face colours"), std::string::npos);
 }
 
+TEST(Colors, CrackFacesHaveTheirOwnColourInEveryMode) {
+  PolygonSoup soup;
+  for (int i = 0; i < 4; ++i)
+    soup.add_vertex({static_cast<float>(i % 2), static_cast<float>(i / 2), 0.0f});
+  soup.add_face({0, 1, 3});
+  soup.add_face({0, 3, 2});
+  soup.material_names = {"plate", kCrackMaterial};
+  soup.face_materials = {0, 1};
+  const RenderMesh mesh = make_render_mesh(soup);
+  for (const ColorBy by : {ColorBy::component, ColorBy::face, ColorBy::cluster}) {
+    const auto colors = face_colors(mesh, by);
+    EXPECT_NE(colors[0], kCrackColor);
+    EXPECT_EQ(colors[1], kCrackColor);
+  }
+}
+
 TEST(FrameFiles, RangesAndOrder) {
   EXPECT_EQ(frame_number_in_name("out/frame_0012.obj"), 12);
   EXPECT_FALSE(frame_number_in_name("cloth.obj").has_value());

@@ -101,6 +101,22 @@ ColorBy parse_color_by(const std::string& text) {
   throw std::invalid_argument("--color-by " + text + ": expected cluster, component or face");
 }
 
+namespace {
+
+/// Faces of the material "crack" (core.Unsew's exposed_material in the 3D examples: the faces a
+/// crack opened) in one colour of their own, whatever the colouring, so the cracks read at once.
+void paint_cracks(const PolygonSoup& soup, std::vector<glm::vec3>& colors) {
+  if (soup.face_materials.size() != colors.size()) return;
+  const auto crack =
+      std::find(soup.material_names.begin(), soup.material_names.end(), kCrackMaterial);
+  if (crack == soup.material_names.end()) return;
+  const auto m = static_cast<std::uint32_t>(crack - soup.material_names.begin());
+  for (std::size_t f = 0; f < colors.size(); ++f)
+    if (soup.face_materials[f] == m) colors[f] = kCrackColor;
+}
+
+}  // namespace
+
 std::vector<glm::vec3> face_colors(const RenderMesh& mesh, ColorBy by, std::string* note) {
   const auto& soup = mesh.soup;
   std::vector<glm::vec3> out(soup.face_count());
@@ -132,6 +148,7 @@ std::vector<glm::vec3> face_colors(const RenderMesh& mesh, ColorBy by, std::stri
       break;
     }
   }
+  paint_cracks(soup, out);
   return out;
 }
 

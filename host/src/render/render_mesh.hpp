@@ -50,12 +50,17 @@ ColorBy parse_color_by(const std::string& text);  // throws std::invalid_argumen
 /// The palette shared with exporters (morphomap/geometry/palette.hpp).
 using morphomap::palette_color;
 
+/// The material name of the faces a crack opened, and the colour the renderer gives them.
+inline const std::string kCrackMaterial = "crack";
+inline constexpr glm::vec3 kCrackColor{1.0f, 0.95f, 0.75f};  // a pale cream: no palette hue
+
 /// One RGB colour per face:
 /// - component: the palette colour of the face's connected component;
 /// - face: the file's face colours (a neutral grey when it has none);
 /// - cluster: faces with the same file colour form a cluster (exporters colour faces by cluster),
 ///   each cluster gets a palette colour, so near-identical cluster colours still read apart.
 /// When the mesh has no face colours, face and cluster fall back to component and *note says so.
+/// Faces of the material kCrackMaterial take kCrackColor in every mode.
 std::vector<glm::vec3> face_colors(const RenderMesh& mesh, ColorBy by, std::string* note = nullptr);
 
 }  // namespace morphomap::render

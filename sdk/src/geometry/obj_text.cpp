@@ -87,7 +87,7 @@ ObjText::CornerValues ObjText::corner_values(const MeshExtraction& extraction, c
 
 // Faces named by the map's "material" darts: usemtl with the names, the source's library (and an
 // entry for each name it lacks) as the .mtl.
-bool ObjText::name_materials(const MeshExtraction& extraction, const GMap* map) {
+bool ObjText::name_materials(const MeshExtraction& extraction, const GMap* map, bool colors) {
   if (!map || map->material_names().empty()) return false;
   const auto* material =
       geometry_detail::find_typed_column<std::uint32_t>(*map, kDartLevel, kMaterialAttribute);
@@ -103,24 +103,28 @@ bool ObjText::name_materials(const MeshExtraction& extraction, const GMap* map) 
     material_of_face_[f] = m < labels_.size() ? m : 0;
     unnamed = unnamed || material_of_face_[f] == 0;
   }
-  const std::span<const std::string> listed(labels_.data() + (unnamed ? 0 : 1),
-                                            labels_.size() - (unnamed ? 0 : 1));
+  // faces without a material take their colour's, when the map has colours
+  const std::size_t skip = unnamed && !colors ? 0 : 1;
+  const std::span<const std::string> listed(labels_.data() + skip, labels_.size() - skip);
   mtl_ = library_.text(map->material_library(), listed);
   return true;
 }
 
-// Faces coloured by the map's "color" attribute: one material per distinct colour.
+// Faces coloured by the map's "color" attribute: one material per distinct colour, for every face
+// that has no named material (all of them in a map without materials).
 void ObjText::name_colors(const MeshExtraction& extraction) {
   const SurfaceMesh& mesh = extraction.mesh();
   std::unordered_map<ColorBits, std::uint32_t, ColorBitsHash> materials;
-  material_of_face_.resize(mesh.n_faces());
+  const bool named = !material_of_face_.empty();
+  material_of_face_.resize(mesh.n_faces(), 0);
   for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+    if (named && material_of_face_[f] != 0) continue;
     const auto& color = mesh.color(OpenMesh::FaceHandle(static_cast<int>(f)));
     const auto [it, added] =
-        materials.try_emplace(bits_of(color), static_cast<std::uint32_t>(materials.size()));
+        materials.try_emplace(bits_of(color), static_cast<std::uint32_t>(labels_.size()));
     material_of_face_[f] = it->second;
     if (!added) continue;
-    labels_.push_back("color_" + std::to_string(it->second));
+    labels_.push_back("color_" + std::to_string(materials.size() - 1));
     mtl_ += "newmtl " + labels_.back() + "\nKd ";
     for (int k = 0; k < 3; ++k) {
       append_number(mtl_, color[k]);
@@ -145,8 +149,8 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
 
   material_of_face_.clear();
   labels_.clear();
-  const bool named = name_materials(extraction, map);
-  const bool colors = !named && extraction.has_colors() && mesh.has_face_colors();
+  const bool colors = extraction.has_colors() && mesh.has_face_colors();
+  const bool named = name_materials(extraction, map, colors);
   if (named || colors) {
     text_ += "mtllib ";
     text_.append(material_library);

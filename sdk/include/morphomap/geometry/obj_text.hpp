@@ -1,5 +1,6 @@
 #pragma once
-// An extracted mesh as Wavefront OBJ text (and its .mtl when the faces have colours), formatted
+// An extracted mesh as Wavefront OBJ text (and its .mtl when the faces have materials or colours),
+// formatted
 // with std::to_chars into buffers kept from frame to frame and written with one write.
 //
 // OpenMesh's writer prints each value through a stream with nine fixed decimals: a 512 x 512
@@ -23,15 +24,17 @@ namespace morphomap {
 class ObjText {
  public:
   /// The OBJ text of `extraction`: a comment with the counts, `mtllib material_library` and
-  /// `usemtl` lines when it has face colours (`material_library` is the .mtl file's name, written
-  /// beside the OBJ), a `v` line per mesh vertex and an `f` line per face (1-based indices).
-  /// With `map` (the map the extraction was built or refreshed from), its darts' "uv" (vec2) and
-  /// "normal" (vec3) become a `vt` / `vn` line per face corner and `f v/t/n` corners. Valid until
-  /// the next call.
+  /// `usemtl` lines when the map's darts name materials (GMap::material_names) or the faces have
+  /// colours, a named material winning over a colour (`material_library` is the .mtl file's name,
+  /// written beside the OBJ), a `v` line per mesh vertex and an `f` line per face (1-based
+  /// indices). With `map` (the map the extraction was built or refreshed from), its darts' "uv"
+  /// (vec2) and "normal" (vec3) become a `vt` / `vn` line per face corner and `f v/t/n` corners.
+  /// Valid until the next call.
   std::string_view obj(const MeshExtraction& extraction, const GMap* map,
                        std::string_view material_library);
-  /// The .mtl text for the colours of the last obj() call's extraction: one material per distinct
-  /// face colour, named as its `usemtl` lines name it (Kd the colour, d its alpha).
+  /// The .mtl text for the last obj() call: the map's material library with an entry for each name
+  /// it lacks (MaterialLibrary), then one material per distinct colour of the faces without a
+  /// named material, named as its `usemtl` lines name it (Kd the colour, d its alpha).
   std::string_view mtl() const { return mtl_; }
 
  private:
@@ -40,7 +43,7 @@ class ObjText {
     const std::vector<glm::vec3>* normals = nullptr;
   };
   CornerValues corner_values(const MeshExtraction& extraction, const GMap* map);
-  bool name_materials(const MeshExtraction& extraction, const GMap* map);
+  bool name_materials(const MeshExtraction& extraction, const GMap* map, bool colors);
   void name_colors(const MeshExtraction& extraction);
 
   std::vector<std::string> chunks_;              // per chunk of vertices or faces, reused
@@ -52,8 +55,8 @@ class ObjText {
 };
 
 /// Writes `extraction` (and `map`'s per-corner values, as obj() does) to `file` (.obj) atomically
-/// with ObjText, the .mtl beside it (same stem) when the faces have colours. MeshExportError names
-/// the file when it cannot be written.
+/// with ObjText, the .mtl beside it (same stem) when the faces have materials or colours.
+/// MeshExportError names the file when it cannot be written.
 void write_obj_file(const MeshExtraction& extraction, const GMap* map,
                     const std::filesystem::path& file, ObjText& text);
 
