@@ -6,30 +6,11 @@
 
 #include "morphomap/clusters/publish_clustering.hpp"
 #include "morphomap/geometry/polygon_soup.hpp"
+#include "morphomap/motion/rest_check.hpp"
 
 namespace morphomap_pack_core {
 
 namespace {
-
-struct Box {
-  glm::dvec3 min{1e300}, max{-1e300};
-  void add(const glm::dvec3& p) {
-    min = glm::min(min, p);
-    max = glm::max(max, p);
-  }
-  glm::dvec3 centre() const { return 0.5 * (min + max); }
-  glm::dvec3 size() const { return max - min; }
-};
-
-std::string vec_text(const glm::dvec3& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", v.x, v.y, v.z);
-  return buf;
-}
-
-std::string box_text(const Box& b) {
-  return vec_text(b.min) + " .. " + vec_text(b.max);
-}
 
 double largest(const glm::dvec3& v) {
   return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
@@ -70,7 +51,7 @@ void SourceVertices::read_sources() {
 
 void SourceVertices::check_rest(const Params& param, const FrameView& points, long long f) const {
   auto position = gmap().attribute<glm::vec3>(kVertex, kPositionAttribute);
-  Box mesh, cache;
+  morphomap::PositionBox mesh, cache;
   glm::dvec3 offset_sum(0.0);
   std::size_t n = 0;
   foreach_cell(gmap(), kVertex, [&](Dart d) {
@@ -92,9 +73,10 @@ void SourceVertices::check_rest(const Params& param, const FrameView& points, lo
   std::snprintf(share, sizeof share, "%.1f %%", 100.0 * glm::length(centres) / diagonal);
   throw InputMismatchError(
       "the motion's frame " + std::to_string(f) + " is not the mesh at rest: mesh box " +
-      box_text(mesh) + ", cache box " + box_text(cache) + "; centres apart by " +
-      vec_text(centres) + " (" + share + " of the mesh's diagonal), mean offset of a point from " +
-      "its vertex " + vec_text(offset) +
+      morphomap::box_text(mesh) + ", cache box " + morphomap::box_text(cache) +
+      "; centres apart by " + morphomap::vector_text(centres) + " (" + share +
+      " of the mesh's diagonal), mean offset of a point from " + "its vertex " +
+      morphomap::vector_text(offset) +
       ". Was the mesh moved, or the cache exported in other axes or units? Export both from the "
       "same object as it is; or set allow_offset to run it anyway (--set INSTANCE.allow_offset="
       "true)");

@@ -122,6 +122,28 @@ TEST(OwnMesh, ACacheOfAnotherMeshIsRefusedNamingBothCounts) {
   EXPECT_THAT(r.err, HasSubstr("component 'assoc'"));
 }
 
+// The first mistake: Blender's plane is centred on the origin, core.QuadGrid starts there.
+TEST(OwnMesh, AGridBuiltAwayFromTheCacheIsRefusedByItsZonesUnlessAllowed) {
+  const auto dir = temp_dir("own_mesh_grid");
+  const fs::path grid_model =
+      fs::path(MORPHOMAP_TEST_EXAMPLES_DIR) / "fine_tear" / "cache.model.json";
+  std::vector<std::string> run = {"run",
+                                  grid_model.string(),
+                                  "--input",
+                                  "motion=" + (kExample / "cloth.pc2").string(),
+                                  "--quiet",
+                                  "--out",
+                                  (dir / "out").string()};
+  const auto r = run_morphomap(run, dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("component 'zones'"));
+  EXPECT_THAT(r.err, HasSubstr("is not over the map at rest: map box (0, 0, 0) .. (1.6, 1.6, 0)"));
+  EXPECT_THAT(r.err, HasSubstr("allow_offset"));
+  run.insert(run.end(), {"--set", "zones.allow_offset=true", "--frames", "0:2"});
+  const auto allowed = run_morphomap(run, dir);
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
+}
+
 TEST(OwnMesh, ACacheOfTheMeshMovedIsRefusedUnlessAllowed) {
   const auto dir = temp_dir("own_mesh_offset");
   write_changed_pc2(dir / "moved.pc2", 324, 2.0f);
