@@ -6,6 +6,7 @@
 
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/obj_text.hpp"
+#include "morphomap/geometry/ply_writer.hpp"
 #include "morphomap/geometry/vtk_series.hpp"
 #include "morphomap/io/write_atomically.hpp"
 #include "morphomap/topology/topology_stamp.hpp"
@@ -25,6 +26,7 @@ class MeshSequence final : public MeshSequenceBase {
   std::optional<MeshExtraction> extraction_;  // made by the first run, with the run's options
   TopologyStamp built_from_;                  // the topology the extraction holds
   ObjText obj_text_;                          // OBJ formatting buffers, kept between frames
+  morphomap::PlyWriter ply_writer_;           // PLY buffers, likewise
   morphomap::VtkSeriesWriter series_;         // with vtk_series
 };
 
@@ -52,6 +54,8 @@ void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /
     const auto path = context().output_dir() / (param.prefix + number + "." + ext);
     if (param.format == Format::obj) {
       write_obj_file(extraction, &gmap(), path, obj_text_);
+    } else if (param.format == Format::ply) {
+      write_ply_file(extraction, &gmap(), path, ply_writer_);
     } else {
       write_atomically_via(
           path, [&](const std::filesystem::path& tmp) { write_mesh_file(extraction, tmp); });

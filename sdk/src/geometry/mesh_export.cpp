@@ -9,6 +9,7 @@
 #include "column_lookup.hpp"
 #include "face_darts.hpp"
 #include "morphomap/geometry/obj_text.hpp"
+#include "morphomap/geometry/ply_writer.hpp"
 #include "morphomap/geometry/polygon_soup.hpp"
 #include "morphomap/topology/traversal.hpp"
 #include "openmesh_io.hpp"
@@ -235,6 +236,17 @@ void MeshExtraction::build_mesh(const GMap& map) {
   }
 }
 
+void MeshExtraction::corner_darts(const GMap& map, std::vector<Dart>& out) const {
+  out.resize(corner_count());
+  for (std::size_t f = 0; f < face_darts_.size(); ++f) {
+    Dart x = face_darts_[f];
+    for (std::size_t c = corner_offsets_[f]; c < corner_offsets_[f + 1]; ++c) {
+      out[c] = x;
+      x = map.alpha(1, map.alpha(0, x));
+    }
+  }
+}
+
 void MeshExtraction::refresh_positions(const GMap& map) {
   const auto& position = geometry_detail::require_positions<MeshExportError>(map, "mesh refresh");
   if (mesh_.n_vertices() != vertex_cells_.size())
@@ -255,6 +267,11 @@ void write_mesh_file(const MeshExtraction& extraction, const std::filesystem::pa
   if (file.extension() == ".obj") {
     ObjText text;
     write_obj_file(extraction, map, file, text);
+    return;
+  }
+  if (file.extension() == ".ply") {
+    PlyWriter writer;
+    write_ply_file(extraction, map, file, writer);
     return;
   }
   OpenMesh::IO::Options options;

@@ -71,15 +71,7 @@ ObjText::CornerValues ObjText::corner_values(const MeshExtraction& extraction, c
   const auto* normals =
       geometry_detail::find_typed_column<glm::vec3>(*map, kDartLevel, kNormalAttribute);
   if (!uvs && !normals) return values;
-  corner_darts_.resize(extraction.corner_count());
-  const auto faces = extraction.face_darts();
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    Dart x = faces[f];
-    for (std::size_t c = extraction.first_corner(f); c < extraction.first_corner(f + 1); ++c) {
-      corner_darts_[c] = x;
-      x = map->alpha(1, map->alpha(0, x));
-    }
-  }
+  extraction.corner_darts(*map, corner_darts_);
   values.uvs = uvs ? &uvs->values() : nullptr;
   values.normals = normals ? &normals->values() : nullptr;
   return values;

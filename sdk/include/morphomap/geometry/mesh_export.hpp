@@ -71,6 +71,10 @@ class MeshExtraction {
   /// the other); corner_count() in all.
   std::size_t first_corner(std::size_t f) const { return corner_offsets_[f]; }
   std::size_t corner_count() const { return corner_vertices_.size(); }
+  /// Per face corner (in that numbering), its dart of `map` (the map the extraction was built
+  /// from): the corners of face f are the darts (alpha_1 alpha_0)^k of face_darts()[f], so
+  /// per-corner values on the darts (uv, normal) line up with face_corners(f).
+  void corner_darts(const GMap& map, std::vector<Dart>& out) const;
   /// Mesh vertex i -> its vertex cell id.
   std::span<const std::uint32_t> vertex_cells() const { return vertex_cells_; }
   /// Extra mesh vertices made for faces OpenMesh refused to join to their neighbours (a face that

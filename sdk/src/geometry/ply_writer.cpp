@@ -1,0 +1,132 @@
+#include "morphomap/geometry/ply_writer.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "column_lookup.hpp"
+#include "morphomap/geometry/polygon_soup.hpp"
+#include "morphomap/io/number_text.hpp"
+#include "morphomap/io/write_atomically.hpp"
+
+namespace morphomap {
+
+namespace {
+
+constexpr std::uint32_t kNone = ~std::uint32_t{0};
+
+template <class T>
+void put(std::string& out, T value) {
+  char raw[sizeof(T)];
+  std::memcpy(raw, &value, sizeof(T));
+  out.append(raw, sizeof(T));
+}
+
+std::uint8_t channel(float c) {
+  return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
+}  // namespace
+
+// One file vertex per distinct (mesh vertex, uv, normal) of the corners; without per-corner
+// values, the mesh's vertices as they are.
+void PlyWriter::split_vertices(const MeshExtraction& extraction) {
+  const std::size_t corners = extraction.corner_count();
+  written_of_corner_.resize(corners);
+  vertex_of_corner_.resize(corners);
+  first_variant_.assign(extraction.mesh().n_vertices(), kNone);
+  next_variant_.clear();
+  corner_of_written_.clear();
+  const auto same = [&](std::uint32_t a, std::uint32_t b) {
+    if (!uvs_ && !normals_) return true;  // no per-corner values: corner_darts_ is not filled
+    const Dart x = corner_darts_[a], y = corner_darts_[b];
+    return (!uvs_ || (*uvs_)[x] == (*uvs_)[y]) && (!normals_ || (*normals_)[x] == (*normals_)[y]);
+  };
+  for (std::size_t f = 0, c = 0; c < corners; ++f)
+    for (const std::uint32_t v : extraction.face_corners(f)) {
+      std::uint32_t w = first_variant_[v];
+      while (w != kNone && !same(corner_of_written_[w], static_cast<std::uint32_t>(c)))
+        w = next_variant_[w];
+      if (w == kNone) {
+        w = static_cast<std::uint32_t>(corner_of_written_.size());
+        corner_of_written_.push_back(static_cast<std::uint32_t>(c));
+        next_variant_.push_back(first_variant_[v]);
+        first_variant_[v] = w;
+      }
+      vertex_of_corner_[c] = v;
+      written_of_corner_[c++] = w;
+    }
+}
+
+const std::string& PlyWriter::bytes(const MeshExtraction& extraction, const GMap* map) {
+  const SurfaceMesh& mesh = extraction.mesh();
+  uvs_ = nullptr;
+  normals_ = nullptr;
+  if (map) {
+    if (const auto* c =
+            geometry_detail::find_typed_column<glm::vec2>(*map, kDartLevel, kUvAttribute))
+      uvs_ = &c->values();
+    if (const auto* c =
+            geometry_detail::find_typed_column<glm::vec3>(*map, kDartLevel, kNormalAttribute))
+      normals_ = &c->values();
+    if (uvs_ || normals_) extraction.corner_darts(*map, corner_darts_);
+  }
+  split_vertices(extraction);
+  const bool colors = extraction.has_colors() && mesh.has_face_colors();
+  const UpAxis up = extraction.options().up_axis;
+
+  bytes_ = "ply\nformat binary_little_endian 1.0\ncomment MorphoMap\nelement vertex ";
+  append_number(bytes_, corner_of_written_.size());
+  bytes_ += "\nproperty float x\nproperty float y\nproperty float z\n";
+  if (normals_) bytes_ += "property float nx\nproperty float ny\nproperty float nz\n";
+  if (uvs_) bytes_ += "property float s\nproperty float t\n";
+  bytes_ += "element face ";
+  append_number(bytes_, mesh.n_faces());
+  std::size_t valence = 0;
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+    valence = std::max(valence, extraction.first_corner(f + 1) - extraction.first_corner(f));
+  const bool wide = valence > 255;  // a polygon of more corners than a uchar counts
+  bytes_ += wide ? "\nproperty list int int vertex_indices\n"
+                 : "\nproperty list uchar int vertex_indices\n";
+  const bool alpha = colors && extraction.colors_have_alpha();
+  if (colors) bytes_ += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (alpha) bytes_ += "property uchar alpha\n";
+  bytes_ += "end_header\n";
+
+  for (const std::uint32_t c : corner_of_written_) {
+    const auto& p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(vertex_of_corner_[c])));
+    for (int k = 0; k < 3; ++k) put(bytes_, p[k]);
+    if (normals_) {
+      const glm::vec3 n = exported_direction((*normals_)[corner_darts_[c]], up);
+      for (int k = 0; k < 3; ++k) put(bytes_, n[k]);
+    }
+    if (uvs_) {
+      put(bytes_, (*uvs_)[corner_darts_[c]].x);
+      put(bytes_, (*uvs_)[corner_darts_[c]].y);
+    }
+  }
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+    const std::size_t first = extraction.first_corner(f), end = extraction.first_corner(f + 1);
+    if (wide)
+      put(bytes_, static_cast<std::int32_t>(end - first));
+    else
+      put(bytes_, static_cast<std::uint8_t>(end - first));
+    for (std::size_t c = first; c < end; ++c)
+      put(bytes_, static_cast<std::int32_t>(written_of_corner_[c]));
+    if (colors) {
+      const auto& color = mesh.color(OpenMesh::FaceHandle(static_cast<int>(f)));
+      for (int k = 0; k < (alpha ? 4 : 3); ++k) put(bytes_, channel(color[k]));
+    }
+  }
+  return bytes_;
+}
+
+void write_ply_file(const MeshExtraction& extraction, const GMap* map,
+                    const std::filesystem::path& file, PlyWriter& writer) {
+  try {
+    write_atomically(file, std::string_view(writer.bytes(extraction, map)));
+  } catch (const std::exception& e) {
+    throw MeshExportError(file.string() + ": " + e.what());
+  }
+}
+
+}  // namespace morphomap
