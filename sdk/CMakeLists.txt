@@ -1,5 +1,5 @@
 # libmorphomap_sdk: what a component author links against.
-set(MORPHOMAP_ABI_VERSION 4)  # 2: Component gained persistence/save_state/load_state; 3: enum and list parameters (ParamValue, ParamSpec::choices); 4: GMap keeps the cell records sew and unsew return (its layout grew)
+set(MORPHOMAP_ABI_VERSION 5)  # 2: Component gained persistence/save_state/load_state; 3: enum and list parameters (ParamValue, ParamSpec::choices); 4: GMap keeps the cell records sew and unsew return (its layout grew); 5: Clusters keeps the index weights and a log of dropped memberships, VertexZones and LocalRbfs updated locally (their layouts grew)
 configure_file(include/morphomap/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/morphomap/version.hpp" @ONLY)
 
 # One concept per file under src/<area>/; every .cpp there is part of the SDK.

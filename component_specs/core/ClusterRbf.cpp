@@ -23,7 +23,7 @@ void ClusterRbf::execute(const Params& param, const Inlets& /*in*/, Outlets& /*o
   const AnimationFrames at =
       animation_frames(gmap(), clusters(), motion(), frame(), param.rest_frame);
   zones_.update(gmap(), clusters());
-  rbfs_.fit(clusters(), at.rest);
+  rbfs_.fit(clusters(), at.rest, static_cast<std::uint32_t>(param.nearest));
   point_displacements(at.now, at.rest, point_displacement_);
   rbfs_.solve(point_displacement_);
   rbfs_.blend(zones_, at.rest_position, at.position);

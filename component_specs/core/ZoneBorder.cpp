@@ -15,9 +15,14 @@ class ZoneBorder final : public ZoneBorderBase {
 
  private:
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
+  void update_owners(const Params& param);
+  void rest_centres(unsigned d);
+  double default_scale() const;
 
   std::vector<std::uint32_t> owner_;  // per cell id of the clusters' dimension
-  std::uint64_t owners_revision_ = ~std::uint64_t{0};
+  const Clusters* owners_of_ = nullptr;
+  std::uint64_t owners_membership_ = ~std::uint64_t{0};
+  ZoneIrregularity irregularity_;
   std::vector<glm::vec3> rest_centre_;  // per cell id
   std::vector<std::uint32_t> corners_;
   std::vector<morphomap::ClusterPair> wanted_;  // zone pairs of the sensed point pairs, sorted
@@ -25,10 +30,70 @@ class ZoneBorder final : public ZoneBorderBase {
   std::uint32_t run_ = 0;
 };
 
+/// The rest centre of every cell of dimension d: the noise must stay where the cloth was.
+void ZoneBorder::rest_centres(unsigned d) {
+  const std::string& name = gmap().has_attribute(kVertex, "rest_position")
+                                ? std::string("rest_position")
+                                : kPositionAttribute;
+  auto corner = gmap().attribute<glm::vec3>(kVertex, name);
+  rest_centre_.assign(gmap().cell_id_capacity(d), glm::vec3(0.0f));
+  corners_.assign(rest_centre_.size(), 0);
+  for (Dart x = 0; x < gmap().capacity(); ++x) {
+    if (!gmap().is_alive(x)) continue;
+    rest_centre_[gmap().cell_id(d, x)] += corner[x];
+    ++corners_[gmap().cell_id(d, x)];
+  }
+  for (std::size_t c = 0; c < rest_centre_.size(); ++c)
+    if (corners_[c]) rest_centre_[c] /= static_cast<float>(corners_[c]);
+}
+
+/// 4 times the mean rest length of the edges (a dart to its alpha_0), which tears do not change.
+double ZoneBorder::default_scale() const {
+  const std::string& name = gmap().has_attribute(kVertex, "rest_position")
+                                ? std::string("rest_position")
+                                : kPositionAttribute;
+  auto corner = gmap().attribute<glm::vec3>(kVertex, name);
+  double length = 0.0;
+  std::size_t edges = 0;
+  for (Dart x = 0; x < gmap().capacity(); ++x) {
+    if (!gmap().is_alive(x) || gmap().is_free(0, x)) continue;
+    const glm::vec3 e = corner[x] - corner[gmap().alpha(0, x)];
+    length += std::sqrt(static_cast<double>(e.x * e.x + e.y * e.y + e.z * e.z));
+    ++edges;
+  }
+  return edges && length > 0.0 ? 4.0 * length / static_cast<double>(edges) : 1.0;
+}
+
+/// The owner of every cell: all of them when the clusters or the parameters changed, only the
+/// cells that left a zone after Clusters::drop_memberships (a tear pruned by core.UpdateZones).
+void ZoneBorder::update_owners(const Params& param) {
+  const auto dropped =
+      owners_of_ == &clusters() ? clusters().dropped_since(owners_membership_) : std::nullopt;
+  const bool same_params = irregularity_.amplitude == param.irregularity &&
+                           irregularity_.seed == static_cast<std::uint64_t>(param.seed);
+  if (dropped && same_params && owner_.size() == clusters().cell_index_size()) {
+    zone_owners_of_cells(clusters(), rest_centre_, irregularity_, *dropped, owner_);
+  } else {
+    rest_centres(clusters().cell_dimension());
+    irregularity_.amplitude = param.irregularity;
+    irregularity_.seed = static_cast<std::uint64_t>(param.seed);
+    irregularity_.scale = param.scale > 0.0          ? param.scale
+                          : param.irregularity > 0.0 ? default_scale()
+                                                     : 1.0;
+    zone_owners(clusters(), rest_centre_, irregularity_, owner_);
+  }
+  owners_of_ = &clusters();
+  owners_membership_ = clusters().membership_revision();
+}
+
 void ZoneBorder::execute(const Params& param, const Inlets& in, Outlets& out) {
   out.cells.dimension = static_cast<unsigned>(param.dimension);
   out.cells.darts.clear();
-  if (in.pairs.empty() || clusters().empty()) return;
+  if (clusters().empty()) return;
+  // the owners are a table of the zones: built on the first frame, kept up to date on the others,
+  // so that the frame that first senses a pair does not pay for all of them
+  update_owners(param);
+  if (in.pairs.empty()) return;
   const unsigned d = clusters().cell_dimension();
   if (d == 0 || static_cast<unsigned>(param.dimension) + 1 != d)
     throw ComponentError("dimension " + std::to_string(param.dimension) + ": the clusters hold " +
@@ -36,41 +101,6 @@ void ZoneBorder::execute(const Params& param, const Inlets& in, Outlets& out) {
                          std::to_string(d == 0 ? 0 : d - 1));
   const unsigned k = d - 1;
   const std::size_t darts = gmap().capacity();
-  if (clusters().revision() != owners_revision_) {
-    // rest centres: the noise must stay where the cloth was, not follow the motion
-    const std::string& name = gmap().has_attribute(kVertex, "rest_position")
-                                  ? std::string("rest_position")
-                                  : kPositionAttribute;
-    auto corner = gmap().attribute<glm::vec3>(kVertex, name);
-    rest_centre_.assign(gmap().cell_id_capacity(d), glm::vec3(0.0f));
-    corners_.assign(rest_centre_.size(), 0);
-    for (Dart x = 0; x < darts; ++x) {
-      if (!gmap().is_alive(x)) continue;
-      rest_centre_[gmap().cell_id(d, x)] += corner[x];
-      ++corners_[gmap().cell_id(d, x)];
-    }
-    double spacing = 0.0;
-    std::size_t links = 0;
-    for (std::size_t c = 0; c < rest_centre_.size(); ++c)
-      if (corners_[c]) rest_centre_[c] /= static_cast<float>(corners_[c]);
-    if (param.irregularity > 0.0 && param.scale <= 0.0)
-      for (Dart x = 0; x < darts; ++x) {
-        if (!gmap().is_alive(x) || gmap().is_free(d, x)) continue;
-        const glm::vec3 e = rest_centre_[gmap().cell_id(d, x)] -
-                            rest_centre_[gmap().cell_id(d, gmap().alpha(d, x))];
-        spacing += std::sqrt(static_cast<double>(e.x * e.x + e.y * e.y + e.z * e.z));
-        ++links;
-      }
-    ZoneIrregularity irregularity;
-    irregularity.amplitude = param.irregularity;
-    irregularity.seed = static_cast<std::uint64_t>(param.seed);
-    irregularity.scale = param.scale > 0.0 ? param.scale
-                         : links           ? 4.0 * spacing / static_cast<double>(links)
-                                           : 1.0;
-    if (!(irregularity.scale > 0.0)) irregularity.scale = 1.0;
-    zone_owners(clusters(), rest_centre_, irregularity, owner_);
-    owners_revision_ = clusters().revision();
-  }
   wanted_.clear();
   for (const PointPair& p : in.pairs)
     for (const std::uint32_t a : clusters().clusters_of_point(p.a))

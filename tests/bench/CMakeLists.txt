@@ -43,12 +43,12 @@ set_tests_properties(fabric_frame_bench_smoke PROPERTIES LABELS "bench;no-saniti
 add_executable(fine_tear_bench fine_tear_bench.cpp)
 target_link_libraries(fine_tear_bench PRIVATE morphomap_engine morphomap_sdk benchmark::benchmark)
 morphomap_target_warnings(fine_tear_bench)
-add_dependencies(fine_tear_bench morphomap_pack_core)
+add_dependencies(fine_tear_bench morphomap_pack_core morphomap_pack_physics)
 # the integration tests' support header writes, loads and runs the model
 target_include_directories(fine_tear_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests/integration")
 target_compile_definitions(fine_tear_bench PRIVATE MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")
 add_test(NAME fine_tear_bench_smoke
-  COMMAND fine_tear_bench "--benchmark_filter=FineFrame/64/" --benchmark_min_time=0)
+  COMMAND fine_tear_bench "--benchmark_filter=(FineFrame|FineTear)/64/" --benchmark_min_time=0)
 set_tests_properties(fine_tear_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 

@@ -68,3 +68,6 @@ morphomap_add_test(journal_tests SOURCES journal_test.cpp LINK TBB::tbb LABELS s
 morphomap_add_test(build_diagnostics_tests SOURCES build_diagnostics_test.cpp
   LINK morphomap_engine nlohmann_json::nlohmann_json)
 target_include_directories(build_diagnostics_tests PRIVATE "${PROJECT_SOURCE_DIR}/host/src")
+
+# Zones updated locally after tears against a full recomputation, and with one and two threads.
+morphomap_add_test(zone_update_tests SOURCES zone_update_test.cpp LINK TBB::tbb)

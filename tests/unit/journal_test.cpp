@@ -326,15 +326,16 @@ TEST(ClustersJournal, LocalNeighbourUpdatesEqualFullOnesOverTearsSewsAndSplits) 
   }
 }
 
-TEST(ClustersJournal, ManyTearsFallBackToAFullRecomputeWithTheSamePairs) {
+TEST(ClustersJournal, ManyTearsAreCountedLocallyWithTheSamePairs) {
   GMap m = make_quad_grid(16, 12);
   Clusters c = make_clusters(m, 16, 12, Shape::per_face);
   c.rebuild_neighbours(m);
   std::mt19937 rng(9);
   Torn torn;
-  tear(m, rng, 250, torn);  // more pairs to recheck than the clusters hold cells
+  // more pairs than the clusters hold cells: tears only take link counts off, nothing is rechecked
+  tear(m, rng, 250, torn);
   c.rebuild_neighbours(m);
-  EXPECT_TRUE(c.last_neighbours_were_full());
+  EXPECT_FALSE(c.last_neighbours_were_full());
   EXPECT_EQ(neighbours_of(c), brute_neighbours(m, c));
   tear(m, rng, 3, torn);  // and local again after it
   c.rebuild_neighbours(m);

@@ -9,18 +9,46 @@
 #include <tbb/parallel_for.h>
 
 #include "cluster_links.hpp"
+#include "cluster_revisions.hpp"
 #include "morphomap/topology/gmap.hpp"
 #include "morphomap/topology/traversal.hpp"
 #include "neighbour_pairs.hpp"
 
 namespace morphomap {
 
-namespace {
 // Revisions are drawn from one counter for every Clusters object, so that a cache keyed on a
 // revision cannot mistake a copy assigned from other clusters for the ones it saw.
-std::uint64_t next_revision() {
+std::uint64_t clusters_detail::next_revision() {
   static std::atomic<std::uint64_t> next{1};
   return next.fetch_add(1, std::memory_order_relaxed);
+}
+
+using clusters_detail::next_revision;
+
+namespace {
+
+/// Whether clusters a and b are sewn along alpha_d (1) or not (0), walking the cells of the smaller
+/// one until the first link, each cell walked taken from `budget`; -1 when the budget ran out.
+int sewn_within(const GMap& map, const Clusters& clusters, const CellDarts& darts, std::uint32_t a,
+                std::uint32_t b, std::size_t& budget) {
+  const unsigned d = clusters.cell_dimension();
+  const OrbitMask mask = cell_mask(map.dimension(), d);
+  const bool a_smaller = clusters.cells(a).size() <= clusters.cells(b).size();
+  const std::uint32_t from = a_smaller ? a : b, to = a_smaller ? b : a;
+  for (const std::uint32_t c : clusters.cells(from)) {
+    if (budget == 0) return -1;
+    --budget;
+    const Dart start = darts.dart_of(map, c);
+    if (start == kNoDart) continue;
+    bool found = false;
+    foreach_dart_of_orbit(map, start, mask, [&](Dart x) {
+      const Dart y = map.alpha(d, x);
+      found = y != x && clusters.cluster_has_cell(to, map.cell_id(d, y));
+      return !found;
+    });
+    if (found) return 1;
+  }
+  return 0;
 }
 
 void check_offsets(const std::vector<std::uint32_t>& offsets, std::size_t items, const char* what) {
@@ -69,6 +97,7 @@ void Clusters::assign(unsigned cell_dimension, std::vector<std::uint32_t> point_
   cells_ = std::move(cells);
   cell_weights_.clear();
   neighbours_.clear();
+  link_counts_.clear();
   rebuild_indices();
 }
 
@@ -83,15 +112,20 @@ void Clusters::clear() {
   point_index_offsets_.clear();
   point_index_.clear();
   neighbours_.clear();
+  link_counts_.clear();
+  cell_index_weights_.clear();
   revision_ = next_revision();
   membership_revision_ = next_revision();
+  restart_drop_log();
 }
 
 void Clusters::rebuild_indices() {
   invert(cell_offsets_, cells_, cell_index_offsets_, cell_index_);
   invert(point_offsets_, points_, point_index_offsets_, point_index_);
+  rebuild_index_weights();
   revision_ = next_revision();
   membership_revision_ = next_revision();
+  restart_drop_log();
 }
 
 bool Clusters::cluster_has_cell(std::size_t cluster, std::uint32_t cell) const {
@@ -199,19 +233,24 @@ void Clusters::rebuild_neighbours(const GMap& map) {
   neighbours_full_ = true;
   if (d > map.dimension() || !map.has_cell_ids(d)) {
     neighbours_.clear();
+    link_counts_.clear();
     neighbours_mark_ = {};
     revision_ = next_revision();
     return;
   }
   const auto changes = map.changes_since(neighbours_mark_);
-  if (changes && neighbours_membership_ == membership_revision_ &&
-      update_neighbours_locally(map, *changes)) {
+  const auto dropped = dropped_since(neighbours_membership_);
+  const bool counted = changes && dropped && link_counts_.size() == neighbours_.size() &&
+                       count_neighbours_locally(map, *changes, *dropped);
+  if (!counted) link_counts_.clear();  // the recheck below does not keep them
+  if (counted || (changes && dropped && update_neighbours_locally(map, *changes, *dropped))) {
     neighbours_full_ = false;
     neighbours_mark_ = map.journal_mark();
+    neighbours_membership_ = membership_revision_;
     return;  // the local update bumped the revision if the pairs changed
   }
   scratch_neighbours_.swap(neighbours_);
-  clusters_detail::sorted_neighbour_pairs(map, *this, neighbours_);
+  clusters_detail::sorted_neighbour_pairs(map, *this, neighbours_, link_counts_);
   cell_darts_.sync(map, d);  // ready for the next, local, update
   const bool changed = neighbours_ != scratch_neighbours_;
   neighbours_mark_ = map.journal_mark();
@@ -224,26 +263,50 @@ bool Clusters::clusters_sewn(const GMap& map, std::uint32_t a, std::uint32_t b) 
                                                 [](Dart) { return false; });
 }
 
-// Only cluster pairs on both sides of a changed alpha_d link can have started or stopped being
-// neighbours; each is checked again from the cells of its smaller cluster, and the sorted list is
-// merged with the answers once.
-bool Clusters::update_neighbours_locally(const GMap& map, std::span<const LinkChange> changes) {
+// Only cluster pairs on both sides of a changed alpha_d link, and the pairs of a cluster that lost
+// cells, can have started or stopped being neighbours; each is checked again from the cells of its
+// smaller cluster, and the sorted list is merged with the answers once.
+bool Clusters::update_neighbours_locally(const GMap& map, std::span<const LinkChange> changes,
+                                         std::span<const ClusterCell> dropped) {
   const unsigned d = cell_dimension_;
   auto& affected = scratch_affected_;
   affected.clear();
-  for (const LinkChange& c : changes) {
-    // a link of another alpha may split or merge cells of the clusters' dimension
+  for (const LinkChange& c : changes)  // a link of another alpha may split or merge cells
     if (c.alpha != d || !map.is_alive(c.a) || !map.is_alive(c.b)) return false;
-    for (const std::uint32_t a : clusters_of_cell(map.cell_id(d, c.a)))
-      for (const std::uint32_t b : clusters_of_cell(map.cell_id(d, c.b)))
+  // the clusters that held a cell before the drops: those holding it now and those that dropped it
+  auto& by_cell = scratch_dropped_by_cell_;
+  by_cell.clear();
+  for (const ClusterCell& m : dropped) by_cell.push_back({m.cell, m.cluster});
+  std::sort(by_cell.begin(), by_cell.end());
+  const auto held_before = [&](std::uint32_t cell, auto&& f) {
+    for (const std::uint32_t k : clusters_of_cell(cell)) f(k);
+    auto it = std::lower_bound(by_cell.begin(), by_cell.end(), ClusterCell{cell, 0});
+    for (; it != by_cell.end() && it->cluster == cell; ++it) f(it->cell);
+  };
+  const auto across = [&](std::uint32_t x, std::uint32_t y) {
+    held_before(x, [&](std::uint32_t a) {
+      held_before(y, [&](std::uint32_t b) {
         if (a != b) affected.push_back(a < b ? ClusterPair{a, b} : ClusterPair{b, a});
+      });
+    });
+  };
+  for (const LinkChange& c : changes) across(map.cell_id(d, c.a), map.cell_id(d, c.b));
+  if (!dropped.empty()) cell_darts_.sync(map, d);
+  const OrbitMask mask = cell_mask(map.dimension(), d);
+  for (const ClusterCell& m : dropped) {  // the links a dropped cell still has
+    const Dart start = cell_darts_.dart_of(map, m.cell);
+    if (start == kNoDart) continue;
+    foreach_dart_of_orbit(map, start, mask, [&](Dart x) {
+      const Dart y = map.alpha(d, x);
+      if (y != x) across(m.cell, map.cell_id(d, y));
+    });
   }
   if (affected.empty()) return true;
   std::sort(affected.begin(), affected.end());
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
-  std::size_t walk = 0;
-  for (const ClusterPair& p : affected) walk += std::min(cells(p.a).size(), cells(p.b).size());
-  if (walk > cells_.size()) return false;  // cheaper to recompute every pair
+  // rechecks stop at the first link they find; past as many cells as the clusters hold,
+  // recomputing every pair is cheaper
+  std::size_t budget = cells_.size();
   cell_darts_.sync(map, d);
   // merge: pairs not affected stay, affected ones are in when their clusters are still sewn
   auto& merged = scratch_neighbours_;
@@ -255,7 +318,9 @@ bool Clusters::update_neighbours_locally(const GMap& map, std::span<const LinkCh
     for (; kept != neighbours_.end() && *kept < p; ++kept) merged.push_back(*kept);
     const bool was = kept != neighbours_.end() && *kept == p;
     if (was) ++kept;
-    const bool is = clusters_sewn(map, p.a, p.b);
+    const int sewn = sewn_within(map, *this, cell_darts_, p.a, p.b, budget);
+    if (sewn < 0) return false;
+    const bool is = sewn > 0;
     if (is) merged.push_back(p);
     changed = changed || was != is;
   }
@@ -277,7 +342,10 @@ void Clusters::set_cell_weights(std::vector<float> weights) {
       throw std::invalid_argument("clusters: cell weight " + std::to_string(i) + " is " +
                                   std::to_string(weights[i]) + "; weights must be finite and >= 0");
   cell_weights_ = std::move(weights);
+  rebuild_index_weights();
   revision_ = next_revision();
+  membership_revision_ = next_revision();
+  restart_drop_log();
 }
 
 float Clusters::cell_weight(std::size_t cluster, std::uint32_t cell) const {

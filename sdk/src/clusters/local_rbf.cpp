@@ -53,10 +53,35 @@ void lu_solve(const double* a, const std::uint32_t* pivot, std::size_t n, glm::d
   }
 }
 
+/// Keeps, of list[own, end), the `nearest` points nearest the centre of list[0, own) at rest (ties:
+/// lowest index), in ascending order.
+void keep_nearest(std::vector<std::uint32_t>& list, std::size_t own, std::uint32_t nearest,
+                  const FrameView& rest) {
+  if (nearest == 0 || own == 0 || list.size() - own <= nearest) return;
+  glm::dvec3 centre(0.0);
+  for (std::size_t i = 0; i < own; ++i) centre += glm::dvec3(rest[list[i]]);
+  centre /= static_cast<double>(own);
+  const auto d2 = [&](std::uint32_t p) {
+    const glm::dvec3 e = glm::dvec3(rest[p]) - centre;
+    return e.x * e.x + e.y * e.y + e.z * e.z;
+  };
+  const auto closer = [&](std::uint32_t a, std::uint32_t b) {
+    const double da = d2(a), db = d2(b);
+    return da < db || (da == db && a < b);
+  };
+  const auto first = list.begin() + static_cast<std::ptrdiff_t>(own);
+  std::nth_element(first, first + nearest - 1, list.end(), closer);
+  list.resize(own + nearest);
+  std::sort(first, list.end());
+}
+
 /// The neighbourhood of every cluster: its own points, then those of the clusters that share a cell
-/// with it (ascending), each point once and below `n_points`. In parallel over clusters.
+/// with it (ascending; with `nearest`, the nearest of them), each point once and below the rest
+/// frame's size. In parallel over clusters.
 std::vector<std::vector<std::uint32_t>> neighbourhoods(const Clusters& clusters,
-                                                       std::uint32_t n_points) {
+                                                       const FrameView& rest,
+                                                       std::uint32_t nearest) {
+  const std::uint32_t n_points = rest.size();
   const std::size_t zones = clusters.size();
   std::vector<std::vector<std::uint32_t>> near(zones);
   struct Stamps {
@@ -88,8 +113,10 @@ std::vector<std::vector<std::uint32_t>> neighbourhoods(const Clusters& clusters,
                               others.push_back(j);
                             }
                         std::sort(others.begin(), others.end());
+                        const std::size_t own = list.size();
                         for (const std::uint32_t j : others)
                           for (const std::uint32_t p : clusters.points(j)) take(p);
+                        keep_nearest(list, own, nearest, rest);
                       }
                     });
   return near;
@@ -201,11 +228,14 @@ void LocalRbfs::factor_system(Fit& f, std::vector<double>& q) {
   }
 }
 
-bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points) {
-  if (clusters.revision() == clusters_revision_ && rest_points.size() == point_count_) return false;
-  clusters_revision_ = clusters.revision();
+bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points, std::uint32_t nearest) {
+  if (clusters.membership_revision() == clusters_revision_ && rest_points.size() == point_count_ &&
+      nearest == nearest_)
+    return false;
+  clusters_revision_ = clusters.membership_revision();
   point_count_ = rest_points.size();
-  lay_out_neighbourhoods(clusters, neighbourhoods(clusters, rest_points.size()));
+  nearest_ = nearest;
+  lay_out_neighbourhoods(clusters, neighbourhoods(clusters, rest_points, nearest));
   for (auto& f : fits_)
     if (f.points != 0) centre_and_deduplicate(f, rest_points);
   allocate_systems();

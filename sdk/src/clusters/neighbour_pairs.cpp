@@ -12,7 +12,7 @@ constexpr std::size_t kPairChunk = 65536;
 }  // namespace
 
 void sorted_neighbour_pairs(const GMap& map, const Clusters& clusters,
-                            std::vector<ClusterPair>& pairs) {
+                            std::vector<ClusterPair>& pairs, std::vector<std::uint32_t>& links) {
   const unsigned d = clusters.cell_dimension();
   const std::size_t n = map.capacity();
   const std::size_t chunks = (n + kPairChunk - 1) / kPairChunk;
@@ -49,11 +49,17 @@ void sorted_neighbour_pairs(const GMap& map, const Clusters& clusters,
     for (const ClusterPair& p : part) sorted[cursor[p.a]++] = p;
   pairs.clear();
   pairs.reserve(total);
+  links.clear();
   for (std::size_t a = 0; a < k; ++a) {
     const auto first = sorted.begin() + start[a], last = sorted.begin() + start[a + 1];
     std::sort(first, last);
-    for (auto it = first; it != last; ++it)
-      if (pairs.empty() || !(pairs.back() == *it)) pairs.push_back(*it);
+    for (auto it = first; it != last; ++it) {
+      if (pairs.empty() || !(pairs.back() == *it)) {
+        pairs.push_back(*it);
+        links.push_back(0);
+      }
+      ++links.back();
+    }
   }
 }
 

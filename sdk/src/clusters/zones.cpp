@@ -26,6 +26,28 @@ std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
   return x ^ (x >> 31);
 }
 
+/// The zone owning `cell`: the largest weight plus noise, its zones visited ascending so that a tie
+/// keeps the lowest; kNoCell for a cell in no zone.
+std::uint32_t owner_of_cell(const Clusters& clusters, std::span<const glm::vec3> centres,
+                            const ZoneIrregularity& irregularity, std::uint32_t c) {
+  const bool noisy = irregularity.amplitude > 0.0 && c < centres.size();
+  const auto of = clusters.clusters_of_cell(c);
+  const auto w = clusters.weights_of_cell(c);
+  double best = -std::numeric_limits<double>::infinity();
+  std::uint32_t owner = kNoCell;
+  for (std::size_t j = 0; j < of.size(); ++j) {
+    double v = w.empty() ? 1.0 : w[j];
+    if (noisy)
+      v += irregularity.amplitude *
+           value_noise(glm::dvec3(centres[c]) / irregularity.scale, irregularity.seed, of[j]);
+    if (v > best) {
+      best = v;
+      owner = of[j];
+    }
+  }
+  return owner;
+}
+
 /// What one zone's flood needs, reused from zone to zone on the same thread.
 struct FloodScratch {
   std::vector<std::uint32_t> stamp;  // per cell id: 1 + the zone that queued it
@@ -42,6 +64,9 @@ void flood_zones(GMap& map, const FrameView& points, const ZoneOptions& options,
         "zones: dimension " + std::to_string(dim) + " is not a cell dimension of this " +
         std::to_string(map.dimension()) + "-map (1.." + std::to_string(map.dimension()) + ")");
   if (options.zone_size == 0) throw std::invalid_argument("zones: zone_size must be at least 1");
+  // the cells a border tear reports are numbered now, before the neighbours are: numbering them
+  // at the first tear would start a new epoch of the journal, and every cache would recompute
+  map.enable_cell_ids(dim - 1);
   std::vector<glm::vec3> centre;
   std::vector<std::uint32_t> adj_offsets, adj;
   cell_centres(map, dim, centre);
@@ -265,26 +290,26 @@ void zone_owners(const Clusters& clusters, std::span<const glm::vec3> centres,
                  const ZoneIrregularity& irregularity, std::vector<std::uint32_t>& owner) {
   const std::size_t cells = clusters.cell_index_size();
   owner.assign(cells, kNoCell);
-  std::vector<double> best(cells, -std::numeric_limits<double>::infinity());
-  const bool noisy = irregularity.amplitude > 0.0;
-  if (noisy && !(irregularity.scale > 0.0))
+  if (irregularity.amplitude > 0.0 && !(irregularity.scale > 0.0))
     throw std::invalid_argument("zones: the irregularity scale must be > 0");
-  // zones in ascending order, so a tie keeps the lowest zone
-  for (std::size_t k = 0; k < clusters.size(); ++k) {
-    const auto mine = clusters.cells(k);
-    const auto w = clusters.cell_weights(k);
-    for (std::size_t i = 0; i < mine.size(); ++i) {
-      const std::uint32_t c = mine[i];
-      double v = w.empty() ? 1.0 : w[i];
-      if (noisy && c < centres.size())
-        v += irregularity.amplitude *
-             value_noise(glm::dvec3(centres[c]) / irregularity.scale, irregularity.seed, k);
-      if (v > best[c]) {
-        best[c] = v;
-        owner[c] = static_cast<std::uint32_t>(k);
-      }
-    }
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t c = r.begin(); c != r.end(); ++c)
+                        owner[c] = owner_of_cell(clusters, centres, irregularity,
+                                                 static_cast<std::uint32_t>(c));
+                    });
+}
+
+}  // namespace morphomap
+
+namespace morphomap {
+
+void zone_owners_of_cells(const Clusters& clusters, std::span<const glm::vec3> centres,
+                          const ZoneIrregularity& irregularity,
+                          std::span<const ClusterCell> changed, std::vector<std::uint32_t>& owner) {
+  for (const ClusterCell& m : changed)
+    if (m.cell < owner.size())
+      owner[m.cell] = owner_of_cell(clusters, centres, irregularity, m.cell);
 }
 
 }  // namespace morphomap

@@ -18,6 +18,7 @@
 // journal cannot tell.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -41,6 +42,14 @@ struct ClusterPair {
   friend auto operator<=>(const ClusterPair&, const ClusterPair&) = default;
 };
 
+/// A membership: `cluster` holds `cell`.
+struct ClusterCell {
+  std::uint32_t cluster = 0;
+  std::uint32_t cell = 0;
+  friend bool operator==(const ClusterCell&, const ClusterCell&) = default;
+  friend auto operator<=>(const ClusterCell&, const ClusterCell&) = default;
+};
+
 class Clusters {
  public:
   /// The name of the cell attribute (std::uint32_t, on cells of the cluster dimension) that
@@ -55,8 +64,9 @@ class Clusters {
   /// Changes on every change (assign, inherit, clear, weights, neighbours that differ), to a value
   /// no other Clusters object had (copies aside); lets components cache.
   std::uint64_t revision() const { return revision_; }
-  /// Changes, likewise, when the memberships change (assign, inherit, clear), not when only the
-  /// neighbours or weights do: what caches of who-follows-which-points key on.
+  /// Changes, likewise, when the memberships or their weights change (assign, inherit, clear,
+  /// drop_memberships, set_cell_weights), not when only the neighbours do: what caches of
+  /// who-follows-which-points key on.
   std::uint64_t membership_revision() const { return membership_revision_; }
 
   /// Replaces everything: cluster k has points[point_offsets[k], point_offsets[k+1]) and cells
@@ -91,7 +101,27 @@ class Clusters {
     return {point_index_.data() + point_index_offsets_[point],
             point_index_offsets_[point + 1] - point_index_offsets_[point]};
   }
+  /// The weights of `cell`'s memberships, aligned with clusters_of_cell(cell); empty without
+  /// weights.
+  std::span<const float> weights_of_cell(std::uint32_t cell) const {
+    if (cell_index_weights_.size() != cell_index_.size() ||
+        std::size_t{cell} + 1 >= cell_index_offsets_.size())
+      return {};
+    return {cell_index_weights_.data() + cell_index_offsets_[cell],
+            cell_index_offsets_[cell + 1] - cell_index_offsets_[cell]};
+  }
   bool cluster_has_cell(std::size_t cluster, std::uint32_t cell) const;
+
+  /// Removes memberships, each held, ascending and unique, with their weights, in one pass over
+  /// the storage and one over the cell index (nothing is inverted again). The neighbours are
+  /// left to rebuild_neighbours(), which then rechecks only the pairs of the clusters that lost
+  /// cells. Returns the memberships removed.
+  std::size_t drop_memberships(std::span<const ClusterCell> dropped);
+  /// The memberships dropped since membership revision `since` (oldest first) when
+  /// drop_memberships() is all that changed the memberships or weights since; nothing when it
+  /// cannot tell (an assign, inherit, clear or new weights since, or a log that outgrew the
+  /// memberships): the caller then recomputes what it derived.
+  std::optional<std::span<const ClusterCell>> dropped_since(std::uint64_t since) const;
   /// One past the largest cell id / point index held (the size the inverse indices cover).
   std::size_t cell_index_size() const {
     return cell_index_offsets_.empty() ? 0 : cell_index_offsets_.size() - 1;
@@ -148,7 +178,15 @@ class Clusters {
  private:
   friend struct ClustersArchive;  // checkpoints restore the neighbours and revision as they were
   void rebuild_indices();
-  bool update_neighbours_locally(const GMap& map, std::span<const LinkChange> changes);
+  void rebuild_index_weights();
+  void restart_drop_log();
+  bool update_neighbours_locally(const GMap& map, std::span<const LinkChange> changes,
+                                 std::span<const ClusterCell> dropped);
+  bool count_neighbours_locally(const GMap& map, std::span<const LinkChange> changes,
+                                std::span<const ClusterCell> dropped);
+  bool uncount(ClusterPair pair);
+  template <class F>
+  void held_before(std::uint32_t cell, F&& f) const;
   bool clusters_sewn(const GMap& map, std::uint32_t a, std::uint32_t b) const;
 
   unsigned cell_dimension_ = 0;
@@ -159,7 +197,13 @@ class Clusters {
   std::vector<std::uint32_t> cell_index_offsets_, cell_index_;    // cell id -> clusters
   std::vector<std::uint32_t> point_index_offsets_, point_index_;  // point -> clusters
   std::vector<ClusterPair> neighbours_;                           // sorted, unique
-  std::vector<float> cell_weights_;                               // per membership, or empty
+  // per neighbour pair: the (link, cluster, cluster) triples that make it one, or empty
+  std::vector<std::uint32_t> link_counts_, scratch_counts_;
+  std::vector<float> cell_weights_;        // per membership, or empty
+  std::vector<float> cell_index_weights_;  // aligned with cell_index_, or empty
+  // memberships dropped since drop_marks_.front().first; mark (revision, first entry after it)
+  std::vector<ClusterCell> drop_log_;
+  std::vector<std::pair<std::uint64_t, std::size_t>> drop_marks_;
   std::vector<float> scratch_weights_;
   // scratch, reused by inherit / adopt_split_cells
   std::vector<std::uint32_t> scratch_offsets_, scratch_cells_;
@@ -170,6 +214,8 @@ class Clusters {
   std::uint64_t neighbours_membership_ = ~std::uint64_t{0};
   bool neighbours_full_ = false;
   std::vector<ClusterPair> scratch_affected_, scratch_neighbours_;
+  std::vector<ClusterCell> scratch_dropped_by_cell_;  // (cell, cluster)
+  std::vector<std::pair<Dart, Dart>> scratch_links_;
 };
 
 // --- helpers for clusterers (flat, reusing the vectors they are given) ---------------------------

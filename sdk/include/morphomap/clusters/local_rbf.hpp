@@ -4,7 +4,10 @@
 // (docs/design/0009-resolution-decoupling.md).
 //
 // Cluster k's interpolant is fitted on its neighbourhood: the points of k, then those of every
-// cluster that shares a cell with k (ascending, each once), at their rest positions. After a tear
+// cluster that shares a cell with k (ascending, each once), at their rest positions; with
+// `nearest` > 0 only that many of the latter, the nearest the centre of k's points at rest (ties:
+// lowest index), so that a vertex pays for a few points per cluster it follows, not for every
+// point around (a local RBF). After a tear
 // the zones are pruned, so clusters on either side share no cell and no interpolant reaches
 // across. Kernel: the polyharmonic cubic phi(r) = r^3 with a linear polynomial,
 //     s_k(x) = a_k + sum_i lambda_i |x - x_i|^3 + c . (1, x, y, z)
@@ -31,8 +34,9 @@ namespace morphomap {
 
 class LocalRbfs {
  public:
-  /// Refits when the clusters' revision changed (or the rest frame's point count); true if it did.
-  bool fit(const Clusters& clusters, const FrameView& rest_points);
+  /// Refits when the clusters' memberships, the rest frame's point count or `nearest` changed;
+  /// true if it did.
+  bool fit(const Clusters& clusters, const FrameView& rest_points, std::uint32_t nearest = 0);
   /// Per frame: the coefficients of every cluster for these point displacements.
   void solve(std::span<const glm::dvec3> point_displacement);
   /// Every vertex moves by D(v) = A + sum_k w_k(v) (s_k(r(v)) - A) / sum_k w_k(v), A the anchor
@@ -69,6 +73,7 @@ class LocalRbfs {
 
   std::uint64_t clusters_revision_ = ~std::uint64_t{0};
   std::uint32_t point_count_ = 0;
+  std::uint32_t nearest_ = 0;
   std::vector<Fit> fits_;
   std::vector<std::uint32_t> points_;
   std::vector<glm::dvec3> scaled_;  // per neighbourhood entry: centred, scaled rest position

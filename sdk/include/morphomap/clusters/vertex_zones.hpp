@@ -8,47 +8,72 @@
 // splits v leaves each lip only the cells on its side, so once the local clusterer has pruned
 // the zones, a lip follows nothing from the other side.
 //
-// The table is rebuilt only when the clusters' revision or the map's topology changed; the
-// blends are data-parallel over vertices, each writing only its own position.
+// The table follows the map and the clusters locally: after a frame that only unsewed links and
+// dropped memberships (a tear and core.UpdateZones), only the vertices split by the broken links
+// and those of the cells that left a cluster are computed again, and a vertex split off gets an
+// entry of its own at the end; anything else rebuilds it. Either way every vertex's clusters and
+// weights are those of the full computation (entries may come in another order). The blends are
+// data-parallel over vertices, each writing only its own position.
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "morphomap/clusters/clusters.hpp"
 #include "morphomap/motion/afs.hpp"
+#include "morphomap/topology/cell_darts.hpp"
 #include "morphomap/topology/gmap.hpp"
 
 namespace morphomap {
 
 class VertexZones {
  public:
-  /// Rebuilds the table when the clusters or the topology changed since the last call; true if
-  /// it did. `map` must have cell ids for the clusters' dimension (a global clusterer binds them).
+  /// Brings the table up to date when the clusters or the topology changed since the last call;
+  /// true if it did. `map` must have cell ids for the clusters' dimension (a global clusterer
+  /// binds them).
   bool update(const GMap& map, const Clusters& clusters);
+  /// Whether the last update that did something rebuilt every entry (for tests and benchmarks).
+  bool last_update_was_full() const { return full_; }
 
   std::size_t vertex_count() const { return vertex_.size(); }
-  /// The vertex cell id of entry i (entries in the order foreach_cell visits vertices).
+  /// The vertex cell id of entry i.
   std::uint32_t vertex(std::size_t i) const { return vertex_[i]; }
   /// Entry i's clusters, ascending, and their weights w_k(v) (> 0 only).
   std::span<const std::uint32_t> clusters(std::size_t i) const {
-    return {cluster_.data() + offsets_[i], offsets_[i + 1] - offsets_[i]};
+    return {cluster_.data() + start_[i], count_[i]};
   }
   std::span<const float> weights(std::size_t i) const {
-    return {weight_.data() + offsets_[i], offsets_[i + 1] - offsets_[i]};
+    return {weight_.data() + start_[i], count_[i]};
   }
 
  private:
-  std::uint64_t clusters_revision_ = ~std::uint64_t{0};
-  TopologyEvents events_{~std::uint64_t{0}, 0, 0};
-  std::size_t capacity_ = 0;
-  std::vector<std::uint32_t> vertex_, offsets_, cluster_;
+  struct Scratch {
+    std::vector<std::uint32_t> incident;
+    std::vector<std::pair<std::uint32_t, float>> acc;
+  };
+  void rebuild(const GMap& map, const Clusters& clusters);
+  bool update_locally(const GMap& map, const Clusters& clusters,
+                      std::span<const LinkChange> changes, std::span<const ClusterCell> dropped);
+  void touch(const GMap& map, Dart x);
+  void recompute(const GMap& map, const Clusters& clusters, std::size_t entry);
+
+  const Clusters* clusters_ = nullptr;
+  std::uint64_t membership_ = ~std::uint64_t{0};
+  JournalMark mark_;
+  bool full_ = false;
+  std::vector<std::uint32_t> vertex_, start_, count_, room_;  // per entry
+  std::vector<Dart> dart_;                                    // per entry: a dart of its vertex
+  std::vector<std::uint32_t> entry_of_;                       // per vertex cell id, or ~0
+  std::vector<std::uint32_t> cluster_;
   std::vector<float> weight_;
-  // per cell id, aligned with Clusters::clusters_of_cell: the weight of the cell in that cluster
-  std::vector<std::uint32_t> by_cell_offsets_;
-  std::vector<float> by_cell_weight_;
+  std::size_t unused_ = 0;  // slots left behind by entries that moved to the end
+  CellDarts cell_darts_;    // of the clusters' dimension
+  std::vector<std::uint32_t> touched_, stamp_;  // entries to compute again; per entry: last run
+  std::uint32_t run_ = 0;
+  Scratch scratch_;
 };
 
 /// Per point: its displacement from frame `rest` to frame `now`, in double.

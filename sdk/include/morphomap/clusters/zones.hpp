@@ -18,6 +18,7 @@
 
 #include "morphomap/clusters/clusters.hpp"
 #include "morphomap/motion/afs.hpp"
+#include "morphomap/topology/cell_darts.hpp"
 
 namespace morphomap {
 
@@ -43,7 +44,9 @@ struct ZoneOptions {
 /// from every point) then join, breadth first, the zone of the covered cell that reaches them
 /// first, and such a zone's R becomes 1.25 times its largest key, so every cell of a component
 /// holding a seed is in some zone. Cells of each zone ascending.
-/// Replaces the clusters (with weights), binds them to the map and rebuilds their neighbours.
+/// Replaces the clusters (with weights), binds them to the map and rebuilds their neighbours. The
+/// (dimension - 1)-cells are numbered first (what a border tear reports), so that the first tear
+/// does not renumber the map under the caches that follow its journal.
 void flood_zones(GMap& map, const FrameView& points, const ZoneOptions& options,
                  Clusters& clusters);
 
@@ -52,6 +55,47 @@ void flood_zones(GMap& map, const FrameView& points, const ZoneOptions& options,
 /// their weights. Returns the memberships dropped (0: the clusters are untouched). The caller
 /// rebuilds the neighbours.
 std::size_t prune_detached_zone_cells(GMap& map, Clusters& clusters);
+
+/// What core.UpdateZones does after a modification, kept local to the change: new cells of the
+/// clusters' dimension join the clusters of the cell they came from (Clusters::adopt_split_cells),
+/// every zone keeps the cells it still reaches from its seed (as prune_detached_zone_cells), and
+/// the neighbour pairs follow (Clusters::rebuild_neighbours). The same clusters as those three
+/// calls. When the map's journal names the links changed since the last update and nothing but
+/// this updater changed the memberships since, only the zones holding a cell on either side of a
+/// changed link are walked again (each from its seed through its own cells, in parallel), and
+/// their lost cells are dropped in place: a tearing frame costs the zones along the tear, not the
+/// map. Otherwise (first update, a sew, another epoch, memberships changed elsewhere) it walks
+/// every zone, the same way.
+class ZoneUpdate {
+ public:
+  /// Returns the memberships dropped.
+  std::size_t apply(GMap& map, Clusters& clusters);
+  /// Whether apply() would change nothing: it has seen these clusters as they are and the map's
+  /// journal says nothing changed since. A local clusterer calls apply() otherwise, so that the
+  /// walk of every zone an update first needs is paid on a frame that does not tear.
+  bool up_to_date(const GMap& map, const Clusters& clusters) const;
+  /// Whether the last apply() pruned every zone (for tests and benchmarks).
+  bool last_was_full() const { return full_; }
+  /// The zones the last apply() walked.
+  std::span<const std::uint32_t> walked_zones() const { return zones_; }
+
+ private:
+  bool can_update_locally(const GMap& map, const Clusters& clusters,
+                          std::span<const LinkChange> changes) const;
+  void collect_zones(const GMap& map, const Clusters& clusters,
+                     std::span<const LinkChange> changes);
+  void walk_zones(const GMap& map, const Clusters& clusters);
+
+  const Clusters* clusters_ = nullptr;
+  std::uint64_t membership_ = ~std::uint64_t{0};
+  JournalMark mark_;
+  CellDarts cell_darts_;
+  bool full_ = false;
+  std::vector<std::uint32_t> zones_;       // walked by the last local update, ascending
+  std::vector<std::uint32_t> zone_stamp_;  // per zone: the update that last listed it
+  std::uint32_t stamp_ = 0;
+  std::vector<ClusterCell> dropped_;
+};
 
 /// A seeded, smooth, deterministic perturbation of zone ownership, for ragged borders.
 struct ZoneIrregularity {
@@ -66,6 +110,12 @@ struct ZoneIrregularity {
 /// must not move with the motion).
 void zone_owners(const Clusters& clusters, std::span<const glm::vec3> centres,
                  const ZoneIrregularity& irregularity, std::vector<std::uint32_t>& owner);
+
+/// zone_owners() for the listed cells only (the others keep their owner): what a cell selector
+/// recomputes after Clusters::drop_memberships, from the cells dropped. `owner` covers every cell.
+void zone_owners_of_cells(const Clusters& clusters, std::span<const glm::vec3> centres,
+                          const ZoneIrregularity& irregularity,
+                          std::span<const ClusterCell> changed, std::vector<std::uint32_t>& owner);
 
 /// Smooth value noise in [-1, 1]: trilinear between hashed lattice values of (seed, salt).
 double value_noise(const glm::dvec3& x, std::uint64_t seed, std::uint64_t salt);
