@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "morphomap/clusters/zones.hpp"
+#include "morphomap/topology/traversal.hpp"
 
 namespace morphomap_pack_core {
 
@@ -18,6 +19,8 @@ class ZoneBorder final : public ZoneBorderBase {
   void update_owners(const Params& param);
   void rest_centres(unsigned d);
   double default_scale() const;
+  template <class F>
+  bool candidates_from_zones(F&& passes);
 
   std::vector<std::uint32_t> owner_;  // per cell id of the clusters' dimension
   const Clusters* owners_of_ = nullptr;
@@ -27,6 +30,9 @@ class ZoneBorder final : public ZoneBorderBase {
   std::vector<std::uint32_t> corners_;
   std::vector<morphomap::ClusterPair> wanted_;  // zone pairs of the sensed point pairs, sorted
   std::vector<std::uint32_t> stamp_;            // per (d-1)-cell id: the run that selected it
+  std::vector<std::uint32_t> zones_;            // the zones of the wanted pairs
+  std::vector<Dart> candidates_;                // darts that pass, ascending
+  morphomap::CellDarts cell_darts_;             // of the clusters' dimension
   std::uint32_t run_ = 0;
 };
 
@@ -93,6 +99,7 @@ void ZoneBorder::execute(const Params& param, const Inlets& in, Outlets& out) {
   // the owners are a table of the zones: built on the first frame, kept up to date on the others,
   // so that the frame that first senses a pair does not pay for all of them
   update_owners(param);
+  cell_darts_.sync(gmap(), clusters().cell_dimension());  // a pass over the map on frame 0 only
   if (in.pairs.empty()) return;
   const unsigned d = clusters().cell_dimension();
   if (d == 0 || static_cast<unsigned>(param.dimension) + 1 != d)
@@ -119,20 +126,52 @@ void ZoneBorder::execute(const Params& param, const Inlets& in, Outlets& out) {
     const std::uint32_t c = gmap().cell_id(d, x);
     return c < owner_.size() ? owner_[c] : kNoCell;
   };
-  for (Dart x = 0; x < darts; ++x) {
-    if (!gmap().is_alive(x)) continue;
+  // x sews a cell owned by a zone of a sensed pair to one owned by the other zone
+  const auto passes = [&](Dart x) {
     const Dart y = gmap().alpha(d, x);
-    if (y == x) continue;
+    if (y == x) return false;
     const std::uint32_t a = owner_of(x), b = owner_of(y);
-    if (a == b || a == kNoCell || b == kNoCell) continue;
-    if (!std::binary_search(wanted_.begin(), wanted_.end(),
-                            a < b ? ClusterPair{a, b} : ClusterPair{b, a}))
-      continue;
+    if (a == b || a == kNoCell || b == kNoCell) return false;
+    return std::binary_search(wanted_.begin(), wanted_.end(),
+                              a < b ? ClusterPair{a, b} : ClusterPair{b, a});
+  };
+  candidates_.clear();
+  if (!candidates_from_zones(passes))
+    for (Dart x = 0; x < darts; ++x)
+      if (gmap().is_alive(x) && passes(x)) candidates_.push_back(x);
+  for (const Dart x :
+       candidates_) {  // ascending: each cell by its smallest dart sewn along alpha_d
     const std::uint32_t cell = gmap().cell_id(k, x);
     if (stamp_[cell] == run_) continue;
     stamp_[cell] = run_;
-    out.cells.darts.push_back(x);  // the smallest dart of its cell sewn along alpha_d
+    out.cells.darts.push_back(x);
   }
+}
+
+/// The darts that pass, ascending, found from the cells the zones of the wanted pairs own (every
+/// passing dart lies in one); false, leaving the scan of every dart to the caller, when those
+/// zones hold more cells than the map has darts over 8.
+template <class F>
+bool ZoneBorder::candidates_from_zones(F&& passes) {
+  zones_.clear();
+  for (const ClusterPair& p : wanted_) zones_.insert(zones_.end(), {p.a, p.b});
+  std::sort(zones_.begin(), zones_.end());
+  zones_.erase(std::unique(zones_.begin(), zones_.end()), zones_.end());
+  std::size_t cells = 0;
+  for (const std::uint32_t z : zones_) cells += clusters().cells(z).size();
+  if (8 * cells > gmap().capacity()) return false;
+  const unsigned d = clusters().cell_dimension();
+  for (const std::uint32_t z : zones_)
+    for (const std::uint32_t c : clusters().cells(z)) {
+      if (c >= owner_.size() || owner_[c] != z) continue;
+      const Dart start = cell_darts_.dart_of(gmap(), c);
+      if (start == kNoDart) continue;
+      foreach_dart_of_cell(gmap(), d, start, [&](Dart x) {
+        if (passes(x)) candidates_.push_back(x);
+      });
+    }
+  std::sort(candidates_.begin(), candidates_.end());
+  return true;
 }
 
 }  // namespace morphomap_pack_core

@@ -14,7 +14,8 @@
 // whole run of 16 frames, initialisation untimed. Counters: ms_per_frame (the mean of frames 1..15,
 // each engine step timed whole), first_frame_ms (frame 0 builds the animator's tables),
 // max_tear_over_quiet (the slowest frame that tore over the median frame that did not),
-// tear_frames, quiet_ms, max_tear_ms and update_ms (modification_update on tearing frames).
+// tear_frames, quiet_ms, max_tear_ms, update_ms (modification_update on tearing frames) and the
+// lines of the slowest tearing frame (slowest_tear_<line>_ms; engine: the rest of its step).
 
 #include <algorithm>
 #include <chrono>
@@ -226,7 +227,13 @@ void BM_FineTear(benchmark::State& state) {
   state.counters["max_tear_over_quiet"] = quiet.empty() ? 0.0 : max_tear / median(quiet);
   state.counters["tear_frames"] = static_cast<double>(tears.size()) / state.iterations();
   state.counters["update_ms"] = mean(updates);
-  for (const auto& [line, ms] : slowest) state.counters["slowest_tear_" + line + "_ms"] = ms;
+  double lines = 0.0;
+  for (const auto& [line, ms] : slowest) {
+    state.counters["slowest_tear_" + line + "_ms"] = ms;
+    lines += ms;
+  }
+  // the rest of that frame: the engine's own work (the cell census of run.json)
+  state.counters["slowest_tear_engine_ms"] = max_tear - lines;
   state.SetLabel(animator);
   fs::remove_all(dir);
 }

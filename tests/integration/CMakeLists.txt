@@ -76,7 +76,7 @@ target_compile_definitions(resume_tests PRIVATE
   MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing")
 
 # Resolution decoupling (issue 11): zones, zone animators and border tears through the core pack.
-morphomap_add_test(fine_tear_tests SOURCES fine_tear_test.cpp LINK morphomap_engine)
+morphomap_add_test(fine_tear_tests SOURCES fine_tear_test.cpp LINK morphomap_engine TBB::tbb)
 add_dependencies(fine_tear_tests morphomap_pack_core)
 target_compile_definitions(fine_tear_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")

@@ -7,11 +7,13 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 #include <glm/geometric.hpp>
 
 #include "core_components_support.hpp"
@@ -293,8 +295,14 @@ std::vector<char> bytes_of(const fs::path& file) {
 }
 
 /// Runs the tearing model to the end; returns every exported file's bytes, frame after frame.
-std::vector<std::vector<char>> tear_run(const std::string& name, double irregularity) {
-  Model model = zone_model(name, "core.ClusterRbf", 3, tear_components(irregularity), kTearLines);
+/// `threads` > 0: with at most that many TBB threads.
+std::vector<std::vector<char>> tear_run(const std::string& name, double irregularity,
+                                        const std::string& animator = "core.ClusterRbf",
+                                        int threads = 0) {
+  std::optional<tbb::global_control> limit;
+  if (threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  Model model = zone_model(name, animator, 3, tear_components(irregularity), kTearLines);
   model.motion = pulled_apart(4);
   const auto out = temp_dir(name + "_out");
   Engine engine(model, RunOptions(out));
@@ -315,6 +323,15 @@ TEST(FineTear, RaggedTearsAreDeterministicAndDifferFromThePlainBorder) {
   EXPECT_TRUE(first == second) << "two runs with the same seed wrote different bytes";
   const auto plain = tear_run("plain", 0.0);
   EXPECT_FALSE(first.back() == plain.back()) << "the irregularity changed nothing";
+}
+
+TEST(FineTear, OneThreadAndTwoThreadsWriteTheSameFramesWithEveryAnimator) {
+  for (const char* animator : kAnimators) {
+    SCOPED_TRACE(animator);
+    const auto one = tear_run("threads_one", 0.3, animator, 1);
+    const auto two = tear_run("threads_two", 0.3, animator, 2);
+    EXPECT_TRUE(one == two) << "one thread and two wrote different bytes";
+  }
 }
 
 TEST(ClusterWeights, FollowTheirCellsThroughInheritAndAreDroppedByAssign) {

@@ -137,6 +137,8 @@ void LocalRbfs::lay_out_neighbourhoods(const Clusters& clusters,
     if (!near[k].empty() && !clusters.points(k).empty()) f.anchor_point = near[k].front();
   }
   scaled_.assign(points_.size(), glm::dvec3(0.0));
+  rest_.assign(points_.size(), glm::dvec3(0.0));
+  weights_.assign(points_.size(), glm::dvec3(0.0));
 }
 
 /// Centres and scales a neighbourhood (into scaled_) and drops exact duplicates, which would make
@@ -162,6 +164,7 @@ void LocalRbfs::centre_and_deduplicate(Fit& f, const FrameView& rest_points) {
     if (duplicate) continue;
     points_[f.first_point + kept] = p;
     scaled_[f.first_point + kept] = x;
+    rest_[f.first_point + kept] = glm::dvec3(rest_points[p]);
     ++kept;
   }
   f.points = kept;
@@ -265,24 +268,36 @@ void LocalRbfs::solve(std::span<const glm::dvec3> point_displacement) {
                         }
                         for (std::size_t j = m; j < n; ++j) b[j] = glm::dvec3(0.0);
                         lu_solve(lu_.data() + f.first_matrix, pivot_.data() + f.first_pivot, n, b);
+                        to_world(f);
                       }
                     });
 }
 
-glm::dvec3 LocalRbfs::evaluate(const Fit& f, const glm::dvec3& at) const {
+/// The solved coefficients in world coordinates: with u = (x - centre) s, |u - u_i|^3 is
+/// s^3 |x - x_i|^3 and the polynomial in u an affine function of x.
+void LocalRbfs::to_world(Fit& f) {
+  const std::size_t m = f.points;
+  const glm::dvec3* c = coefficients_.data() + f.first_coefficient;
+  const double s = f.inverse_scale, s3 = s * s * s;
+  for (std::size_t i = 0; i < m; ++i) weights_[f.first_point + i] = c[i] * s3;
+  glm::dvec3 in_u[4] = {};  // the polynomial's monomial coefficients in u
+  for (std::uint32_t j = 0; j < f.terms; ++j)
+    for (unsigned l = 0; l < 4; ++l) in_u[l] += c[m + j] * f.basis[j][l];
+  f.affine[0] = in_u[0];
+  for (unsigned l = 1; l < 4; ++l) {
+    f.affine[l] = in_u[l] * s;
+    f.affine[0] -= in_u[l] * (s * f.centre[static_cast<int>(l) - 1]);
+  }
+}
+
+glm::dvec3 LocalRbfs::evaluate(const Fit& f, const glm::dvec3& x) const {
   // the interpolant minus its anchor
   const std::size_t m = f.points;
   if (m == 0) return glm::dvec3(0.0);
-  const glm::dvec3 x = (at - f.centre) * f.inverse_scale;
-  const glm::dvec3* xs = scaled_.data() + f.first_point;
-  const glm::dvec3* c = coefficients_.data() + f.first_coefficient;
-  glm::dvec3 s(0.0);
-  for (std::size_t i = 0; i < m; ++i) s += c[i] * cube_of_distance(x, xs[i]);
-  for (std::uint32_t j = 0; j < f.terms; ++j) {
-    double q = 0.0;
-    for (unsigned l = 0; l < 4; ++l) q += f.basis[j][l] * monomial(x, l);
-    s += c[m + j] * q;
-  }
+  const glm::dvec3* xs = rest_.data() + f.first_point;
+  const glm::dvec3* w = weights_.data() + f.first_point;
+  glm::dvec3 s = f.affine[0] + x.x * f.affine[1] + x.y * f.affine[2] + x.z * f.affine[3];
+  for (std::size_t i = 0; i < m; ++i) s += w[i] * cube_of_distance(x, xs[i]);
   return s;
 }
 

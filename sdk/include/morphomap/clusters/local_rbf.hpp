@@ -62,8 +62,11 @@ class LocalRbfs {
     double basis[4][4] = {};  // kept term j = sum_l basis[j][l] * (1, x, y, z)[l]
     std::uint32_t anchor_point = ~std::uint32_t{0};  // k's first point; none: k is ignored
     glm::dvec3 anchor{0.0};
+    // per frame, in world coordinates: the polynomial part P(x) = affine[0] + sum_l x_l affine[l+1]
+    glm::dvec3 affine[4] = {};
   };
   glm::dvec3 evaluate(const Fit& fit, const glm::dvec3& x) const;
+  void to_world(Fit& f);
   // the steps of fit()
   void lay_out_neighbourhoods(const Clusters& clusters,
                               const std::vector<std::vector<std::uint32_t>>& near);
@@ -80,6 +83,9 @@ class LocalRbfs {
   std::vector<double> lu_;
   std::vector<std::uint32_t> pivot_;
   std::vector<glm::dvec3> coefficients_;  // lambda_i then c_j, per cluster
+  // per neighbourhood entry: the rest position, and per frame lambda_i / scale^3 (r^3 is
+  // homogeneous, so the kernel is evaluated on unscaled distances)
+  std::vector<glm::dvec3> rest_, weights_;
 };
 
 }  // namespace morphomap
