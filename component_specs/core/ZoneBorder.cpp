@@ -10,8 +10,8 @@ namespace morphomap_pack_core {
 
 class ZoneBorder final : public ZoneBorderBase {
  public:
-  // The owners are a cache of the clusters (rebuilt when their revision changes) and the stamps
-  // scratch: a fresh instance selects the same cells.
+  // The owners are a cache of the clusters (rebuilt when their memberships change, locally after
+  // drops), the rest scratch: a fresh instance selects the same cells.
   static constexpr Persistence persistence_kind = Persistence::stateless;
 
  private:
@@ -29,11 +29,10 @@ class ZoneBorder final : public ZoneBorderBase {
   std::vector<glm::vec3> rest_centre_;  // per cell id
   std::vector<std::uint32_t> corners_;
   std::vector<morphomap::ClusterPair> wanted_;  // zone pairs of the sensed point pairs, sorted
-  std::vector<std::uint32_t> stamp_;            // per (d-1)-cell id: the run that selected it
   std::vector<std::uint32_t> zones_;            // the zones of the wanted pairs
   std::vector<Dart> candidates_;                // darts that pass, ascending
-  morphomap::CellDarts cell_darts_;             // of the clusters' dimension
-  std::uint32_t run_ = 0;
+  std::vector<std::pair<std::uint32_t, Dart>> by_cell_;  // ((d-1)-cell, passing dart)
+  morphomap::CellDarts cell_darts_;                      // of the clusters' dimension
 };
 
 /// The rest centre of every cell of dimension d: the noise must stay where the cloth was.
@@ -117,11 +116,6 @@ void ZoneBorder::execute(const Params& param, const Inlets& in, Outlets& out) {
   std::sort(wanted_.begin(), wanted_.end());
   wanted_.erase(std::unique(wanted_.begin(), wanted_.end()), wanted_.end());
   gmap().enable_cell_ids(k);
-  stamp_.resize(gmap().cell_id_capacity(k), 0);
-  if (++run_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    run_ = 1;
-  }
   const auto owner_of = [&](Dart x) {
     const std::uint32_t c = gmap().cell_id(d, x);
     return c < owner_.size() ? owner_[c] : kNoCell;
@@ -139,13 +133,14 @@ void ZoneBorder::execute(const Params& param, const Inlets& in, Outlets& out) {
   if (!candidates_from_zones(passes))
     for (Dart x = 0; x < darts; ++x)
       if (gmap().is_alive(x) && passes(x)) candidates_.push_back(x);
-  for (const Dart x :
-       candidates_) {  // ascending: each cell by its smallest dart sewn along alpha_d
-    const std::uint32_t cell = gmap().cell_id(k, x);
-    if (stamp_[cell] == run_) continue;
-    stamp_[cell] = run_;
-    out.cells.darts.push_back(x);
-  }
+  // each (d-1)-cell once, by its smallest dart that passes, in ascending order of those darts
+  by_cell_.clear();
+  for (const Dart x : candidates_) by_cell_.emplace_back(gmap().cell_id(k, x), x);
+  std::sort(by_cell_.begin(), by_cell_.end());
+  for (std::size_t i = 0; i < by_cell_.size(); ++i)
+    if (i == 0 || by_cell_[i].first != by_cell_[i - 1].first)
+      out.cells.darts.push_back(by_cell_[i].second);
+  std::sort(out.cells.darts.begin(), out.cells.darts.end());
 }
 
 /// The darts that pass, ascending, found from the cells the zones of the wanted pairs own (every

@@ -15,7 +15,8 @@
 // each engine step timed whole), first_frame_ms (frame 0 builds the animator's tables),
 // max_tear_over_quiet (the slowest frame that tore over the median frame that did not),
 // tear_frames, quiet_ms, max_tear_ms, update_ms (modification_update on tearing frames) and the
-// lines of the slowest tearing frame (slowest_tear_<line>_ms; engine: the rest of its step).
+// lines and instances of the slowest tearing frame (slowest_tear_<line>_ms,
+// slowest_tear_instance_<name>_ms; slowest_tear_engine_ms: the rest of its step, the census).
 
 #include <algorithm>
 #include <chrono>
@@ -178,6 +179,9 @@ FrameTimes run_once(const Model& model, const fs::path& dir) {
       if (line == "modification_update") update = ms;
     t.update_ms.push_back(update);
     t.lines.push_back(r.line_ms);
+    if (r.events.unsews > 0)  // and each instance of a tearing frame
+      for (const auto& [name, stats] : engine.instance_stats())
+        t.lines.back().emplace_back("instance_" + name, stats.ms_frame);
   }
   return t;
 }
@@ -230,7 +234,7 @@ void BM_FineTear(benchmark::State& state) {
   double lines = 0.0;
   for (const auto& [line, ms] : slowest) {
     state.counters["slowest_tear_" + line + "_ms"] = ms;
-    lines += ms;
+    if (line.rfind("instance_", 0) != 0) lines += ms;
   }
   // the rest of that frame: the engine's own work (the cell census of run.json)
   state.counters["slowest_tear_engine_ms"] = max_tear - lines;

@@ -2,6 +2,9 @@
 // and the memberships the clusters dropped.
 #include <algorithm>
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include "morphomap/clusters/vertex_zones.hpp"
 #include "morphomap/topology/traversal.hpp"
 
@@ -105,23 +108,49 @@ void VertexZones::touch(const GMap& map, Dart x) {
   touched_.push_back(e);
 }
 
-void VertexZones::recompute(const GMap& map, const Clusters& clusters, std::size_t e) {
-  auto& [incident, acc] = scratch_;
-  const std::size_t end = cluster_.size();
-  vertex_entry(map, clusters, dart_[e], incident, acc, cluster_, weight_);
-  const auto count = static_cast<std::uint32_t>(cluster_.size() - end);
-  if (count <= room_[e]) {  // in place; the copy at the end goes
-    std::copy(cluster_.begin() + static_cast<std::ptrdiff_t>(end), cluster_.end(),
-              cluster_.begin() + start_[e]);
-    std::copy(weight_.begin() + static_cast<std::ptrdiff_t>(end), weight_.end(),
-              weight_.begin() + start_[e]);
-    cluster_.resize(end);
-    weight_.resize(end);
-  } else {  // moves to the end
-    unused_ += room_[e];
-    start_[e] = static_cast<std::uint32_t>(end);
-    room_[e] = count;
+/// Every touched entry computed again, in parallel over fixed chunks of entries (each chunk's
+/// results in a list of its own), then written in the entries' order: the same table whatever
+/// the threads.
+void VertexZones::recompute_touched(const GMap& map, const Clusters& clusters) {
+  constexpr std::size_t kChunk = 512;
+  struct Part {
+    std::vector<std::uint32_t> clusters, counts;
+    std::vector<float> weights;
+  };
+  const std::size_t chunks = (touched_.size() + kChunk - 1) / kChunk;
+  std::vector<Part> parts(chunks);
+  tbb::enumerable_thread_specific<Scratch> scratch;
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    Scratch& s = scratch.local();
+    Part& p = parts[c];
+    for (std::size_t i = c * kChunk; i < std::min(touched_.size(), (c + 1) * kChunk); ++i) {
+      const std::size_t before = p.clusters.size();
+      vertex_entry(map, clusters, dart_[touched_[i]], s.incident, s.acc, p.clusters, p.weights);
+      p.counts.push_back(static_cast<std::uint32_t>(p.clusters.size() - before));
+    }
+  });
+  for (std::size_t c = 0; c < chunks; ++c) {
+    std::size_t at = 0;
+    for (std::size_t j = 0; j < parts[c].counts.size(); ++j) {
+      place(touched_[c * kChunk + j], parts[c].clusters.data() + at, parts[c].weights.data() + at,
+            parts[c].counts[j]);
+      at += parts[c].counts[j];
+    }
   }
+}
+
+/// Entry e becomes these clusters and weights: in its place when they fit, else at the end.
+void VertexZones::place(std::size_t e, const std::uint32_t* k, const float* w,
+                        std::uint32_t count) {
+  if (count > room_[e]) {
+    unused_ += room_[e];
+    start_[e] = static_cast<std::uint32_t>(cluster_.size());
+    room_[e] = count;
+    cluster_.resize(cluster_.size() + count);
+    weight_.resize(weight_.size() + count);
+  }
+  std::copy(k, k + count, cluster_.begin() + start_[e]);
+  std::copy(w, w + count, weight_.begin() + start_[e]);
   count_[e] = count;
 }
 
@@ -147,7 +176,7 @@ bool VertexZones::update_locally(const GMap& map, const Clusters& clusters,
     const Dart start = cell_darts_.dart_of(map, m.cell);
     if (start != kNoDart) foreach_dart_of_cell(map, d, start, [&](Dart x) { touch(map, x); });
   }
-  for (const std::uint32_t e : touched_) recompute(map, clusters, e);
+  recompute_touched(map, clusters);
   return unused_ <= cluster_.size() / 2;  // too much left behind: rebuild compactly
 }
 

@@ -58,7 +58,9 @@ class VertexZones {
   bool update_locally(const GMap& map, const Clusters& clusters,
                       std::span<const LinkChange> changes, std::span<const ClusterCell> dropped);
   void touch(const GMap& map, Dart x);
-  void recompute(const GMap& map, const Clusters& clusters, std::size_t entry);
+  void recompute_touched(const GMap& map, const Clusters& clusters);
+  void place(std::size_t entry, const std::uint32_t* clusters, const float* weights,
+             std::uint32_t count);
 
   const Clusters* clusters_ = nullptr;
   std::uint64_t membership_ = ~std::uint64_t{0};
