@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.hpp"
+#include "morphomap/geometry/mesh_import.hpp"
 
 namespace {
 
@@ -89,6 +90,20 @@ TEST(OwnMesh, TearsAndEveryFaceKeepsItsUVsOnBothLips) {
   EXPECT_GT(count_lines(last, "v "), count_lines(source, "v "));
   EXPECT_EQ(count_lines(last, "f "), count_lines(source, "f "));
   EXPECT_EQ(face_uvs(last), face_uvs(source)) << "every face keeps the UVs of its corners";
+  // the cloth's material, and the faces along the tear their own (exposed_material "torn")
+  const std::string obj = read_text(last), mtl = read_text(dir / "out" / "cloth_0039.mtl");
+  EXPECT_NE(obj.find("mtllib cloth_0039.mtl\n"), std::string::npos);
+  EXPECT_NE(obj.find("usemtl Cloth\n"), std::string::npos);
+  EXPECT_NE(obj.find("usemtl torn\n"), std::string::npos);
+  EXPECT_NE(mtl.find("newmtl Cloth\n"), std::string::npos);
+  EXPECT_NE(mtl.find("map_Kd " + (kExample / "cloth_uv.png").lexically_normal().string() + "\n"),
+            std::string::npos)
+      << mtl;
+  EXPECT_NE(mtl.find("newmtl torn\n"), std::string::npos);
+  const morphomap::PolygonSoup frame0 =
+      morphomap::read_polygon_soup(dir / "out" / "cloth_0000.obj");
+  ASSERT_EQ(frame0.material_names.size(), 1u) << "nothing is torn at frame 0";
+  EXPECT_EQ(frame0.material_names[0], "Cloth");
   // Blender's PC2 starts at its frame 1 (at 24 frames a second): run.json says where frame 0 is
   const auto report = nlohmann::json::parse(read_text(dir / "out" / "run.json"));
   EXPECT_EQ(report["motion"]["start_frame"], 1);
@@ -105,6 +120,28 @@ TEST(OwnMesh, ACacheOfAnotherMeshIsRefusedNamingBothCounts) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_THAT(r.err, HasSubstr("the motion has 300 points per frame and the mesh 324 vertices"));
   EXPECT_THAT(r.err, HasSubstr("component 'assoc'"));
+}
+
+// The first mistake: Blender's plane is centred on the origin, core.QuadGrid starts there.
+TEST(OwnMesh, AGridBuiltAwayFromTheCacheIsRefusedByItsZonesUnlessAllowed) {
+  const auto dir = temp_dir("own_mesh_grid");
+  const fs::path grid_model =
+      fs::path(MORPHOMAP_TEST_EXAMPLES_DIR) / "fine_tear" / "cache.model.json";
+  std::vector<std::string> run = {"run",
+                                  grid_model.string(),
+                                  "--input",
+                                  "motion=" + (kExample / "cloth.pc2").string(),
+                                  "--quiet",
+                                  "--out",
+                                  (dir / "out").string()};
+  const auto r = run_morphomap(run, dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("component 'zones'"));
+  EXPECT_THAT(r.err, HasSubstr("is not over the map at rest: map box (0, 0, 0) .. (1.6, 1.6, 0)"));
+  EXPECT_THAT(r.err, HasSubstr("allow_offset"));
+  run.insert(run.end(), {"--set", "zones.allow_offset=true", "--frames", "0:2"});
+  const auto allowed = run_morphomap(run, dir);
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
 }
 
 TEST(OwnMesh, ACacheOfTheMeshMovedIsRefusedUnlessAllowed) {
