@@ -53,10 +53,35 @@ void lu_solve(const double* a, const std::uint32_t* pivot, std::size_t n, glm::d
   }
 }
 
+/// Keeps, of list[own, end), the `nearest` points nearest the centre of list[0, own) at rest (ties:
+/// lowest index), in ascending order.
+void keep_nearest(std::vector<std::uint32_t>& list, std::size_t own, std::uint32_t nearest,
+                  const FrameView& rest) {
+  if (nearest == 0 || own == 0 || list.size() - own <= nearest) return;
+  glm::dvec3 centre(0.0);
+  for (std::size_t i = 0; i < own; ++i) centre += glm::dvec3(rest[list[i]]);
+  centre /= static_cast<double>(own);
+  const auto d2 = [&](std::uint32_t p) {
+    const glm::dvec3 e = glm::dvec3(rest[p]) - centre;
+    return e.x * e.x + e.y * e.y + e.z * e.z;
+  };
+  const auto closer = [&](std::uint32_t a, std::uint32_t b) {
+    const double da = d2(a), db = d2(b);
+    return da < db || (da == db && a < b);
+  };
+  const auto first = list.begin() + static_cast<std::ptrdiff_t>(own);
+  std::nth_element(first, first + nearest - 1, list.end(), closer);
+  list.resize(own + nearest);
+  std::sort(first, list.end());
+}
+
 /// The neighbourhood of every cluster: its own points, then those of the clusters that share a cell
-/// with it (ascending), each point once and below `n_points`. In parallel over clusters.
+/// with it (ascending; with `nearest`, the nearest of them), each point once and below the rest
+/// frame's size. In parallel over clusters.
 std::vector<std::vector<std::uint32_t>> neighbourhoods(const Clusters& clusters,
-                                                       std::uint32_t n_points) {
+                                                       const FrameView& rest,
+                                                       std::uint32_t nearest) {
+  const std::uint32_t n_points = rest.size();
   const std::size_t zones = clusters.size();
   std::vector<std::vector<std::uint32_t>> near(zones);
   struct Stamps {
@@ -88,8 +113,10 @@ std::vector<std::vector<std::uint32_t>> neighbourhoods(const Clusters& clusters,
                               others.push_back(j);
                             }
                         std::sort(others.begin(), others.end());
+                        const std::size_t own = list.size();
                         for (const std::uint32_t j : others)
                           for (const std::uint32_t p : clusters.points(j)) take(p);
+                        keep_nearest(list, own, nearest, rest);
                       }
                     });
   return near;
@@ -110,6 +137,8 @@ void LocalRbfs::lay_out_neighbourhoods(const Clusters& clusters,
     if (!near[k].empty() && !clusters.points(k).empty()) f.anchor_point = near[k].front();
   }
   scaled_.assign(points_.size(), glm::dvec3(0.0));
+  rest_.assign(points_.size(), glm::dvec3(0.0));
+  weights_.assign(points_.size(), glm::dvec3(0.0));
 }
 
 /// Centres and scales a neighbourhood (into scaled_) and drops exact duplicates, which would make
@@ -135,6 +164,7 @@ void LocalRbfs::centre_and_deduplicate(Fit& f, const FrameView& rest_points) {
     if (duplicate) continue;
     points_[f.first_point + kept] = p;
     scaled_[f.first_point + kept] = x;
+    rest_[f.first_point + kept] = glm::dvec3(rest_points[p]);
     ++kept;
   }
   f.points = kept;
@@ -201,11 +231,14 @@ void LocalRbfs::factor_system(Fit& f, std::vector<double>& q) {
   }
 }
 
-bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points) {
-  if (clusters.revision() == clusters_revision_ && rest_points.size() == point_count_) return false;
-  clusters_revision_ = clusters.revision();
+bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points, std::uint32_t nearest) {
+  if (clusters.membership_revision() == clusters_revision_ && rest_points.size() == point_count_ &&
+      nearest == nearest_)
+    return false;
+  clusters_revision_ = clusters.membership_revision();
   point_count_ = rest_points.size();
-  lay_out_neighbourhoods(clusters, neighbourhoods(clusters, rest_points.size()));
+  nearest_ = nearest;
+  lay_out_neighbourhoods(clusters, neighbourhoods(clusters, rest_points, nearest));
   for (auto& f : fits_)
     if (f.points != 0) centre_and_deduplicate(f, rest_points);
   allocate_systems();
@@ -235,24 +268,36 @@ void LocalRbfs::solve(std::span<const glm::dvec3> point_displacement) {
                         }
                         for (std::size_t j = m; j < n; ++j) b[j] = glm::dvec3(0.0);
                         lu_solve(lu_.data() + f.first_matrix, pivot_.data() + f.first_pivot, n, b);
+                        to_world(f);
                       }
                     });
 }
 
-glm::dvec3 LocalRbfs::evaluate(const Fit& f, const glm::dvec3& at) const {
+/// The solved coefficients in world coordinates: with u = (x - centre) s, |u - u_i|^3 is
+/// s^3 |x - x_i|^3 and the polynomial in u an affine function of x.
+void LocalRbfs::to_world(Fit& f) {
+  const std::size_t m = f.points;
+  const glm::dvec3* c = coefficients_.data() + f.first_coefficient;
+  const double s = f.inverse_scale, s3 = s * s * s;
+  for (std::size_t i = 0; i < m; ++i) weights_[f.first_point + i] = c[i] * s3;
+  glm::dvec3 in_u[4] = {};  // the polynomial's monomial coefficients in u
+  for (std::uint32_t j = 0; j < f.terms; ++j)
+    for (unsigned l = 0; l < 4; ++l) in_u[l] += c[m + j] * f.basis[j][l];
+  f.affine[0] = in_u[0];
+  for (unsigned l = 1; l < 4; ++l) {
+    f.affine[l] = in_u[l] * s;
+    f.affine[0] -= in_u[l] * (s * f.centre[static_cast<int>(l) - 1]);
+  }
+}
+
+glm::dvec3 LocalRbfs::evaluate(const Fit& f, const glm::dvec3& x) const {
   // the interpolant minus its anchor
   const std::size_t m = f.points;
   if (m == 0) return glm::dvec3(0.0);
-  const glm::dvec3 x = (at - f.centre) * f.inverse_scale;
-  const glm::dvec3* xs = scaled_.data() + f.first_point;
-  const glm::dvec3* c = coefficients_.data() + f.first_coefficient;
-  glm::dvec3 s(0.0);
-  for (std::size_t i = 0; i < m; ++i) s += c[i] * cube_of_distance(x, xs[i]);
-  for (std::uint32_t j = 0; j < f.terms; ++j) {
-    double q = 0.0;
-    for (unsigned l = 0; l < 4; ++l) q += f.basis[j][l] * monomial(x, l);
-    s += c[m + j] * q;
-  }
+  const glm::dvec3* xs = rest_.data() + f.first_point;
+  const glm::dvec3* w = weights_.data() + f.first_point;
+  glm::dvec3 s = f.affine[0] + x.x * f.affine[1] + x.y * f.affine[2] + x.z * f.affine[3];
+  for (std::size_t i = 0; i < m; ++i) s += w[i] * cube_of_distance(x, xs[i]);
   return s;
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/geometric.hpp>
+
 namespace morphomap {
 
 std::string vector_text(const glm::dvec3& v) {
