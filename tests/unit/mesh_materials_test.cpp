@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "geometry_test_support.hpp"
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/mesh_import.hpp"

@@ -54,12 +54,15 @@ bool Clusters::count_neighbours_locally(const GMap& map, std::span<const LinkCha
   for (const LinkChange& c : changes) links.emplace_back(std::min(c.a, c.b), std::max(c.a, c.b));
   std::sort(links.begin(), links.end());
   links.erase(std::unique(links.begin(), links.end()), links.end());
-  for (const auto& [x, y] : links)
+  for (const auto& link : links) {
+    // named copies, not structured bindings: clang 14 (the sanitized tree) cannot capture those
+    const Dart x = link.first, y = link.second;
     held_before(map.cell_id(d, x), [&](std::uint32_t a) {
       held_before(map.cell_id(d, y), [&](std::uint32_t b) {
         if (a != b) consistent = uncount(pair_of(a, b)) && consistent;
       });
     });
+  }
   // the links that remain at a cell that left a cluster, each once: the triples they lost
   links.clear();
   const OrbitMask mask = cell_mask(map.dimension(), d);
