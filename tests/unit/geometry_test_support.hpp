@@ -11,6 +11,7 @@
 
 #include "morphomap/geometry/mesh_import.hpp"
 #include "morphomap/topology/gmap.hpp"
+#include "morphomap/topology/grid_builders.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap::test {
@@ -49,6 +50,17 @@ inline std::size_t free_darts(const GMap& m, unsigned i) {
   std::size_t n = 0;
   foreach_dart(m, [&](Dart d) { n += m.is_free(i, d) ? 1 : 0; });
   return n;
+}
+
+/// A dart of an edge sewn along alpha_2 whose two ends both lie at x (the first in dart order), or
+/// kNoDart: the place to tear a strip of quads between two of them.
+inline Dart sewn_dart_at_x(GMap& m, float x) {
+  auto pos = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
+  Dart seam = kNoDart;
+  foreach_dart(m, [&](Dart d) {
+    if (seam == kNoDart && pos[d].x == x && pos[m.alpha(0, d)].x == x && !m.is_free(2, d)) seam = d;
+  });
+  return seam;
 }
 
 /// import_surface_mesh refuses `text`, written to `file` in `dir`, with MeshImportError naming the

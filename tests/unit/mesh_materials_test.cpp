@@ -74,12 +74,7 @@ std::string file_text(const std::filesystem::path& file) {
 
 /// Unsews the strip between its first and middle quads (the edge at x = 1).
 void tear_red_seam(GMap& m) {
-  auto pos = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
-  Dart seam = kNoDart;
-  foreach_dart(m, [&](Dart d) {
-    if (seam == kNoDart && pos[d].x == 1.0f && pos[m.alpha(0, d)].x == 1.0f && !m.is_free(2, d))
-      seam = d;
-  });
+  const Dart seam = test::sewn_dart_at_x(m, 1.0f);
   ASSERT_NE(seam, kNoDart);
   m.unsew(2, seam);
 }

@@ -88,12 +88,7 @@ TEST(ObjReader, BothLipsOfATearKeepTheirUvsThroughTheExportedFile) {
   GMap m = import_surface_mesh(dir.write("strip.obj", kStrip));
   const auto before = corners_by_face(m);
   // tear the strip between the first and the middle quad (the edge at x = 1)
-  auto pos = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
-  Dart seam = kNoDart;
-  foreach_dart(m, [&](Dart d) {
-    const glm::vec3 a = pos[d], b = pos[m.alpha(0, d)];
-    if (seam == kNoDart && a.x == 1.0f && b.x == 1.0f && !m.is_free(2, d)) seam = d;
-  });
+  const Dart seam = test::sewn_dart_at_x(m, 1.0f);
   ASSERT_NE(seam, kNoDart);
   m.unsew(2, seam);
   ASSERT_TRUE(m.is_valid());

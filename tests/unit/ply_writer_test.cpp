@@ -70,13 +70,9 @@ TEST(PlyWriter, EveryCornerKeepsItsUvAndNormalAndOpenMeshReadsTheFile) {
   TempDir dir;
   GMap m = import_surface_mesh(dir.write("strip.obj", kSeamStrip));
   // a tear between the quads: the seam's vertices split, each lip keeps its UVs
-  auto pos = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
-  Dart seam = kNoDart;
-  foreach_dart(m, [&](Dart d) {
-    if (seam == kNoDart && pos[d].x == 1.0f && pos[m.alpha(0, d)].x == 1.0f && !m.is_free(2, d))
-      seam = d;
-  });
+  const Dart seam = test::sewn_dart_at_x(m, 1.0f);
   ASSERT_NE(seam, kNoDart);
+  auto pos = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
   m.unsew(2, seam);
   std::set<CornerValues> expected;
   auto uv = m.attribute<glm::vec2>(kDartLevel, kUvAttribute);
