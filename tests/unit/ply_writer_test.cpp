@@ -64,6 +64,17 @@ void read_ply(const std::filesystem::path& file, std::vector<PlyVertex>& vertice
   EXPECT_EQ(in.peek(), std::char_traits<char>::eof()) << "bytes after the last face";
 }
 
+/// `m` written as PLY to `file` and read back.
+void write_and_read(const GMap& m, const std::filesystem::path& file,
+                    std::vector<PlyVertex>& vertices,
+                    std::vector<std::vector<std::int32_t>>& faces) {
+  MeshExtraction x;
+  x.rebuild(m);
+  PlyWriter writer;
+  write_ply_file(x, &m, file, writer);
+  read_ply(file, vertices, faces);
+}
+
 using CornerValues = std::tuple<float, float, float, float, float>;  // position, uv
 
 TEST(PlyWriter, EveryCornerKeepsItsUvAndNormalAndOpenMeshReadsTheFile) {
@@ -80,13 +91,9 @@ TEST(PlyWriter, EveryCornerKeepsItsUvAndNormalAndOpenMeshReadsTheFile) {
     expected.insert({pos[d].x, pos[d].y, pos[d].z, uv[d].x, uv[d].y});
   });
 
-  MeshExtraction x;
-  x.rebuild(m);
-  PlyWriter writer;
-  write_ply_file(x, &m, dir.file("strip.ply"), writer);
   std::vector<PlyVertex> vertices;
   std::vector<std::vector<std::int32_t>> faces;
-  read_ply(dir.file("strip.ply"), vertices, faces);
+  write_and_read(m, dir.file("strip.ply"), vertices, faces);
   ASSERT_EQ(faces.size(), 2u);
   EXPECT_EQ(vertices.size(),
             8u);  // each quad's four corners: the seam is split by the tear and the UVs
@@ -112,13 +119,9 @@ TEST(PlyWriter, CornersThatAgreeShareAVertex) {
   GMap m = import_surface_mesh(dir.write("strip.obj", kSeamStrip));
   auto uv = m.attribute<glm::vec2>(kDartLevel, kUvAttribute);
   foreach_dart(m, [&](Dart d) { uv[d] = glm::vec2(0.5f); });  // one UV everywhere: no seam
-  MeshExtraction x;
-  x.rebuild(m);
-  PlyWriter writer;
-  write_ply_file(x, &m, dir.file("joined.ply"), writer);
   std::vector<PlyVertex> vertices;
   std::vector<std::vector<std::int32_t>> faces;
-  read_ply(dir.file("joined.ply"), vertices, faces);
+  write_and_read(m, dir.file("joined.ply"), vertices, faces);
   EXPECT_EQ(vertices.size(), 6u) << "the mesh's own vertices, none split";
 }
 
