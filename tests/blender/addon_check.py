@@ -121,7 +121,8 @@ def check_own_mesh_run():
 
 def write_small_run(folder):
     """Two frames, 3 and 5, without run.json: materials by usemtl (an MTL for one of them),
-    negative indices, v//n corners and a face without texture coordinates."""
+    negative indices, v//n corners, a face without texture coordinates and, in frame 5, vertex
+    colours."""
     os.makedirs(folder)
     with open(os.path.join(folder, "box.mtl"), "w") as f:
         f.write("newmtl blue\nKd 0 0 1\nd 0.5\n")
@@ -130,7 +131,8 @@ def write_small_run(folder):
         f.write("mtllib box.mtl\n" + square + "usemtl red\nf 1/1 2/2 3/3\nusemtl blue\n"
                 "f -4//1 -2//1 -1//1\n")
     with open(os.path.join(folder, "box_0005.obj"), "w") as f:
-        f.write(square + "v 2 0 0\nusemtl blue\nf 1/1/1 2/2/1 3/3/1 4/1/1\nf 2 5 3\n")
+        f.write(square.replace("v 1 1 0", "v 1 1 0 0.25 0.5 0.75")
+                + "v 2 0 0 1 0 0\nusemtl blue\nf 1/1/1 2/2/1 3/3/1 4/1/1\nf 2 5 3\n")
 
 
 def check_small_run():
@@ -153,10 +155,19 @@ def check_small_run():
     assert [list(p.vertices) for p in mesh.polygons] == [[0, 1, 2], [0, 2, 3]]
     uv = [tuple(mesh.uv_layers[0].data[i].uv) for i in range(len(mesh.loops))]
     assert uv == [(0, 0), (1, 0), (1, 1), (0, 0), (0, 0), (0, 0)], uv
-    scene.frame_set(5)
+    assert len(mesh.color_attributes) == 0, "frame 3 has no vertex colours"
+    for _ in range(2):  # the same frame twice: one colour attribute, not a second one
+        scene.frame_set(4)
+        scene.frame_set(5)
     assert [len(p.vertices) for p in mesh.polygons] == [4, 3]
     assert [p.material_index for p in mesh.polygons] == [1, 1], "blue keeps its slot"
     assert len(mesh.vertices) == 5 and len(mesh.uv_layers) == 1
+    assert [c.name for c in mesh.color_attributes] == ["Color"], list(mesh.color_attributes)
+    colors = [tuple(c.color) for c in mesh.color_attributes["Color"].data]
+    white = (1, 1, 1, 1)
+    assert colors == [white, white, (0.25, 0.5, 0.75, 1), white, (1, 0, 0, 1)], colors
+    scene.frame_set(3)
+    assert len(mesh.color_attributes) == 0, "back at frame 3, the colours are gone"
 
 
 def check_reload_and_disable(saved, first, last):

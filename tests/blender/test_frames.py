@@ -54,6 +54,14 @@ class ReadObj(Folder):
         self.assertEqual(frame.uvs.tolist(), [[0, 0]] * 3 + [[0, 0], [1, 0], [1, 1], [0, 1]]
                          + [[0, 0]] * 3 + [[0, 0], [1, 0], [1, 1]])
 
+    def test_vertex_colours_from_v_lines_and_white_for_the_others(self):
+        frame = frames.read_obj(self.write("a.obj", "v 0 0 0 0.5 0.25 1\nv 1 0 0\nv 0 1 0 0 1 0\n"
+                                           "f 1 2 3\n"))
+        self.assertEqual(frame.vertex_colors.tolist(),
+                         [[0.5, 0.25, 1, 1], [1, 1, 1, 1], [0, 1, 0, 1]])
+        plain = frames.read_obj(self.write("b.obj", "v 0 0 0 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"))
+        self.assertIsNone(plain.vertex_colors, "a w is not a colour")
+
     def test_negative_indices_count_what_was_read_before_the_face(self):
         frame = frames.read_obj(self.write("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n"
                                            "v 5 5 5\nf -4 -3 -1\n"))

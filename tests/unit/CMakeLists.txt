@@ -7,6 +7,7 @@ morphomap_add_test(geometry_tests
   SOURCES mesh_io_test.cpp primitives_test.cpp serialize_test.cpp soup_voxelizer_test.cpp
   write_atomically_test.cpp json_depth_test.cpp obj_text_test.cpp obj_reader_test.cpp
   mesh_materials_test.cpp off_ply_reader_test.cpp closest_point_test.cpp ply_writer_test.cpp
+  vertex_color_test.cpp
   LINK TBB::tbb LABELS sanitized)
 
 # CGAL's Generalized_map as an independent oracle (tests and benchmarks only).

@@ -21,8 +21,9 @@ class Frame:
     the file has no vt), per face its first corner, size and material (an index into materials)."""
 
     def __init__(self, positions, corners, uvs, face_sizes, face_materials, materials, mtl_colors,
-                 mtl_textures=None):
+                 mtl_textures=None, vertex_colors=None):
         self.positions = positions
+        self.vertex_colors = vertex_colors  # (V, 4) RGBA, or None when no v line has r g b
         self.corners = corners
         self.uvs = uvs
         self.face_sizes = face_sizes
@@ -35,7 +36,7 @@ class Frame:
     @property
     def nbytes(self):
         arrays = (self.positions, self.corners, self.uvs, self.face_sizes, self.face_starts,
-                  self.face_materials)
+                  self.face_materials, self.vertex_colors)
         return sum(a.nbytes for a in arrays if a is not None)
 
 
@@ -61,6 +62,7 @@ class _Reader:
 
     def __init__(self):
         self.positions, self.texcoords = [], []
+        self.colors = {}  # vertex index from 0: (r, g, b), for v lines that have a colour
         self.corner_v, self.corner_t = [], []  # the file's indices; t 0: the corner has none
         self.face_sizes, self.face_materials, self.face_lines = [], [], []
         self.face_v_read, self.face_t_read = [], []
@@ -70,6 +72,8 @@ class _Reader:
         key = words[0]
         if key == "v":
             self.positions.append(_numbers(words, 3, 3))
+            if len(words) >= 7:  # v x y z r g b, the vertex colour extension MorphoMap writes
+                self.colors[len(self.positions) - 1] = list(map(float, words[4:7]))
         elif key == "vt":
             self.texcoords.append(_numbers(words, 1, 2))
         elif key == "f":
@@ -135,15 +139,20 @@ class _Reader:
             lib_colors, lib_textures = read_mtl(lib_path)
             colors.update(lib_colors)
             textures.update(lib_textures)
+        vertex_colors = None
+        if self.colors:  # vertices without a colour are white, as MorphoMap reads them
+            vertex_colors = np.ones((len(self.positions), 4), dtype=np.float32)
+            vertex_colors[list(self.colors), :3] = list(self.colors.values())
         return Frame(np.array(self.positions, dtype=np.float32).reshape(-1, 3),
                      corners.astype(np.int32), uvs,
                      np.array(self.face_sizes, dtype=np.int32),
                      np.array(self.face_materials, dtype=np.int32), self.materials, colors,
-                     textures)
+                     textures, vertex_colors)
 
 
 def read_obj(path):
-    """Reads an OBJ frame: v, vt, f (v, v/t, v//n, v/t/n corners), usemtl, mtllib. Texture
+    """Reads an OBJ frame: v (with r g b when it has them), vt, f (v, v/t, v//n, v/t/n corners),
+    usemtl, mtllib. Texture
     coordinates are taken per corner, as MorphoMap writes them (each lip of a torn seam has its
     own); normals, groups and smoothing are not kept. A bad line raises ObjError naming it."""
     reader = _Reader()

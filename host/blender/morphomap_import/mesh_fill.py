@@ -4,6 +4,7 @@ import bpy
 import numpy as np
 
 UV_NAME = "UVMap"  # Blender's own default name, what its OBJ importer and primitives use
+COLOR_NAME = "Color"  # what Blender's PLY importer names a mesh's vertex colours
 
 
 def _use_texture(material, image_file):
@@ -52,7 +53,8 @@ def _set_face_sizes(mesh, frame):
 
 def fill_mesh(mesh, frame):
     """Replaces the mesh's geometry by the frame's: vertices, faces, one UV layer per corner (when
-    the file has texture coordinates) and each face's material slot."""
+    the file has texture coordinates), a colour attribute per vertex (when it has colours) and
+    each face's material slot."""
     mesh.clear_geometry()  # keeps the materials; drops the UV layers with the corners
     mesh.vertices.add(len(frame.positions))
     mesh.vertices.foreach_set("co", frame.positions.ravel())
@@ -66,5 +68,8 @@ def fill_mesh(mesh, frame):
     if frame.uvs is not None:
         layer = mesh.uv_layers.new(name=UV_NAME)
         layer.data.foreach_set("uv", frame.uvs.ravel())
+    if frame.vertex_colors is not None:
+        colors = mesh.color_attributes.new(COLOR_NAME, "FLOAT_COLOR", "POINT")
+        colors.data.foreach_set("color", frame.vertex_colors.ravel())
     mesh.update(calc_edges=True)
     mesh.validate()  # a face with a vertex twice would otherwise reach the viewport as it is

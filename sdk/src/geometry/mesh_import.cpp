@@ -21,13 +21,15 @@ using OpenMesh::Attributes::StatusInfo;
 
 // Receives what an OpenMesh reader parses and keeps it as a polygon soup, untouched: no
 // connectivity is built here, so the file's faces reach make_surface_from_polygons as written.
-// Everything a surface does not need (normals, texture coordinates, status) is ignored.
+// Everything a surface does not need (normals, texture coordinates, status) is ignored; face and
+// vertex colours are kept.
 class SoupImporter final : public OpenMesh::IO::BaseImporter {
  public:
   explicit SoupImporter(PolygonSoup& soup) : soup_(soup) {}
 
   bool halfedge_input() const { return halfedge_input_; }
   bool face_colors_seen() const { return face_colors_seen_; }
+  bool vertex_colors_seen() const { return vertex_colors_seen_; }
 
   VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
     soup_.positions.emplace_back(p[0], p[1], p[2]);
@@ -58,6 +60,16 @@ class SoupImporter final : public OpenMesh::IO::BaseImporter {
     store_color(f, OpenMesh::Vec4f(c[0], c[1], c[2], 1.0f));
   }
   void set_color(FaceHandle f, const OpenMesh::Vec4f& c) override { store_color(f, c); }
+  void set_color(VertexHandle v, const OpenMesh::Vec3uc& c) override {
+    store_color(v, OpenMesh::color_cast<OpenMesh::Vec4f>(c));
+  }
+  void set_color(VertexHandle v, const OpenMesh::Vec4uc& c) override {
+    store_color(v, OpenMesh::color_cast<OpenMesh::Vec4f>(c));
+  }
+  void set_color(VertexHandle v, const OpenMesh::Vec3f& c) override {
+    store_color(v, OpenMesh::Vec4f(c[0], c[1], c[2], 1.0f));
+  }
+  void set_color(VertexHandle v, const OpenMesh::Vec4f& c) override { store_color(v, c); }
 
   // Halfedge-level input (OpenMesh's .om topology chunks) has no face vertex lists to keep.
   HalfedgeHandle add_edge(VertexHandle, VertexHandle) override {
@@ -76,10 +88,6 @@ class SoupImporter final : public OpenMesh::IO::BaseImporter {
   void set_halfedge(VertexHandle, HalfedgeHandle) override {}
   void set_normal(VertexHandle, const OpenMesh::Vec3f&) override {}
   void set_normal(VertexHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec4f&) override {}
   void set_texcoord(VertexHandle, const OpenMesh::Vec2f&) override {}
   void set_status(VertexHandle, const StatusInfo&) override {}
   void set_next(HalfedgeHandle, HalfedgeHandle) override {}
@@ -116,10 +124,18 @@ class SoupImporter final : public OpenMesh::IO::BaseImporter {
     soup_.face_colors[static_cast<std::size_t>(f.idx())] = glm::vec4(c[0], c[1], c[2], c[3]);
     face_colors_seen_ = true;
   }
+  void store_color(VertexHandle v, const OpenMesh::Vec4f& c) {
+    if (!v.is_valid() || static_cast<std::size_t>(v.idx()) >= soup_.positions.size()) return;
+    if (soup_.vertex_colors.size() < soup_.positions.size())
+      soup_.vertex_colors.resize(soup_.positions.size(), glm::vec4(1.0f));
+    soup_.vertex_colors[static_cast<std::size_t>(v.idx())] = glm::vec4(c[0], c[1], c[2], c[3]);
+    vertex_colors_seen_ = true;
+  }
 
   PolygonSoup& soup_;
   bool halfedge_input_ = false;
   bool face_colors_seen_ = false;
+  bool vertex_colors_seen_ = false;
 };
 
 }  // namespace
@@ -153,7 +169,8 @@ PolygonSoup read_polygon_soup_with_openmesh(const std::filesystem::path& file) {
   PolygonSoup soup;
   soup.source = name;
   SoupImporter importer(soup);
-  OpenMesh::IO::Options options(OpenMesh::IO::Options::FaceColor);
+  OpenMesh::IO::Options options(OpenMesh::IO::Options::FaceColor |
+                                OpenMesh::IO::Options::VertexColor);
   bool read = false;
   {
     geometry_detail::QuietOpenMesh quiet;  // the failure is reported below, with the file name
@@ -169,6 +186,9 @@ PolygonSoup read_polygon_soup_with_openmesh(const std::filesystem::path& file) {
   // Colours that were requested but never delivered leave no trace.
   if (!importer.face_colors_seen()) soup.face_colors.clear();
   soup.face_colors.resize(soup.face_colors.empty() ? 0 : soup.face_count(), glm::vec4(1.0f));
+  if (!importer.vertex_colors_seen()) soup.vertex_colors.clear();
+  soup.vertex_colors.resize(soup.vertex_colors.empty() ? 0 : soup.positions.size(),
+                            glm::vec4(1.0f));
   return soup;
 }
 

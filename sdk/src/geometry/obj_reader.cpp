@@ -4,6 +4,7 @@
 // assertion inside OpenMesh's reader (tests/fuzz: `f /21 3/1 7/1`).
 #include "obj_reader.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <string_view>
@@ -34,6 +35,36 @@ struct ObjState {
   std::vector<glm::vec3> normals;
   bool corners_with_uv = false, corners_with_normal = false;
 };
+
+/// `v x y z`, then a w (not kept), a colour `r g b` (the common extension, as Blender, MeshLab and
+/// ZBrush write it) or `r g b a`, each from 0 to 1. Vertices without a colour in a file that has
+/// some are white.
+void read_vertex(MeshTextLines& lines, PolygonSoup& soup) {
+  const float x = lines.number("x"), y = lines.number("y"), z = lines.number("z");
+  soup.positions.emplace_back(x, y, z);
+  glm::vec4 tail(1.0f);
+  std::array<std::string_view, 4> words;
+  int n = 0;
+  for (std::string_view w = lines.word(); !w.empty(); w = lines.word()) {
+    if (n == 4)
+      lines.fail("expected at most 4 numbers after x y z (a w, or a colour r g b [a]), found '" +
+                 MeshTextLines::shown(w) + "' after them");
+    if (!parse_whole_word(w, tail[n]) || !std::isfinite(tail[n]))
+      lines.fail("expected a number after x y z (a w, or a colour r g b [a]), found '" +
+                 MeshTextLines::shown(w) + "'");
+    words[n++] = w;
+  }
+  if (n == 2)
+    lines.fail("2 numbers after x y z: expected 1 (w) or a colour of 3 (r g b) or 4 (r g b a)");
+  if (n < 3) return;
+  for (int k = 0; k < n; ++k)
+    if (!(tail[k] >= 0.0f && tail[k] <= 1.0f))
+      lines.fail("a vertex colour's components lie in 0 to 1, found '" +
+                 MeshTextLines::shown(words[k]) + "' (number " + std::to_string(k + 1) +
+                 " after x y z)");
+  soup.vertex_colors.resize(soup.positions.size() - 1, glm::vec4(1.0f));
+  soup.vertex_colors.push_back(tail);
+}
 
 void read_face(MeshTextLines& lines, PolygonSoup& soup, ObjState& s) {
   std::size_t corners = 0;
@@ -80,8 +111,7 @@ PolygonSoup read_obj_soup(std::string_view text, const std::string& source) {
   while (lines.next()) {
     const std::string_view keyword = lines.word();
     if (keyword == "v") {
-      const float x = lines.number("x"), y = lines.number("y"), z = lines.number("z");
-      soup.positions.emplace_back(x, y, z);  // a w or a vertex colour after them is not kept
+      read_vertex(lines, soup);
     } else if (keyword == "vt") {
       const float u = lines.number("u");
       const std::string_view v = lines.word();
@@ -107,6 +137,8 @@ PolygonSoup read_obj_soup(std::string_view text, const std::string& source) {
     // o, g, s, l, p and unknown keywords carry nothing a surface keeps
   }
   if (!soup.face_materials.empty()) soup.face_materials.resize(soup.face_count(), kNoMaterial);
+  if (!soup.vertex_colors.empty())
+    soup.vertex_colors.resize(soup.positions.size(), glm::vec4(1.0f));
   if (!state.corners_with_uv) soup.corner_uvs.clear();
   if (!state.corners_with_normal) soup.corner_normals.clear();
   if (soup.face_count() == 0) throw MeshImportError(source + ": the file has no face");

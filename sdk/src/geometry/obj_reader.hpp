@@ -1,6 +1,6 @@
 #pragma once
 // Internal: Wavefront OBJ into a polygon soup (positions in file order, faces, per-corner texture
-// coordinates and normals, usemtl materials). MeshImportError names the source and the line.
+// coordinates and normals, usemtl materials, vertex colours). MeshImportError names the source and the line.
 
 #include <filesystem>
 #include <string>

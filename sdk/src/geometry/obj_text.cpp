@@ -150,6 +150,12 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
   }
   if (colors) name_colors(extraction);
 
+  const std::vector<glm::vec4>* vertex_colors = nullptr;
+  if (map)
+    if (const auto* c =
+            geometry_detail::find_typed_column<glm::vec4>(*map, kVertex, kVertexColorAttribute))
+      vertex_colors = &c->values();
+  const auto cells = extraction.vertex_cells();
   format_in_chunks(chunks_, mesh.n_vertices(), text_,
                    [&](std::string& out, std::size_t begin, std::size_t end) {
                      for (std::size_t v = begin; v < end; ++v) {
@@ -160,6 +166,13 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
                        append_number(out, p[1]);
                        out += ' ';
                        append_number(out, p[2]);
+                       if (vertex_colors) {  // r g b, as OBJ's vertex colour extension has them
+                         const glm::vec4& c = (*vertex_colors)[cells[v]];
+                         for (int k = 0; k < 3; ++k) {
+                           out += ' ';
+                           append_number(out, c[k]);
+                         }
+                       }
                        out += '\n';
                      }
                    });

@@ -6,7 +6,9 @@
 #include "off_reader.hpp"
 
 #include <array>
+#include <cmath>
 #include <limits>
+#include <span>
 
 #include "mesh_text.hpp"
 
@@ -20,16 +22,22 @@ constexpr std::uint64_t kOffVertexLineBytes = 6, kOffFaceLineBytes = 8;
 const char* const kOffKeywordForm = "[ST][C][N][4][n]OFF";
 
 struct OffKeyword {
+  bool texture = false;      // ST: s t at the end of a vertex line
+  bool colors = false;       // C: a colour after x y z (and the normal)
+  bool normals = false;      // N: nx ny nz after x y z
   bool homogeneous = false;  // 4: x y z w
   bool dimension = false;    // n: the dimension comes before the counts
 };
 
 /// The keyword [ST][C][N][4][n]OFF. ST (texture coordinates), C (colours) and N (normals) say
-/// what follows x y z on a vertex line, which is not kept.
+/// what follows x y z on a vertex line; the colour is kept.
 bool read_off_keyword(std::string_view w, OffKeyword& k) {
-  if (w.substr(0, 2) == "ST") w.remove_prefix(2);
-  if (!w.empty() && w.front() == 'C') w.remove_prefix(1);
-  if (!w.empty() && w.front() == 'N') w.remove_prefix(1);
+  k.texture = w.substr(0, 2) == "ST";
+  if (k.texture) w.remove_prefix(2);
+  k.colors = !w.empty() && w.front() == 'C';
+  if (k.colors) w.remove_prefix(1);
+  k.normals = !w.empty() && w.front() == 'N';
+  if (k.normals) w.remove_prefix(1);
   k.homogeneous = !w.empty() && w.front() == '4';
   if (k.homogeneous) w.remove_prefix(1);
   k.dimension = !w.empty() && w.front() == 'n';
@@ -103,29 +111,7 @@ void check_off_counts(const MeshTextLines& lines, const OffCounts& c, std::uint6
                std::to_string(kOffFaceLineBytes) + "): a broken or hostile header");
 }
 
-/// x y z (x y z w for 4OFF, divided by w), then numbers that are not kept: a normal, a colour,
-/// texture coordinates.
-glm::vec3 read_off_vertex(MeshTextLines& lines, const OffKeyword& keyword) {
-  const float x = lines.number("x"), y = lines.number("y"), z = lines.number("z");  // in order
-  glm::vec3 p(x, y, z);
-  if (keyword.homogeneous) {
-    const float w = lines.number("w");
-    if (w == 0.0f) lines.fail("a vertex with w = 0 (a point at infinity) has no position");
-    p /= w;
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      lines.fail("x / w, y / w or z / w is beyond a float");
-  }
-  for (std::string_view w = lines.word(); !w.empty(); w = lines.word()) {
-    double ignored = 0.0;
-    if (!parse_whole_word(w, ignored))
-      lines.fail(
-          "expected a number after x y z (a normal, a colour or texture coordinates), found '" +
-          MeshTextLines::shown(w) + "'");
-  }
-  return p;
-}
-
-/// A face's colour: 3 or 4 integers from 0 to 255, or 3 or 4 numbers from 0 to 1.
+/// A face's or a vertex's colour: 3 or 4 integers from 0 to 255, or 3 or 4 numbers from 0 to 1.
 glm::vec4 read_off_color(const MeshTextLines& lines, std::span<const std::string_view> words) {
   glm::vec4 c(1.0f);
   bool integers = true;
@@ -145,6 +131,38 @@ glm::vec4 read_off_color(const MeshTextLines& lines, std::span<const std::string
                  MeshTextLines::shown(words[k]) + "'");
   }
   return c;
+}
+
+/// x y z (x y z w for 4OFF, divided by w), then what the keyword announces: a normal (not kept),
+/// a colour (kept in `color`; returns whether the line has one) and texture coordinates (not
+/// kept). Many writers say C for face colours only: a C vertex line without a colour has none.
+bool read_off_vertex(MeshTextLines& lines, const OffKeyword& keyword, glm::vec3& p,
+                     glm::vec4& color) {
+  const float x = lines.number("x"), y = lines.number("y"), z = lines.number("z");  // in order
+  p = glm::vec3(x, y, z);
+  if (keyword.homogeneous) {
+    const float w = lines.number("w");
+    if (w == 0.0f) lines.fail("a vertex with w = 0 (a point at infinity) has no position");
+    p /= w;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      lines.fail("x / w, y / w or z / w is beyond a float");
+  }
+  std::array<std::string_view, 9> words;  // a normal, a colour and texture coordinates at most
+  std::size_t n = 0;
+  for (std::string_view w = lines.word(); !w.empty(); w = lines.word()) {
+    double ignored = 0.0;
+    if (!parse_whole_word(w, ignored))
+      lines.fail(
+          "expected a number after x y z (a normal, a colour or texture coordinates), found '" +
+          MeshTextLines::shown(w) + "'");
+    if (n < words.size()) words[n] = w;
+    ++n;
+  }
+  const std::size_t normal = keyword.normals ? 3 : 0, others = normal + (keyword.texture ? 2 : 0);
+  if (!keyword.colors || n < others + 3 || n > others + 4) return false;
+  color =
+      read_off_color(lines, std::span<const std::string_view>(words.data() + normal, n - others));
+  return true;
 }
 
 /// `n i0 .. in-1`, then nothing, a colour map index (not kept) or a colour. Returns whether the
@@ -205,8 +223,16 @@ PolygonSoup read_off_soup(std::string_view text, const std::string& source) {
     if (!next_off_line(lines))
       lines.fail("the header claims " + std::to_string(counts.vertices) +
                  " vertices, the file ends after " + std::to_string(v));
-    soup.positions.push_back(read_off_vertex(lines, keyword));
+    glm::vec3 p(0.0f);
+    glm::vec4 color(1.0f);
+    const bool colored = read_off_vertex(lines, keyword, p, color);
+    soup.positions.push_back(p);
+    if (!colored) continue;
+    // vertices without a colour of their own are opaque white
+    soup.vertex_colors.resize(v, glm::vec4(1.0f));
+    soup.vertex_colors.push_back(color);
   }
+  if (!soup.vertex_colors.empty()) soup.vertex_colors.resize(counts.vertices, glm::vec4(1.0f));
   soup.face_offsets.reserve(counts.faces + 1);
   soup.face_vertices.reserve(3 * counts.faces);
   for (std::uint64_t f = 0; f < counts.faces; ++f) {

@@ -77,7 +77,7 @@ struct PlyHeader {
   PlyFormat format = PlyFormat::ascii;
   std::vector<PlyElement> elements;
   std::uint64_t vertices = 0, faces = 0;
-  bool face_colors = false;
+  bool face_colors = false, vertex_colors = false;
 };
 
 [[noreturn]] void refuse_ply_line(const std::string& source, std::size_t line,
@@ -153,14 +153,31 @@ void read_ply_format(MeshTextLines& lines, PlyHeader& h, bool& seen) {
     lines.fail("expected the format's version 1.0, found '" + MeshTextLines::shown(version) + "'");
 }
 
-/// The roles of the vertex element's x, y, z and of the face element's index list and colour.
+PlyProperty* find_ply_property(PlyElement& e, std::string_view name) {
+  for (auto& p : e.properties)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+/// A colour is red, green and blue (and alpha), each a number; otherwise the element has none.
+bool assign_ply_color_roles(PlyElement& e) {
+  PlyProperty* rgb[] = {find_ply_property(e, "red"), find_ply_property(e, "green"),
+                        find_ply_property(e, "blue")};
+  PlyProperty* alpha = find_ply_property(e, "alpha");
+  if (!(rgb[0] && rgb[1] && rgb[2] && !rgb[0]->list && !rgb[1]->list && !rgb[2]->list))
+    return false;
+  rgb[0]->role = PlyRole::red;
+  rgb[1]->role = PlyRole::green;
+  rgb[2]->role = PlyRole::blue;
+  if (alpha && !alpha->list) alpha->role = PlyRole::alpha;
+  return true;
+}
+
+/// The roles of the vertex element's x, y, z and colour and of the face element's index list and
+/// colour.
 void assign_ply_roles(const std::string& source, PlyHeader& h) {
   for (auto& e : h.elements) {
-    auto find = [&](std::string_view name) -> PlyProperty* {
-      for (auto& p : e.properties)
-        if (p.name == name) return &p;
-      return nullptr;
-    };
+    auto find = [&](std::string_view name) { return find_ply_property(e, name); };
     if (e.kind == PlyKind::vertex) {
       h.vertices = e.count;
       const PlyRole roles[] = {PlyRole::x, PlyRole::y, PlyRole::z};
@@ -175,6 +192,7 @@ void assign_ply_roles(const std::string& source, PlyHeader& h) {
                           std::string("vertex property ") + names[k] + " is a list, not a number");
         if (p) p->role = roles[k];
       }
+      h.vertex_colors = assign_ply_color_roles(e);
     } else if (e.kind == PlyKind::face) {
       h.faces = e.count;
       PlyProperty* corners = find("vertex_indices");
@@ -186,15 +204,7 @@ void assign_ply_roles(const std::string& source, PlyHeader& h) {
         refuse_ply_line(source, e.line,
                         "face property " + corners->name + " is not a list of an integer type");
       if (corners) corners->role = PlyRole::corners;
-      PlyProperty* rgb[] = {find("red"), find("green"), find("blue")};
-      PlyProperty* alpha = find("alpha");
-      // a colour is red, green and blue (and alpha), each a number: otherwise skipped
-      h.face_colors = rgb[0] && rgb[1] && rgb[2] && !rgb[0]->list && !rgb[1]->list && !rgb[2]->list;
-      if (!h.face_colors) continue;
-      rgb[0]->role = PlyRole::red;
-      rgb[1]->role = PlyRole::green;
-      rgb[2]->role = PlyRole::blue;
-      if (alpha && !alpha->list) alpha->role = PlyRole::alpha;
+      h.face_colors = assign_ply_color_roles(e);
     }
   }
 }
@@ -470,9 +480,10 @@ void read_ply_body(Values& values, const PlyHeader& h, PolygonSoup& soup) {
           color[role - static_cast<int>(PlyRole::red)] = ply_color_component(values, v, p.type);
         }
       }
-      if (e.kind == PlyKind::vertex)
+      if (e.kind == PlyKind::vertex) {
         soup.positions.push_back(position);
-      else if (e.kind == PlyKind::face && h.face_colors)
+        if (h.vertex_colors) soup.vertex_colors.push_back(color);
+      } else if (e.kind == PlyKind::face && h.face_colors)
         soup.face_colors.push_back(color);
     }
   }
@@ -495,6 +506,7 @@ PolygonSoup read_ply_soup(std::string_view bytes, const std::string& source) {
   // quads at most without a second allocation, and never more indices than the body has bytes
   soup.face_vertices.reserve(std::min<std::uint64_t>(4 * h.faces, bytes.size() - body));
   if (h.face_colors) soup.face_colors.reserve(h.faces);
+  if (h.vertex_colors) soup.vertex_colors.reserve(h.vertices);
   if (h.format == PlyFormat::ascii) {
     PlyAsciiValues values(lines);
     read_ply_body(values, h, soup);

@@ -1,7 +1,7 @@
 #pragma once
 // Internal: PLY (ASCII, binary little and big endian) into a polygon soup: the vertex element's x,
-// y, z, the face element's vertex index lists in file order and its red, green, blue (alpha)
-// colours; every other property and element skipped by its type. MeshImportError names the source
+// y, z and red, green, blue (alpha), the face element's vertex index lists in file order and its
+// red, green, blue (alpha) colours; every other property and element skipped by its type. MeshImportError names the source
 // and the header line, the body line (ASCII) or the byte (binary).
 
 #include <filesystem>

@@ -57,41 +57,50 @@ void PlyWriter::split_vertices(const MeshExtraction& extraction) {
     }
 }
 
-const std::string& PlyWriter::bytes(const MeshExtraction& extraction, const GMap* map) {
-  const SurfaceMesh& mesh = extraction.mesh();
+// The map's per-corner and per-vertex values the file can carry.
+void PlyWriter::find_values(const MeshExtraction& extraction, const GMap* map) {
   uvs_ = nullptr;
   normals_ = nullptr;
-  if (map) {
-    if (const auto* c =
-            geometry_detail::find_typed_column<glm::vec2>(*map, kDartLevel, kUvAttribute))
-      uvs_ = &c->values();
-    if (const auto* c =
-            geometry_detail::find_typed_column<glm::vec3>(*map, kDartLevel, kNormalAttribute))
-      normals_ = &c->values();
-    if (uvs_ || normals_) extraction.corner_darts(*map, corner_darts_);
-  }
-  split_vertices(extraction);
-  const bool colors = extraction.has_colors() && mesh.has_face_colors();
-  const UpAxis up = extraction.options().up_axis;
+  vertex_colors_ = nullptr;
+  vertex_alpha_ = false;
+  if (!map) return;
+  if (const auto* c = geometry_detail::find_typed_column<glm::vec2>(*map, kDartLevel, kUvAttribute))
+    uvs_ = &c->values();
+  if (const auto* c =
+          geometry_detail::find_typed_column<glm::vec3>(*map, kDartLevel, kNormalAttribute))
+    normals_ = &c->values();
+  if (uvs_ || normals_) extraction.corner_darts(*map, corner_darts_);
+  if (const auto* c =
+          geometry_detail::find_typed_column<glm::vec4>(*map, kVertex, kVertexColorAttribute))
+    vertex_colors_ = &c->values();
+  const auto cells = extraction.vertex_cells();
+  vertex_alpha_ = vertex_colors_ && std::any_of(cells.begin(), cells.end(), [&](std::uint32_t c) {
+                    return (*vertex_colors_)[c].a != 1.0f;
+                  });
+}
 
+void PlyWriter::header(const MeshExtraction& extraction, bool face_colors, bool face_alpha,
+                       bool wide) {
   bytes_ = "ply\nformat binary_little_endian 1.0\ncomment MorphoMap\nelement vertex ";
   append_number(bytes_, corner_of_written_.size());
   bytes_ += "\nproperty float x\nproperty float y\nproperty float z\n";
   if (normals_) bytes_ += "property float nx\nproperty float ny\nproperty float nz\n";
   if (uvs_) bytes_ += "property float s\nproperty float t\n";
+  if (vertex_colors_) bytes_ += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (vertex_alpha_) bytes_ += "property uchar alpha\n";
   bytes_ += "element face ";
-  append_number(bytes_, mesh.n_faces());
-  std::size_t valence = 0;
-  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
-    valence = std::max(valence, extraction.first_corner(f + 1) - extraction.first_corner(f));
-  const bool wide = valence > 255;  // a polygon of more corners than a uchar counts
+  append_number(bytes_, extraction.mesh().n_faces());
   bytes_ += wide ? "\nproperty list int int vertex_indices\n"
                  : "\nproperty list uchar int vertex_indices\n";
-  const bool alpha = colors && extraction.colors_have_alpha();
-  if (colors) bytes_ += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  if (alpha) bytes_ += "property uchar alpha\n";
+  if (face_colors) bytes_ += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (face_alpha) bytes_ += "property uchar alpha\n";
   bytes_ += "end_header\n";
+}
 
+void PlyWriter::vertices(const MeshExtraction& extraction) {
+  const SurfaceMesh& mesh = extraction.mesh();
+  const UpAxis up = extraction.options().up_axis;
+  const auto cells = extraction.vertex_cells();
   for (const std::uint32_t c : corner_of_written_) {
     const auto& p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(vertex_of_corner_[c])));
     for (int k = 0; k < 3; ++k) put(bytes_, p[k]);
@@ -103,7 +112,25 @@ const std::string& PlyWriter::bytes(const MeshExtraction& extraction, const GMap
       put(bytes_, (*uvs_)[corner_darts_[c]].x);
       put(bytes_, (*uvs_)[corner_darts_[c]].y);
     }
+    if (vertex_colors_) {
+      const glm::vec4& color = (*vertex_colors_)[cells[vertex_of_corner_[c]]];
+      for (int k = 0; k < (vertex_alpha_ ? 4 : 3); ++k) put(bytes_, channel(color[k]));
+    }
   }
+}
+
+const std::string& PlyWriter::bytes(const MeshExtraction& extraction, const GMap* map) {
+  const SurfaceMesh& mesh = extraction.mesh();
+  find_values(extraction, map);
+  split_vertices(extraction);
+  const bool colors = extraction.has_colors() && mesh.has_face_colors();
+  const bool alpha = colors && extraction.colors_have_alpha();
+  std::size_t valence = 0;
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+    valence = std::max(valence, extraction.first_corner(f + 1) - extraction.first_corner(f));
+  const bool wide = valence > 255;  // a polygon of more corners than a uchar counts
+  header(extraction, colors, alpha, wide);
+  vertices(extraction);
   for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
     const std::size_t first = extraction.first_corner(f), end = extraction.first_corner(f + 1);
     if (wide)

@@ -46,6 +46,9 @@ void check_structure(const PolygonSoup& soup) {
   if (!soup.face_colors.empty() && soup.face_colors.size() != soup.face_count())
     refuse(soup, std::to_string(soup.face_colors.size()) + " face colours for " +
                      std::to_string(soup.face_count()) + " faces");
+  if (!soup.vertex_colors.empty() && soup.vertex_colors.size() != soup.positions.size())
+    refuse(soup, std::to_string(soup.vertex_colors.size()) + " vertex colours for " +
+                     std::to_string(soup.positions.size()) + " vertices");
   if (2 * soup.face_vertices.size() >= kNoDart) refuse(soup, "the mesh needs more than 2^32 darts");
 }
 
@@ -196,6 +199,16 @@ void add_face_materials(const PolygonSoup& soup, GMap& map) {
   }
 }
 
+/// Every vertex cell gets the colour of the soup vertex it came from (its "source_vertex").
+void add_vertex_colors(const PolygonSoup& soup, const std::vector<std::uint32_t>& source_vertex,
+                       GMap& map) {
+  if (soup.vertex_colors.empty()) return;
+  auto& colors = map.add_attribute<glm::vec4>(kVertex, kVertexColorAttribute).column().values();
+  colors.resize(source_vertex.size());
+  for (std::size_t c = 0; c < source_vertex.size(); ++c)
+    colors[c] = soup.vertex_colors[source_vertex[c]];
+}
+
 }  // namespace
 
 GMap make_surface_from_polygons(const PolygonSoup& soup, const SurfaceBuildOptions& options,
@@ -244,6 +257,7 @@ GMap make_surface_from_polygons(const PolygonSoup& soup, const SurfaceBuildOptio
   source_vertex.resize(cells);
   for (std::size_t d = 0; d < dart_vertex.size(); ++d)
     source_vertex[map.cell_id(kVertex, static_cast<Dart>(d))] = dart_vertex[d];
+  add_vertex_colors(soup, source_vertex, map);
   add_corner_attributes(soup, map);
   add_face_materials(soup, map);
 

@@ -2,8 +2,11 @@
 
 #include <cstdio>
 
+#include <glm/vec4.hpp>
+
 #include "column_lookup.hpp"
 #include "morphomap/clusters/clusters.hpp"
+#include "morphomap/geometry/polygon_soup.hpp"
 #include "morphomap/topology/traversal.hpp"
 
 namespace morphomap {
@@ -60,6 +63,14 @@ void VtkSeriesWriter::write_frame(const std::filesystem::path& dir,
         displacement_[3 * v + axis] = points_[3 * v + axis] - at_rest[static_cast<int>(axis)];
     }
     surface.point_data.push_back({"displacement", 3, std::span<const float>(displacement_)});
+  }
+  if (const auto* colors =
+          geometry_detail::find_typed_column<glm::vec4>(map, kVertex, kVertexColorAttribute)) {
+    vertex_color_.resize(4 * vertex_cells.size());
+    for (std::size_t v = 0; v < vertex_cells.size(); ++v)
+      for (int k = 0; k < 4; ++k)
+        vertex_color_[4 * v + static_cast<std::size_t>(k)] = colors->values()[vertex_cells[v]][k];
+    surface.point_data.push_back({"vertex_color", 4, std::span<const float>(vertex_color_)});
   }
 
   const bool clustered =

@@ -28,7 +28,8 @@ class ObjText {
   /// colours, a named material winning over a colour (`material_library` is the .mtl file's name,
   /// written beside the OBJ), a `v` line per mesh vertex and an `f` line per face (1-based
   /// indices). With `map` (the map the extraction was built or refreshed from), its darts' "uv"
-  /// (vec2) and "normal" (vec3) become a `vt` / `vn` line per face corner and `f v/t/n` corners.
+  /// (vec2) and "normal" (vec3) become a `vt` / `vn` line per face corner and `f v/t/n` corners,
+  /// and its vertices' "vertex_color" (vec4) `v x y z r g b` (OBJ has no vertex alpha).
   /// Valid until the next call.
   std::string_view obj(const MeshExtraction& extraction, const GMap* map,
                        std::string_view material_library);

@@ -28,6 +28,10 @@ inline const std::string kNormalAttribute = "normal";
 /// Per vertex cell (std::uint32_t), the index of the source's vertex it came from (file order), so
 /// point i of a cache of that mesh can be matched to it; the pieces of a split vertex share it.
 inline const std::string kSourceVertexAttribute = "source_vertex";
+/// Per vertex cell (glm::vec4, RGBA in [0, 1]), the source's per-vertex colour (OBJ `v x y z r g
+/// b`, PLY vertex red/green/blue/alpha, COFF): a vertex that an unsew splits gives each piece a
+/// copy, so both lips keep the colour.
+inline const std::string kVertexColorAttribute = "vertex_color";
 /// A face of a soup without a material (PolygonSoup::face_materials).
 inline constexpr std::uint32_t kNoMaterial = 0xffffffffu;
 
@@ -46,6 +50,8 @@ struct PolygonSoup {
   std::vector<std::uint32_t> face_vertices;
   /// Empty, or one RGBA colour (components in [0, 1]) per face.
   std::vector<glm::vec4> face_colors;
+  /// Empty, or one RGBA colour (components in [0, 1]) per vertex (aligned with positions).
+  std::vector<glm::vec4> vertex_colors;
   /// Empty, or one per corner (aligned with face_vertices): texture coordinates and normals (OBJ
   /// vt and vn; a corner without one in a file that has some gets zeros).
   std::vector<glm::vec2> corner_uvs;
@@ -95,8 +101,9 @@ struct SurfaceBuildReport {
 
 /// A 2-map of the soup: 2k darts per k-gon, alpha_2 sewn across every edge with two faces, one
 /// vertex cell per vertex (per fan), the "position" and "source_vertex" attributes on vertices,
-/// "uv" and "normal" on darts when the soup has them per corner and, if the soup has colours, a
-/// "color" attribute on faces (vec3, or vec4 when some alpha is not 1).
+/// "uv" and "normal" on darts when the soup has them per corner, "vertex_color" on vertices when
+/// it has vertex colours and, if the soup has face colours, a "color" attribute on faces (vec3, or
+/// vec4 when some alpha is not 1).
 /// Refuses (MeshImportError): faces with fewer than 3 corners, out-of-range indices, a face that
 /// visits a vertex twice, an edge with more than two faces, a vertex with several fans.
 GMap make_surface_from_polygons(const PolygonSoup& soup, const SurfaceBuildOptions& options = {},

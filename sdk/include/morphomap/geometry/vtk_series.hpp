@@ -30,7 +30,8 @@ class VtkSeriesWriter {
   /// "cluster" (the first cluster of the cell the face bounds, -1 for none; with `clusters`),
   /// "component" (the connected component, numbered by smallest dart), "material" (the darts'
   /// material value, 0 for none; with the map's "material" attribute). Point data: "vertex_cell",
-  /// and "displacement" (position minus "rest_position") when the map keeps rest positions.
+  /// "displacement" (position minus "rest_position") when the map keeps rest positions, and
+  /// "vertex_color" (RGBA) when its vertices have colours.
   void write_frame(const std::filesystem::path& dir, const MeshExtraction& extraction,
                    const GMap& map, bool rebuilt, const Clusters* clusters, long long frame,
                    double time);
@@ -68,7 +69,7 @@ class VtkSeriesWriter {
   std::vector<std::int64_t> component_of_dart_;  // per dart: its connected component
   std::vector<std::pair<long long, double>> written_;
   // the arrays of the file being written, reused from frame to frame
-  std::vector<float> points_, displacement_;
+  std::vector<float> points_, displacement_, vertex_color_;
   std::vector<std::uint32_t> offsets_, corners_;
   std::vector<std::int64_t> vertex_cell_, cluster_, component_, material_;
 };
