@@ -59,7 +59,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 add_library(morphomap_render STATIC
   src/render/image.cpp src/render/png.cpp src/render/bitmap_font.cpp src/render/contact_sheet.cpp
-  src/render/frame_files.cpp src/render/render_mesh.cpp src/render/camera.cpp
+  src/render/frame_files.cpp src/render/render_mesh.cpp src/render/material_colors.cpp
+  src/render/camera.cpp
   src/render/offscreen_renderer.cpp src/render/render_job.cpp src/render/render_command.cpp
   src/render/gif.cpp src/render/run_renderer.cpp src/render/run_render_flags.cpp)
 target_include_directories(morphomap_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")

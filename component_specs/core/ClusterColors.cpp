@@ -9,7 +9,23 @@ namespace morphomap_pack_core {
 
 class ClusterColors final : public ClusterColorsBase {
   void execute(const Params& param, const Inlets& in, Outlets& out) override;
+  std::uint32_t colour_cluster(std::uint32_t cell, By by, std::uint32_t unclustered) const;
 };
+
+// The cluster whose colour the cell takes: the lowest-numbered holding it, or (owner) the one it
+// weighs most in, the lowest-numbered of those tied.
+std::uint32_t ClusterColors::colour_cluster(std::uint32_t cell, By by,
+                                            std::uint32_t unclustered) const {
+  const auto of = clusters().clusters_of_cell(cell);
+  if (of.empty()) return unclustered;
+  const auto weights = clusters().weights_of_cell(cell);
+  if (by != By::owner || weights.size() != of.size())
+    return *std::min_element(of.begin(), of.end());
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < of.size(); ++k)
+    if (weights[k] > weights[best]) best = k;  // ascending clusters: ties keep the lowest
+  return of[best];
+}
 
 void ClusterColors::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
   if (gmap().dimension() < 2)
@@ -19,13 +35,12 @@ void ClusterColors::execute(const Params& param, const Inlets& /*in*/, Outlets& 
                    ? gmap().attribute<glm::vec3>(2, kColorAttribute)
                    : gmap().add_attribute<glm::vec3>(2, kColorAttribute);
   const unsigned dim = clusters().cell_dimension();
-  const bool by_cluster = param.by == By::cluster && !clusters().empty() && dim >= 1 &&
+  const bool by_cluster = param.by != By::component && !clusters().empty() && dim >= 1 &&
                           dim <= gmap().dimension() && gmap().has_cell_ids(dim);
   if (by_cluster) {
     const auto unclustered = static_cast<std::uint32_t>(clusters().size());
     foreach_cell(gmap(), 2, [&](Dart d) {
-      const auto of = clusters().clusters_of_cell(gmap().cell_id(dim, d));
-      color[d] = palette_color(of.empty() ? unclustered : *std::min_element(of.begin(), of.end()));
+      color[d] = palette_color(colour_cluster(gmap().cell_id(dim, d), param.by, unclustered));
     });
   } else {
     std::uint32_t component = 0;

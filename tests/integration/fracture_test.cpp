@@ -25,6 +25,8 @@
 
 #include "../unit/dragon_mesh.hpp"
 #include "morphomap/geometry/mesh_import.hpp"
+#include "morphomap/geometry/palette.hpp"
+#include "morphomap/geometry/polygon_soup.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/pack_registry.hpp"
@@ -498,6 +500,10 @@ TEST(ImaginaryBox, TheTwoBoxesPartAndEachKeepsTheLatticeMotion) {
 
 #define REQUIRE_DRAGON(mesh) MORPHOMAP_REQUIRE_DRAGON(mesh)
 
+// The models ship at 64 voxels along the dragon (a recognisable dragon for the gallery); checked
+// frame by frame here at 32, which is as valid a map and four times faster.
+const ParamOverrides kCoarseDragon{{"dragon.resolution", "32"}};
+
 TEST(DragonBreak, DragonBreaksInTwoAndEachHalfFollowsItsTetrahedron) {
   REQUIRE_DRAGON(mesh);
   const fs::path dir = kExamples / "dragon_break";
@@ -506,7 +512,7 @@ TEST(DragonBreak, DragonBreaksInTwoAndEachHalfFollowsItsTetrahedron) {
   constexpr double kCentreX = -0.0059;  // make_scene.py: the tetrahedra meet there
   std::size_t components_before = 0, components_after = 0, smallest_piece = 0;
   double worst = 0.0, travelled = 0.0;
-  run_checked(dir / "model.json", "dragon_break", {},
+  run_checked(dir / "model.json", "dragon_break", kCoarseDragon,
               [&](Engine& engine, long long frame) {
                 GMap& m = *engine.state().gmap;
                 const std::size_t components = count_cells(m, 4);
@@ -542,15 +548,19 @@ TEST(DragonBreak, DragonBreaksInTwoAndEachHalfFollowsItsTetrahedron) {
 TEST(DragonRifts, RiftsOpenInsideTheDragonAndEveryFrameIsValid) {
   REQUIRE_DRAGON(mesh);
   std::set<Dart> boundary_at_rest;
-  std::size_t inner_free_faces = 0, faces = 0;
-  run_checked(kExamples / "dragon_rifts" / "model.json", "dragon_rifts", {},
+  std::set<std::uint32_t> zones_on_surface;  // the palette colours of the surface at rest
+  std::size_t inner_free_faces = 0, faces = 0, zones = 0;
+  run_checked(kExamples / "dragon_rifts" / "model.json", "dragon_rifts", kCoarseDragon,
               [&](Engine& engine, long long frame) {
                 GMap& m = *engine.state().gmap;
                 if (frame == 0) {
+                  zones = engine.state().clusters.size();
+                  auto color = m.attribute<glm::vec3>(kFace, kColorAttribute);
                   foreach_cell(m, kFace, [&](Dart f) {
-                    if (m.is_free(3, f))
-                      foreach_dart_of_cell(m, kFace, f,
-                                           [&](Dart d) { boundary_at_rest.insert(d); });
+                    if (!m.is_free(3, f)) return;
+                    foreach_dart_of_cell(m, kFace, f, [&](Dart d) { boundary_at_rest.insert(d); });
+                    for (std::uint32_t k = 0; k < zones; ++k)
+                      if (color[f] == palette_color(k)) zones_on_surface.insert(k);
                   });
                   faces = count_cells(m, kFace);
                   ASSERT_FALSE(boundary_at_rest.empty());
@@ -564,6 +574,9 @@ TEST(DragonRifts, RiftsOpenInsideTheDragonAndEveryFrameIsValid) {
               },
               {{"mesh", mesh}});
   std::cout << "dragon_rifts: " << inner_free_faces << " rift lips of " << faces << " faces\n";
+  // Figure 14: the surface shows each of the 8 zones in its colour (core.ClusterColors, by owner)
+  EXPECT_EQ(zones, 8u);
+  EXPECT_EQ(zones_on_surface.size(), zones) << "zones coloured on the surface at rest";
   EXPECT_GT(inner_free_faces, 0u) << "the stretched pairs open rifts";
   EXPECT_EQ(inner_free_faces % 2, 0u) << "each rift face has two lips";
   EXPECT_LT(inner_free_faces, faces / 4) << "rifts, not a shredded dragon";

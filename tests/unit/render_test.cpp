@@ -409,6 +409,30 @@ TEST(Colors, CrackFacesHaveTheirOwnColourInEveryMode) {
   }
 }
 
+// OBJ frames carry face colours as materials (usemtl + the Kd of the .mtl beside them): the
+// renderer reads them, a material without Kd draws grey, and a crack stays cream. Written by hand.
+TEST(Colors, ObjFacesTakeTheKdOfTheirMaterial) {
+  test::TempDir dir;
+  std::ofstream(dir.file("f.mtl")) << "newmtl red\nKd 1 0 0\nnewmtl plain\nNs 10\n"
+                                   << "newmtl blue\nKd 0 0 1\nnewmtl crack\nKd 0 1 0\n";
+  std::ofstream(dir.file("f.obj")) << "mtllib f.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                   << "usemtl blue\nf 1 2 3\nusemtl red\nf 1 3 4\n"
+                                   << "usemtl plain\nf 1 2 4\nusemtl crack\nf 2 3 4\n";
+  const RenderMesh mesh = load_render_mesh(dir.file("f.obj"));
+  std::string note;
+  const auto colors = face_colors(mesh, ColorBy::face, &note);
+  ASSERT_EQ(colors.size(), 4u);
+  EXPECT_EQ(colors[0], glm::vec3(0.0f, 0.0f, 1.0f));
+  EXPECT_EQ(colors[1], glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_EQ(colors[2], glm::vec3(0.7f, 0.7f, 0.7f));
+  EXPECT_EQ(colors[3], kCrackColor);
+  EXPECT_TRUE(note.empty()) << note;
+  // without its library the file has no colours: by component, with the note
+  std::filesystem::remove(dir.file("f.mtl"));
+  face_colors(load_render_mesh(dir.file("f.obj")), ColorBy::face, &note);
+  EXPECT_NE(note.find("no face colours"), std::string::npos);
+}
+
 TEST(FrameFiles, RangesAndOrder) {
   EXPECT_EQ(frame_number_in_name("out/frame_0012.obj"), 12);
   EXPECT_FALSE(frame_number_in_name("cloth.obj").has_value());

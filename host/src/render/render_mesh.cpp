@@ -5,10 +5,12 @@
 #include <map>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include <glm/common.hpp>
 
 #include "morphomap/geometry/mesh_import.hpp"
+#include "render/material_colors.hpp"
 
 namespace morphomap::render {
 namespace {
@@ -68,7 +70,10 @@ RenderMesh make_render_mesh(PolygonSoup soup) {
 }
 
 RenderMesh load_render_mesh(const std::filesystem::path& file) {
-  return make_render_mesh(read_polygon_soup(file));
+  PolygonSoup soup = read_polygon_soup(file);
+  if (!soup.material_library.empty())
+    apply_material_colors(soup, file.parent_path() / soup.material_library);
+  return make_render_mesh(std::move(soup));
 }
 
 void Bounds::add(const glm::vec3& p) {
