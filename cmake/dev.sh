@@ -122,16 +122,31 @@ case "${1:-}" in
     bash cmake/setup-debian.sh
     configure build
     cmake --build build -j "$jobs" --target morphomap morphomap_packs
-    # Each line: name, model, frames A:B:S of the sheet, tile size, colouring, then --set overrides.
-    grep -v '^#' cmake/gallery.list | while read -r name model frames size color sets; do
+    # Each line: name, model, frames A:B:S of the sheet, tile size, colouring, then words:
+    # inst.param=value (--set), camera:FILE (render --camera), input:NAME=fetch:SCRIPT (--input
+    # NAME=the path SCRIPT prints; a script exiting 77, as fetch_dragon.sh offline, skips the line).
+    grep -v '^#' cmake/gallery.list | while read -r name model frames size color words; do
       [[ -n "$name" ]] || continue
       out="$here/build/gallery/$name"
       rm -rf "$out"
-      set_args=()
-      for s in $sets; do set_args+=(--set "$s"); done
-      build/bin/morphomap run "$model" --out "$out" --quiet "${set_args[@]}"
+      run_args=() render_args=() skipped=""
+      for w in $words; do
+        case "$w" in
+          camera:*) render_args+=(--camera "${w#camera:}") ;;
+          input:*=fetch:*)
+            spec=${w#input:}
+            if path=$(sh "${spec#*=fetch:}"); then run_args+=(--input "${spec%%=*}=$path")
+            else skipped="$spec"; fi ;;
+          *) run_args+=(--set "$w") ;;
+        esac
+      done
+      if [[ -n "$skipped" ]]; then
+        echo "MorphoMap: docs/gallery/$name.png not redone: could not fetch $skipped" >&2
+        continue
+      fi
+      build/bin/morphomap run "$model" --out "$out" --quiet "${run_args[@]}"
       build/bin/morphomap render "$out" -o "docs/gallery/$name.png" --sheet --frames "$frames" \
-        --size "$size" --color-by "$color" --quiet
+        --size "$size" --color-by "$color" --quiet "${render_args[@]}"
       echo "MorphoMap: docs/gallery/$name.png"
     done
     # the paper's Figure 13 as one sweep (examples/plate_cracks/README.md): a row per threshold
