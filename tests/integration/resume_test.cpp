@@ -202,6 +202,28 @@ TEST(Resume, ClustersOutletsAndComponentStateComeBackInANewEngine) {
   }
 }
 
+// imaginary_box (a 3-map cut by new sheets at frame 12, then parted by core.PartPieces from the
+// frame it first saw two pieces): resumed from frame 15, the parting carries on from 12, not 15.
+TEST(Resume, TheImaginaryBoxPartsFromItsOwnFrameAfterAResume) {
+  const auto registry = packs();
+  const Model model = load_model(
+      fs::path(MORPHOMAP_TEST_FABRIC_DIR).parent_path() / "imaginary_box" / "model.json", registry);
+  const auto dir = temp_dir("box");
+  Engine whole(model, RunOptions(dir / "whole"));
+  whole.run();
+  RunOptions options(dir / "resumed");
+  options.checkpoint_every = 15;
+  {
+    Engine first(model, options);
+    for (int i = 0; i < 20; ++i) ASSERT_TRUE(first.step());
+  }
+  Engine resumed(model, options);
+  resumed.resume();
+  EXPECT_EQ(resumed.position().frame, 15);
+  resumed.run();
+  expect_same_outputs(whole.state().output_dir, options.output_dir);
+}
+
 constexpr const char* kCounterModel = R"({
   "morphomap": 1, "packs": ["testpack"], "frames": {"first": 0, "last": 9},
   "components": {
