@@ -443,6 +443,30 @@ fs::path run_to_end(const fs::path& model_file, const std::string& name,
   return out;
 }
 
+/// Per piece of `parted`'s frame, the length of the one translation that carries `joined`'s
+/// vertices (the same run without the parting) onto it; fails the test when a piece's vertices
+/// are not moved alike (by more than `tolerance`).
+std::vector<double> piece_shifts(const fs::path& parted, const fs::path& joined, int frame,
+                                 double tolerance) {
+  char file[32];
+  std::snprintf(file, sizeof file, "box_%04d.obj", frame);
+  const ExportedPieces a = exported_pieces(parted / file), b = exported_pieces(joined / file);
+  EXPECT_EQ(a.vertices.size(), b.vertices.size()) << "frame " << frame;
+  std::vector<glm::dvec3> shift(a.count, glm::dvec3(0.0));
+  std::vector<bool> seen(a.count, false);
+  double spread = 0.0;
+  for (std::size_t v = 0; v < std::min(a.vertices.size(), b.vertices.size()); ++v) {
+    const glm::dvec3 d = a.vertices[v] - b.vertices[v];
+    if (!seen[a.piece[v]]) shift[a.piece[v]] = d;
+    seen[a.piece[v]] = true;
+    spread = std::max(spread, glm::distance(d, shift[a.piece[v]]));
+  }
+  EXPECT_LT(spread, tolerance) << "frame " << frame << ": a piece's vertices moved apart";
+  std::vector<double> lengths;
+  for (const auto& d : shift) lengths.push_back(glm::length(d));
+  return lengths;
+}
+
 // The issue-26 measure of Figure 18: at the last frame the two boxes are apart by at least 1 % of
 // the scene's diagonal (closest vertices of different pieces), and each keeps the lattice's motion:
 // against the same run without the parting (part.distance 0), every vertex of a piece is moved by
@@ -470,28 +494,32 @@ TEST(ImaginaryBox, TheTwoBoxesPartAndEachKeepsTheLatticeMotion) {
 
   std::vector<double> previous(2, 0.0);
   for (int frame = 0; frame <= 35; ++frame) {
-    char file[32];
-    std::snprintf(file, sizeof file, "box_%04d.obj", frame);
-    const ExportedPieces a = exported_pieces(parted / file), b = exported_pieces(joined / file);
-    ASSERT_EQ(a.vertices.size(), b.vertices.size()) << "frame " << frame;
-    std::vector<glm::dvec3> shift(a.count, glm::dvec3(0.0));
-    std::vector<bool> seen(a.count, false);
-    double spread = 0.0;
-    for (std::size_t v = 0; v < a.vertices.size(); ++v) {
-      const glm::dvec3 d = a.vertices[v] - b.vertices[v];
-      if (!seen[a.piece[v]]) shift[a.piece[v]] = d;
-      seen[a.piece[v]] = true;
-      spread = std::max(spread, glm::distance(d, shift[a.piece[v]]));
-    }
-    EXPECT_LT(spread, 1e-5 * diagonal) << "frame " << frame << ": a piece's vertices moved apart";
-    for (std::uint32_t k = 0; k < a.count && k < 2; ++k) {
-      const double length = glm::length(shift[k]);
+    const std::vector<double> shift = piece_shifts(parted, joined, frame, 1e-5 * diagonal);
+    for (std::size_t k = 0; k < shift.size() && k < 2; ++k) {
       if (frame <= 12) {
-        EXPECT_LT(length, 1e-6) << "frame " << frame << ": parted too early";
+        EXPECT_LT(shift[k], 1e-6) << "frame " << frame << ": parted too early";
       }
-      EXPECT_GE(length, previous[k] - 1e-6) << "frame " << frame << ": the parting went back";
-      previous[k] = length;
+      EXPECT_GE(shift[k], previous[k] - 1e-6) << "frame " << frame << ": the parting went back";
+      previous[k] = shift[k];
     }
+  }
+  // 18 frames from 12: by 35 the smoothstep is done and each box is the full 0.06 away
+  EXPECT_NEAR(previous[0], 0.06, 1e-5);
+  EXPECT_NEAR(previous[1], 0.06, 1e-5);
+}
+
+// An explicit from_frame starts the parting there, not at the metamorphosis, along the smoothstep
+// of its documentation: 0.06 * s^2 (3 - 2 s), s = (frame - 20) / 18.
+TEST(ImaginaryBox, AnExplicitStartFrameEasesThePartingFromThere) {
+  const fs::path model = kExamples / "imaginary_box" / "model.json";
+  const fs::path parted = run_to_end(model, "imaginary_box_from_20", {{"part.from_frame", "20"}});
+  const fs::path joined = run_to_end(model, "imaginary_box_still", {{"part.distance", "0"}});
+  for (const int frame : {12, 16, 20, 26, 35}) {
+    const double s = std::clamp((frame - 20) / 18.0, 0.0, 1.0);
+    const std::vector<double> shift = piece_shifts(parted, joined, frame, 1e-5);
+    ASSERT_EQ(shift.size(), 2u) << "frame " << frame;
+    for (const double length : shift)
+      EXPECT_NEAR(length, 0.06 * s * s * (3.0 - 2.0 * s), 1e-5) << "frame " << frame;
   }
 }
 
