@@ -82,7 +82,7 @@ target_compile_definitions(fine_tear_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")
 
 # Cracks and fractures of 3D objects (issue 8): the examples' models end to end.
-morphomap_add_test(fracture_tests SOURCES fracture_test.cpp LINK morphomap_engine)
+morphomap_add_test(fracture_tests SOURCES fracture_test.cpp imaginary_box_test.cpp LINK morphomap_engine)
 add_dependencies(fracture_tests morphomap_pack_core morphomap_pack_physics)
 target_compile_definitions(fracture_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
