@@ -1,5 +1,5 @@
 # libmorphomap_sdk: what a component author links against.
-set(MORPHOMAP_ABI_VERSION 7)  # 2: Component gained persistence/save_state/load_state; 3: enum and list parameters (ParamValue, ParamSpec::choices); 4: GMap keeps the cell records sew and unsew return (its layout grew); 5: GMap keeps material names and their library; 6: Clusters keeps the index weights and a log of dropped memberships, VertexZones and LocalRbfs updated locally (their layouts grew); 7: PolygonSoup keeps vertex colours (its layout grew)
+set(MORPHOMAP_ABI_VERSION 8)  # 2: Component gained persistence/save_state/load_state; 3: enum and list parameters (ParamValue, ParamSpec::choices); 4: GMap keeps the cell records sew and unsew return (its layout grew); 5: GMap keeps material names and their library; 6: Clusters keeps the index weights and a log of dropped memberships, VertexZones and LocalRbfs updated locally (their layouts grew); 7: PolygonSoup keeps vertex colours (its layout grew); 8: State holds the run's background writer (Context::write_file), the mesh writers take a FileSink
 configure_file(include/morphomap/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/morphomap/version.hpp" @ONLY)
 
 # One concept per file under src/<area>/; every .cpp there is part of the SDK.

@@ -52,17 +52,20 @@ void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /
     char number[32];
     std::snprintf(number, sizeof number, "_%04lld", frame().current);
     const auto path = context().output_dir() / (param.prefix + number + "." + ext);
+    // formatted now, from this frame's map; written on the run's background writer when it has one
+    const FileSink sink = context().file_sink();
     if (param.format == Format::obj) {
-      write_obj_file(extraction, &gmap(), path, obj_text_);
+      write_obj_file(extraction, &gmap(), path, obj_text_, sink);
     } else if (param.format == Format::ply) {
-      write_ply_file(extraction, &gmap(), path, ply_writer_);
+      write_ply_file(extraction, &gmap(), path, ply_writer_, sink);
     } else {
       write_atomically_via(
           path, [&](const std::filesystem::path& tmp) { write_mesh_file(extraction, tmp); });
     }
     if (param.vtk_series)
       series_.write_frame(context().output_dir(), extraction, gmap(), !same_topology, nullptr,
-                          frame().current, static_cast<double>(frame().current) / frame().rate);
+                          frame().current, static_cast<double>(frame().current) / frame().rate,
+                          sink);
   } catch (const MeshExportError& e) {
     throw ComponentError(e.what());
   }

@@ -1,12 +1,10 @@
 #include "ObjSequence.generated.hpp"
 
 #include <cstdio>
-#include <ostream>
 #include <string>
 #include <vector>
 
 #include "morphomap/io/number_text.hpp"
-#include "morphomap/io/write_atomically.hpp"
 
 namespace morphomap_pack_core {
 
@@ -53,9 +51,7 @@ void ObjSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /*
     } while (d != f);
     text_ += '\n';
   });
-  write_atomically(path, [&](std::ostream& file) {
-    file.write(text_.data(), static_cast<std::streamsize>(text_.size()));
-  });
+  context().write_file(path, text_);  // now, or on the run's background writer
 }
 
 }  // namespace morphomap_pack_core

@@ -42,7 +42,8 @@ void VtkSeries::execute(const Params& param, const Inlets& /*in*/, Outlets& /*ou
       built_from_ = TopologyStamp(gmap());
     }
     series_.write_frame(context().output_dir(), *extraction_, gmap(), !same_topology, &clusters(),
-                        frame().current, static_cast<double>(frame().current) / frame().rate);
+                        frame().current, static_cast<double>(frame().current) / frame().rate,
+                        context().file_sink());
   } catch (const MeshExportError& e) {
     throw ComponentError(e.what());
   }

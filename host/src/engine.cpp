@@ -29,6 +29,8 @@ Engine::Engine(const Model& model, RunOptions options)
   state_.motion = model.motion;
   state_.input_files = model.inputs;
   std::filesystem::create_directories(options_.output_dir);
+  if (options_.background_writes)
+    state_.writer = std::make_shared<BackgroundWriter>(options_.max_pending_write_bytes);
   for (const auto& [name, inst] : model_.instances) {
     auto step = std::make_unique<LineStep>();
     step->instance = &inst;
@@ -126,6 +128,7 @@ void Engine::run_component() {
                          ", component '" + name + "' (" + s.instance->type +
                          ") left a broken G-map: rule " + v.rule + ": " + v.message);
   }
+  if (state_.writer && state_.writer->failed()) finish_writes();  // throws, naming the file
   if (const auto& jump = context.jump_request())
     cursor_->jump(*jump, state_.frame.current);
   else
@@ -351,19 +354,47 @@ void Engine::run(const std::function<void(const FrameRecord&)>& on_frame) {
   try {
     while (step())
       if (on_frame) on_frame(records_.back());
+    finish_writes();  // every file on disk before the run says "ok"
   } catch (const RunError& e) {
-    write_run_report("failed", &e);
-    throw;
+    fail_run(&e);
   } catch (...) {
-    write_run_report("failed");
-    throw;
+    fail_run(nullptr);
   }
   write_run_report("ok");
   // a finished run leaves the same files as one made without checkpoints
   if (options_.checkpoint_every > 0) std::filesystem::remove(options_.output_dir / kCheckpointFile);
 }
 
+void Engine::finish_writes() {
+  if (!state_.writer) return;
+  if (const auto failure = state_.writer->finish()) throw write_failure_error(*failure);
+}
+
+RunError Engine::write_failure_error(const WriteFailure& failure) {
+  std::string type;
+  for (const auto& s : steps_)
+    if (s->instance->name == failure.instance) type = " (" + s->instance->type + ")";
+  std::erase_if(records_, [&](const FrameRecord& r) { return r.frame >= failure.frame; });
+  return RunError(failure.frame, failure.instance,
+                  "frame " + std::to_string(failure.frame) + ", component '" + failure.instance +
+                      "'" + type +
+                      ": its file was not written (background writer): " + failure.message);
+}
+
+void Engine::fail_run(const RunError* error) {
+  // the files queued before the failure are of whole frames: they reach the disk first
+  const auto write_failure = state_.writer ? state_.writer->finish() : std::nullopt;
+  if (write_failure && (!error || write_failure->frame <= error->frame())) {
+    const RunError first = write_failure_error(*write_failure);
+    write_run_report("failed", &first);
+    throw first;
+  }
+  write_run_report("failed", error);
+  throw;  // the exception run() is handling
+}
+
 void Engine::write_run_report(const std::string& status, const RunError* failure) const {
+  if (state_.writer) state_.writer->finish();  // run.json is final after every frame file
   nlohmann::ordered_json report;
   report["morphomap"] = kVersionString;
   report["model"] = model_.file.string();

@@ -74,6 +74,7 @@ void Engine::restore(const std::function<void(EngineRestore&)>& load) {
 }
 
 void Engine::write_checkpoint() {
+  finish_writes();  // a checkpoint claims no frame whose files are not on disk
   host::write_checkpoint(snapshot());
 }
 

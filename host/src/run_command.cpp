@@ -21,7 +21,7 @@ struct RunArgs {
   fs::path model_file, out_dir, resume_dir;
   OverrideArgs overrides;
   std::string frames;
-  bool quiet = false, check = false;
+  bool quiet = false, check = false, sync_writes = false;
   std::uint64_t max_steps = RunOptions{}.max_steps_per_line;
   long long checkpoint_every = 0;
   render::RunRenderFlags render_flags;
@@ -115,6 +115,7 @@ int run(RunArgs& args, const std::vector<fs::path>& plugin_dirs) {
     RunOptions options = run_options(args, overrides, inputs);
     if (resumed) options = resume_options(*resumed, args.out_dir = args.resume_dir);
     options.compute_unread_outlets = false;  // nothing outside the model reads an outlet here
+    options.background_writes = !args.sync_writes;  // the same bytes either way
     if (!args.frames.empty() && !parse_frames(args.frames, options)) {
       std::cerr << "morphomap run: --frames " << args.frames
                 << ": expected A:B or A:B:S with integers, S >= 1\n";
@@ -152,6 +153,9 @@ Subcommand add_run_command(CLI::App& app, const std::vector<fs::path>& plugin_di
   cmd->add_flag(
       "--check", args->check,
       "validate the G-map after every topological modifier; stop at the first broken rule");
+  cmd->add_flag("--sync-writes", args->sync_writes,
+                "write every frame file before the frame ends (the same bytes; by default they "
+                "are written while the next frames run, and the run waits for them at its end)");
   cmd->add_option("--max-steps", args->max_steps,
                   "stop a line that runs more steps than this in one frame")
       ->capture_default_str();

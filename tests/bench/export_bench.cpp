@@ -3,21 +3,28 @@
 // against OpenMesh's writer on the same extraction. The extraction is built once; each iteration
 // only writes the file (to the system's temp directory), with the positions moved a little first so
 // no layer can cache the text. The row's time is the time of one frame's file; counters: MB written
-// per frame and the file's bytes per vertex.
+// per frame and the file's bytes per vertex. ObjFrame_Background is the frame as a run with
+// background writes sees it (docs/design/0037): the text formatted, its bytes handed to a
+// BackgroundWriter, which writes (fsync, rename) while the next frame is formatted.
 //
 //   build/bin/export_bench '--benchmark_filter=/512' --benchmark_repetitions=5
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/obj_text.hpp"
+#include "morphomap/io/background_writer.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 
 namespace {
@@ -86,6 +93,48 @@ void ObjFrame_ObjTextFormatOnly(benchmark::State& state) {
   state.counters["MB_per_frame"] = static_cast<double>(bytes) / 1e6;
 }
 
+// What the frame loop waits for with background writes: the text, the copy into the writer's
+// buffer, and, once `range(1)` MiB of files are pending, the writer's progress. With 32 MiB (two
+// 512 x 512 frames: double buffering) and nothing else in the frame, the loop runs at the pace of
+// the disk; a run with other work per frame waits less. Counters: handoff_ms, the mean time in
+// BackgroundWriter::write (copy and wait); drained_ms_per_frame, the wall time of all frames and
+// of the final wait for the writer, per frame (the throughput).
+void ObjFrame_Background(benchmark::State& state) {
+  GMap m = wavy_cloth(static_cast<unsigned>(state.range(0)));
+  MeshExtraction x;
+  x.rebuild(m);
+  ObjText text;
+  std::vector<std::filesystem::path> files;  // four names in turn, as frames are distinct files
+  for (int k = 0; k < 4; ++k)
+    files.push_back(frame_file(("background_" + std::to_string(k) + ".obj").c_str()));
+  using Clock = std::chrono::steady_clock;
+  double handoff_ms = 0.0, loop_ms = 0.0;
+  int i = 0;
+  {
+    BackgroundWriter writer(static_cast<std::size_t>(state.range(1)) << 20);
+    for (auto _ : state) {
+      state.PauseTiming();
+      nudge(m, x, i);
+      state.ResumeTiming();
+      const auto start = Clock::now();
+      const std::string_view bytes = text.obj(x, &m, "unused.mtl");
+      const auto formatted = Clock::now();
+      writer.write(files[static_cast<std::size_t>(i % 4)], bytes, i, "bench");
+      const auto end = Clock::now();
+      handoff_ms += std::chrono::duration<double, std::milli>(end - formatted).count();
+      loop_ms += std::chrono::duration<double, std::milli>(end - start).count();
+      ++i;
+    }
+    const auto drain_start = Clock::now();
+    if (const auto failure = writer.finish()) state.SkipWithError(failure->message.c_str());
+    loop_ms += std::chrono::duration<double, std::milli>(Clock::now() - drain_start).count();
+  }
+  state.counters["handoff_ms"] = handoff_ms / i;
+  state.counters["drained_ms_per_frame"] = loop_ms / i;
+  report(state, files[0], x);
+  for (const auto& f : files) std::filesystem::remove(f);
+}
+
 void ObjFrame_OpenMesh(benchmark::State& state) {
   GMap m = wavy_cloth(static_cast<unsigned>(state.range(0)));
   MeshExtraction x;
@@ -109,6 +158,13 @@ BENCHMARK(ObjFrame_ObjText)->Arg(64)->Arg(512)->Unit(benchmark::kMillisecond)->U
 BENCHMARK(ObjFrame_ObjTextFormatOnly)
     ->Arg(64)
     ->Arg(512)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(ObjFrame_Background)
+    ->Args({64, 32})
+    ->Args({512, 32})
+    ->Args({512, 256})
+    ->ArgNames({"n", "bound_MiB"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(ObjFrame_OpenMesh)->Arg(64)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();

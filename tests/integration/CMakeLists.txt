@@ -75,6 +75,14 @@ target_compile_definitions(resume_tests PRIVATE
   MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
   MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing")
 
+# Frame files written off the frame loop (issue 22): the same bytes, failures at their frame.
+morphomap_add_test(background_write_tests SOURCES background_write_test.cpp
+  LINK morphomap_engine nlohmann_json::nlohmann_json)
+add_dependencies(background_write_tests morphomap_pack_core morphomap_pack_physics)
+target_compile_definitions(background_write_tests PRIVATE
+  MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
+  MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing")
+
 # Resolution decoupling (issue 11): zones, zone animators and border tears through the core pack.
 morphomap_add_test(fine_tear_tests SOURCES fine_tear_test.cpp LINK morphomap_engine TBB::tbb)
 add_dependencies(fine_tear_tests morphomap_pack_core)

@@ -229,17 +229,12 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
 }
 
 void write_obj_file(const MeshExtraction& extraction, const GMap* map,
-                    const std::filesystem::path& file, ObjText& text) {
+                    const std::filesystem::path& file, ObjText& text, const FileSink& sink) {
   const std::filesystem::path mtl_file = std::filesystem::path(file).replace_extension(".mtl");
   const std::string_view obj = text.obj(extraction, map, mtl_file.filename().string());
-  auto write = [](const std::filesystem::path& path, std::string_view bytes) {
-    write_atomically(path, [&](std::ostream& out) {
-      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    });
-  };
   try {
-    if (!text.mtl().empty()) write(mtl_file, text.mtl());
-    write(file, obj);
+    if (!text.mtl().empty()) write_to(sink, mtl_file, text.mtl());
+    write_to(sink, file, obj);
   } catch (const std::exception& e) {
     throw MeshExportError(file.string() + ": " + e.what());
   }

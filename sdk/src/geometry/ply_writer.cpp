@@ -148,9 +148,9 @@ const std::string& PlyWriter::bytes(const MeshExtraction& extraction, const GMap
 }
 
 void write_ply_file(const MeshExtraction& extraction, const GMap* map,
-                    const std::filesystem::path& file, PlyWriter& writer) {
+                    const std::filesystem::path& file, PlyWriter& writer, const FileSink& sink) {
   try {
-    write_atomically(file, std::string_view(writer.bytes(extraction, map)));
+    write_to(sink, file, std::string_view(writer.bytes(extraction, map)));
   } catch (const std::exception& e) {
     throw MeshExportError(file.string() + ": " + e.what());
   }

@@ -175,7 +175,7 @@ void write_vtu(const std::filesystem::path& file, const VtkSurface& surface, Vtk
   write_atomically(file, vtu_text(surface, encoding));
 }
 
-void write_pvd(const std::filesystem::path& file, std::span<const VtkSeriesEntry> entries) {
+std::string pvd_text(std::span<const VtkSeriesEntry> entries) {
   pugi::xml_document doc;
   auto collection = vtk_file(doc, "Collection").append_child("Collection");
   for (const auto& e : entries) {
@@ -185,7 +185,11 @@ void write_pvd(const std::filesystem::path& file, std::span<const VtkSeriesEntry
     dataset.append_attribute("part") = "0";
     dataset.append_attribute("file") = e.file.c_str();
   }
-  write_atomically(file, text_of(doc));
+  return text_of(doc);
+}
+
+void write_pvd(const std::filesystem::path& file, std::span<const VtkSeriesEntry> entries) {
+  write_atomically(file, pvd_text(entries));
 }
 
 }  // namespace morphomap

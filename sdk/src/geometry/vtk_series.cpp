@@ -33,7 +33,8 @@ void VtkSeriesWriter::number_components(const GMap& map) {
 
 void VtkSeriesWriter::write_frame(const std::filesystem::path& dir,
                                   const MeshExtraction& extraction, const GMap& map, bool rebuilt,
-                                  const Clusters* clusters, long long frame, double time) {
+                                  const Clusters* clusters, long long frame, double time,
+                                  const FileSink& sink) {
   if (rebuilt || component_of_dart_.size() != map.capacity()) number_components(map);
   const SurfaceMesh& mesh = extraction.mesh();
   const auto face_darts = extraction.face_darts();
@@ -94,7 +95,7 @@ void VtkSeriesWriter::write_frame(const std::filesystem::path& dir,
   surface.cell_data.push_back({"component", 1, std::span<const std::int64_t>(component_)});
   if (material)
     surface.cell_data.push_back({"material", 1, std::span<const std::int64_t>(material_)});
-  write_vtu(dir / frame_name(prefix_, frame), surface, encoding_);
+  write_to(sink, dir / frame_name(prefix_, frame), vtu_text(surface, encoding_));
 
   // the collection names every frame written so far, so a run stopped later still loads
   if (!written_.empty() && written_.back().first == frame) written_.pop_back();
@@ -102,7 +103,7 @@ void VtkSeriesWriter::write_frame(const std::filesystem::path& dir,
   std::vector<VtkSeriesEntry> entries;
   entries.reserve(written_.size());
   for (const auto& [f, t] : written_) entries.push_back({t, frame_name(prefix_, f)});
-  write_pvd(dir / (prefix_ + ".pvd"), entries);
+  write_to(sink, dir / (prefix_ + ".pvd"), pvd_text(entries));
 }
 
 }  // namespace morphomap

@@ -19,6 +19,7 @@
 
 #include "morphomap/component/component.hpp"
 #include "morphomap/host/model.hpp"
+#include "morphomap/io/background_writer.hpp"
 #include "morphomap/topology/census.hpp"
 
 namespace morphomap::host {
@@ -80,6 +81,14 @@ struct RunOptions {
   bool compute_unread_outlets = true;
   /// "instance.outlet" names the caller reads between steps (with compute_unread_outlets false).
   std::vector<std::string> read_outlets;
+  /// Frame files (Context::write_file: the mesh exporters) written on a background thread while
+  /// the next frames run (docs/design/0037). The engine waits for them before a checkpoint and
+  /// before run() ends; a failed write fails the run at the frame and component that made the
+  /// file. The run command sets it (--sync-writes turns it off); off by default, for callers that
+  /// step the engine and read the files between steps (they may call finish_writes()).
+  bool background_writes = false;
+  /// What the files waiting to be written may hold at most (a file larger goes alone).
+  std::size_t max_pending_write_bytes = BackgroundWriter::kDefaultPendingBytes;
   /// How the model was loaded: kept in checkpoints, so that a resume loads it the same way.
   ParamOverrides param_overrides;
   InputOverrides input_overrides;
@@ -241,6 +250,10 @@ class Engine {
   void write_checkpoint();
   /// host::resume_from_checkpoint(*this) (checkpoint.hpp).
   void resume();
+  /// Waits until every frame file handed to the background writer is written; a failed one is a
+  /// RunError at its frame and component, and the records from that frame on are dropped (the
+  /// frames before it are whole). Nothing to wait for without background_writes.
+  void finish_writes();
 
  private:
   friend class EngineSnapshot;
@@ -256,6 +269,11 @@ class Engine {
   /// line); else a FrameRangeError (--frames), or a ModelError at /frames/last (the model's own).
   void check_frames_in_motion() const;
   void mark_required_outlets();
+  /// The failure of a background write as the run's failure; drops the records from its frame on.
+  RunError write_failure_error(const WriteFailure& failure);
+  /// run()'s failure: waits for the files of the earlier frames, writes the report with the first
+  /// failure (a write of an earlier frame wins), throws it.
+  [[noreturn]] void fail_run(const RunError* error);
 
   const Model& model_;
   RunOptions options_;

@@ -15,10 +15,13 @@
 #include "morphomap/component/ports.hpp"
 #include "morphomap/component/spec.hpp"
 #include "morphomap/component/state_archive.hpp"
+#include "morphomap/io/file_sink.hpp"
 #include "morphomap/motion/afs.hpp"
 #include "morphomap/topology/gmap.hpp"
 
 namespace morphomap {
+
+class BackgroundWriter;
 
 /// The frame clock: which frame runs, out of which range.
 struct FrameClock {
@@ -38,6 +41,9 @@ struct State {
   /// The model's other inputs by name ("mesh": a file for a builder), resolved against the model's
   /// folder.
   std::map<std::string, std::filesystem::path> input_files;
+  /// Where Context::write_file queues frame files when the run writes them off the frame loop
+  /// (RunOptions::background_writes); none: they are written at once.
+  std::shared_ptr<BackgroundWriter> writer;
 };
 
 /// Thrown by a component: the engine adds the instance name and the frame.
@@ -142,6 +148,16 @@ class Context {
   /// Replaces the map (builders); the spec must declare that it writes gmap.
   void set_gmap(GMap map);
   const std::filesystem::path& output_dir() const { return state_.output_dir; }
+  /// Writes `bytes` to `file` whole (write_atomically). With the run's background writer the
+  /// bytes are copied and the frame goes on while they are written, in the order given; a failure
+  /// then fails the run at this frame and component. Without, they are written now (WriteError).
+  void write_file(const std::filesystem::path& file, std::string_view bytes);
+  /// write_file as a FileSink, for the writers that take one; valid while this context is.
+  FileSink file_sink() {
+    return [this](const std::filesystem::path& file, std::string_view bytes) {
+      write_file(file, bytes);
+    };
+  }
 
   /// Control flow only: continue the line at the step `offset` places from this one (+1 is the
   /// next step, as if no jump; +k skips k - 1 steps; -k goes back k steps).

@@ -18,6 +18,7 @@
 
 #include "morphomap/geometry/material_library.hpp"
 #include "morphomap/geometry/mesh_export.hpp"
+#include "morphomap/io/file_sink.hpp"
 
 namespace morphomap {
 
@@ -57,8 +58,9 @@ class ObjText {
 
 /// Writes `extraction` (and `map`'s per-corner values, as obj() does) to `file` (.obj) atomically
 /// with ObjText, the .mtl beside it (same stem) when the faces have materials or colours.
-/// MeshExportError names the file when it cannot be written.
+/// MeshExportError names the file when it cannot be written. With `sink`, the bytes go there
+/// (the .mtl first), for a run's background writer (Context::file_sink).
 void write_obj_file(const MeshExtraction& extraction, const GMap* map,
-                    const std::filesystem::path& file, ObjText& text);
+                    const std::filesystem::path& file, ObjText& text, const FileSink& sink = {});
 
 }  // namespace morphomap

@@ -18,6 +18,7 @@
 #include <glm/vec4.hpp>
 
 #include "morphomap/geometry/mesh_export.hpp"
+#include "morphomap/io/file_sink.hpp"
 
 namespace morphomap {
 
@@ -47,8 +48,10 @@ class PlyWriter {
   std::string bytes_;
 };
 
-/// Writes `extraction` as .ply to `file` atomically; MeshExportError names the file.
+/// Writes `extraction` as .ply to `file` atomically (or hands the bytes to `sink`, as
+/// write_obj_file does); MeshExportError names the file.
 void write_ply_file(const MeshExtraction& extraction, const GMap* map,
-                    const std::filesystem::path& file, PlyWriter& writer);
+                    const std::filesystem::path& file, PlyWriter& writer,
+                    const FileSink& sink = {});
 
 }  // namespace morphomap

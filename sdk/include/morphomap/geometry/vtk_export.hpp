@@ -46,6 +46,7 @@ struct VtkSeriesEntry {
   std::string file;  // relative to the collection's folder
 };
 /// The collection of every entry, in order.
+std::string pvd_text(std::span<const VtkSeriesEntry> entries);
 void write_pvd(const std::filesystem::path& file, std::span<const VtkSeriesEntry> entries);
 
 }  // namespace morphomap

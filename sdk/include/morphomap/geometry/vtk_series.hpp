@@ -12,6 +12,7 @@
 
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/vtk_export.hpp"
+#include "morphomap/io/file_sink.hpp"
 
 namespace morphomap {
 
@@ -31,10 +32,11 @@ class VtkSeriesWriter {
   /// "component" (the connected component, numbered by smallest dart), "material" (the darts'
   /// material value, 0 for none; with the map's "material" attribute). Point data: "vertex_cell",
   /// "displacement" (position minus "rest_position") when the map keeps rest positions, and
-  /// "vertex_color" (RGBA) when its vertices have colours.
+  /// "vertex_color" (RGBA) when its vertices have colours. With `sink` the bytes go there (the
+  /// .vtu first), for a run's background writer (Context::file_sink).
   void write_frame(const std::filesystem::path& dir, const MeshExtraction& extraction,
                    const GMap& map, bool rebuilt, const Clusters* clusters, long long frame,
-                   double time);
+                   double time, const FileSink& sink = {});
 
   /// (frame, time) of every file written: what a checkpoint keeps to rewrite the .pvd on resume.
   const std::vector<std::pair<long long, double>>& written() const { return written_; }
