@@ -129,16 +129,19 @@ case "${1:-}" in
       rm -rf "$out"
       set_args=()
       for s in $sets; do set_args+=(--set "$s"); done
+      # an example's camera.json (a view chosen for it, e.g. from the side a plate bends to)
+      camera=(); [[ -f "$(dirname "$model")/camera.json" ]] && camera=(--camera "$(dirname "$model")/camera.json")
       build/bin/morphomap run "$model" --out "$out" --quiet "${set_args[@]}"
       build/bin/morphomap render "$out" -o "docs/gallery/$name.png" --sheet --frames "$frames" \
-        --size "$size" --color-by "$color" --quiet
+        --size "$size" --color-by "$color" --quiet "${camera[@]}"
       echo "MorphoMap: docs/gallery/$name.png"
     done
     # the paper's Figure 13 as one sweep (examples/plate_cracks/README.md): a row per threshold
     out="$here/build/gallery/plate_cracks_sweep"
     rm -rf "$out"
-    build/bin/morphomap sweep examples/plate_cracks/model.json --vary sense.threshold=1.03,1.06,1.10 \
-      --sheet-frames 0:35:7 --sheet-size 200x130 --out "$out" >/dev/null
+    build/bin/morphomap sweep examples/plate_cracks/model.json --vary sense.threshold=1.02,1.06,1.4 \
+      --sheet-frames 0:35:7 --sheet-size 200x130 --sheet-camera examples/plate_cracks/camera.json \
+      --out "$out" >/dev/null
     cp "$out/sheet.png" docs/gallery/plate_cracks_sweep.png
     echo "MorphoMap: docs/gallery/plate_cracks_sweep.png"
     ;;

@@ -23,6 +23,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "../unit/dragon_mesh.hpp"
+#include "morphomap/geometry/mesh_import.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/pack_registry.hpp"
@@ -30,6 +31,7 @@
 #include "morphomap/motion/scene_json.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 #include "morphomap/topology/traversal.hpp"
+#include "piece_gap.hpp"
 
 namespace morphomap::host {
 namespace {
@@ -38,9 +40,13 @@ namespace fs = std::filesystem;
 
 const fs::path kExamples = MORPHOMAP_TEST_EXAMPLES_DIR;
 
+fs::path temp_path(const std::string& name) {
+  return fs::temp_directory_path() /
+         ("morphomap_fracture_test_" + name + "_" + std::to_string(::getpid()));
+}
+
 fs::path temp_dir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() /
-                   ("morphomap_fracture_test_" + name + "_" + std::to_string(::getpid()));
+  const auto dir = temp_path(name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -270,9 +276,28 @@ TEST(PlateCracks, HardMaterialCracksLessAndStraighterThanSoft) {
   EXPECT_GT(hard.faces, 0u);
   EXPECT_LT(hard.faces, soft.faces);
   EXPECT_LT(hard.planes, soft.planes);
-  // no crack of the hard plate turns sideways more than the soft plate's do
-  EXPECT_GE(static_cast<double>(hard.across) / static_cast<double>(hard.faces),
-            static_cast<double>(soft.across) / static_cast<double>(soft.faces));
+  // the hard plate's cracks run through their planes (clean pieces); the soft plate's wander
+  // from plane to plane, a few faces in each (ragged)
+  EXPECT_GT(hard.faces_per_plane(), 1.5 * soft.faces_per_plane());
+}
+
+/// The pieces of a plate's last exported frame (plate_0035.obj), measured on the file.
+test::PieceGap plate_gap(const std::string& model, const std::string& name) {
+  run_checked(kExamples / "plate_cracks" / model, name, {}, [](Engine&, long long) {});
+  return test::two_largest_pieces_gap(read_polygon_soup(temp_path(name) / "plate_0035.obj"));
+}
+
+TEST(PlateCracks, CracksOpenThePiecesMoveApart) {
+  // The lattice's links break (scene.json: break_elongation), so the masses on either side of a
+  // crack move apart and the pieces that follow them separate: the crack is seen, not only drawn.
+  const test::PieceGap hard = plate_gap("hard.model.json", "gap_hard");
+  const test::PieceGap soft = plate_gap("model.json", "gap_soft");
+  std::cout << "hard: " << hard.pieces << " pieces, the two largest " << 100 * hard.relative()
+            << " % of the diagonal apart; soft: " << soft.pieces << " pieces, "
+            << 100 * soft.relative() << " %\n";
+  EXPECT_GE(hard.pieces, 2u);
+  EXPECT_GE(hard.relative(), 0.005);
+  EXPECT_GE(soft.relative(), 0.005);
 }
 
 // --- core.RigidPerCluster

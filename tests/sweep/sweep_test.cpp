@@ -10,8 +10,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <numeric>
-#include <set>
 #include <sstream>
 #include <thread>
 
@@ -59,7 +59,9 @@ Result morphomap(const std::vector<std::string>& args, const fs::path& log) {
 }
 
 /// Connected pieces of an OBJ file: faces joined when they share a vertex (a crack duplicates
-/// the vertices along it, so the pieces share none).
+/// the vertices along it, so the pieces share none). A piece of one face is not counted: a face
+/// OpenMesh refuses as non-manifold (where a crack meets the surface at a vertex only) is exported
+/// with vertices of its own (mesh_export.cpp), and no piece of a solid has a single face.
 std::size_t obj_pieces(const fs::path& file) {
   std::ifstream in(file);
   std::vector<std::vector<std::size_t>> faces;
@@ -82,9 +84,11 @@ std::size_t obj_pieces(const fs::path& file) {
   };
   for (const auto& f : faces)
     for (const auto v : f) parent[root(v)] = root(f.front());
-  std::set<std::size_t> roots;
-  for (const auto& f : faces) roots.insert(root(f.front()));
-  return roots.size();
+  std::map<std::size_t, std::size_t> faces_of_piece;
+  for (const auto& f : faces) ++faces_of_piece[root(f.front())];
+  return static_cast<std::size_t>(
+      std::count_if(faces_of_piece.begin(), faces_of_piece.end(),
+                    [](const auto& piece) { return piece.second > 1; }));
 }
 
 std::vector<std::vector<std::string>> csv_rows(const fs::path& file) {
@@ -249,10 +253,11 @@ TEST(Sweep, AKilledSweepResumesOnlyTheCasesThatWereNotComplete) {
 // collect reads the cases' results back into the manifest.
 TEST(Sweep, ADryRunsScriptRunTaskByTaskIsCollected) {
   const auto dir = temp_dir("dry_run"), out = dir / "sweep";
-  const auto r = morphomap({"sweep", kPlate.string(), "--vary", "sense.threshold=1.06,1.10",
-                            "--out", out.string(), "--slurm", "--dry-run", "--time", "00:05:00",
-                            "--sheet-frames", "0:35:35", "--sheet-size", "64x48"},
-                           dir / "log.txt");
+  const auto r = morphomap(
+      {"sweep", kPlate.string(), "--vary", "sense.threshold=1.06,1.10", "--out", out.string(),
+       "--slurm", "--dry-run", "--time", "00:05:00", "--sheet-frames", "0:35:35", "--sheet-size",
+       "64x48", "--sheet-camera", (kPlate.parent_path() / "camera.json").string()},
+      dir / "log.txt");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("submit it with: sbatch"));
   const auto script = read_text(out / "sweep.sbatch");
@@ -260,6 +265,9 @@ TEST(Sweep, ADryRunsScriptRunTaskByTaskIsCollected) {
   EXPECT_THAT(script, HasSubstr("#SBATCH --time=00:05:00\n"));
   // kept in a variable: a range-for over .at() of a temporary would read freed memory
   const auto submitted = read_json(out / "sweep.json");
+  // the camera is kept for collect, which makes the sheet
+  EXPECT_EQ(fs::path(submitted.at("sheet_camera").get<std::string>()),
+            fs::absolute(kPlate.parent_path() / "camera.json").lexically_normal());
   for (const auto& c : submitted.at("cases")) EXPECT_EQ(c.at("status"), "submitted");
   const auto before = morphomap({"sweep", "collect", out.string()}, dir / "before.txt");
   EXPECT_EQ(before.exit_code, 6) << "collected before the tasks ran: " << before.output;
@@ -299,6 +307,15 @@ TEST(Sweep, ArgumentsThatMakeNoSweepAreUsageErrors) {
   const auto not_a_sweep = morphomap({"sweep", "collect", dir.string()}, dir / "3.txt");
   EXPECT_EQ(not_a_sweep.exit_code, 3);
   EXPECT_THAT(not_a_sweep.output, HasSubstr("sweep.json is not found"));
+  // a camera file that cannot be read is refused before any case runs
+  const auto no_camera =
+      morphomap({"sweep", kPlate.string(), "--vary", "sense.threshold=1.06", "--sheet-camera",
+                 (dir / "none.json").string(), "--out", out.string()},
+                dir / "4.txt");
+  EXPECT_EQ(no_camera.exit_code, 1);
+  EXPECT_THAT(no_camera.output, HasSubstr("--sheet-camera: "));
+  EXPECT_THAT(no_camera.output, HasSubstr("none.json: cannot open the camera file"));
+  EXPECT_FALSE(fs::exists(out / "sweep.json"));
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // The mass-interaction simulator: conservation, fixed points, the exact discrete free fall,
 // breaking cohesive links, determinism, and scene files.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -489,6 +491,48 @@ TEST(SceneJson, NewBuildersContactAndTheirCulprits) {
   EXPECT_EQ(pointer_of(R"({"builders": [{"type": "sphere"}]})"), "/builders/0/type");
   EXPECT_EQ(pointer_of(R"({"masses": [{"position": [0,0,0], "fixed": true, "driven": true}]})"),
             "/masses/0/driven");
+}
+
+TEST(SceneBuilders, FlawsScatterTheBreakElongationsOfCohesiveLinksOnly) {
+  const char* text = R"({"builders": [
+      {"type": "thick_plate", "size": [6, 4, 2], "soft": {"break_elongation": 0.01},
+       "hard": {"stiffness": 900}, "hard_region": [[0, 0, 0], [2, 4, 2]],
+       "flaws": {"spread": 0.4, "seed": 3}}]})";
+  const auto scene = parse_scene(text);
+  double lo = 1.0, hi = 0.0;
+  std::size_t cohesive = 0;
+  for (const auto& l : scene.links) {
+    if (l.type != LinkType::cohesive) {
+      EXPECT_EQ(l.break_elongation, 0.0) << "a hard link (no break elongation) stays unbreakable";
+      continue;
+    }
+    ++cohesive;
+    lo = std::min(lo, l.break_elongation / 0.01);
+    hi = std::max(hi, l.break_elongation / 0.01);
+  }
+  ASSERT_GT(cohesive, 100u);
+  // within [1 - spread, 1 + spread], and spread over most of it
+  EXPECT_GE(lo, 0.6);
+  EXPECT_LE(hi, 1.4);
+  EXPECT_LT(lo, 0.7);
+  EXPECT_GT(hi, 1.3);
+  // the same scene, the same links; another seed, other links
+  const auto again = parse_scene(text);
+  for (std::size_t i = 0; i < scene.links.size(); ++i)
+    EXPECT_EQ(again.links[i].break_elongation, scene.links[i].break_elongation);
+  std::string other = text;
+  other.replace(other.find("\"seed\": 3"), 9, "\"seed\": 4");
+  const auto reseeded = parse_scene(other);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < scene.links.size(); ++i)
+    differ += reseeded.links[i].break_elongation != scene.links[i].break_elongation;
+  EXPECT_GT(differ, cohesive / 2);
+  try {
+    parse_scene(R"({"builders": [{"type": "thick_plate", "flaws": {"spread": 1.5}}]})", "bad.json");
+    ADD_FAILURE() << "a spread of 1.5 is accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.pointer(), "/builders/0/flaws/spread");
+  }
 }
 
 TEST(SceneJson, SidecarNamesGroupsLayoutAndBreaks) {

@@ -21,7 +21,7 @@ using namespace sweep;
 struct FolderArgs {
   fs::path dir;
   std::size_t index = 0;
-  std::string sheet_frames, sheet_size;
+  std::string sheet_frames, sheet_size, sheet_camera;
   bool no_sheet = false;
 };
 
@@ -61,8 +61,10 @@ int collect_command(const FolderArgs& a) {
   SweepManifest m = read_manifest(a.dir);
   gather_results(m, a.dir);
   // the sheet the sweep was started with, unless said otherwise here
-  const SheetOptions sheet = sheet_options(a.sheet_frames.empty() ? m.sheet_frames : a.sheet_frames,
-                                           a.sheet_size.empty() ? m.sheet_size : a.sheet_size);
+  const SheetOptions sheet =
+      sheet_options(a.sheet_frames.empty() ? m.sheet_frames : a.sheet_frames,
+                    a.sheet_size.empty() ? m.sheet_size : a.sheet_size,
+                    a.sheet_camera.empty() ? m.sheet_camera : a.sheet_camera);
   if (!a.no_sheet) make_sweep_sheet(m, a.dir, sheet, &std::cout);
   return finish_report(m, a.dir);
 }
@@ -95,6 +97,7 @@ void add_folder_commands(CLI::App& sweep_cmd, std::vector<Subcommand>& out) {
   task->group("");  // not for users: the batch script calls it
   collect->add_option("--sheet-frames", a->sheet_frames, "frames of the sheet, A:B:S");
   collect->add_option("--sheet-size", a->sheet_size, "size WxH of each tile of the sheet");
+  collect->add_option("--sheet-camera", a->sheet_camera, "a camera file for the sheet");
   collect->add_flag("--no-sheet", a->no_sheet, "no contact sheet");
   out.push_back({status, [a] { return status_command(*a); }});
   out.push_back({collect, [a] { return collect_command(*a); }});

@@ -57,6 +57,7 @@ Json manifest_json(const SweepManifest& m) {
   for (const auto& p : m.plugin_dirs) j["plugins"].push_back(p.string());
   j["sheet_frames"] = m.sheet_frames;
   j["sheet_size"] = m.sheet_size;
+  if (!m.sheet_camera.empty()) j["sheet_camera"] = m.sheet_camera;
   if (!m.slurm_job_id.empty()) j["slurm"] = {{"job_id", m.slurm_job_id}};
   j["cases"] = Json::array();
   for (std::size_t i = 0; i < m.cases.size(); ++i) {
@@ -77,6 +78,7 @@ SweepManifest manifest_from(const Json& j) {
   for (const auto& p : j.at("plugins")) m.plugin_dirs.emplace_back(p.get<std::string>());
   m.sheet_frames = j.at("sheet_frames").get<std::string>();
   m.sheet_size = j.at("sheet_size").get<std::string>();
+  m.sheet_camera = j.value("sheet_camera", std::string());
   if (j.contains("slurm")) m.slurm_job_id = j.at("slurm").at("job_id").get<std::string>();
   for (const auto& e : j.at("cases")) {
     CaseEntry c;

@@ -53,6 +53,7 @@ struct SweepManifest {
   std::vector<std::filesystem::path> plugin_dirs;
   std::string sheet_frames;  // --sheet-frames A:B:S; empty: chosen from the runs
   std::string sheet_size;    // --sheet-size WxH of a tile; empty: the default
+  std::string sheet_camera;  // --sheet-camera FILE, absolute; empty: the auto camera
   std::vector<CaseEntry> cases;
   std::string slurm_job_id;  // empty unless submitted
 };

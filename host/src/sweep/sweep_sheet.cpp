@@ -53,8 +53,10 @@ std::vector<std::vector<Image>> render_rows(const std::vector<CaseMeshes>& meshe
   ro.width = options.tile_width;
   ro.height = options.tile_height;
   ro.supersample = 2;
-  const auto camera =
-      render::auto_camera(bounds, static_cast<float>(ro.width) / static_cast<float>(ro.height));
+  const auto camera = options.camera.empty()
+                          ? render::auto_camera(bounds, static_cast<float>(ro.width) /
+                                                            static_cast<float>(ro.height))
+                          : render::with_clip_planes(render::load_camera(options.camera), bounds);
   render::OffscreenRenderer renderer;
   std::vector<std::vector<Image>> rows;
   for (const auto& row : meshes) {
@@ -96,9 +98,18 @@ Image stack_rows(const std::vector<Image>& rows, const std::vector<std::string>&
 
 }  // namespace
 
-SheetOptions sheet_options(const std::string& frames, const std::string& size) {
+SheetOptions sheet_options(const std::string& frames, const std::string& size,
+                           const std::string& camera) {
   SheetOptions o;
   o.frames = frames;
+  if (!camera.empty()) {
+    o.camera = fs::absolute(camera).lexically_normal();
+    try {
+      render::load_camera(o.camera);
+    } catch (const render::CameraError& e) {
+      throw SweepUsageError(std::string("--sheet-camera: ") + e.what());
+    }
+  }
   try {
     if (!size.empty()) std::tie(o.tile_width, o.tile_height) = render::parse_size(size);
   } catch (const std::invalid_argument& e) {

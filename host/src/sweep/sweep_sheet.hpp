@@ -17,10 +17,13 @@ inline constexpr const char* kSheetFile = "sheet.png";
 struct SheetOptions {
   std::string frames;  // A:B:S; empty: five frames spread over the first finished case's
   int tile_width = 240, tile_height = 160;
+  std::filesystem::path camera;  // a camera file (as `morphomap render --camera`); empty: auto
 };
 
-/// --sheet-frames and --sheet-size (WxH) as options; throws SweepUsageError naming the option.
-SheetOptions sheet_options(const std::string& frames, const std::string& size);
+/// --sheet-frames, --sheet-size (WxH) and --sheet-camera (a camera file, read here so that a bad
+/// one is refused before any case runs) as options; throws SweepUsageError naming the option.
+SheetOptions sheet_options(const std::string& frames, const std::string& size,
+                           const std::string& camera = {});
 
 /// Writes DIR/sheet.png and returns it; nullopt (and why, on `log`) when no case has frames to
 /// draw. Throws what the renderer throws (a mesh that cannot be read, no OpenGL).

@@ -37,6 +37,7 @@ SweepManifest new_manifest(const StartArgs& a, const std::vector<fs::path>& plug
   for (const auto& p : plugin_dirs) m.plugin_dirs.push_back(fs::absolute(p).lexically_normal());
   m.sheet_frames = a.sheet_frames;
   m.sheet_size = a.sheet_size;
+  m.sheet_camera = a.sheet.camera.string();
   const auto cases = cases_from_args(a);
   for (std::size_t i = 0; i < cases.size(); ++i)
     m.cases.push_back({cases[i], case_dir_name(i, cases.size()), {}});
@@ -64,7 +65,7 @@ void check_options(StartArgs& a) {
   if (!a.slurm && (a.dry_run || !a.slurm_options.partition.empty() ||
                    !a.slurm_options.time.empty() || !a.slurm_options.mem.empty()))
     throw SweepUsageError("--dry-run, --partition, --time and --mem are for --slurm");
-  a.sheet = sheet_options(a.sheet_frames, a.sheet_size);
+  a.sheet = sheet_options(a.sheet_frames, a.sheet_size, a.sheet_camera);
 }
 
 std::vector<std::size_t> incomplete_cases(const SweepManifest& m, const fs::path& dir) {
@@ -130,6 +131,8 @@ void add_start_options(CLI::App& cmd, StartArgs& a) {
                  "frames of the contact sheet, A:B:S (default: five spread over the run)");
   cmd.add_option("--sheet-size", a.sheet_size,
                  "size WxH of each tile of the contact sheet (default: 240x160)");
+  cmd.add_option("--sheet-camera", a.sheet_camera,
+                 "a camera file for the contact sheet, as render --camera (default: auto)");
   cmd.add_flag("--no-sheet", a.no_sheet, "no contact sheet");
 }
 
@@ -141,7 +144,8 @@ int start_sweep(StartArgs& a, const std::vector<fs::path>& plugin_dirs) {
     m = read_manifest(a.out);
     check_same_cases(a, m);
     a.sheet = sheet_options(a.sheet_frames.empty() ? m.sheet_frames : a.sheet_frames,
-                            a.sheet_size.empty() ? m.sheet_size : a.sheet_size);
+                            a.sheet_size.empty() ? m.sheet_size : a.sheet_size,
+                            a.sheet_camera.empty() ? m.sheet_camera : a.sheet_camera);
     for (std::size_t i = 0; i < m.cases.size(); ++i)  // a killed sweep's manifest may lag behind
       if (auto r = read_case_result(m, a.out, i)) m.cases[i].result = *r;
     todo = incomplete_cases(m, a.out);

@@ -23,6 +23,7 @@ struct StartArgs {
   bool resume = false, slurm = false, dry_run = false, no_sheet = false;
   SlurmOptions slurm_options;
   std::string sheet_frames, sheet_size;  // --sheet-frames A:B:S, --sheet-size WxH
+  std::string sheet_camera;              // --sheet-camera FILE
   SheetOptions sheet;                    // made of them
 };
 

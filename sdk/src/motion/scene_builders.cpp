@@ -226,6 +226,36 @@ std::uint32_t add_thick_plate(MassInteractionScene& scene, const ThickPlateOptio
   return first;
 }
 
+namespace {
+
+/// SplitMix64 of x: a well-mixed 64-bit hash, the same on every platform.
+std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+void scatter_break_elongations(MassInteractionScene& scene, std::uint32_t first_link,
+                               std::uint32_t count, double spread, std::uint64_t seed) {
+  if (!(spread >= 0.0 && spread < 1.0))
+    throw std::invalid_argument("flaw spread " + std::to_string(spread) +
+                                ": expected a number in [0, 1)");
+  if (std::size_t{first_link} + count > scene.links.size())
+    throw std::invalid_argument("flaws: links " + std::to_string(first_link) + " + " +
+                                std::to_string(count) + " are past the scene's " +
+                                std::to_string(scene.links.size()));
+  for (std::uint32_t l = first_link; l < first_link + count; ++l) {
+    LinkSpec& link = scene.links[l];
+    if (link.type != LinkType::cohesive) continue;
+    const double u =
+        static_cast<double>(mix64(mix64(seed) ^ l) >> 11) * 0x1.0p-53;  // uniform in [0, 1)
+    link.break_elongation *= 1.0 + spread * (2.0 * u - 1.0);
+  }
+}
+
 std::uint32_t add_deformable_box(MassInteractionScene& scene, const DeformableBoxOptions& o) {
   if (o.nx < 2 || o.ny < 2 || o.nz < 2)
     throw std::invalid_argument("deformable box '" + o.name +

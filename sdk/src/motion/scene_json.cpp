@@ -265,7 +265,7 @@ class SceneReader {
   void thick_plate(MassInteractionScene& scene, const json& j, const std::string& at) const {
     object(j, at,
            {"type", "size", "spacing", "origin", "mass", "soft", "hard", "hard_region", "diagonals",
-            "pin", "velocity", "name"});
+            "pin", "velocity", "flaws", "name"});
     ThickPlateOptions o;
     size3(j, at, o.nx, o.ny, o.nz, 1);
     o.spacing = number(j, at, "spacing", o.spacing, 0.0);
@@ -278,7 +278,25 @@ class SceneReader {
     plate_pins(o, j, at);
     o.velocity = vec3(j, at, "velocity", o.velocity);
     o.name = text(j, at, "name", o.name);
+    const auto first_link = static_cast<std::uint32_t>(scene.links.size());
     add_thick_plate(scene, o);
+    flaws(scene, j, at, first_link);
+  }
+
+  /// "flaws": {"spread": s, "seed": n} on the links the builder just added (see
+  /// scatter_break_elongations).
+  void flaws(MassInteractionScene& scene, const json& j, const std::string& at,
+             std::uint32_t first_link) const {
+    if (!j.contains("flaws")) return;
+    const auto& f = j["flaws"];
+    const std::string fa = at + "/flaws";
+    object(f, fa, {"spread", "seed"});
+    const double spread = number(f, fa, "spread", 0.0, 0.0);
+    if (!(spread < 1.0)) fail(fa + "/spread", "expected a spread in [0, 1)");
+    const std::uint64_t seed = f.contains("seed") ? count_value(f["seed"], fa + "/seed") : 0;
+    scatter_break_elongations(scene, first_link,
+                              static_cast<std::uint32_t>(scene.links.size()) - first_link, spread,
+                              seed);
   }
 
   void plate_hard_region(ThickPlateOptions& o, const json& j, const std::string& at) const {

@@ -112,6 +112,14 @@ struct ThickPlateOptions {
 };
 std::uint32_t add_thick_plate(MassInteractionScene& scene, const ThickPlateOptions& options);
 
+/// Material flaws: the break elongation of every cohesive link in links[first_link, first_link +
+/// count) is scaled by a factor drawn uniformly from [1 - spread, 1 + spread] (spread in [0, 1)),
+/// from a hash of (seed, link index), so a scene gives the same links on every run and machine.
+/// A uniform lattice breaks along straight lattice planes; flaws make its cracks wander, as a
+/// real material's do. Other links are left alone.
+void scatter_break_elongations(MassInteractionScene& scene, std::uint32_t first_link,
+                               std::uint32_t count, double spread, std::uint64_t seed);
+
 /// A deformable box: an n x n x n lattice (voxel centres, as add_thick_plate) of one material;
 /// with fix_bottom the bottom layer (smallest y) is fixed, and with a non-zero press_velocity the
 /// top layer is driven at it (press it down to squash the box). Groups "<name>",

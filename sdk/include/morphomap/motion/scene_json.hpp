@@ -21,7 +21,7 @@
 //        "mass": 0.01, "soft": {"stiffness": 50, "damping": 0.01, "break_elongation": 0},
 //        "hard": {"stiffness": 500, "damping": 0.02, "break_elongation": 0},
 //        "hard_region": [[0, 0, 0], [4, 8, 2]], "diagonals": true, "pin": ["x-", "x+"],
-//        "velocity": [0, 0, 0], "name": "plate"},
+//        "velocity": [0, 0, 0], "flaws": {"spread": 0.3, "seed": 1}, "name": "plate"},
 //       {"type": "deformable_box", "size": [4, 4, 4], "spacing": 0.1, "origin": [0, 0, 0],
 //        "mass": 0.01, "stiffness": 200, "damping": 0.05, "break_elongation": 0,
 //        "diagonals": true, "fix_bottom": true, "press_velocity": [0, -0.05, 0],
@@ -33,6 +33,8 @@
 //   "pull": [borders] moved at "pull_velocity": [vx, vy, vz]; and "frailty": {"axis": "x" | "y",
 //   "at": 0.5, "width": 0, "break_elongation": 0.01, "stiffness_scale": 1}, a weak band whose
 //   links break first (see FrailtyBand).
+//   A thick plate's "flaws" scale each cohesive link's break elongation by a factor in
+//   [1 - spread, 1 + spread] drawn from the seed (see scatter_break_elongations): cracks wander.
 //     "masses": [{"position": [0, 1, 0], "mass": 1, "velocity": [0, 0, 0], "fixed": false,
 //                 "driven": false}],
 //     "links": [
