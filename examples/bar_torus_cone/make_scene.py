@@ -1,16 +1,19 @@
 #!/usr/bin/env python3
-"""Writes scene.json: two regular tetrahedra of
-4 masses each, stiff springs along their edges, apexes facing each other along x and joined by one
-cohesive link. They start flying apart while spinning (A about x, B the other way): the
-cohesive link holds them back, stretches, breaks, and from then on each flies free and turns as a
-solid. Groups "tetrahedra.a" and "tetrahedra.b" name the two sets of masses for the clusterer."""
+"""Writes scene.json: two regular tetrahedra of 4 masses each, soft springs along their edges
+(deformable), apexes facing each other along x and joined by one cohesive link. They start drifting
+apart while turning about z against each other (A one way, B the other), so the bar they carry
+bends (its ends swing down) while the link holds; the link stretches, breaks (frame 12), and from
+then on each tetrahedron flies free, turning on. Edge damping is low: the simulator's dampers act on
+the whole relative velocity, so stronger ones would stop the turning. Groups "tetrahedra.a" and
+"tetrahedra.b" name the two sets of masses for the clusterer."""
 import json
 import math
 
 EDGE, GAP, MASS = 0.8, 0.4, 0.1
-K_EDGE, DAMP_EDGE = 2000.0, 0.2
-K_BOND, BREAK = 2.0, 0.3  # the cohesive link: elongation past BREAK breaks it
+K_EDGE, DAMP_EDGE = 300.0, 0.01
+K_BOND, BREAK = 0.5, 0.3  # the cohesive link: elongation past BREAK breaks it
 FRAMES, RATE, SUBSTEPS = 48, 24, 40
+SPIN_A, SPIN_B = (0.0, 0.0, 0.6), (0.0, 0.0, -0.6)
 
 
 def tetrahedron(side):
@@ -35,8 +38,8 @@ def moving(points, velocity, spin):
     return out
 
 
-masses = moving(tetrahedron(-1), (-0.55, 0.0, 0.0), (2.0, 0.0, 0.0)) + \
-    moving(tetrahedron(1), (0.55, 0.0, 0.0), (-1.5, 0.0, 0.0))
+masses = moving(tetrahedron(-1), (-0.3, 0.0, 0.0), SPIN_A) + \
+    moving(tetrahedron(1), (0.3, 0.0, 0.0), SPIN_B)
 links = []
 for base in (0, 4):
     for p in range(4):

@@ -81,8 +81,8 @@ void run_checked(const fs::path& model_file, const std::string& name,
   }
 }
 
-/// The rigid motion of a tetrahedron of masses first..first+3 from frame `rest` to frame `now`,
-/// from an orthonormal frame on its apex and two base masses (exact when the tetrahedron is rigid).
+/// The motion of a tetrahedron of masses first..first+3 from frame `rest` to frame `now`: x ->
+/// rotation (x - rest_origin) + now_origin; `rotation` is a general linear map for an affine one.
 struct TetrahedronMotion {
   glm::dmat3 rotation{1.0};
   glm::dvec3 rest_origin{0.0}, now_origin{0.0};
@@ -91,12 +91,31 @@ struct TetrahedronMotion {
   }
 };
 
+/// The rigid one, from an orthonormal frame on the apex and two base masses (exact when the
+/// tetrahedron is rigid).
 glm::dmat3 orthonormal_frame(const FrameView& f, std::uint32_t first) {
   const glm::dvec3 p0(f[first]), p1(f[first + 1]), p2(f[first + 2]);
   const glm::dvec3 e1 = glm::normalize(p1 - p0);
   const glm::dvec3 v = p2 - p0;
   const glm::dvec3 e2 = glm::normalize(v - glm::dot(v, e1) * e1);
   return glm::dmat3(e1, e2, glm::cross(e1, e2));
+}
+
+/// The affine map that carries the four masses first..first+3 from frame `rest` to frame `now`
+/// (four points in general position determine it): the motion of a deformable tetrahedron.
+TetrahedronMotion affine_tetrahedron_motion(const MotionSource& motion, std::uint32_t first,
+                                            std::uint32_t rest, std::uint32_t now) {
+  const FrameView a = motion.frame(rest), b = motion.frame(now);
+  const auto edges = [first](const FrameView& f) {
+    const glm::dvec3 p0(f[first]);
+    return glm::dmat3(glm::dvec3(f[first + 1]) - p0, glm::dvec3(f[first + 2]) - p0,
+                      glm::dvec3(f[first + 3]) - p0);
+  };
+  TetrahedronMotion m;
+  m.rotation = edges(b) * glm::inverse(edges(a));
+  m.rest_origin = glm::dvec3(a[first]);
+  m.now_origin = glm::dvec3(b[first]);
+  return m;
 }
 
 TetrahedronMotion tetrahedron_motion(const MotionSource& motion, std::uint32_t first,
@@ -147,7 +166,7 @@ std::uint32_t break_frame(const fs::path& scene) {
 
 // --- bar_torus_cone ------------------------------------------------------------------------------
 
-TEST(BarTorusCone, BarBreaksInTwoAndEveryPieceFollowsItsTetrahedron) {
+TEST(BarTorusCone, BarBreaksInTwoAndEveryPieceFollowsItsDeformableTetrahedron) {
   const fs::path dir = kExamples / "bar_torus_cone";
   const std::uint32_t broke = break_frame(dir / "scene.json");
   ASSERT_GT(broke, 2u);
@@ -159,11 +178,12 @@ TEST(BarTorusCone, BarBreaksInTwoAndEveryPieceFollowsItsTetrahedron) {
     if (frame == 0) components_before = components;
     components_after = components;
     if (frame < static_cast<long long>(broke) + 3) return;
-    // after the crack every piece moves as its tetrahedron: a, masses 0..3, on the side x < 0
+    // after the crack every piece moves as its tetrahedron, which deforms (scene.json: soft
+    // edges), so as the affine map of its four masses: a, masses 0..3, on the side x < 0
     const MotionSource& motion = *engine.state().motion;
     const auto f = static_cast<std::uint32_t>(frame);
-    const TetrahedronMotion a = tetrahedron_motion(motion, 0, 0, f),
-                            b = tetrahedron_motion(motion, 4, 0, f);
+    const TetrahedronMotion a = affine_tetrahedron_motion(motion, 0, 0, f),
+                            b = affine_tetrahedron_motion(motion, 4, 0, f);
     for (const Piece& piece : pieces(m)) {
       const TetrahedronMotion& follow = piece.rest_centre().x < 0.0 ? a : b;
       for (std::size_t i = 0; i < piece.rest.size(); ++i) {
@@ -177,16 +197,68 @@ TEST(BarTorusCone, BarBreaksInTwoAndEveryPieceFollowsItsTetrahedron) {
   EXPECT_EQ(components_after, 4u);
   // vertices travel half a metre and more; the rigid prediction holds to a centimetre
   EXPECT_GT(travelled, 0.5);
-  EXPECT_LT(worst, 0.01) << "largest distance to the tetrahedron's rigid motion";
+  EXPECT_LT(worst, 0.01) << "largest distance to the tetrahedron's affine motion";
 }
 
-TEST(BarTorusCone, TorusAndConeAreHeldBeforeTheBreakAndFreeAfter) {
+/// How far the middle of the bar (rest |x| < 0.1; it spans x in [-1.5, 1.5]) is from the line
+/// through its two ends (rest |x| > 1.4), relative to its length: 0 for a straight bar.
+double bar_bend(GMap& m) {
+  auto position = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
+  auto rest = m.attribute<glm::vec3>(kVertex, "rest_position");
+  glm::dvec3 sum[3] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+  double count[3] = {0, 0, 0};
+  foreach_cell(m, kVertex, [&](Dart v) {
+    const double x = rest[v].x;
+    if (std::abs(x) > 1.5 + 1e-4) return;  // the torus or the cone
+    const int part = x < -1.4 ? 0 : x > 1.4 ? 2 : std::abs(x) < 0.1 ? 1 : -1;
+    if (part < 0) return;
+    sum[part] += glm::dvec3(position[v]);
+    count[part] += 1;
+  });
+  const glm::dvec3 left = sum[0] / count[0], middle = sum[1] / count[1], right = sum[2] / count[2];
+  const glm::dvec3 axis = glm::normalize(right - left);
+  const glm::dvec3 off = (middle - left) - glm::dot(middle - left, axis) * axis;
+  return glm::length(off) / 3.0;
+}
+
+TEST(BarTorusCone, TheBarBendsBeforeItCracks) {
+  const fs::path dir = kExamples / "bar_torus_cone";
+  const std::uint32_t broke = break_frame(dir / "scene.json");
+  double rest_bend = -1.0, bent = 0.0;
+  long long cracked_at = -1;
+  run_checked(dir / "model.json", "bar_bends", {}, [&](Engine& engine, long long frame) {
+    GMap& m = *engine.state().gmap;
+    if (rest_bend < 0) rest_bend = bar_bend(m);
+    if (cracked_at < 0 && count_cells(m, 4) > 3) cracked_at = frame;
+    if (cracked_at < 0) bent = std::max(bent, bar_bend(m));
+  });
+  std::cout << "the bar bends by " << 100 * bent << " % of its length before it cracks at frame "
+            << cracked_at << " (the link broke at frame " << broke << ")\n";
+  EXPECT_LT(rest_bend, 1e-4);
+  ASSERT_GT(cracked_at, 0) << "the bar cracks";
+  EXPECT_GE(cracked_at, 8) << "late enough for the bend to show";
+  EXPECT_GT(bent, 0.02) << "the whole bar follows both tetrahedra while they are linked";
+}
+
+/// The largest change of a distance between two vertices of a piece, relative to its rest size.
+double largest_strain(const Piece& piece) {
+  double change = 0.0, size = 0.0;
+  for (std::size_t i = 0; i < piece.rest.size(); ++i)
+    for (std::size_t j = i + 1; j < piece.rest.size(); ++j) {
+      const double rest = glm::distance(piece.rest[i], piece.rest[j]);
+      size = std::max(size, rest);
+      change = std::max(change, std::abs(glm::distance(piece.now[i], piece.now[j]) - rest));
+    }
+  return size > 0.0 ? change / size : 0.0;
+}
+
+TEST(BarTorusCone, TorusAndConeMoveAsSolidsHeldBeforeTheBreakAndFreeAfter) {
   const fs::path dir = kExamples / "bar_torus_cone";
   const std::uint32_t broke = break_frame(dir / "scene.json");
   // the elastic range: the cohesive link's break elongation (scene.json), the most the two
   // tetrahedra, hence the two objects they carry, can move apart while it holds
   const double elastic = 0.3;
-  double rest_distance = -1.0, held = 0.0, last = 0.0;
+  double rest_distance = -1.0, held = 0.0, at_break = 0.0, last = 0.0, strain = 0.0;
   run_checked(dir / "model.json", "torus_cone", {}, [&](Engine& engine, long long frame) {
     GMap& m = *engine.state().gmap;
     const auto all = pieces(m);
@@ -197,13 +269,19 @@ TEST(BarTorusCone, TorusAndConeAreHeldBeforeTheBreakAndFreeAfter) {
     const Piece& torus = *std::min_element(all.begin(), all.end(), by_x);
     const Piece& cone = *std::max_element(all.begin(), all.end(), by_x);
     const double d = glm::distance(torus.now_centre(), cone.now_centre());
+    strain = std::max({strain, largest_strain(torus), largest_strain(cone)});
     if (rest_distance < 0) rest_distance = glm::distance(torus.rest_centre(), cone.rest_centre());
     if (frame <= static_cast<long long>(broke)) held = std::max(held, std::abs(d - rest_distance));
-    last = d - rest_distance;
+    if (frame == static_cast<long long>(broke)) at_break = d;
+    last = d;
   });
+  EXPECT_LT(strain, 0.01) << "the torus and the cone move as solids";
   EXPECT_LE(held, elastic + 0.01);
   EXPECT_GT(held, 0.05) << "the objects do move apart while held";
-  EXPECT_GT(last, 2.0 * elastic) << "free after the break";
+  // free after the break: each turns and drifts with its own tetrahedron (scene.json: they spin
+  // about z, which swings them inwards as they drift apart)
+  EXPECT_GT(std::abs(last - at_break), held)
+      << "free after the break: the distance changes more than the link ever let it while held";
 }
 
 // --- plate_cracks --------------------------------------------------------------------------------
