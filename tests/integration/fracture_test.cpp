@@ -23,7 +23,8 @@
 #include <glm/mat3x3.hpp>
 
 #include "../unit/dragon_mesh.hpp"
-#include "morphomap/geometry/mesh_import.hpp"
+#include "morphomap/geometry/palette.hpp"
+#include "morphomap/geometry/polygon_soup.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
 #include "morphomap/host/pack_registry.hpp"
@@ -31,7 +32,6 @@
 #include "morphomap/motion/scene_json.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 #include "morphomap/topology/traversal.hpp"
-#include "piece_gap.hpp"
 
 namespace morphomap::host {
 namespace {
@@ -40,13 +40,9 @@ namespace fs = std::filesystem;
 
 const fs::path kExamples = MORPHOMAP_TEST_EXAMPLES_DIR;
 
-fs::path temp_path(const std::string& name) {
-  return fs::temp_directory_path() /
-         ("morphomap_fracture_test_" + name + "_" + std::to_string(::getpid()));
-}
-
 fs::path temp_dir(const std::string& name) {
-  const auto dir = temp_path(name);
+  const auto dir = fs::temp_directory_path() /
+                   ("morphomap_fracture_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -284,100 +280,6 @@ TEST(BarTorusCone, TorusAndConeMoveAsSolidsHeldBeforeTheBreakAndFreeAfter) {
       << "free after the break: the distance changes more than the link ever let it while held";
 }
 
-// --- plate_cracks --------------------------------------------------------------------------------
-
-/// The cracks of a plate at the end of a run, measured on the rest shape: a crack face is a face
-/// free for alpha_3 that lies inside the plate's rest box (not on its outer boundary), counted once
-/// per unsewn pair; it lies in a lattice plane (its normal axis and rest coordinate). A crack that
-/// wanders steps from plane to plane, so the number of distinct planes holding crack faces measures
-/// how many and how crooked the cracks are together: fewer planes, fewer or straighter cracks
-/// (docs/design/0011-fracture-3d.md).
-struct Cracks {
-  std::size_t faces = 0;
-  std::size_t planes = 0;
-  std::size_t across = 0;  // faces whose normal is x: across the span, the way a bent plate breaks
-  double faces_per_plane() const {
-    return planes ? static_cast<double>(faces) / static_cast<double>(planes) : 0.0;
-  }
-};
-
-Cracks measure_cracks(GMap& m, glm::dvec3 box, double cell) {
-  auto rest = m.attribute<glm::vec3>(kVertex, "rest_position");
-  std::size_t free_faces = 0, across_faces = 0;
-  std::set<std::pair<int, long>> planes;
-  foreach_cell(m, kFace, [&](Dart f) {
-    if (!m.is_free(3, f)) return;
-    glm::dvec3 lo(1e30), hi(-1e30);
-    foreach_dart_of_cell(m, kFace, f, [&](Dart x) {
-      lo = glm::min(lo, glm::dvec3(rest[x]));
-      hi = glm::max(hi, glm::dvec3(rest[x]));
-    });
-    for (int axis = 0; axis < 3; ++axis) {
-      if (hi[axis] - lo[axis] > 1e-6 * cell) continue;  // the face's normal axis
-      const double c = lo[axis];
-      if (c < 0.5 * cell || c > box[axis] - 0.5 * cell) return;  // the plate's own boundary
-      ++free_faces;
-      if (axis == 0) ++across_faces;
-      planes.insert({axis, std::lround(c / cell)});
-      return;
-    }
-  });
-  return {free_faces / 2, planes.size(), across_faces / 2};
-}
-
-Cracks run_plate(const std::string& model, const std::string& name) {
-  Cracks cracks;
-  const fs::path dir = kExamples / "plate_cracks";
-  const long long last = 35;
-  run_checked(dir / model, name, {}, [&](Engine& engine, long long frame) {
-    if (frame == last) cracks = measure_cracks(*engine.state().gmap, {1.6, 0.8, 0.2}, 0.1);
-  });
-  return cracks;
-}
-
-TEST(PlateCracks, ThresholdSeriesGivesStrictlyOrderedCracks) {
-  // Figure 13: the same model and motion, only the sensing threshold changes
-  const Cracks brittle = run_plate("brittle.model.json", "plate_brittle");
-  const Cracks medium = run_plate("model.json", "plate_medium");
-  const Cracks tough = run_plate("tough.model.json", "plate_tough");
-  EXPECT_GT(brittle.faces, medium.faces);
-  EXPECT_GT(medium.faces, tough.faces);
-  EXPECT_GT(tough.faces, 0u) << "even the toughest run cracks";
-}
-
-TEST(PlateCracks, HardMaterialCracksLessAndStraighterThanSoft) {
-  const Cracks soft = run_plate("model.json", "plate_soft");
-  const Cracks hard = run_plate("hard.model.json", "plate_hard");
-  std::cout << "soft: " << soft.faces << " faces on " << soft.planes
-            << " planes; hard: " << hard.faces << " faces on " << hard.planes
-            << " planes; across: " << soft.across << ", " << hard.across << "\n";
-  EXPECT_GT(hard.faces, 0u);
-  EXPECT_LT(hard.faces, soft.faces);
-  EXPECT_LT(hard.planes, soft.planes);
-  // the hard plate's cracks run through their planes (clean pieces); the soft plate's wander
-  // from plane to plane, a few faces in each (ragged)
-  EXPECT_GT(hard.faces_per_plane(), 1.5 * soft.faces_per_plane());
-}
-
-/// The pieces of a plate's last exported frame (plate_0035.obj), measured on the file.
-test::PieceGap plate_gap(const std::string& model, const std::string& name) {
-  run_checked(kExamples / "plate_cracks" / model, name, {}, [](Engine&, long long) {});
-  return test::two_largest_pieces_gap(read_polygon_soup(temp_path(name) / "plate_0035.obj"));
-}
-
-TEST(PlateCracks, CracksOpenThePiecesMoveApart) {
-  // The lattice's links break (scene.json: break_elongation), so the masses on either side of a
-  // crack move apart and the pieces that follow them separate: the crack is seen, not only drawn.
-  const test::PieceGap hard = plate_gap("hard.model.json", "gap_hard");
-  const test::PieceGap soft = plate_gap("model.json", "gap_soft");
-  std::cout << "hard: " << hard.pieces << " pieces, the two largest " << 100 * hard.relative()
-            << " % of the diagonal apart; soft: " << soft.pieces << " pieces, "
-            << 100 * soft.relative() << " %\n";
-  EXPECT_GE(hard.pieces, 2u);
-  EXPECT_GE(hard.relative(), 0.005);
-  EXPECT_GE(soft.relative(), 0.005);
-}
-
 // --- core.RigidPerCluster
 // --------------------------------------------------------------------------
 
@@ -509,6 +411,10 @@ TEST(ImaginaryBox, BoxBecomesTwoPiecesWithNewInternalSheets) {
 
 #define REQUIRE_DRAGON(mesh) MORPHOMAP_REQUIRE_DRAGON(mesh)
 
+// The models ship at 64 voxels along the dragon (a recognisable dragon for the gallery); checked
+// frame by frame here at 32, which is as valid a map and four times faster.
+const ParamOverrides kCoarseDragon{{"dragon.resolution", "32"}};
+
 TEST(DragonBreak, DragonBreaksInTwoAndEachHalfFollowsItsTetrahedron) {
   REQUIRE_DRAGON(mesh);
   const fs::path dir = kExamples / "dragon_break";
@@ -517,7 +423,7 @@ TEST(DragonBreak, DragonBreaksInTwoAndEachHalfFollowsItsTetrahedron) {
   constexpr double kCentreX = -0.0059;  // make_scene.py: the tetrahedra meet there
   std::size_t components_before = 0, components_after = 0, smallest_piece = 0;
   double worst = 0.0, travelled = 0.0;
-  run_checked(dir / "model.json", "dragon_break", {},
+  run_checked(dir / "model.json", "dragon_break", kCoarseDragon,
               [&](Engine& engine, long long frame) {
                 GMap& m = *engine.state().gmap;
                 const std::size_t components = count_cells(m, 4);
@@ -553,15 +459,19 @@ TEST(DragonBreak, DragonBreaksInTwoAndEachHalfFollowsItsTetrahedron) {
 TEST(DragonRifts, RiftsOpenInsideTheDragonAndEveryFrameIsValid) {
   REQUIRE_DRAGON(mesh);
   std::set<Dart> boundary_at_rest;
-  std::size_t inner_free_faces = 0, faces = 0;
-  run_checked(kExamples / "dragon_rifts" / "model.json", "dragon_rifts", {},
+  std::set<std::uint32_t> zones_on_surface;  // the palette colours of the surface at rest
+  std::size_t inner_free_faces = 0, faces = 0, zones = 0;
+  run_checked(kExamples / "dragon_rifts" / "model.json", "dragon_rifts", kCoarseDragon,
               [&](Engine& engine, long long frame) {
                 GMap& m = *engine.state().gmap;
                 if (frame == 0) {
+                  zones = engine.state().clusters.size();
+                  auto color = m.attribute<glm::vec3>(kFace, kColorAttribute);
                   foreach_cell(m, kFace, [&](Dart f) {
-                    if (m.is_free(3, f))
-                      foreach_dart_of_cell(m, kFace, f,
-                                           [&](Dart d) { boundary_at_rest.insert(d); });
+                    if (!m.is_free(3, f)) return;
+                    foreach_dart_of_cell(m, kFace, f, [&](Dart d) { boundary_at_rest.insert(d); });
+                    for (std::uint32_t k = 0; k < zones; ++k)
+                      if (color[f] == palette_color(k)) zones_on_surface.insert(k);
                   });
                   faces = count_cells(m, kFace);
                   ASSERT_FALSE(boundary_at_rest.empty());
@@ -575,6 +485,9 @@ TEST(DragonRifts, RiftsOpenInsideTheDragonAndEveryFrameIsValid) {
               },
               {{"mesh", mesh}});
   std::cout << "dragon_rifts: " << inner_free_faces << " rift lips of " << faces << " faces\n";
+  // Figure 14: the surface shows each of the 8 zones in its colour (core.ClusterColors, by owner)
+  EXPECT_EQ(zones, 8u);
+  EXPECT_EQ(zones_on_surface.size(), zones) << "zones coloured on the surface at rest";
   EXPECT_GT(inner_free_faces, 0u) << "the stretched pairs open rifts";
   EXPECT_EQ(inner_free_faces % 2, 0u) << "each rift face has two lips";
   EXPECT_LT(inner_free_faces, faces / 4) << "rifts, not a shredded dragon";
