@@ -23,7 +23,6 @@ class VtkSeries final : public VtkSeriesBase {
 };
 
 void VtkSeries::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
-  const bool same_topology = extraction_ && built_from_.matches(gmap());
   if (!extraction_) {
     MeshExportOptions options;
     options.all_faces = param.all_faces;
@@ -35,13 +34,8 @@ void VtkSeries::execute(const Params& param, const Inlets& /*in*/, Outlets& /*ou
                                         : morphomap::VtkEncoding::ascii);
   }
   try {
-    if (same_topology) {
-      extraction_->refresh_positions(gmap());
-    } else {
-      extraction_->rebuild(gmap());
-      built_from_ = TopologyStamp(gmap());
-    }
-    series_.write_frame(context().output_dir(), *extraction_, gmap(), !same_topology, &clusters(),
+    const bool rebuilt = follow_map(*extraction_, built_from_, gmap());
+    series_.write_frame(context().output_dir(), *extraction_, gmap(), rebuilt, &clusters(),
                         frame().current, static_cast<double>(frame().current) / frame().rate);
   } catch (const MeshExportError& e) {
     throw ComponentError(e.what());

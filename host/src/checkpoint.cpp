@@ -171,10 +171,11 @@ void check_checkpointable(const EngineSnapshot& run) {
     if (s.component.persistence() == Persistence::undeclared)
       throw CheckpointError(
           "component '" + inst.name + "' (" + inst.type +
-          ") keeps members between frames and does not say how to checkpoint them: its snippet "
-          "needs // @save and // @load sections, or // @stateless if a fresh instance behaves the "
-          "same (docs/components/writing-a-component.md). Run without --checkpoint-every "
-          "meanwhile");
+          ") keeps members between frames and does not say how to checkpoint them: its class "
+          "needs save_state and load_state overrides, or `static constexpr Persistence "
+          "persistence_kind = Persistence::stateless;` if a fresh instance behaves the same "
+          "(docs/components/writing-a-component.md, Persistence). Run without "
+          "--checkpoint-every meanwhile");
     const auto& outlets = inst.component.entry->spec.outlets;
     for (std::size_t o = 0; o < outlets.size(); ++o)
       if (!port_type_has_archive(s.outlets[o].type))
@@ -333,10 +334,10 @@ void restore_component_state(StateReader& r, Component& component, const std::st
                           ") could not load its state: " + e.what());
   }
   if (!state.at_end())
-    throw CheckpointError("component '" + name + "' (" + type + ") read " +
-                          std::to_string(state.offset()) + " of the " +
-                          std::to_string(state.size()) +
-                          " bytes it saved: its @load does not read what its @save writes");
+    throw CheckpointError(
+        "component '" + name + "' (" + type + ") read " + std::to_string(state.offset()) +
+        " of the " + std::to_string(state.size()) +
+        " bytes it saved: its load_state does not read what its save_state writes");
 }
 
 /// Files made after the checkpoint come from frames that run again; a file half-written when the

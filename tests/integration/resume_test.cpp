@@ -110,7 +110,7 @@ std::vector<std::string> morphomap_args(std::vector<std::string> run_args) {
 }
 
 // A tearing, waving cloth long enough to be killed mid-way: Wave keeps the rest pose and TearRow
-// how far it has torn (both saved by their @save sections), and every frame is an OBJ file.
+// how far it has torn (both saved by their save_state), and every frame is an OBJ file.
 constexpr const char* kClothModel = R"({
   "morphomap": 1, "packs": ["core", "testpack"], "frames": {"first": 0, "last": 39, "rate": 24},
   "components": {
@@ -246,7 +246,8 @@ TEST(Resume, ComponentMembersAndOutletValuesAreRestored) {
   }
   Engine resumed(model, options);
   resumed.resume();
-  // after frames 0..3: Accumulate's members (its @save) and Collect's outlet (the checkpoint's)
+  // after frames 0..3: Accumulate's members (its save_state) and Collect's outlet (the
+  // checkpoint's)
   EXPECT_EQ(std::any_cast<std::int64_t>(resumed.outlet("acc", "sum").value), 0 + 1 + 2 + 3);
   EXPECT_EQ(std::any_cast<Ints>(resumed.outlet("collect", "all").value), (Ints{0, 3, 6, 9}));
   resumed.run();
@@ -291,7 +292,10 @@ TEST(Resume, ACheckpointRefusesBeforeFrameZeroWhatItCannotHold) {
     FAIL();
   } catch (const CheckpointError& e) {
     EXPECT_THAT(e.what(), HasSubstr("component 'keep' (testpack.Hoarder)"));
-    EXPECT_THAT(e.what(), HasSubstr("// @save and // @load"));
+    EXPECT_THAT(
+        e.what(),
+        HasSubstr("needs save_state and load_state overrides, or `static constexpr Persistence "
+                  "persistence_kind = Persistence::stateless;`"));
   }
   options.checkpoint_every = 0;
   EXPECT_NO_THROW(Engine(hoarding, options).run());  // without checkpoints it runs

@@ -18,6 +18,8 @@
 #include <nlohmann/json.hpp>
 #include <pugixml.hpp>
 
+#include <glm/vec3.hpp>
+
 #include "core_components_support.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
@@ -274,6 +276,57 @@ TEST(VtkSeries, CompressedFilesHoldTheSameArraysAsText) {
   }
   // vertex_cell, cluster, component, the points, connectivity, offsets, types: 7 a frame at least
   EXPECT_GE(arrays, 13u * 7u);
+}
+
+/// The positions of an OBJ file's v lines, in order.
+std::vector<glm::vec3> obj_positions(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<glm::vec3> out;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string key;
+    glm::vec3 p;
+    if (words >> key && key == "v" && words >> p.x >> p.y >> p.z) out.push_back(p);
+  }
+  return out;
+}
+
+// core.ObjSequence, the plain OBJ writer, has the options of the other mesh exporters: Y-up
+// positions (each (x, y, z) as (x, z, -y)) and a VTK series beside its frames.
+TEST(VtkSeries, ObjSequenceWritesYUpAndASeries) {
+  const fs::path dir = temp_dir("obj_sequence");
+  const fs::path example(MORPHOMAP_TEST_FABRIC_DIR);
+  nlohmann::json model = nlohmann::json::parse(std::ifstream(example / "model.json"));
+  model["inputs"]["scene"] = (example / "scene.json").string();
+  model["frames"]["last"] = 12;
+  model["components"]["z_up"] = {{"type", "core.ObjSequence"}, {"params", {{"prefix", "z"}}}};
+  model["components"]["y_up"] = {
+      {"type", "core.ObjSequence"},
+      {"params", {{"prefix", "y"}, {"up_axis", "y"}, {"vtk_series", true}}}};
+  model["lines"]["export"].push_back("z_up");
+  model["lines"]["export"].push_back("y_up");
+  std::ofstream(dir / "model.json") << model.dump(2);
+  const Model loaded = load_model(dir / "model.json", core_and_test_packs());
+  Engine engine(loaded, RunOptions(dir));
+  engine.run();
+
+  for (const char* frame : {"0000", "0012"}) {
+    const auto z = obj_positions(dir / ("z_" + std::string(frame) + ".obj"));
+    const auto y = obj_positions(dir / ("y_" + std::string(frame) + ".obj"));
+    ASSERT_EQ(y.size(), z.size()) << frame;
+    ASSERT_FALSE(z.empty());
+    for (std::size_t v = 0; v < z.size(); ++v)
+      ASSERT_EQ(y[v], glm::vec3(z[v].x, z[v].z, -z[v].y)) << frame << ": vertex " << v;
+  }
+  pugi::xml_document pvd;
+  ASSERT_TRUE(pvd.load_file((dir / "y.pvd").c_str()));
+  const auto datasets = pvd.select_nodes("//DataSet");
+  EXPECT_EQ(datasets.size(), 13u);
+  // one point per vertex cell, as the OBJ has one v line per vertex cell
+  const std::string vtu = bytes_of(dir / "y_0012.vtu");
+  EXPECT_NE(vtu.find("NumberOfPoints=\"" +
+                     std::to_string(obj_positions(dir / "y_0012.obj").size()) + "\""),
+            std::string::npos);
 }
 
 }  // namespace

@@ -206,6 +206,19 @@ class Broken(unittest.TestCase):
             """)
         self.assertEqual(r.returncode, 0, r.stderr)
 
+    def test_a_module_beside_the_component_is_imported(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            with open(os.path.join(tmp, "probe_pairs.py"), "w") as f:
+                f.write("def first_pair():\n    return [[0, 1]]\n")
+            model = write_probe(tmp, """
+                import probe_pairs
+
+                def process(ctx):
+                    ctx.outlets.pairs = probe_pairs.first_pair()
+                """)
+            r = run(model, os.path.join(tmp, "out"), "--plugins", tmp)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
     def test_the_host_checks_the_spec_as_for_cpp(self):
         probe = {"type": "python.Probe", "params": {"limit": 0.5, "limits": 1}}
         r = run_probe("def process(ctx):\n    pass\n",

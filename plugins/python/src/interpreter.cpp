@@ -97,6 +97,11 @@ py::object load_module(const std::filesystem::path& file) {
   source << in.rdbuf();
   py::object module = py::module_::import("types").attr("ModuleType")(file.stem().string());
   module.attr("__file__") = file.string();
+  // the component's folder on sys.path (once, at the end), so its .py can import the modules
+  // beside it as a script can; folders on the path before it win, as for any import
+  py::list path = py::module_::import("sys").attr("path");
+  const py::str folder(std::filesystem::absolute(file).parent_path().string());
+  if (!path.contains(folder)) path.append(folder);
   try {
     const py::object code =
         py::module_::import("builtins").attr("compile")(source.str(), file.string(), "exec");

@@ -1,6 +1,6 @@
 #pragma once
-// A small binary archive for checkpoints: what a component keeps between frames (its @save and
-// @load sections), outlet values and the clusters are written with StateWriter and read back with
+// A small binary archive for checkpoints: what a component keeps between frames (its save_state
+// and load_state), outlet values and the clusters are written with StateWriter and read back with
 // StateReader. The bytes are the host's native layout (little-endian on every supported
 // platform): a checkpoint resumes a run on the machine kind that wrote it, it is not an exchange
 // format (save_gmap is). See docs/design/0007-checkpoint-and-resume.md.

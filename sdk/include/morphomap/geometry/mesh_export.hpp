@@ -20,6 +20,7 @@
 
 #include "morphomap/geometry/surface_mesh.hpp"
 #include "morphomap/topology/gmap.hpp"
+#include "morphomap/topology/topology_stamp.hpp"
 
 namespace morphomap {
 
@@ -107,6 +108,19 @@ class MeshExtraction {
   std::size_t open_faces_ = 0;
   ColorKind colors_ = ColorKind::none;
 };
+
+/// Brings `extraction` to `map` for this frame: positions only while `stamp` says the map's
+/// topology is the one the extraction was built from, a rebuild otherwise (and `stamp` then names
+/// the new topology). Returns whether it rebuilt.
+inline bool follow_map(MeshExtraction& extraction, TopologyStamp& stamp, const GMap& map) {
+  if (stamp.matches(map)) {
+    extraction.refresh_positions(map);
+    return false;
+  }
+  extraction.rebuild(map);
+  stamp = TopologyStamp(map);
+  return true;
+}
 
 /// Raised when a map cannot be exported or a file cannot be written; names the file or attribute.
 class MeshExportError : public std::runtime_error {
