@@ -106,7 +106,7 @@ std::vector<glm::vec3>* Run::positions_column() {
   return &gmap->attribute<glm::vec3>(0, "position").column().values();
 }
 
-void Run::flatten_2(const GMap& map) {
+void Run::flatten(const GMap& map) {
   if (flat_built_)
     flat_.update(map);
   else
@@ -116,27 +116,11 @@ void Run::flatten_2(const GMap& map) {
   faces_.indices.assign(flat_.corners().begin(), flat_.corners().end());
 }
 
-void Run::flatten_3(const GMap& map) {
-  extraction_.rebuild(map);
-  const SurfaceMesh& mesh = extraction_.mesh();
-  const auto cells = extraction_.vertex_cells();  // mesh vertex -> vertex cell id
-  faces_.offsets.assign(1, 0);
-  faces_.indices.clear();
-  for (const auto face : mesh.faces()) {
-    for (const auto v : mesh.fv_range(face))
-      faces_.indices.push_back(cells[static_cast<std::size_t>(v.idx())]);
-    faces_.offsets.push_back(static_cast<std::uint32_t>(faces_.indices.size()));
-  }
-}
-
 const Faces& Run::faces() {
   const auto& gmap = engine_->state().gmap;
   if (!gmap) throw std::invalid_argument("no map yet: the initial lines have not built one");
   if (faces_serial_ == serial_) return faces_;
-  if (gmap->dimension() == 2)
-    flatten_2(*gmap);
-  else
-    flatten_3(*gmap);
+  flatten(*gmap);
   faces_serial_ = serial_;
   return faces_;
 }

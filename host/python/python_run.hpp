@@ -61,15 +61,14 @@ class Run {
   /// The current map's vertex positions, one per vertex cell id (its "position" column); empty
   /// before the map exists. The memory is the engine's: valid until the next step.
   std::vector<glm::vec3>* positions_column();
-  /// The current map's faces, remade when the run stepped since the last call: a 2-map's as
-  /// FlatMesh flattens them (as the studio draws them), a 3-map's boundary as the exporters see
-  /// it (MeshExtraction). std::invalid_argument when there is no map yet.
+  /// The current map's faces, remade when the run stepped since the last call, as FlatMesh
+  /// flattens them (as the studio draws them): a 2-map's faces, a 3-map's boundary faces (those
+  /// the exporters write). std::invalid_argument when there is no map yet.
   const Faces& faces();
 
  private:
   bool after(bool ran);
-  void flatten_2(const GMap& map);
-  void flatten_3(const GMap& map);
+  void flatten(const GMap& map);
 
   host::Model model_;
   std::unique_ptr<host::Engine> engine_;  // after the model: it refers to it
@@ -77,7 +76,6 @@ class Run {
   long long frame_ = 0;
   FlatMesh flat_;
   bool flat_built_ = false;
-  MeshExtraction extraction_;
   Faces faces_;
   std::uint64_t faces_serial_ = ~std::uint64_t{0};
 };

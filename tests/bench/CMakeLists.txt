@@ -99,3 +99,15 @@ add_test(NAME gmap_bench_smoke
   COMMAND gmap_bench "--benchmark_filter=/(16|4)(/|$)" --benchmark_min_time=0)
 set_tests_properties(gmap_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
+# volume_frame_bench (issue 26): a 3-map's boundary per frame, FlatMesh against MeshExtraction, on
+# a 100 x 100 x 10 hexahedral plate and the 64-voxel dragon (rows only when its PLY is cached).
+# Smoke run: the 8 x 8 x 2 plate only.
+add_executable(volume_frame_bench volume_frame_bench.cpp)
+target_link_libraries(volume_frame_bench PRIVATE morphomap_sdk benchmark::benchmark)
+target_include_directories(volume_frame_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")  # dragon_mesh.hpp
+morphomap_target_warnings(volume_frame_bench)
+add_test(NAME volume_frame_bench_smoke
+  COMMAND volume_frame_bench "--benchmark_filter=/plate_8x8x2" --benchmark_min_time=0)
+set_tests_properties(volume_frame_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")

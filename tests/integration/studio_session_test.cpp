@@ -557,7 +557,8 @@ struct SmallModel {
 };
 
 // A 3-map travels as its boundary faces: a 3 x 3 x 3 block of hexahedra shows 6 x 9 quads on
-// 4^3 - 2^3 vertices, one piece.
+// 4^3 - 2^3 vertices, one piece. The positions are every vertex cell's (mesh vertex i is vertex
+// cell i, as for a 2-map): the 2^3 inside ones travel too, unused by any face.
 TEST(StudioVolumes, AThreeMapTravelsAsItsBoundary) {
   SmallModel m("volume", R"({"morphomap": 1, "packs": ["core"], "frames": {"first": 0, "last": 1},
     "components": {"block": {"type": "core.HexGrid",
@@ -570,9 +571,10 @@ TEST(StudioVolumes, AThreeMapTravelsAsItsBoundary) {
   ASSERT_TRUE(g.flags & 1);
   EXPECT_EQ(g.F, 54u);
   EXPECT_EQ(g.C, 4u * 54u);
-  EXPECT_EQ(g.V, 56u);
+  EXPECT_EQ(g.V, 64u);
   EXPECT_TRUE(
       std::all_of(g.corners.begin(), g.corners.end(), [&](std::uint32_t c) { return c < g.V; }));
+  EXPECT_EQ(std::set<std::uint32_t>(g.corners.begin(), g.corners.end()).size(), 56u);
   EXPECT_EQ(std::set<std::uint32_t>(g.piece.begin(), g.piece.end()).size(), 1u);
   float lo = 1e9f, hi = -1e9f;
   for (float x : g.positions) {

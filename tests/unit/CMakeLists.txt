@@ -56,7 +56,8 @@ morphomap_add_test(rigid_fit_tests SOURCES rigid_fit_test.cpp)
 morphomap_add_test(remove_cells_tests SOURCES remove_cells_test.cpp prune_test.cpp LABELS sanitized)
 
 # The SDK's data-parallel per-frame routines against plain oracles (issue 10).
-morphomap_add_test(frame_kernels_tests SOURCES frame_kernels_test.cpp LINK TBB::tbb)
+morphomap_add_test(frame_kernels_tests SOURCES frame_kernels_test.cpp flat_mesh_volume_test.cpp
+                   LINK TBB::tbb)
 
 # The checkpoint archive and the clusters in it (docs/design/0007-checkpoint-and-resume.md).
 morphomap_add_test(state_archive_tests SOURCES state_archive_test.cpp)

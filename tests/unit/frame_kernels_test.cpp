@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "flat_mesh_test_support.hpp"
 #include "morphomap/clusters/cluster_average.hpp"
 #include "morphomap/clusters/clusters.hpp"
 #include "morphomap/clusters/nearest_cell.hpp"
@@ -207,14 +208,7 @@ TEST(FlatMesh, NeighbourFacesRunTheirSharedEdgeInOppositeDirections) {
   FlatMesh mesh;
   mesh.rebuild(map);
   // every directed edge (u, v) appears once: a consistently oriented surface
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> directed;
-  for (std::size_t f = 0; f < mesh.face_count(); ++f)
-    for (std::uint32_t k = mesh.face_offsets()[f]; k < mesh.face_offsets()[f + 1]; ++k) {
-      const std::uint32_t next =
-          k + 1 < mesh.face_offsets()[f + 1] ? k + 1 : mesh.face_offsets()[f];
-      directed.emplace_back(mesh.corners()[k], mesh.corners()[next]);
-    }
-  std::sort(directed.begin(), directed.end());
+  const auto directed = test::directed_edges(mesh);
   EXPECT_EQ(std::adjacent_find(directed.begin(), directed.end()), directed.end());
   EXPECT_EQ(directed.size(), 20u * 4u);
 }

@@ -41,7 +41,6 @@ void FrameGeometry::reset() {
   ++topology_revision_;  // a receiver's connectivity is of the old map
   patch_base_ = topology_revision_;
   ++colour_revision_;
-  positions_.clear();
   view_ = {};
   offsets_ = corners_ = {};
   face_darts_ = {};
@@ -71,8 +70,7 @@ void FrameGeometry::update(const State& state, long long frame, std::span<const 
   }
   const GMap& map = *state.gmap;
   const bool changed = topology_changed(map);
-  const bool connectivity_changed =
-      map.dimension() == 2 ? update_2(map, changed) : update_3(map, changed);
+  const bool connectivity_changed = update_faces(map, changed);
   if (connectivity_changed) compute_pieces();
   if (connectivity_changed || state.clusters.revision() != clusters_revision_)
     compute_clusters(map, state.clusters);
@@ -85,13 +83,21 @@ void FrameGeometry::update(const State& state, long long frame, std::span<const 
   collect_highlight(map, highlight);
 }
 
-bool FrameGeometry::update_2(const GMap& map, bool changed) {
+// Unsews that only moved corners travel as a corner patch; faces an alpha_3 unsew exposed are
+// appended by FlatMesh, which a patch cannot describe, so those frames send the connectivity in
+// full (a new base).
+bool FrameGeometry::update_faces(const GMap& map, bool changed) {
   bool connectivity_changed = false;
   if (!changed) {
     flat_.refresh_positions(map);
   } else if (built_ && flat_.update(map)) {  // unsews only: the corners they moved
-    connectivity_changed = !flat_.updated_corners().empty();
-    if (connectivity_changed) add_to_patch(flat_.updated_corners());
+    if (flat_.first_appended_face() < flat_.face_count()) {
+      start_base();
+      connectivity_changed = true;
+    } else {
+      connectivity_changed = !flat_.updated_corners().empty();
+      if (connectivity_changed) add_to_patch(flat_.updated_corners());
+    }
   } else {  // update() rebuilt, or nothing was built
     if (!built_) flat_.rebuild(map);
     start_base();
@@ -102,39 +108,10 @@ bool FrameGeometry::update_2(const GMap& map, bool changed) {
   corners_ = flat_.corners();
   face_darts_ = flat_.face_darts();
   if (offsets_.empty()) {
-    offsets_3_.assign(1, 0);
-    offsets_ = offsets_3_;
+    empty_offsets_.assign(1, 0);
+    offsets_ = empty_offsets_;
   }
   return connectivity_changed;
-}
-
-bool FrameGeometry::update_3(const GMap& map, bool changed) {
-  if (changed)
-    extraction_.rebuild(map);
-  else
-    extraction_.refresh_positions(map);
-  const SurfaceMesh& mesh = extraction_.mesh();
-  const std::size_t n = mesh.n_vertices();
-  positions_.resize(n);
-  if (n) std::memcpy(positions_.data(), mesh.points(), n * sizeof(glm::vec3));
-  view_ = positions_;
-  if (!changed) return false;
-  offsets_3_.assign(1, 0);
-  corners_3_.clear();
-  for (const auto f : mesh.faces()) {
-    for (const auto v : mesh.fv_range(f)) corners_3_.push_back(static_cast<std::uint32_t>(v.idx()));
-    offsets_3_.push_back(static_cast<std::uint32_t>(corners_3_.size()));
-  }
-  offsets_ = offsets_3_;
-  corners_ = corners_3_;
-  face_darts_ = extraction_.face_darts();
-  const auto cells = extraction_.vertex_cells();
-  const std::uint32_t top = cells.empty() ? 0 : *std::max_element(cells.begin(), cells.end());
-  mesh_vertex_of_cell_.assign(cells.empty() ? 0 : std::size_t{top} + 1, kNoCluster);
-  for (std::size_t i = 0; i < cells.size(); ++i)
-    mesh_vertex_of_cell_[cells[i]] = static_cast<std::uint32_t>(i);
-  start_base();
-  return true;
 }
 
 // A new connectivity that patches cannot describe: every receiver gets it in full.
@@ -232,8 +209,7 @@ void FrameGeometry::collect_points(const State& state, long long frame) {
 std::uint32_t FrameGeometry::mesh_vertex(const GMap& map, Dart d) const {
   if (!map.is_alive(d)) return kNoCluster;
   const std::uint32_t cell = map.cell_id(kVertex, d);
-  if (dimension_ == 2) return cell < view_.size() ? cell : kNoCluster;
-  return cell < mesh_vertex_of_cell_.size() ? mesh_vertex_of_cell_[cell] : kNoCluster;
+  return cell < view_.size() ? cell : kNoCluster;
 }
 
 void FrameGeometry::collect_highlight(const GMap& map, std::span<const Dart> darts) {

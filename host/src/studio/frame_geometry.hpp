@@ -2,13 +2,13 @@
 // The geometry a studio page draws for one frame, kept from frame to frame, and its binary
 // message (docs/design/0016-studio.md, "Geometry is binary").
 //
-// A 2-map is flattened by FlatMesh (mesh vertex i is vertex cell i; after unsews only the
-// corners they moved are rewritten, and collected into the cumulative corner patch that pages
-// holding an older connectivity receive instead of all of it); a 3-map by its boundary faces
-// (MeshExtraction). Face clusters and pieces (connected components, a union-find over the
-// corners) are recomputed only when the topology or the clusters changed; positions are copied
-// every frame. Every array is reused: no allocation per element, none per frame once the sizes
-// have settled.
+// A 2-map, or a 3-map's boundary, is flattened by FlatMesh (mesh vertex i is vertex cell i; after
+// unsews only the corners they moved are rewritten, and collected into the cumulative corner patch
+// that pages holding an older connectivity receive instead of all of it; the faces an alpha_3
+// unsew exposes are appended, and sent with the whole connectivity). Face clusters and pieces
+// (connected components, a union-find over the corners) are recomputed only when the topology or
+// the clusters changed; positions are copied every frame. Every array is reused: no allocation per
+// element, none per frame once the sizes have settled.
 
 #include <cstdint>
 #include <span>
@@ -19,7 +19,6 @@
 
 #include "morphomap/component/component.hpp"
 #include "morphomap/geometry/flat_mesh.hpp"
-#include "morphomap/geometry/mesh_export.hpp"
 
 namespace morphomap::host::studio {
 
@@ -75,9 +74,8 @@ class FrameGeometry {
 
  private:
   bool topology_changed(const GMap& map) const;
-  /// Each returns true when the connectivity changed.
-  bool update_2(const GMap& map, bool changed);
-  bool update_3(const GMap& map, bool changed);
+  /// True when the connectivity changed.
+  bool update_faces(const GMap& map, bool changed);
   void start_base();
   void add_to_patch(std::span<const std::uint32_t> slots);
   void compute_pieces();
@@ -87,7 +85,6 @@ class FrameGeometry {
   std::uint32_t mesh_vertex(const GMap& map, Dart d) const;
 
   FlatMesh flat_;
-  MeshExtraction extraction_;
   bool built_ = false;
   bool faces_ = false;
   unsigned dimension_ = 0;
@@ -97,16 +94,14 @@ class FrameGeometry {
   std::uint32_t topology_revision_ = 0, patch_base_ = 0, colour_revision_ = 0;
   long long frame_ = 0;
 
-  std::vector<glm::vec3> positions_;  // 3-maps (a 2-map's are FlatMesh's)
-  std::span<const glm::vec3> view_;   // this frame's positions
-  // the faces: FlatMesh's arrays for a 2-map (no copy), the extraction's for a 3-map
+  std::span<const glm::vec3> view_;  // this frame's positions
+  // the faces: FlatMesh's arrays (no copy)
   std::span<const std::uint32_t> offsets_, corners_;
   std::span<const Dart> face_darts_;
-  std::vector<std::uint32_t> offsets_3_, corners_3_;
-  std::vector<std::uint32_t> patch_slots_;  // corners changed since the base, each once
-  std::vector<std::uint8_t> in_patch_;      // per corner
+  std::vector<std::uint32_t> empty_offsets_;  // {0}, for a mesh not built
+  std::vector<std::uint32_t> patch_slots_;    // corners changed since the base, each once
+  std::vector<std::uint8_t> in_patch_;        // per corner
   std::vector<std::uint32_t> face_cluster_, face_piece_, colour_scratch_;
-  std::vector<std::uint32_t> mesh_vertex_of_cell_;  // 3-maps: vertex cell id -> mesh vertex
   std::vector<glm::vec3> points_;
   bool has_points_ = false;
   std::vector<std::uint32_t> highlight_, stamp_;
