@@ -124,6 +124,7 @@ target_compile_definitions(studio_server_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
   MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing"
+  MORPHOMAP_TEST_PLATE_DIR="${PROJECT_SOURCE_DIR}/examples/plate_cracks"
   MORPHOMAP_TEST_PROTOCOL_SCHEMA="${PROJECT_SOURCE_DIR}/host/studio/protocol.schema.json")
 
 # The command's messages as a user sees them, the built binary run with arguments (issue 23).

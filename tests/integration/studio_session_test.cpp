@@ -7,6 +7,7 @@
 #include <set>
 
 #include "morphomap/geometry/flat_mesh.hpp"
+#include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 #include "studio_test_support.hpp"
@@ -584,6 +585,55 @@ TEST(StudioVolumes, AThreeMapTravelsAsItsBoundary) {
   EXPECT_FLOAT_EQ(lo, 0.0f);
   EXPECT_FLOAT_EQ(hi, 3.0f) << "cell_size 1, three along each axis";
   EXPECT_FALSE(decode_frame(m.page.frames[1]).flags & 1) << "nothing changed: positions only";
+}
+
+// The plate_cracks example through the studio: every frame whose alpha_3 unsews exposed faces
+// sends the whole connectivity (a corner patch cannot add faces), and the faces the page holds
+// are, frame by frame, the boundary MeshExtraction finds in a reference run's map.
+TEST(StudioVolumes, ACrackingPlateSendsItsExposedFaces) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("morphomap_studio_plate_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path model_file = fs::path(MORPHOMAP_TEST_PLATE_DIR) / "model.json";
+  RecordingPage page;
+  auto session =
+      std::make_unique<StudioSession>(test::studio_packs(), StudioOptions{model_file, dir / "out"});
+  session->attach(page);
+  session->handle(page, json{{"type", "run"}}.dump());
+  while (session->tick()) {
+  }
+  const auto done = page.of_type("frame_done");
+  ASSERT_EQ(page.frames.size(), done.size());
+  ASSERT_GT(done.size(), 1u);
+  const Model model = load_model(model_file, test::studio_packs());  // the engine refers to it
+  Engine reference(model, RunOptions(dir / "reference"));
+  test::PageGeometry held;
+  int cracking_frames = 0;
+  for (std::size_t f = 0; f < done.size(); ++f) {
+    SCOPED_TRACE("frame " + std::to_string(f));
+    ASSERT_TRUE(reference.step());
+    const auto g = decode_frame(page.frames[f]);
+    ASSERT_EQ(held.apply(g), "");
+    if (f > 0 && done[f]["events"]["unsews"].get<int>() > 0) {
+      ++cracking_frames;
+      EXPECT_TRUE(g.flags & 1) << "faces were appended: the whole connectivity travels";
+    }
+    MeshExtraction boundary;
+    boundary.rebuild(*reference.state().gmap);
+    std::vector<std::uint32_t> offsets{0}, corners;
+    for (std::size_t k = 0; k < boundary.face_darts().size(); ++k) {
+      for (const std::uint32_t v : boundary.face_corners(k))
+        corners.push_back(boundary.vertex_cells()[v]);
+      offsets.push_back(static_cast<std::uint32_t>(corners.size()));
+    }
+    ASSERT_EQ(face_set(held.offsets, held.corners), face_set(offsets, corners));
+    const std::set<std::uint32_t> pieces(held.piece.begin(), held.piece.end());
+    EXPECT_EQ(pieces.size(), done[f]["cells"].back().get<std::size_t>());
+  }
+  EXPECT_GT(cracking_frames, 0);
+  session->detach(page);
+  session.reset();
+  fs::remove_all(dir);
 }
 
 TEST(StudioControlFlow, AFlowStepCannotBeBypassedAndBlocksShowInTheStructure) {
