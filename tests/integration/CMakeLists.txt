@@ -90,7 +90,8 @@ target_compile_definitions(fine_tear_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}")
 
 # Cracks and fractures of 3D objects (issue 8): the examples' models end to end.
-morphomap_add_test(fracture_tests SOURCES fracture_test.cpp imaginary_box_test.cpp LINK morphomap_engine)
+morphomap_add_test(fracture_tests SOURCES fracture_test.cpp imaginary_box_test.cpp plate_cracks_test.cpp
+                   LINK morphomap_engine)
 add_dependencies(fracture_tests morphomap_pack_core morphomap_pack_physics)
 target_compile_definitions(fracture_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
@@ -132,6 +133,7 @@ target_compile_definitions(studio_server_tests PRIVATE
   MORPHOMAP_TEST_PACK_DIR="${MORPHOMAP_PACK_OUTPUT_DIR}"
   MORPHOMAP_TEST_TEST_PACK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_packs"
   MORPHOMAP_TEST_FABRIC_DIR="${PROJECT_SOURCE_DIR}/examples/fabric_tearing"
+  MORPHOMAP_TEST_PLATE_DIR="${PROJECT_SOURCE_DIR}/examples/plate_cracks"
   MORPHOMAP_TEST_PROTOCOL_SCHEMA="${PROJECT_SOURCE_DIR}/host/studio/protocol.schema.json")
 
 # The command's messages as a user sees them, the built binary run with arguments (issue 23).

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "morphomap/geometry/flat_mesh.hpp"
+#include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/host/engine.hpp"
 #include "morphomap/topology/grid_builders.hpp"
 #include "studio_test_support.hpp"
@@ -557,7 +558,8 @@ struct SmallModel {
 };
 
 // A 3-map travels as its boundary faces: a 3 x 3 x 3 block of hexahedra shows 6 x 9 quads on
-// 4^3 - 2^3 vertices, one piece.
+// 4^3 - 2^3 vertices, one piece. The positions are every vertex cell's (mesh vertex i is vertex
+// cell i, as for a 2-map): the 2^3 inside ones travel too, unused by any face.
 TEST(StudioVolumes, AThreeMapTravelsAsItsBoundary) {
   SmallModel m("volume", R"({"morphomap": 1, "packs": ["core"], "frames": {"first": 0, "last": 1},
     "components": {"block": {"type": "core.HexGrid",
@@ -570,9 +572,10 @@ TEST(StudioVolumes, AThreeMapTravelsAsItsBoundary) {
   ASSERT_TRUE(g.flags & 1);
   EXPECT_EQ(g.F, 54u);
   EXPECT_EQ(g.C, 4u * 54u);
-  EXPECT_EQ(g.V, 56u);
+  EXPECT_EQ(g.V, 64u);
   EXPECT_TRUE(
       std::all_of(g.corners.begin(), g.corners.end(), [&](std::uint32_t c) { return c < g.V; }));
+  EXPECT_EQ(std::set<std::uint32_t>(g.corners.begin(), g.corners.end()).size(), 56u);
   EXPECT_EQ(std::set<std::uint32_t>(g.piece.begin(), g.piece.end()).size(), 1u);
   float lo = 1e9f, hi = -1e9f;
   for (float x : g.positions) {
@@ -582,6 +585,55 @@ TEST(StudioVolumes, AThreeMapTravelsAsItsBoundary) {
   EXPECT_FLOAT_EQ(lo, 0.0f);
   EXPECT_FLOAT_EQ(hi, 3.0f) << "cell_size 1, three along each axis";
   EXPECT_FALSE(decode_frame(m.page.frames[1]).flags & 1) << "nothing changed: positions only";
+}
+
+// The plate_cracks example through the studio: every frame whose alpha_3 unsews exposed faces
+// sends the whole connectivity (a corner patch cannot add faces), and the faces the page holds
+// are, frame by frame, the boundary MeshExtraction finds in a reference run's map.
+TEST(StudioVolumes, ACrackingPlateSendsItsExposedFaces) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("morphomap_studio_plate_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path model_file = fs::path(MORPHOMAP_TEST_PLATE_DIR) / "model.json";
+  RecordingPage page;
+  auto session =
+      std::make_unique<StudioSession>(test::studio_packs(), StudioOptions{model_file, dir / "out"});
+  session->attach(page);
+  session->handle(page, json{{"type", "run"}}.dump());
+  while (session->tick()) {
+  }
+  const auto done = page.of_type("frame_done");
+  ASSERT_EQ(page.frames.size(), done.size());
+  ASSERT_GT(done.size(), 1u);
+  const Model model = load_model(model_file, test::studio_packs());  // the engine refers to it
+  Engine reference(model, RunOptions(dir / "reference"));
+  test::PageGeometry held;
+  int cracking_frames = 0;
+  for (std::size_t f = 0; f < done.size(); ++f) {
+    SCOPED_TRACE("frame " + std::to_string(f));
+    ASSERT_TRUE(reference.step());
+    const auto g = decode_frame(page.frames[f]);
+    ASSERT_EQ(held.apply(g), "");
+    if (f > 0 && done[f]["events"]["unsews"].get<int>() > 0) {
+      ++cracking_frames;
+      EXPECT_TRUE(g.flags & 1) << "faces were appended: the whole connectivity travels";
+    }
+    MeshExtraction boundary;
+    boundary.rebuild(*reference.state().gmap);
+    std::vector<std::uint32_t> offsets{0}, corners;
+    for (std::size_t k = 0; k < boundary.face_darts().size(); ++k) {
+      for (const std::uint32_t v : boundary.face_corners(k))
+        corners.push_back(boundary.vertex_cells()[v]);
+      offsets.push_back(static_cast<std::uint32_t>(corners.size()));
+    }
+    ASSERT_EQ(face_set(held.offsets, held.corners), face_set(offsets, corners));
+    const std::set<std::uint32_t> pieces(held.piece.begin(), held.piece.end());
+    EXPECT_EQ(pieces.size(), done[f]["cells"].back().get<std::size_t>());
+  }
+  EXPECT_GT(cracking_frames, 0);
+  session->detach(page);
+  session.reset();
+  fs::remove_all(dir);
 }
 
 TEST(StudioControlFlow, AFlowStepCannotBeBypassedAndBlocksShowInTheStructure) {
