@@ -12,6 +12,8 @@
 #include "geometry_test_support.hpp"
 #include "morphomap/geometry/mesh_export.hpp"
 #include "morphomap/geometry/mesh_import.hpp"
+#include "morphomap/geometry/obj_text.hpp"
+#include "morphomap/geometry/polygon_soup.hpp"
 #include "morphomap/geometry/primitives.hpp"
 #include "morphomap/geometry/voxelizer.hpp"
 #include "morphomap/topology/grid_builders.hpp"
@@ -392,6 +394,16 @@ TEST(MeshExport, HexahedraBoundaryOrAllFaces) {
   // the shared face meets three faces on each edge: OpenMesh takes it only with its own vertices
   EXPECT_EQ(every.mesh().n_vertices(), 12u + every.duplicated_vertices());
   EXPECT_GT(every.duplicated_vertices(), 0u);
+  // the files keep the map's connectivity all the same: every face names the cells' vertices
+  EXPECT_EQ(every.shared_vertex_count(), 12u);
+  TempDir dir;
+  ObjText text;
+  write_obj_file(every, &m, dir.file("all.obj"), text);
+  const PolygonSoup soup = read_polygon_soup(dir.file("all.obj"));
+  EXPECT_EQ(soup.positions.size(), 12u);
+  EXPECT_EQ(soup.face_count(), 11u);
+  EXPECT_EQ(soup.face_vertices.size(), 44u);
+  for (const std::uint32_t v : soup.face_vertices) EXPECT_LT(v, 12u);
 }
 
 TEST(MeshExport, RefreshPositionsFollowsTheMap) {

@@ -207,6 +207,8 @@ void MeshExtraction::build_mesh(const GMap& map) {
       corners_.push_back(v);
       x = map.alpha(1, map.alpha(0, x));
     } while (x != p);
+    // the files name the cell's shared vertex even where OpenMesh needs a copy below
+    for (const auto v : corners_) corner_vertices_.push_back(static_cast<std::uint32_t>(v.idx()));
     OpenMesh::FaceHandle f;
     if (!repeated) f = mesh_.add_face(corners_);
     if (!f.is_valid()) {
@@ -224,7 +226,6 @@ void MeshExtraction::build_mesh(const GMap& map) {
         throw MeshExportError("mesh export: OpenMesh refused face of dart " + std::to_string(p) +
                               " even with vertices of its own");
     }
-    for (const auto v : corners_) corner_vertices_.push_back(static_cast<std::uint32_t>(v.idx()));
     corner_offsets_.push_back(static_cast<std::uint32_t>(corner_vertices_.size()));
     if (colors_ == ColorKind::rgba) {
       const glm::vec4 c = (*rgba)[map.cell_id(kFace, p)];

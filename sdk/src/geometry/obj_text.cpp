@@ -134,7 +134,7 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
   text_.clear();
   mtl_.clear();
   text_ += "# MorphoMap: ";
-  append_number(text_, mesh.n_vertices());
+  append_number(text_, extraction.shared_vertex_count());
   text_ += " vertices, ";
   append_number(text_, mesh.n_faces());
   text_ += " faces\n";
@@ -156,7 +156,7 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
             geometry_detail::find_typed_column<glm::vec4>(*map, kVertex, kVertexColorAttribute))
       vertex_colors = &c->values();
   const auto cells = extraction.vertex_cells();
-  format_in_chunks(chunks_, mesh.n_vertices(), text_,
+  format_in_chunks(chunks_, extraction.shared_vertex_count(), text_,
                    [&](std::string& out, std::size_t begin, std::size_t end) {
                      for (std::size_t v = begin; v < end; ++v) {
                        const auto& p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)));

@@ -37,17 +37,19 @@ void VtkSeriesWriter::write_frame(const std::filesystem::path& dir,
   if (rebuilt || component_of_dart_.size() != map.capacity()) number_components(map);
   const SurfaceMesh& mesh = extraction.mesh();
   const auto face_darts = extraction.face_darts();
-  const auto vertex_cells = extraction.vertex_cells();
+  // the shared vertices only, as the OBJ writer: OpenMesh's copies are no points of the map's
+  const auto vertex_cells = extraction.vertex_cells().first(extraction.shared_vertex_count());
 
-  points_.resize(mesh.n_vertices() * 3);
-  for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
+  points_.resize(vertex_cells.size() * 3);
+  for (std::size_t v = 0; v < vertex_cells.size(); ++v) {
     const auto p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)));
     for (int axis = 0; axis < 3; ++axis) points_[3 * v + static_cast<std::size_t>(axis)] = p[axis];
   }
   offsets_.assign(1, 0);
   corners_.clear();
-  for (const auto f : mesh.faces()) {
-    for (const auto v : mesh.fv_range(f)) corners_.push_back(static_cast<std::uint32_t>(v.idx()));
+  for (std::size_t f = 0; f < face_darts.size(); ++f) {
+    const auto corners = extraction.face_corners(f);
+    corners_.insert(corners_.end(), corners.begin(), corners.end());
     offsets_.push_back(static_cast<std::uint32_t>(corners_.size()));
   }
   VtkSurface surface{points_, offsets_, corners_, {}, {}};

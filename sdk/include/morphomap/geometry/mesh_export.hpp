@@ -63,7 +63,10 @@ class MeshExtraction {
   /// the chosen orientation; the face's corners are the darts (alpha_1 alpha_0)^k of it.
   std::span<const Dart> face_darts() const { return face_darts_; }
   /// Mesh face f's vertices in the order of its darts from face_darts()[f] (the order a file
-  /// lists them in, so per-corner values of the darts line up with them).
+  /// lists them in, so per-corner values of the darts line up with them): always the vertex
+  /// cell's shared vertex (below shared_vertex_count()), also where OpenMesh's mesh holds the face
+  /// with copies, so a file written from them keeps the map's connectivity (a crack meeting the
+  /// surface at one vertex stays one piece).
   std::span<const std::uint32_t> face_corners(std::size_t f) const {
     return std::span<const std::uint32_t>(corner_vertices_)
         .subspan(corner_offsets_[f], corner_offsets_[f + 1] - corner_offsets_[f]);
@@ -79,8 +82,12 @@ class MeshExtraction {
   /// Mesh vertex i -> its vertex cell id.
   std::span<const std::uint32_t> vertex_cells() const { return vertex_cells_; }
   /// Extra mesh vertices made for faces OpenMesh refused to join to their neighbours (a face that
-  /// meets one vertex cell twice, a non-orientable strip, a non-manifold edge).
+  /// meets one vertex cell twice, a non-orientable strip, a non-manifold edge or vertex). They
+  /// come after the shared ones, and face_corners() does not name them.
   std::size_t duplicated_vertices() const { return duplicated_; }
+  /// Mesh vertices 0 .. shared_vertex_count(): one per vertex cell on an exported face, what the
+  /// mesh files write.
+  std::size_t shared_vertex_count() const { return vertex_cells_.size() - duplicated_; }
   /// Faces left out because their darts do not close a polygon (alpha_0 or alpha_1 free).
   std::size_t open_faces() const { return open_faces_; }
   bool has_colors() const { return colors_ != ColorKind::none; }
