@@ -21,6 +21,11 @@ void TearRow::execute(const Params& param, const Inlets& /*in*/, Outlets& out) {
     throw ComponentError("row " + std::to_string(param.row) + " has no row above it in a grid of " +
                          std::to_string(quads) + " quads that is " +
                          std::to_string(param.grid_width) + " wide");
+  // a count outside the row comes from a checkpoint of another model (or a damaged one)
+  if (torn_ < 0 || torn_ > param.grid_width)
+    throw ComponentError(
+        "the state says " + std::to_string(torn_) + " edges are torn, outside 0 to the row's " +
+        std::to_string(param.grid_width) + ": a checkpoint of another model or a damaged one");
   const auto target = std::min<long long>(param.grid_width, torn_ + param.edges_per_frame);
   for (; torn_ < target; ++torn_) {
     const auto top_edge =
