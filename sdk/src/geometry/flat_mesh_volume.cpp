@@ -70,12 +70,7 @@ void FlatMesh::orient_volume(const GMap& map, Dart d) {
 
 // One polygon per boundary face side, from its smallest positive dart, in dart order.
 void FlatMesh::collect_boundary(const GMap& map) {
-  const std::size_t n = map.capacity();
-  sign_.assign(n, 0);
-  corner_slot_.assign(n, kNoSlot);
-  face_darts_.clear();
-  face_offsets_.assign(1, 0);
-  corners_.clear();
+  const std::size_t n = reset_faces(map);
   for (Dart d = 0; d < n; ++d) {
     if (!map.is_alive(d) || !map.is_free(3, d)) continue;
     if (sign_[d] == 0) orient_volume(map, d);

@@ -42,13 +42,19 @@ void FlatMesh::add_face(const GMap& map, Dart f) {
 // vertex, so every face walked from a positive dart runs a shared edge opposite to its neighbour:
 // a breadth-first walk over alpha_2 from the smallest dart of each component. A non-orientable
 // part keeps the first sign it got.
-void FlatMesh::orient_and_collect(const GMap& map) {
+// No face yet, and per dart neither a sign nor a corner slot; returns the map's capacity.
+std::size_t FlatMesh::reset_faces(const GMap& map) {
   const std::size_t n = map.capacity();
   sign_.assign(n, 0);
   corner_slot_.assign(n, kNoSlot);
   face_darts_.clear();
   face_offsets_.assign(1, 0);
   corners_.clear();
+  return n;
+}
+
+void FlatMesh::orient_and_collect(const GMap& map) {
+  const std::size_t n = reset_faces(map);
   auto sign_face = [&](Dart d, std::int8_t s) {
     Dart x = d;
     do {

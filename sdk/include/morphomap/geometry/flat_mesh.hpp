@@ -55,6 +55,7 @@ class FlatMesh {
 
  private:
   static constexpr std::uint32_t kNoSlot = ~std::uint32_t{0};
+  std::size_t reset_faces(const GMap& map);
   void orient_and_collect(const GMap& map);
   // 3-maps (flat_mesh_volume.cpp)
   void orient_volume(const GMap& map, Dart d);
