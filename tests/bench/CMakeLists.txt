@@ -42,6 +42,15 @@ add_test(NAME fabric_frame_bench_smoke
 set_tests_properties(fabric_frame_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 
+# census_bench (issue 22): the cell census on the frame where a tear cuts a quad grid apart,
+# carried through the cut and counted anew. Smoke run: the 64^2 grid only.
+add_executable(census_bench census_bench.cpp)
+target_link_libraries(census_bench PRIVATE morphomap_sdk benchmark::benchmark)
+morphomap_target_warnings(census_bench)
+add_test(NAME census_bench_smoke COMMAND census_bench "--benchmark_filter=/64" --benchmark_min_time=0)
+set_tests_properties(census_bench_smoke PROPERTIES LABELS "bench;no-sanitize" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
 # fine_tear_bench (issue 11): ms per frame of a coarse motion driving a fine quad map through the
 # engine and the core pack (zones, border selection, zone animators): 512^2 quads by 1,024 points
 # and 2048^2 by 4,096. Smoke run: the 64^2 map by 16 points only.

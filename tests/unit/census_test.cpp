@@ -181,6 +181,29 @@ TEST(CellCensus, CarriesComponentsThroughFramesThatTear) {
   }
 }
 
+// A tear that cuts a map in halves is not explored to its end (each half is far more than the
+// census's budget): it counts anew, with the same numbers, and the next frame's small strip torn
+// off is carried again.
+TEST(CellCensus, CountsAnewWhenATearCutsTheMapInHalves) {
+  GMap m = make_quad_grid(128, 128);
+  m.enable_cell_ids(kEdge);
+  m.enable_cell_ids(kFace);
+  CellCensus census;
+  ASSERT_EQ(census.count(m), cell_counts(m));
+  const auto cut = [&](unsigned column) {
+    for (const Dart d : column_line(m, column))
+      if (!m.is_free(2, d)) m.unsew(2, d);
+  };
+  cut(64);
+  EXPECT_EQ(census.count(m), cell_counts(m));
+  EXPECT_EQ(census.count(m).back(), 2u);
+  EXPECT_FALSE(census.components_carried());
+  cut(2);
+  EXPECT_EQ(census.count(m), cell_counts(m));
+  EXPECT_EQ(census.count(m).back(), 3u);
+  EXPECT_TRUE(census.components_carried());
+}
+
 // Many pieces at once: random tears on small grids isolate single cells and small islands in the
 // same frame, in 2D (faces, alpha_2) and in 3D (volumes, alpha_3); every frame is checked.
 TEST(CellCensus, CarriesComponentsWhenManyPiecesFallOffAtOnce) {

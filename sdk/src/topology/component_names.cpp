@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "morphomap/topology/census.hpp"
 #include "morphomap/topology/traversal.hpp"
@@ -11,6 +12,15 @@ namespace {
 constexpr std::uint32_t kLastStamp = std::numeric_limits<std::uint32_t>::max() - 2;
 constexpr unsigned kMaxTwins = kMaxDimension;  // alpha_i, |i - k| >= 2, i <= n
 constexpr std::uint32_t kNoLabel = std::numeric_limits<std::uint32_t>::max();
+// A breadth-first step costs a few cache misses per node wherever the map does not fit in the
+// cache (180 ns a face at 512^2 quads, 500-650 ns at 2048^2), where counting every node anew
+// streams through the darts on every core (11-13 ns a face): census_bench. So an exploration gives
+// up after reaching a 64th of the nodes and the components are counted anew, which bounds a frame
+// that tears a map in halves at about 1.5 times a count from scratch, and pieces smaller than a
+// 128th of the map (both sides of a tear are explored alike) still cost only their size. Maps of
+// a few thousand nodes always explore.
+constexpr std::size_t kNodesPerExploredNode = 64;
+constexpr std::size_t kMinExplorationBudget = 1024;
 }  // namespace
 
 bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
@@ -31,6 +41,7 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
     ends_.push_back(c.b);
   }
   group_by_node(m);
+  budget_ = std::max(kMinExplorationBudget, nodes / kNodesPerExploredNode);
   // Every piece a component broke into holds an end, so the groups of one old name are explored
   // together until one set of them is left. Groups come in the journal's order, the same each
   // run; a stable sort keeps it within a name.
@@ -40,7 +51,11 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
   for (std::size_t first = 0; first < groups_.size();) {
     std::size_t last = first + 1;
     while (last < groups_.size() && groups_[last].first == groups_[first].first) ++last;
-    if (last - first > 1) count += separate(m, std::span(groups_).subspan(first, last - first));
+    if (last - first > 1) {
+      const auto named = separate(m, std::span(groups_).subspan(first, last - first));
+      if (!named) return false;  // over budget: the caller counts anew
+      count += *named;
+    }
     first = last;
   }
   if (next_label_ >= kLastStamp) known_ = false;  // out of names: the next count names again
@@ -89,8 +104,8 @@ std::uint32_t ComponentNames::take_stamps(std::uint32_t k) {
 // set is left it is the rest of the old component, keeping its name, and nobody explores it
 // further: the cost is about the pieces torn off. One queue for every source keeps the work in
 // the order the journal gave, which is the map's memory order when the tear went through it so.
-std::size_t ComponentNames::separate(const GMap& m,
-                                     std::span<const std::pair<std::uint32_t, Dart>> groups) {
+std::optional<std::size_t> ComponentNames::separate(
+    const GMap& m, std::span<const std::pair<std::uint32_t, Dart>> groups) {
   const auto k = static_cast<std::uint32_t>(groups.size());
   const std::uint32_t base = take_stamps(k);  // set root r marks its nodes base + 1 + r
   set_parent_.resize(k);
@@ -147,6 +162,7 @@ std::size_t ComponentNames::separate(const GMap& m,
   };
   std::size_t named = 0;
   for (std::size_t head = 0; head < queue_.size() && sets > 1; ++head) {
+    if (queue_.size() > budget_) return std::nullopt;
     const auto [x, node, source] = queue_[head];
     std::uint32_t r = root(source);
     // the links that leave x's node: every alpha from a dart, alpha_k from a k-cell's darts
@@ -165,6 +181,7 @@ std::size_t ComponentNames::separate(const GMap& m,
     ++named;
     --sets;
   }
+  budget_ -= std::min(budget_, queue_.size());
   if (named > 0)
     for (const auto& [d, node, source] : queue_)
       if (const std::uint32_t label = set_label_[root(source)]; label != kNoLabel)

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -33,13 +34,16 @@ std::vector<std::size_t> parallel_cell_counts(const GMap& m, std::vector<std::ui
 /// fall in groups that provably still touch (one node); the groups of one old name are explored
 /// together, breadth-first from one queue: groups that meet are one piece, a set with nothing left
 /// to explore is a component of its own, named afresh, and the last set left keeps the old name
-/// unexplored. A piece torn off costs about its own size, the rest of the map nothing.
+/// unexplored. A piece torn off costs about its own size, the rest of the map nothing. Pieces
+/// larger than a 128th of the map are not explored to their end: update() gives up and the caller
+/// counts anew, which streams through the map on every core and is cheaper for such pieces.
 /// See docs/design/0014-change-journal.md.
 class ComponentNames {
  public:
   /// Brings the names up to date after `changes` (all since the names were last true) and adjusts
-  /// `count`, the number of components then; false (names unchanged) when it cannot: a sew, an
-  /// unsew that may split a node, or names not known. Count and name again then.
+  /// `count`, the number of components then; false when it cannot (a sew, an unsew that may split
+  /// a node, names not known) or when the pieces torn off are too large to explore (then the
+  /// names and `count` are left in no useful state). Count and name again then.
   bool update(const GMap& m, std::span<const LinkChange> changes, std::size_t& count);
   /// A full naming: labels() resized to the nodes and filled (all below `end`), then named().
   std::vector<std::uint32_t>& labels() { return labels_; }
@@ -54,12 +58,15 @@ class ComponentNames {
   void group_by_node(const GMap& m);
   const std::uint32_t* node_id_array(const GMap& m) const;
   std::uint32_t take_stamps(std::uint32_t k);
-  std::size_t separate(const GMap& m, std::span<const std::pair<std::uint32_t, Dart>> groups);
+  /// The components named afresh, or nullopt past the exploration budget.
+  std::optional<std::size_t> separate(const GMap& m,
+                                      std::span<const std::pair<std::uint32_t, Dart>> groups);
 
   bool known_ = false;
   int node_dim_ = -1;
   std::vector<std::uint32_t> labels_;  // per node
   std::uint32_t next_label_ = 0;
+  std::size_t budget_ = 0;  // nodes the explorations of this update may still reach
   // scratch: per node, which grouping or which source of which exploration saw it
   std::vector<std::uint32_t> seen_;
   std::uint32_t stamp_ = 0;
