@@ -152,8 +152,23 @@ void ObjFrame_OpenMesh(benchmark::State& state) {
   report(state, file, x);
 }
 
+/// The frame after a tear: the extraction rebuilt from the map (faces, orientation, the vertex
+/// table, OpenMesh's mesh), no file written. A torn cloth's first frame file pays this on top of
+/// its ObjFrame_ObjText time.
+void Extraction_Rebuild(benchmark::State& state) {
+  GMap m = wavy_cloth(static_cast<unsigned>(state.range(0)));
+  MeshExtraction x;
+  x.rebuild(m);  // scratch allocated, as on every rebuild after a run's first
+  for (auto _ : state) {
+    x.rebuild(m);
+    benchmark::DoNotOptimize(x.face_darts().data());
+  }
+  state.counters["faces"] = static_cast<double>(x.face_darts().size());
+}
+
 }  // namespace
 
+BENCHMARK(Extraction_Rebuild)->Arg(64)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ObjFrame_ObjText)->Arg(64)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ObjFrame_ObjTextFormatOnly)
     ->Arg(64)

@@ -1,7 +1,11 @@
 #include "morphomap/clusters/local_rbf.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -10,6 +14,37 @@
 namespace morphomap {
 
 namespace {
+
+/// sum_i w_i |x - x_i|^3 over points and weights given as columns, `count` a whole number of
+/// kKernelLanes: two points at a time where the target has SSE2 (every x86-64), one otherwise.
+glm::dvec3 cubic_sum(const std::array<const double*, 3>& p, const std::array<const double*, 3>& w,
+                     std::size_t count, const glm::dvec3& x) {
+#if defined(__SSE2__)
+  const __m128d x0 = _mm_set1_pd(x.x), x1 = _mm_set1_pd(x.y), x2 = _mm_set1_pd(x.z);
+  __m128d s0 = _mm_setzero_pd(), s1 = _mm_setzero_pd(), s2 = _mm_setzero_pd();
+  for (std::size_t i = 0; i < count; i += 2) {
+    const __m128d e0 = _mm_sub_pd(x0, _mm_loadu_pd(p[0] + i));
+    const __m128d e1 = _mm_sub_pd(x1, _mm_loadu_pd(p[1] + i));
+    const __m128d e2 = _mm_sub_pd(x2, _mm_loadu_pd(p[2] + i));
+    const __m128d r2 =
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(e0, e0), _mm_mul_pd(e1, e1)), _mm_mul_pd(e2, e2));
+    const __m128d r3 = _mm_mul_pd(r2, _mm_sqrt_pd(r2));
+    s0 = _mm_add_pd(s0, _mm_mul_pd(_mm_loadu_pd(w[0] + i), r3));
+    s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_loadu_pd(w[1] + i), r3));
+    s2 = _mm_add_pd(s2, _mm_mul_pd(_mm_loadu_pd(w[2] + i), r3));
+  }
+  const auto lanes = [](__m128d v) { return _mm_cvtsd_f64(_mm_add_sd(v, _mm_unpackhi_pd(v, v))); };
+  return {lanes(s0), lanes(s1), lanes(s2)};
+#else
+  glm::dvec3 s(0.0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const glm::dvec3 e = x - glm::dvec3(p[0][i], p[1][i], p[2][i]);
+    const double r2 = e.x * e.x + e.y * e.y + e.z * e.z;
+    s += glm::dvec3(w[0][i], w[1][i], w[2][i]) * (r2 * std::sqrt(r2));
+  }
+  return s;
+#endif
+}
 
 double cube_of_distance(const glm::dvec3& a, const glm::dvec3& b) {
   const glm::dvec3 e = a - b;
@@ -137,8 +172,6 @@ void LocalRbfs::lay_out_neighbourhoods(const Clusters& clusters,
     if (!near[k].empty() && !clusters.points(k).empty()) f.anchor_point = near[k].front();
   }
   scaled_.assign(points_.size(), glm::dvec3(0.0));
-  rest_.assign(points_.size(), glm::dvec3(0.0));
-  weights_.assign(points_.size(), glm::dvec3(0.0));
 }
 
 /// Centres and scales a neighbourhood (into scaled_) and drops exact duplicates, which would make
@@ -164,10 +197,29 @@ void LocalRbfs::centre_and_deduplicate(Fit& f, const FrameView& rest_points) {
     if (duplicate) continue;
     points_[f.first_point + kept] = p;
     scaled_[f.first_point + kept] = x;
-    rest_[f.first_point + kept] = glm::dvec3(rest_points[p]);
     ++kept;
   }
   f.points = kept;
+}
+
+/// The kept points of every neighbourhood at rest, as columns padded to whole lanes (the padding
+/// repeats a point with a zero weight, so it adds exactly 0), for evaluate().
+void LocalRbfs::lay_out_kernel_points(const FrameView& rest_points) {
+  std::size_t total = 0;
+  for (Fit& f : fits_) {
+    f.first_kernel = static_cast<std::uint32_t>(total);
+    f.kernel_points = (f.points + kKernelLanes - 1) / kKernelLanes * kKernelLanes;
+    total += f.kernel_points;
+  }
+  for (auto* column : {&kernel_x_, &kernel_y_, &kernel_z_, &kernel_wx_, &kernel_wy_, &kernel_wz_})
+    column->assign(total, 0.0);
+  for (const Fit& f : fits_)
+    for (std::uint32_t i = 0; i < f.kernel_points; ++i) {
+      const glm::dvec3 x(rest_points[points_[f.first_point + std::min(i, f.points - 1)]]);
+      kernel_x_[f.first_kernel + i] = x.x;
+      kernel_y_[f.first_kernel + i] = x.y;
+      kernel_z_[f.first_kernel + i] = x.z;
+    }
 }
 
 /// Room for every cluster's system: an n x n matrix, n pivots and n coefficients, n = points + 4.
@@ -241,6 +293,7 @@ bool LocalRbfs::fit(const Clusters& clusters, const FrameView& rest_points, std:
   lay_out_neighbourhoods(clusters, neighbourhoods(clusters, rest_points, nearest));
   for (auto& f : fits_)
     if (f.points != 0) centre_and_deduplicate(f, rest_points);
+  lay_out_kernel_points(rest_points);
   allocate_systems();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, fits_.size(), 8),
                     [&](const tbb::blocked_range<std::size_t>& r) {
@@ -279,7 +332,12 @@ void LocalRbfs::to_world(Fit& f) {
   const std::size_t m = f.points;
   const glm::dvec3* c = coefficients_.data() + f.first_coefficient;
   const double s = f.inverse_scale, s3 = s * s * s;
-  for (std::size_t i = 0; i < m; ++i) weights_[f.first_point + i] = c[i] * s3;
+  for (std::size_t i = 0; i < m; ++i) {
+    const glm::dvec3 w = c[i] * s3;
+    kernel_wx_[f.first_kernel + i] = w.x;
+    kernel_wy_[f.first_kernel + i] = w.y;
+    kernel_wz_[f.first_kernel + i] = w.z;
+  }
   glm::dvec3 in_u[4] = {};  // the polynomial's monomial coefficients in u
   for (std::uint32_t j = 0; j < f.terms; ++j)
     for (unsigned l = 0; l < 4; ++l) in_u[l] += c[m + j] * f.basis[j][l];
@@ -292,13 +350,12 @@ void LocalRbfs::to_world(Fit& f) {
 
 glm::dvec3 LocalRbfs::evaluate(const Fit& f, const glm::dvec3& x) const {
   // the interpolant minus its anchor
-  const std::size_t m = f.points;
-  if (m == 0) return glm::dvec3(0.0);
-  const glm::dvec3* xs = rest_.data() + f.first_point;
-  const glm::dvec3* w = weights_.data() + f.first_point;
-  glm::dvec3 s = f.affine[0] + x.x * f.affine[1] + x.y * f.affine[2] + x.z * f.affine[3];
-  for (std::size_t i = 0; i < m; ++i) s += w[i] * cube_of_distance(x, xs[i]);
-  return s;
+  if (f.points == 0) return glm::dvec3(0.0);
+  const glm::dvec3 s = f.affine[0] + x.x * f.affine[1] + x.y * f.affine[2] + x.z * f.affine[3];
+  const std::size_t at = f.first_kernel;
+  return s + cubic_sum({kernel_x_.data() + at, kernel_y_.data() + at, kernel_z_.data() + at},
+                       {kernel_wx_.data() + at, kernel_wy_.data() + at, kernel_wz_.data() + at},
+                       f.kernel_points, x);
 }
 
 void LocalRbfs::blend(const VertexZones& zones, std::span<const glm::vec3> rest,

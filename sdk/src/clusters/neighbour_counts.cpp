@@ -13,25 +13,41 @@
 
 namespace morphomap {
 
-/// f(k) for every cluster that held `cell` before the drops being counted: those that hold it now,
-/// then those that dropped it (scratch_dropped_by_cell_, sorted by cell).
+/// f(k, holds) for every cluster k that held `cell` before the drops being counted: those that
+/// hold it now (holds), then those that dropped it (scratch_dropped_by_cell_, sorted by cell).
 template <class F>
 void Clusters::held_before(std::uint32_t cell, F&& f) const {
-  for (const std::uint32_t k : clusters_of_cell(cell)) f(k);
+  for (const std::uint32_t k : clusters_of_cell(cell)) f(k, true);
   const auto& by_cell = scratch_dropped_by_cell_;
   auto it = std::lower_bound(by_cell.begin(), by_cell.end(), ClusterCell{cell, 0});
-  for (; it != by_cell.end() && it->cluster == cell; ++it) f(it->cell);
+  for (; it != by_cell.end() && it->cluster == cell; ++it) f(it->cell, false);
 }
 
-/// One triple less for `pair` in the counts being updated; false when
-/// the pair has none left to give, which the full counting would not have said.
+/// One triple less for `pair` in the counts being updated; false when the pair has none left to
+/// give, which the full counting would not have said. The pair is looked up in its first
+/// cluster's row of the sorted pairs (scratch_pair_rows_), a few dozen entries.
 bool Clusters::uncount(ClusterPair pair) {
-  const auto at = std::lower_bound(neighbours_.begin(), neighbours_.end(), pair);
-  if (at == neighbours_.end() || !(*at == pair)) return false;
+  if (std::size_t{pair.a} + 1 >= scratch_pair_rows_.size()) return false;
+  const auto row_end = neighbours_.begin() + scratch_pair_rows_[pair.a + 1];
+  const auto at = std::lower_bound(neighbours_.begin() + scratch_pair_rows_[pair.a], row_end, pair);
+  if (at == row_end || !(*at == pair)) return false;
   auto& count = scratch_counts_[static_cast<std::size_t>(at - neighbours_.begin())];
   if (count == 0) return false;
   --count;
   return true;
+}
+
+/// Every (a, b) of clusters that held x's cell and y's cell before the drops, a != b, with
+/// whether each still holds its cell: the clusters of y's cell are listed once per link.
+template <class F>
+void Clusters::foreach_pair_across(std::uint32_t cx, std::uint32_t cy, F&& f) {
+  auto& of_y = scratch_held_;
+  of_y.clear();
+  held_before(cy, [&](std::uint32_t b, bool holds) { of_y.emplace_back(b, holds); });
+  held_before(cx, [&](std::uint32_t a, bool a_holds) {
+    for (const auto& [b, b_holds] : of_y)
+      if (a != b) f(a, a_holds, b, b_holds);
+  });
 }
 
 bool Clusters::count_neighbours_locally(const GMap& map, std::span<const LinkChange> changes,
@@ -44,6 +60,11 @@ bool Clusters::count_neighbours_locally(const GMap& map, std::span<const LinkCha
   for (const ClusterCell& m : dropped) by_cell.push_back({m.cell, m.cluster});
   std::sort(by_cell.begin(), by_cell.end());
   scratch_counts_ = link_counts_;
+  // where each first cluster's pairs start in the sorted pairs
+  scratch_pair_rows_.assign(size() + 1, 0);
+  for (const ClusterPair& p : neighbours_) ++scratch_pair_rows_[std::size_t{p.a} + 1];
+  for (std::size_t k = 1; k < scratch_pair_rows_.size(); ++k)
+    scratch_pair_rows_[k] += scratch_pair_rows_[k - 1];
   bool consistent = true;
   const auto pair_of = [](std::uint32_t a, std::uint32_t b) {
     return a < b ? ClusterPair{a, b} : ClusterPair{b, a};
@@ -57,11 +78,10 @@ bool Clusters::count_neighbours_locally(const GMap& map, std::span<const LinkCha
   for (const auto& link : links) {
     // named copies, not structured bindings: clang 14 (the sanitized tree) cannot capture those
     const Dart x = link.first, y = link.second;
-    held_before(map.cell_id(d, x), [&](std::uint32_t a) {
-      held_before(map.cell_id(d, y), [&](std::uint32_t b) {
-        if (a != b) consistent = uncount(pair_of(a, b)) && consistent;
-      });
-    });
+    foreach_pair_across(map.cell_id(d, x), map.cell_id(d, y),
+                        [&](std::uint32_t a, bool, std::uint32_t b, bool) {
+                          consistent = uncount(pair_of(a, b)) && consistent;
+                        });
   }
   // the links that remain at a cell that left a cluster, each once: the triples they lost
   links.clear();
@@ -79,13 +99,11 @@ bool Clusters::count_neighbours_locally(const GMap& map, std::span<const LinkCha
   std::sort(links.begin(), links.end());
   links.erase(std::unique(links.begin(), links.end()), links.end());
   for (const auto& [x, y] : links) {
-    const std::uint32_t cx = map.cell_id(d, x), cy = map.cell_id(d, y);
-    held_before(cx, [&](std::uint32_t a) {
-      held_before(cy, [&](std::uint32_t b) {
-        if (a != b && (!cluster_has_cell(a, cx) || !cluster_has_cell(b, cy)))
-          consistent = uncount(pair_of(a, b)) && consistent;
-      });
-    });
+    foreach_pair_across(map.cell_id(d, x), map.cell_id(d, y),
+                        [&](std::uint32_t a, bool a_holds, std::uint32_t b, bool b_holds) {
+                          if (!a_holds || !b_holds)
+                            consistent = uncount(pair_of(a, b)) && consistent;
+                        });
   }
   if (!consistent) return false;
   // the pairs left with no triple are no longer neighbours

@@ -21,11 +21,6 @@ namespace {
 using geometry_detail::kUnassigned;
 using geometry_detail::QuietOpenMesh;
 
-SurfaceMesh::Point to_point(const glm::vec3& p, UpAxis up) {
-  const glm::vec3 q = exported_direction(p, up);
-  return SurfaceMesh::Point(q.x, q.y, q.z);
-}
-
 }  // namespace
 
 MeshExtraction::MeshExtraction(MeshExportOptions options) : options_(options) {}
@@ -37,7 +32,7 @@ void MeshExtraction::rebuild(const GMap& map) {
   geometry_detail::require_positions<MeshExportError>(map, "mesh export");
   select_faces(map);
   orient_faces(map);
-  build_mesh(map);
+  build_tables(map);
 }
 
 // exported_[d] = 1 for the darts of the faces to export: every dart of a 2-map; the alpha_3-free
@@ -159,11 +154,11 @@ void MeshExtraction::face_outward(const GMap& map, std::size_t first_face) {
       face_darts_[k] = map.alpha(0, face_darts_[k]);
 }
 
-void MeshExtraction::build_mesh(const GMap& map) {
+// The mesh's vertices (the vertex cells met by exported faces, in cell id order), their
+// positions, every face's corners and colour: what the writers read.
+void MeshExtraction::build_tables(const GMap& map) {
   const auto& position = geometry_detail::require_positions<MeshExportError>(map, "mesh export");
   const std::size_t cells = map.cell_id_capacity(kVertex);
-
-  // mesh vertices: the vertex cells met by exported faces, in cell id order
   mesh_vertex_of_cell_.assign(cells, kUnassigned);
   for (const Dart p : face_darts_) {
     Dart x = p;
@@ -172,12 +167,26 @@ void MeshExtraction::build_mesh(const GMap& map) {
       x = map.alpha(1, map.alpha(0, x));
     } while (x != p);
   }
-  vertex_cells_.clear();
+  shared_cells_.clear();
   for (std::uint32_t c = 0; c < cells; ++c)
     if (mesh_vertex_of_cell_[c] != kUnassigned) {
-      mesh_vertex_of_cell_[c] = static_cast<std::uint32_t>(vertex_cells_.size());
-      vertex_cells_.push_back(c);
+      mesh_vertex_of_cell_[c] = static_cast<std::uint32_t>(shared_cells_.size());
+      shared_cells_.push_back(c);
     }
+  shared_positions_.resize(shared_cells_.size());
+  for (std::size_t i = 0; i < shared_cells_.size(); ++i)
+    shared_positions_[i] = exported_direction(position[shared_cells_[i]], options_.up_axis);
+
+  corner_offsets_.assign(1, 0);
+  corner_vertices_.clear();
+  for (const Dart p : face_darts_) {
+    Dart x = p;
+    do {
+      corner_vertices_.push_back(mesh_vertex_of_cell_[map.cell_id(kVertex, x)]);
+      x = map.alpha(1, map.alpha(0, x));
+    } while (x != p);
+    corner_offsets_.push_back(static_cast<std::uint32_t>(corner_vertices_.size()));
+  }
 
   const auto* rgb = geometry_detail::find_typed_column<glm::vec3>(map, kFace, kColorAttribute);
   const auto* rgba = geometry_detail::find_typed_column<glm::vec4>(map, kFace, kColorAttribute);
@@ -185,56 +194,76 @@ void MeshExtraction::build_mesh(const GMap& map) {
             : rgba           ? ColorKind::rgba
             : rgb            ? ColorKind::rgb
                              : ColorKind::none;
+  face_colors_.clear();
+  if (colors_ != ColorKind::none) {
+    face_colors_.resize(face_darts_.size());
+    for (std::size_t f = 0; f < face_darts_.size(); ++f) {
+      const std::uint32_t c = map.cell_id(kFace, face_darts_[f]);
+      face_colors_[f] = rgba ? (*rgba)[c] : glm::vec4((*rgb)[c], 1.0f);
+    }
+  }
+  built_ = true;
+  mesh_current_ = false;
+}
 
+const SurfaceMesh& MeshExtraction::mesh() const {
+  if (!mesh_current_) make_openmesh();
+  return mesh_;
+}
+
+std::span<const std::uint32_t> MeshExtraction::vertex_cells() const {
+  if (!mesh_current_) make_openmesh();
+  return vertex_cells_;
+}
+
+std::size_t MeshExtraction::duplicated_vertices() const {
+  if (!mesh_current_) make_openmesh();
+  return duplicated_;
+}
+
+// OpenMesh's mesh of the tables: the shared vertices, then one face per exported 2-cell; a face
+// OpenMesh refuses to join to its neighbours (a vertex cell met twice, a non-orientable strip, a
+// non-manifold edge or vertex) gets copies of its vertices.
+void MeshExtraction::make_openmesh() const {
+  const auto point = [](const glm::vec3& p) { return SurfaceMesh::Point(p.x, p.y, p.z); };
   mesh_.clean_keep_reservation();
   if (colors_ != ColorKind::none && !mesh_.has_face_colors()) mesh_.request_face_colors();
   if (colors_ == ColorKind::none && mesh_.has_face_colors()) mesh_.release_face_colors();
-  for (const std::uint32_t c : vertex_cells_)
-    mesh_.add_vertex(to_point(position[c], options_.up_axis));
-
-  QuietOpenMesh quiet;
+  mesh_.reserve(shared_cells_.size(), corner_vertices_.size(), face_darts_.size());
+  for (const glm::vec3& p : shared_positions_) mesh_.add_vertex(point(p));
+  vertex_cells_.assign(shared_cells_.begin(), shared_cells_.end());
+  duplicate_sources_.clear();
   duplicated_ = 0;
-  corner_offsets_.assign(1, 0);
-  corner_vertices_.clear();
-  for (const Dart p : face_darts_) {
+  QuietOpenMesh quiet;
+  for (std::size_t f = 0; f < face_darts_.size(); ++f) {
     corners_.clear();
     bool repeated = false;
-    Dart x = p;
-    do {
-      const OpenMesh::VertexHandle v(
-          static_cast<int>(mesh_vertex_of_cell_[map.cell_id(kVertex, x)]));
-      repeated = repeated || std::find(corners_.begin(), corners_.end(), v) != corners_.end();
-      corners_.push_back(v);
-      x = map.alpha(1, map.alpha(0, x));
-    } while (x != p);
-    // the files name the cell's shared vertex even where OpenMesh needs a copy below
-    for (const auto v : corners_) corner_vertices_.push_back(static_cast<std::uint32_t>(v.idx()));
-    OpenMesh::FaceHandle f;
-    if (!repeated) f = mesh_.add_face(corners_);
-    if (!f.is_valid()) {
-      // OpenMesh refused the shared vertices: give this face copies of its own
-      x = p;
-      for (auto& v : corners_) {
-        const std::uint32_t cell = map.cell_id(kVertex, x);
-        v = mesh_.add_vertex(to_point(position[cell], options_.up_axis));
-        vertex_cells_.push_back(cell);
-        x = map.alpha(1, map.alpha(0, x));
+    for (const std::uint32_t v : face_corners(f)) {
+      const OpenMesh::VertexHandle h(static_cast<int>(v));
+      repeated = repeated || std::find(corners_.begin(), corners_.end(), h) != corners_.end();
+      corners_.push_back(h);
+    }
+    OpenMesh::FaceHandle handle;
+    if (!repeated) handle = mesh_.add_face(corners_);
+    if (!handle.is_valid()) {
+      for (auto& h : corners_) {
+        const auto source = static_cast<std::uint32_t>(h.idx());
+        h = mesh_.add_vertex(point(shared_positions_[source]));
+        vertex_cells_.push_back(shared_cells_[source]);
+        duplicate_sources_.push_back(source);
       }
       duplicated_ += corners_.size();
-      f = mesh_.add_face(corners_);
-      if (!f.is_valid())
-        throw MeshExportError("mesh export: OpenMesh refused face of dart " + std::to_string(p) +
-                              " even with vertices of its own");
+      handle = mesh_.add_face(corners_);
+      if (!handle.is_valid())
+        throw MeshExportError("mesh export: OpenMesh refused face of dart " +
+                              std::to_string(face_darts_[f]) + " even with vertices of its own");
     }
-    corner_offsets_.push_back(static_cast<std::uint32_t>(corner_vertices_.size()));
-    if (colors_ == ColorKind::rgba) {
-      const glm::vec4 c = (*rgba)[map.cell_id(kFace, p)];
-      mesh_.set_color(f, SurfaceMesh::Color(c.r, c.g, c.b, c.a));
-    } else if (colors_ == ColorKind::rgb) {
-      const glm::vec3 c = (*rgb)[map.cell_id(kFace, p)];
-      mesh_.set_color(f, SurfaceMesh::Color(c.r, c.g, c.b, 1.0f));
+    if (colors_ != ColorKind::none) {
+      const glm::vec4 c = face_colors_[f];
+      mesh_.set_color(handle, SurfaceMesh::Color(c.r, c.g, c.b, c.a));
     }
   }
+  mesh_current_ = true;
 }
 
 void MeshExtraction::corner_darts(const GMap& map, std::vector<Dart>& out) const {
@@ -250,16 +279,22 @@ void MeshExtraction::corner_darts(const GMap& map, std::vector<Dart>& out) const
 
 void MeshExtraction::refresh_positions(const GMap& map) {
   const auto& position = geometry_detail::require_positions<MeshExportError>(map, "mesh refresh");
-  if (mesh_.n_vertices() != vertex_cells_.size())
+  if (!built_)
     throw MeshExportError("mesh refresh: the extraction was not built (call rebuild first)");
-  for (std::size_t i = 0; i < vertex_cells_.size(); ++i) {
-    const std::uint32_t c = vertex_cells_[i];
+  for (std::size_t i = 0; i < shared_cells_.size(); ++i) {
+    const std::uint32_t c = shared_cells_[i];
     if (c >= position.size())
       throw MeshExportError("mesh refresh: vertex cell " + std::to_string(c) +
                             " no longer exists; the topology changed, call rebuild");
-    mesh_.point(OpenMesh::VertexHandle(static_cast<int>(i))) =
-        to_point(position[c], options_.up_axis);
+    shared_positions_[i] = exported_direction(position[c], options_.up_axis);
   }
+  if (!mesh_current_) return;
+  const auto point = [](const glm::vec3& p) { return SurfaceMesh::Point(p.x, p.y, p.z); };
+  for (std::size_t i = 0; i < shared_positions_.size(); ++i)
+    mesh_.point(OpenMesh::VertexHandle(static_cast<int>(i))) = point(shared_positions_[i]);
+  for (std::size_t j = 0; j < duplicate_sources_.size(); ++j)
+    mesh_.point(OpenMesh::VertexHandle(static_cast<int>(shared_positions_.size() + j))) =
+        point(shared_positions_[duplicate_sources_[j]]);
 }
 
 void write_mesh_file(const MeshExtraction& extraction, const std::filesystem::path& file,

@@ -39,7 +39,7 @@ struct ColorBitsHash {
   }
 };
 
-ColorBits bits_of(const SurfaceMesh::Color& c) {
+ColorBits bits_of(const glm::vec4& c) {
   return {std::bit_cast<std::uint32_t>(c[0]), std::bit_cast<std::uint32_t>(c[1]),
           std::bit_cast<std::uint32_t>(c[2]), std::bit_cast<std::uint32_t>(c[3])};
 }
@@ -105,13 +105,12 @@ bool ObjText::name_materials(const MeshExtraction& extraction, const GMap* map, 
 // Faces coloured by the map's "color" attribute: one material per distinct colour, for every face
 // that has no named material (all of them in a map without materials).
 void ObjText::name_colors(const MeshExtraction& extraction) {
-  const SurfaceMesh& mesh = extraction.mesh();
   std::unordered_map<ColorBits, std::uint32_t, ColorBitsHash> materials;
   const bool named = !material_of_face_.empty();
-  material_of_face_.resize(mesh.n_faces(), 0);
-  for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+  material_of_face_.resize(extraction.face_count(), 0);
+  for (std::size_t f = 0; f < extraction.face_count(); ++f) {
     if (named && material_of_face_[f] != 0) continue;
-    const auto& color = mesh.color(OpenMesh::FaceHandle(static_cast<int>(f)));
+    const glm::vec4 color = extraction.face_color(f);
     const auto [it, added] =
         materials.try_emplace(bits_of(color), static_cast<std::uint32_t>(labels_.size()));
     material_of_face_[f] = it->second;
@@ -130,18 +129,17 @@ void ObjText::name_colors(const MeshExtraction& extraction) {
 
 std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
                               std::string_view material_library) {
-  const SurfaceMesh& mesh = extraction.mesh();
   text_.clear();
   mtl_.clear();
   text_ += "# MorphoMap: ";
   append_number(text_, extraction.shared_vertex_count());
   text_ += " vertices, ";
-  append_number(text_, mesh.n_faces());
+  append_number(text_, extraction.face_count());
   text_ += " faces\n";
 
   material_of_face_.clear();
   labels_.clear();
-  const bool colors = extraction.has_colors() && mesh.has_face_colors();
+  const bool colors = extraction.has_colors();
   const bool named = name_materials(extraction, map, colors);
   if (named || colors) {
     text_ += "mtllib ";
@@ -155,11 +153,12 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
     if (const auto* c =
             geometry_detail::find_typed_column<glm::vec4>(*map, kVertex, kVertexColorAttribute))
       vertex_colors = &c->values();
-  const auto cells = extraction.vertex_cells();
+  const auto cells = extraction.shared_vertex_cells();
+  const auto positions = extraction.shared_positions();
   format_in_chunks(chunks_, extraction.shared_vertex_count(), text_,
                    [&](std::string& out, std::size_t begin, std::size_t end) {
                      for (std::size_t v = begin; v < end; ++v) {
-                       const auto& p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)));
+                       const glm::vec3& p = positions[v];
                        out += "v ";
                        append_number(out, p[0]);
                        out += ' ';
@@ -202,7 +201,7 @@ std::string_view ObjText::obj(const MeshExtraction& extraction, const GMap* map,
                        out += '\n';
                      }
                    });
-  format_in_chunks(chunks_, mesh.n_faces(), text_,
+  format_in_chunks(chunks_, extraction.face_count(), text_,
                    [&](std::string& out, std::size_t begin, std::size_t end) {
                      for (std::size_t f = begin; f < end; ++f) {
                        // a material line where the face's colour differs from the face before it

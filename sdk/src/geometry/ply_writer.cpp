@@ -33,7 +33,7 @@ void PlyWriter::split_vertices(const MeshExtraction& extraction) {
   const std::size_t corners = extraction.corner_count();
   written_of_corner_.resize(corners);
   vertex_of_corner_.resize(corners);
-  first_variant_.assign(extraction.mesh().n_vertices(), kNone);
+  first_variant_.assign(extraction.shared_vertex_count(), kNone);
   next_variant_.clear();
   corner_of_written_.clear();
   const auto same = [&](std::uint32_t a, std::uint32_t b) {
@@ -73,7 +73,7 @@ void PlyWriter::find_values(const MeshExtraction& extraction, const GMap* map) {
   if (const auto* c =
           geometry_detail::find_typed_column<glm::vec4>(*map, kVertex, kVertexColorAttribute))
     vertex_colors_ = &c->values();
-  const auto cells = extraction.vertex_cells();
+  const auto cells = extraction.shared_vertex_cells();
   vertex_alpha_ = vertex_colors_ && std::any_of(cells.begin(), cells.end(), [&](std::uint32_t c) {
                     return (*vertex_colors_)[c].a != 1.0f;
                   });
@@ -89,7 +89,7 @@ void PlyWriter::header(const MeshExtraction& extraction, bool face_colors, bool 
   if (vertex_colors_) bytes_ += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   if (vertex_alpha_) bytes_ += "property uchar alpha\n";
   bytes_ += "element face ";
-  append_number(bytes_, extraction.mesh().n_faces());
+  append_number(bytes_, extraction.face_count());
   bytes_ += wide ? "\nproperty list int int vertex_indices\n"
                  : "\nproperty list uchar int vertex_indices\n";
   if (face_colors) bytes_ += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
@@ -98,11 +98,11 @@ void PlyWriter::header(const MeshExtraction& extraction, bool face_colors, bool 
 }
 
 void PlyWriter::vertices(const MeshExtraction& extraction) {
-  const SurfaceMesh& mesh = extraction.mesh();
   const UpAxis up = extraction.options().up_axis;
-  const auto cells = extraction.vertex_cells();
+  const auto cells = extraction.shared_vertex_cells();
+  const auto positions = extraction.shared_positions();
   for (const std::uint32_t c : corner_of_written_) {
-    const auto& p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(vertex_of_corner_[c])));
+    const glm::vec3& p = positions[vertex_of_corner_[c]];
     for (int k = 0; k < 3; ++k) put(bytes_, p[k]);
     if (normals_) {
       const glm::vec3 n = exported_direction((*normals_)[corner_darts_[c]], up);
@@ -120,18 +120,17 @@ void PlyWriter::vertices(const MeshExtraction& extraction) {
 }
 
 const std::string& PlyWriter::bytes(const MeshExtraction& extraction, const GMap* map) {
-  const SurfaceMesh& mesh = extraction.mesh();
   find_values(extraction, map);
   split_vertices(extraction);
-  const bool colors = extraction.has_colors() && mesh.has_face_colors();
+  const bool colors = extraction.has_colors();
   const bool alpha = colors && extraction.colors_have_alpha();
   std::size_t valence = 0;
-  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+  for (std::size_t f = 0; f < extraction.face_count(); ++f)
     valence = std::max(valence, extraction.first_corner(f + 1) - extraction.first_corner(f));
   const bool wide = valence > 255;  // a polygon of more corners than a uchar counts
   header(extraction, colors, alpha, wide);
   vertices(extraction);
-  for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+  for (std::size_t f = 0; f < extraction.face_count(); ++f) {
     const std::size_t first = extraction.first_corner(f), end = extraction.first_corner(f + 1);
     if (wide)
       put(bytes_, static_cast<std::int32_t>(end - first));
@@ -140,7 +139,7 @@ const std::string& PlyWriter::bytes(const MeshExtraction& extraction, const GMap
     for (std::size_t c = first; c < end; ++c)
       put(bytes_, static_cast<std::int32_t>(written_of_corner_[c]));
     if (colors) {
-      const auto& color = mesh.color(OpenMesh::FaceHandle(static_cast<int>(f)));
+      const glm::vec4 color = extraction.face_color(f);
       for (int k = 0; k < (alpha ? 4 : 3); ++k) put(bytes_, channel(color[k]));
     }
   }

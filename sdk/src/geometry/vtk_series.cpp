@@ -36,14 +36,14 @@ void VtkSeriesWriter::write_frame(const std::filesystem::path& dir,
                                   const Clusters* clusters, long long frame, double time,
                                   const FileSink& sink) {
   if (rebuilt || component_of_dart_.size() != map.capacity()) number_components(map);
-  const SurfaceMesh& mesh = extraction.mesh();
   const auto face_darts = extraction.face_darts();
   // the shared vertices only, as the OBJ writer: OpenMesh's copies are no points of the map's
-  const auto vertex_cells = extraction.vertex_cells().first(extraction.shared_vertex_count());
+  const auto vertex_cells = extraction.shared_vertex_cells();
+  const auto positions = extraction.shared_positions();
 
   points_.resize(vertex_cells.size() * 3);
   for (std::size_t v = 0; v < vertex_cells.size(); ++v) {
-    const auto p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)));
+    const glm::vec3& p = positions[v];
     for (int axis = 0; axis < 3; ++axis) points_[3 * v + static_cast<std::size_t>(axis)] = p[axis];
   }
   offsets_.assign(1, 0);

@@ -187,6 +187,8 @@ class Clusters {
   bool uncount(ClusterPair pair);
   template <class F>
   void held_before(std::uint32_t cell, F&& f) const;
+  template <class F>
+  void foreach_pair_across(std::uint32_t cx, std::uint32_t cy, F&& f);
   bool clusters_sewn(const GMap& map, std::uint32_t a, std::uint32_t b) const;
 
   unsigned cell_dimension_ = 0;
@@ -216,6 +218,8 @@ class Clusters {
   std::vector<ClusterPair> scratch_affected_, scratch_neighbours_;
   std::vector<ClusterCell> scratch_dropped_by_cell_;  // (cell, cluster)
   std::vector<std::pair<Dart, Dart>> scratch_links_;
+  std::vector<std::uint32_t> scratch_pair_rows_;  // per cluster: its first pair in neighbours_
+  std::vector<std::pair<std::uint32_t, bool>> scratch_held_;
 };
 
 // --- helpers for clusterers (flat, reusing the vectors they are given) ---------------------------

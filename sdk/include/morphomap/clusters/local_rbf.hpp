@@ -52,11 +52,12 @@ class LocalRbfs {
 
  private:
   struct Fit {
-    std::uint32_t first_point = 0, points = 0;  // into points_
-    std::uint32_t terms = 0;                    // polynomial terms kept (0..4)
-    std::uint64_t first_matrix = 0;             // into lu_ (size n^2, n = points + terms)
-    std::uint32_t first_pivot = 0;              // into pivot_ (size n)
-    std::uint64_t first_coefficient = 0;        // into coefficients_ (n per cluster)
+    std::uint32_t first_point = 0, points = 0;          // into points_
+    std::uint32_t first_kernel = 0, kernel_points = 0;  // into kernel_*_, padded
+    std::uint32_t terms = 0;                            // polynomial terms kept (0..4)
+    std::uint64_t first_matrix = 0;                     // into lu_ (size n^2, n = points + terms)
+    std::uint32_t first_pivot = 0;                      // into pivot_ (size n)
+    std::uint64_t first_coefficient = 0;                // into coefficients_ (n per cluster)
     glm::dvec3 centre{0.0};
     double inverse_scale = 1.0;
     double basis[4][4] = {};  // kept term j = sum_l basis[j][l] * (1, x, y, z)[l]
@@ -71,6 +72,7 @@ class LocalRbfs {
   void lay_out_neighbourhoods(const Clusters& clusters,
                               const std::vector<std::vector<std::uint32_t>>& near);
   void centre_and_deduplicate(Fit& f, const FrameView& rest_points);
+  void lay_out_kernel_points(const FrameView& rest_points);
   void allocate_systems();
   void factor_system(Fit& f, std::vector<double>& q);
 
@@ -83,9 +85,11 @@ class LocalRbfs {
   std::vector<double> lu_;
   std::vector<std::uint32_t> pivot_;
   std::vector<glm::dvec3> coefficients_;  // lambda_i then c_j, per cluster
-  // per neighbourhood entry: the rest position, and per frame lambda_i / scale^3 (r^3 is
-  // homogeneous, so the kernel is evaluated on unscaled distances)
-  std::vector<glm::dvec3> rest_, weights_;
+  // per kept neighbourhood point, as columns padded per cluster to whole lanes: the rest
+  // position, and per frame lambda_i / scale^3 (r^3 is homogeneous, so the kernel is evaluated on
+  // unscaled distances; the padding weighs 0)
+  static constexpr std::uint32_t kKernelLanes = 2;
+  std::vector<double> kernel_x_, kernel_y_, kernel_z_, kernel_wx_, kernel_wy_, kernel_wz_;
 };
 
 }  // namespace morphomap

@@ -7,8 +7,10 @@
 // and closed pieces (a torus, the boundary of a volume) face outward.
 //
 // The extraction is an object kept from frame to frame: rebuild() after the topology changed,
-// refresh_positions() otherwise, which only copies the position of each vertex cell into the
-// mesh's point array (no allocation, no topology work). Every mapping is a flat array.
+// refresh_positions() otherwise, which only copies the position of each vertex cell (no
+// allocation, no topology work). Every mapping is a flat array. The OpenMesh mesh itself is made
+// on first use after a rebuild (mesh(), vertex_cells(), duplicated_vertices()): the OBJ, PLY and
+// VTK writers read the flat arrays only, so a frame after a tear does not pay for it.
 
 #include <cstdint>
 #include <filesystem>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "morphomap/geometry/surface_mesh.hpp"
 #include "morphomap/topology/gmap.hpp"
@@ -57,7 +60,8 @@ class MeshExtraction {
   /// Positions only, for a map whose topology is the one of the last rebuild.
   void refresh_positions(const GMap& map);
 
-  const SurfaceMesh& mesh() const { return mesh_; }
+  /// OpenMesh's mesh of the faces (made now if it was not since the last rebuild).
+  const SurfaceMesh& mesh() const;
   const MeshExportOptions& options() const { return options_; }
   /// Mesh face f -> the dart it came from: a dart of the exported side of the 2-cell, positive in
   /// the chosen orientation; the face's corners are the darts (alpha_1 alpha_0)^k of it.
@@ -79,15 +83,24 @@ class MeshExtraction {
   /// from): the corners of face f are the darts (alpha_1 alpha_0)^k of face_darts()[f], so
   /// per-corner values on the darts (uv, normal) line up with face_corners(f).
   void corner_darts(const GMap& map, std::vector<Dart>& out) const;
-  /// Mesh vertex i -> its vertex cell id.
-  std::span<const std::uint32_t> vertex_cells() const { return vertex_cells_; }
+  /// Mesh faces: one per exported 2-cell (face_darts()).
+  std::size_t face_count() const { return face_darts_.size(); }
+  /// Mesh vertex i -> its vertex cell id, the copies of duplicated_vertices() included (this makes
+  /// OpenMesh's mesh; the writers use shared_vertex_cells()).
+  std::span<const std::uint32_t> vertex_cells() const;
+  /// Shared mesh vertex i (below shared_vertex_count()) -> its vertex cell id.
+  std::span<const std::uint32_t> shared_vertex_cells() const { return shared_cells_; }
+  /// Shared mesh vertex i -> its position, with the options' up axis.
+  std::span<const glm::vec3> shared_positions() const { return shared_positions_; }
+  /// Face f's colour (RGBA; alpha 1 for RGB colours), when has_colors().
+  glm::vec4 face_color(std::size_t f) const { return face_colors_[f]; }
   /// Extra mesh vertices made for faces OpenMesh refused to join to their neighbours (a face that
   /// meets one vertex cell twice, a non-orientable strip, a non-manifold edge or vertex). They
   /// come after the shared ones, and face_corners() does not name them.
-  std::size_t duplicated_vertices() const { return duplicated_; }
+  std::size_t duplicated_vertices() const;
   /// Mesh vertices 0 .. shared_vertex_count(): one per vertex cell on an exported face, what the
   /// mesh files write.
-  std::size_t shared_vertex_count() const { return vertex_cells_.size() - duplicated_; }
+  std::size_t shared_vertex_count() const { return shared_cells_.size(); }
   /// Faces left out because their darts do not close a polygon (alpha_0 or alpha_1 free).
   std::size_t open_faces() const { return open_faces_; }
   bool has_colors() const { return colors_ != ColorKind::none; }
@@ -99,19 +112,27 @@ class MeshExtraction {
   void orient_faces(const GMap& map);
   void face_outward(const GMap& map, std::size_t first_face);
   Dart surface_neighbour(const GMap& map, Dart d) const;
-  void build_mesh(const GMap& map);
+  void build_tables(const GMap& map);
+  void make_openmesh() const;
 
   MeshExportOptions options_;
-  SurfaceMesh mesh_;
   std::vector<Dart> face_darts_;
-  std::vector<std::uint32_t> vertex_cells_;
+  std::vector<std::uint32_t> shared_cells_;
+  std::vector<glm::vec3> shared_positions_;
+  std::vector<glm::vec4> face_colors_;  // per face, with colours
   std::vector<std::uint32_t> mesh_vertex_of_cell_;
   std::vector<std::int8_t> sign_;       // per dart: 0 not exported, 1 / -1 its orientation class
   std::vector<std::uint8_t> exported_;  // per dart: on an exported face
   std::vector<Dart> queue_;
-  std::vector<OpenMesh::VertexHandle> corners_;
   std::vector<std::uint32_t> corner_offsets_{0}, corner_vertices_;
-  std::size_t duplicated_ = 0;
+  bool built_ = false;
+  // OpenMesh's mesh, made from the tables above by mesh() (a cache: const users make it)
+  mutable bool mesh_current_ = false;
+  mutable SurfaceMesh mesh_;
+  mutable std::vector<std::uint32_t> vertex_cells_;       // shared cells, then the copies'
+  mutable std::vector<std::uint32_t> duplicate_sources_;  // per copy: the shared vertex it copies
+  mutable std::vector<OpenMesh::VertexHandle> corners_;
+  mutable std::size_t duplicated_ = 0;
   std::size_t open_faces_ = 0;
   ColorKind colors_ = ColorKind::none;
 };
