@@ -158,35 +158,32 @@ void MeshExtraction::face_outward(const GMap& map, std::size_t first_face) {
 // positions, every face's corners and colour: what the writers read.
 void MeshExtraction::build_tables(const GMap& map) {
   const auto& position = geometry_detail::require_positions<MeshExportError>(map, "mesh export");
-  const std::size_t cells = map.cell_id_capacity(kVertex);
-  mesh_vertex_of_cell_.assign(cells, kUnassigned);
+  // one walk around every face (the walks are what costs: a chain of loads each): its corners'
+  // vertex cells, renumbered below
+  corner_offsets_.assign(1, 0);
+  corner_vertices_.clear();
+  const std::span<const std::uint32_t> vertex_of_dart = map.cell_id_array(kVertex);
   for (const Dart p : face_darts_) {
     Dart x = p;
     do {
-      mesh_vertex_of_cell_[map.cell_id(kVertex, x)] = 0;
+      corner_vertices_.push_back(vertex_of_dart[x]);
       x = map.alpha(1, map.alpha(0, x));
     } while (x != p);
+    corner_offsets_.push_back(static_cast<std::uint32_t>(corner_vertices_.size()));
   }
+  const std::size_t cells = map.cell_id_capacity(kVertex);
+  mesh_vertex_of_cell_.assign(cells, kUnassigned);
+  for (const std::uint32_t c : corner_vertices_) mesh_vertex_of_cell_[c] = 0;
   shared_cells_.clear();
   for (std::uint32_t c = 0; c < cells; ++c)
     if (mesh_vertex_of_cell_[c] != kUnassigned) {
       mesh_vertex_of_cell_[c] = static_cast<std::uint32_t>(shared_cells_.size());
       shared_cells_.push_back(c);
     }
+  for (std::uint32_t& v : corner_vertices_) v = mesh_vertex_of_cell_[v];
   shared_positions_.resize(shared_cells_.size());
   for (std::size_t i = 0; i < shared_cells_.size(); ++i)
     shared_positions_[i] = exported_direction(position[shared_cells_[i]], options_.up_axis);
-
-  corner_offsets_.assign(1, 0);
-  corner_vertices_.clear();
-  for (const Dart p : face_darts_) {
-    Dart x = p;
-    do {
-      corner_vertices_.push_back(mesh_vertex_of_cell_[map.cell_id(kVertex, x)]);
-      x = map.alpha(1, map.alpha(0, x));
-    } while (x != p);
-    corner_offsets_.push_back(static_cast<std::uint32_t>(corner_vertices_.size()));
-  }
 
   const auto* rgb = geometry_detail::find_typed_column<glm::vec3>(map, kFace, kColorAttribute);
   const auto* rgba = geometry_detail::find_typed_column<glm::vec4>(map, kFace, kColorAttribute);
