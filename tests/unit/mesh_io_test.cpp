@@ -421,6 +421,34 @@ TEST(MeshExport, RefreshPositionsFollowsTheMap) {
   }
 }
 
+// OpenMesh's mesh is made on first use: one made before a refresh (and moved by it) and one made
+// only after the refresh are the same, the copies of refused faces included, and both sit where
+// the flat arrays the writers read say.
+TEST(MeshExport, TheMeshMadeBeforeOrAfterARefreshIsTheSame) {
+  GMap m = make_hex_grid(2, 1, 1);
+  MeshExportOptions all;
+  all.all_faces = true;  // the shared face meets three faces per edge: OpenMesh needs copies
+  MeshExtraction early(all), late(all);
+  early.rebuild(m);
+  late.rebuild(m);
+  ASSERT_GT(early.duplicated_vertices(), 0u);  // made now, before the move
+  auto pos = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
+  for (auto& p : pos.column().values()) p = glm::vec3(3.0f * p.x, p.y - 1.0f, 0.5f * p.z);
+  early.refresh_positions(m);
+  late.refresh_positions(m);
+  ASSERT_EQ(late.mesh().n_vertices(), early.mesh().n_vertices());
+  EXPECT_EQ(late.duplicated_vertices(), early.duplicated_vertices());
+  for (std::size_t i = 0; i < early.mesh().n_vertices(); ++i) {
+    const OpenMesh::VertexHandle v(static_cast<int>(i));
+    EXPECT_EQ(early.mesh().point(v), late.mesh().point(v)) << "vertex " << i;
+    EXPECT_EQ(early.vertex_cells()[i], late.vertex_cells()[i]);
+    const auto p = early.mesh().point(v);
+    EXPECT_EQ(glm::vec3(p[0], p[1], p[2]), pos.at_slot(early.vertex_cells()[i])) << i;
+  }
+  for (std::size_t i = 0; i < early.shared_vertex_count(); ++i)
+    EXPECT_EQ(early.shared_positions()[i], pos.at_slot(early.shared_vertex_cells()[i]));
+}
+
 TEST(MeshExport, FaceColorsSurviveAPlyRoundTrip) {
   TempDir dir;
   GMap m = import_surface_mesh(dir.write("in.ply", cube_ply_with_colors()));
