@@ -98,6 +98,31 @@ void check_sews_undo_unsews(GMap m, unsigned i, std::uint32_t seed) {
   EXPECT_TRUE(m.is_valid()) << m.validate().message;
 }
 
+// A big map's first tear adds vertex cells within the room the columns kept when they were sized:
+// no column is copied (its storage stays where it was), and the split vertices carry their values.
+TEST(CellChanges, AFirstTearDoesNotMoveTheVertexColumns) {
+  GMap m = make_quad_grid(64, 64);
+  auto position = m.attribute<glm::vec3>(kVertex, kPositionAttribute);
+  const glm::vec3* storage = position.column().values().data();
+  const std::size_t vertices = m.cell_id_capacity(kVertex);
+  std::size_t splits = 0;
+  for (unsigned y = 0; y < 64; ++y) {  // the column of links between quads x = 31 and x = 32
+    const Dart first = 8 * (y * 64 + 31);
+    for (Dart d = first; d < first + 8; ++d)
+      if (const Dart e = m.alpha(2, d); e != d && e / 8 == y * 64 + 32) {
+        for (const CellSplit& s : m.unsew(2, d))
+          if (s.dimension == kVertex) {
+            ++splits;
+            EXPECT_EQ(position.at_slot(s.id), position.at_slot(s.from));
+          }
+        break;
+      }
+  }
+  EXPECT_EQ(splits, 65u);  // the 65 grid points on the cut
+  EXPECT_EQ(m.cell_id_capacity(kVertex), vertices + 65);
+  EXPECT_EQ(position.column().values().data(), storage);
+}
+
 TEST(CellChanges, UnsewSaysWhichCellsItSplitOff) {
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     GMap grid = make_quad_grid(6, 5);

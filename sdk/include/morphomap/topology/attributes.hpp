@@ -6,6 +6,7 @@
 // - a cell that an unsew splits in two: the new cell receives a copy of every value of the old one;
 // - two cells that a sew merges: the column's MergePolicy decides (see MergePolicy).
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <functional>
@@ -39,17 +40,28 @@ const char* to_string(MergePolicy policy);
 /// Stable names for the value types that cross plugin boundaries and files.
 template <class T>
 std::string attribute_type_name() {
-  if constexpr (std::is_same_v<T, float>) return "float";
-  else if constexpr (std::is_same_v<T, double>) return "double";
-  else if constexpr (std::is_same_v<T, std::int32_t>) return "int32";
-  else if constexpr (std::is_same_v<T, std::uint32_t>) return "uint32";
-  else if constexpr (std::is_same_v<T, std::int64_t>) return "int64";
-  else if constexpr (std::is_same_v<T, std::uint8_t>) return "uint8";
-  else if constexpr (std::is_same_v<T, glm::vec2>) return "vec2";
-  else if constexpr (std::is_same_v<T, glm::vec3>) return "vec3";
-  else if constexpr (std::is_same_v<T, glm::vec4>) return "vec4";
-  else if constexpr (std::is_same_v<T, glm::dvec3>) return "dvec3";
-  else return typeid(T).name();
+  if constexpr (std::is_same_v<T, float>)
+    return "float";
+  else if constexpr (std::is_same_v<T, double>)
+    return "double";
+  else if constexpr (std::is_same_v<T, std::int32_t>)
+    return "int32";
+  else if constexpr (std::is_same_v<T, std::uint32_t>)
+    return "uint32";
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    return "int64";
+  else if constexpr (std::is_same_v<T, std::uint8_t>)
+    return "uint8";
+  else if constexpr (std::is_same_v<T, glm::vec2>)
+    return "vec2";
+  else if constexpr (std::is_same_v<T, glm::vec3>)
+    return "vec3";
+  else if constexpr (std::is_same_v<T, glm::vec4>)
+    return "vec4";
+  else if constexpr (std::is_same_v<T, glm::dvec3>)
+    return "dvec3";
+  else
+    return typeid(T).name();
 }
 
 template <class T>
@@ -74,10 +86,12 @@ class AttributeColumnBase {
   virtual void copy(std::uint32_t from, std::uint32_t to) = 0;
   /// Merges the value of `second` into `first` following the policy (a sew).
   virtual void merge(std::uint32_t first, std::uint32_t second) = 0;
-  /// A sew that joins more than two cells into one: `first` is d's cell, `second` e's cell (may equal
-  /// first), `others` the rest. keep_first keeps first, keep_second takes second, average takes the
-  /// mean of all of them, custom folds merge(first, second) then merge(first, other) in order.
-  virtual void merge_all(std::uint32_t first, std::uint32_t second, const std::vector<std::uint32_t>& others) = 0;
+  /// A sew that joins more than two cells into one: `first` is d's cell, `second` e's cell (may
+  /// equal first), `others` the rest. keep_first keeps first, keep_second takes second, average
+  /// takes the mean of all of them, custom folds merge(first, second) then merge(first, other) in
+  /// order.
+  virtual void merge_all(std::uint32_t first, std::uint32_t second,
+                         const std::vector<std::uint32_t>& others) = 0;
   /// Resets a slot to the default value (a fresh cell).
   virtual void reset(std::uint32_t slot) = 0;
   virtual std::unique_ptr<AttributeColumnBase> clone() const = 0;
@@ -119,13 +133,22 @@ class AttributeColumn final : public AttributeColumnBase {
   }
 
   std::size_t size() const override { return values_.size(); }
-  void resize(std::size_t n) override { values_.resize(n); }
+  // A column sized for the first time keeps an eighth more room: address space only until used, so
+  // the cells a tear adds (split vertices) do not copy every column of a big map on its first
+  // tear. Past that room it doubles, as std::vector would.
+  void resize(std::size_t n) override {
+    if (n > values_.capacity()) values_.reserve(std::max(n + n / 8, 2 * values_.capacity()));
+    values_.resize(n);
+  }
   void copy(std::uint32_t from, std::uint32_t to) override { values_[to] = values_[from]; }
   void reset(std::uint32_t slot) override { values_[slot] = T{}; }
   void merge(std::uint32_t first, std::uint32_t second) override {
     switch (merge_policy()) {
-      case MergePolicy::keep_first: break;
-      case MergePolicy::keep_second: values_[first] = values_[second]; break;
+      case MergePolicy::keep_first:
+        break;
+      case MergePolicy::keep_second:
+        values_[first] = values_[second];
+        break;
       case MergePolicy::average:
         if constexpr (Averageable<T>) values_[first] = T((values_[first] + values_[second]) * 0.5f);
         break;
@@ -134,10 +157,14 @@ class AttributeColumn final : public AttributeColumnBase {
         break;
     }
   }
-  void merge_all(std::uint32_t first, std::uint32_t second, const std::vector<std::uint32_t>& others) override {
+  void merge_all(std::uint32_t first, std::uint32_t second,
+                 const std::vector<std::uint32_t>& others) override {
     switch (merge_policy()) {
-      case MergePolicy::keep_first: break;
-      case MergePolicy::keep_second: values_[first] = values_[second]; break;
+      case MergePolicy::keep_first:
+        break;
+      case MergePolicy::keep_second:
+        values_[first] = values_[second];
+        break;
       case MergePolicy::average:
         if constexpr (Averageable<T>) {
           T sum = values_[first];
