@@ -204,6 +204,28 @@ TEST(CellCensus, CountsAnewWhenATearCutsTheMapInHalves) {
   EXPECT_TRUE(census.components_carried());
 }
 
+// A long tear that separates nothing (500 of a row's 512 links, the row's ends left whole) has a
+// thousand ends, whose two sides meet around the cut's end: carried, however many ends there are.
+TEST(CellCensus, CarriesALongTearThatSeparatesNothing) {
+  const unsigned width = 512, height = 16;
+  GMap m = make_quad_grid(width, height);
+  m.enable_cell_ids(kEdge);
+  m.enable_cell_ids(kFace);
+  CellCensus census;
+  ASSERT_EQ(census.count(m).back(), 1u);
+  for (unsigned x = 0; x < 500; ++x) {
+    const Dart first = 8 * (7 * width + x);  // quad (x, 7), sewn to quad (x, 8) above
+    for (Dart d = first; d < first + 8; ++d)
+      if (const Dart e = m.alpha(2, d); e != d && e / 8 == 8 * width + x) {
+        m.unsew(2, d);
+        break;
+      }
+  }
+  EXPECT_EQ(census.count(m), cell_counts(m));
+  EXPECT_EQ(census.count(m).back(), 1u);
+  EXPECT_TRUE(census.components_carried());
+}
+
 // Many pieces at once: random tears on small grids isolate single cells and small islands in the
 // same frame, in 2D (faces, alpha_2) and in 3D (volumes, alpha_3); every frame is checked.
 TEST(CellCensus, CarriesComponentsWhenManyPiecesFallOffAtOnce) {

@@ -21,6 +21,10 @@ constexpr std::uint32_t kNoLabel = std::numeric_limits<std::uint32_t>::max();
 // a few thousand nodes always explore.
 constexpr std::size_t kNodesPerExploredNode = 64;
 constexpr std::size_t kMinExplorationBudget = 1024;
+// A long tear that separates nothing has tens of thousands of ends whose two sides meet within a
+// few steps (around the ends of the new cut): the budget grows with the ends, so such a frame is
+// carried at about the cost of its ends, as before the budget (the fabric model at 1000^2).
+constexpr std::size_t kReachPerGroup = 8;
 }  // namespace
 
 bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
@@ -41,7 +45,8 @@ bool ComponentNames::update(const GMap& m, std::span<const LinkChange> changes,
     ends_.push_back(c.b);
   }
   group_by_node(m);
-  budget_ = std::max(kMinExplorationBudget, nodes / kNodesPerExploredNode);
+  budget_ = std::max(kMinExplorationBudget, nodes / kNodesPerExploredNode) +
+            kReachPerGroup * groups_.size();
   // Every piece a component broke into holds an end, so the groups of one old name are explored
   // together until one set of them is left. Groups come in the journal's order, the same each
   // run; a stable sort keeps it within a name.
