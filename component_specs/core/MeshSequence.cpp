@@ -33,7 +33,6 @@ class MeshSequence final : public MeshSequenceBase {
 void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /*out*/) {
   static const char* const kExtensions[] = {"obj", "ply", "off", "stl"};  // Format's order
   const std::string ext = kExtensions[static_cast<int>(param.format)];
-  const bool same_topology = extraction_ && built_from_.matches(gmap());
   if (!extraction_) {
     MeshExportOptions options;
     options.all_faces = param.all_faces;
@@ -43,12 +42,7 @@ void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /
   }
   MeshExtraction& extraction = *extraction_;
   try {
-    if (same_topology) {
-      extraction.refresh_positions(gmap());
-    } else {
-      extraction.rebuild(gmap());
-      built_from_ = TopologyStamp(gmap());
-    }
+    const bool rebuilt = follow_map(extraction, built_from_, gmap());
     char number[32];
     std::snprintf(number, sizeof number, "_%04lld", frame().current);
     const auto path = context().output_dir() / (param.prefix + number + "." + ext);
@@ -63,7 +57,7 @@ void MeshSequence::execute(const Params& param, const Inlets& /*in*/, Outlets& /
           path, [&](const std::filesystem::path& tmp) { write_mesh_file(extraction, tmp); });
     }
     if (param.vtk_series)
-      series_.write_frame(context().output_dir(), extraction, gmap(), !same_topology, nullptr,
+      series_.write_frame(context().output_dir(), extraction, gmap(), rebuilt, nullptr,
                           frame().current, static_cast<double>(frame().current) / frame().rate,
                           sink);
   } catch (const MeshExportError& e) {
