@@ -5,10 +5,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <utility>
+
+#include <gtest/gtest.h>
 
 #include "morphomap/host/engine.hpp"
 #include "morphomap/host/model.hpp"
@@ -93,6 +96,25 @@ inline BuiltMap build_map(const std::string& name, const std::string& instance_j
   built.engine = std::make_unique<Engine>(*built.model, RunOptions(dir / "out"));
   built.engine->initialise();
   return built;
+}
+
+/// Runs `model` to its end with RunOptions::check, exporting into `out`: the map is validated
+/// after every frame (a broken one fails the test, naming the frame and the rule, and ends the run)
+/// and the engine handed to `each_frame`.
+inline void run_validating_each_frame(const Model& model, const fs::path& out,
+                                      const std::string& name,
+                                      const std::function<void(Engine&, long long)>& each_frame) {
+  RunOptions options(out);
+  options.check = true;
+  Engine engine(model, options);
+  engine.initialise();
+  while (engine.step()) {
+    const long long frame = engine.records().back().frame;
+    const auto validity = engine.state().gmap->validate();
+    ASSERT_TRUE(validity.ok) << name << " frame " << frame << ": " << validity.rule << ": "
+                             << validity.message;
+    each_frame(engine, frame);
+  }
 }
 
 }  // namespace morphomap::host::test

@@ -23,6 +23,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "../unit/dragon_mesh.hpp"
+#include "core_components_support.hpp"
 #include "morphomap/geometry/palette.hpp"
 #include "morphomap/geometry/polygon_soup.hpp"
 #include "morphomap/host/engine.hpp"
@@ -64,17 +65,7 @@ void run_checked(const fs::path& model_file, const std::string& name,
                  const std::function<void(Engine&, long long)>& each_frame,
                  const InputOverrides& inputs = {}) {
   const Model model = load_model(model_file, packs(), overrides, inputs);
-  RunOptions options(temp_dir(name));
-  options.check = true;
-  Engine engine(model, options);
-  engine.initialise();
-  while (engine.step()) {
-    const long long frame = engine.records().back().frame;
-    const auto validity = engine.state().gmap->validate();
-    ASSERT_TRUE(validity.ok) << name << " frame " << frame << ": " << validity.rule << ": "
-                             << validity.message;
-    each_frame(engine, frame);
-  }
+  test::run_validating_each_frame(model, temp_dir(name), name, each_frame);
 }
 
 /// The motion of a tetrahedron of masses first..first+3 from frame `rest` to frame `now`: x ->

@@ -33,18 +33,7 @@ fs::path run_plate_checked(const std::string& model_file, const std::string& nam
                            const std::function<void(Engine&, long long)>& each_frame) {
   const fs::path out = test::temp_dir("plate_" + name);
   const Model model = load_model(kPlateExamples / model_file, test::core_packs());
-  RunOptions options(out);
-  options.check = true;
-  Engine engine(model, options);
-  engine.initialise();
-  while (engine.step()) {
-    const long long frame = engine.records().back().frame;
-    const auto validity = engine.state().gmap->validate();
-    EXPECT_TRUE(validity.ok) << name << " frame " << frame << ": " << validity.rule << ": "
-                             << validity.message;
-    if (!validity.ok) break;
-    each_frame(engine, frame);
-  }
+  test::run_validating_each_frame(model, out, name, each_frame);
   return out;
 }
 
